@@ -1,0 +1,84 @@
+cmake_minimum_required(VERSION 3.25)
+project(spectrace VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SPECTRACE_BUILD_TESTS "Build the tests" ON)
+option(SPECTRACE_BUILD_BENCH "Build the benchmarks" ON)
+
+# Dependencies: Debian bookworm packages (cmake/install-deps.sh installs them).
+find_package(OpenCL REQUIRED)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+find_package(OpenImageIO REQUIRED)  # cmake/FindOpenImageIO.cmake
+find_package(OpenColorIO REQUIRED)  # cmake/FindOpenColorIO.cmake
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(fmt CONFIG REQUIRED)
+
+# Kernel sources and the OCIO config are embedded in the binary (cmake/EmbedFiles.cmake).
+file(GLOB_RECURSE SPECTRACE_KERNEL_FILES RELATIVE ${CMAKE_SOURCE_DIR}/kernels
+     CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/kernels/*.cl ${CMAKE_SOURCE_DIR}/kernels/*.h)
+function(spectrace_embed output base function files)
+  set(deps)
+  foreach(f IN LISTS files)
+    list(APPEND deps ${base}/${f})
+  endforeach()
+  add_custom_command(
+    OUTPUT ${output}
+    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${output} -DBASE_DIR=${base} "-DFILES=${files}" -DFUNCTION=${function}
+            -P ${CMAKE_SOURCE_DIR}/cmake/EmbedFiles.cmake
+    DEPENDS ${deps} ${CMAKE_SOURCE_DIR}/cmake/EmbedFiles.cmake
+    COMMENT "Embedding ${function}"
+    VERBATIM)
+endfunction()
+spectrace_embed(${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp ${CMAKE_SOURCE_DIR}/kernels
+                embedded_kernel_files "${SPECTRACE_KERNEL_FILES}")
+spectrace_embed(${CMAKE_BINARY_DIR}/generated/embedded_color.cpp ${CMAKE_SOURCE_DIR}/host/color
+                embedded_color_files "spectrace.ocio")
+
+add_library(spectrace_core STATIC
+  host/scene/json_reader.cpp
+  host/scene/scene_loader.cpp
+  host/scene/spectrum_reader.cpp
+  host/spectral/bins.cpp
+  host/spectral/cie.cpp
+  host/spectral/cie_tables.cpp
+  host/spectral/planck.cpp
+  host/spectral/rgb_upsampling.cpp
+  host/spectral/spectrum.cpp
+  host/device/devices.cpp
+  host/device/device_session.cpp
+  host/device/kernel_sources.cpp
+  host/device/program_cache.cpp
+  host/render/features.cpp
+  host/render/packed_scene.cpp
+  host/render/renderer.cpp
+  host/color/color_pipeline.cpp
+  host/io/image_output.cpp
+  host/app/commands.cpp
+  host/app/image_export.cpp
+  ${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp
+  ${CMAKE_BINARY_DIR}/generated/embedded_color.cpp)
+target_include_directories(spectrace_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR}/kernels)
+target_compile_definitions(spectrace_core PUBLIC SPECTRACE_VERSION="${PROJECT_VERSION}")
+target_compile_options(spectrace_core PRIVATE -Wall -Wextra)
+target_link_libraries(spectrace_core PUBLIC OpenCL::OpenCL OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
+                      nlohmann_json::nlohmann_json fmt::fmt)
+
+add_executable(spectrace host/app/main.cpp)
+target_link_libraries(spectrace PRIVATE spectrace_core CLI11::CLI11)
+install(TARGETS spectrace RUNTIME DESTINATION bin)
+install(DIRECTORY scenes/ DESTINATION share/spectrace/scenes)
+
+if(SPECTRACE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SPECTRACE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,2 @@
+add_executable(spectrace_bench bench_main.cpp)
+target_link_libraries(spectrace_bench PRIVATE spectrace_core)

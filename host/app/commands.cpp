@@ -1,0 +1,153 @@
+#include "app/commands.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "app/image_export.h"
+#include "device/devices.h"
+#include "render/features.h"
+#include "render/renderer.h"
+#include "scene/scene_loader.h"
+#include "shared/layout.h"
+#include "util/errors.h"
+
+namespace spectrace {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string human_rate(double per_second) {
+    if (per_second >= 1e9) return fmt::format("{:.2f} G", per_second / 1e9);
+    if (per_second >= 1e6) return fmt::format("{:.2f} M", per_second / 1e6);
+    if (per_second >= 1e3) return fmt::format("{:.2f} k", per_second / 1e3);
+    return fmt::format("{:.0f} ", per_second);
+}
+
+std::string format_error(double e) { return e < 0 ? "unknown (needs 2 samples)" : fmt::format("{:.3g} %", 100 * e); }
+
+// Device memory of a render: the two half accumulators dominate (bins padded to lane groups).
+double device_bytes(const Scene& s) {
+    const double pixels = static_cast<double>(s.film.width) * s.film.height;
+    const double lanes = ((s.spectral.bins + 15) / 16) * 16.0;
+    const double groups = lanes / 16;
+    return pixels * (2 * lanes * 4 + 24) + pixels * groups * sizeof(StCounters) +
+           static_cast<double>(s.shapes.size()) * sizeof(StShape);
+}
+
+void write_stats(const std::string& path, const RenderResult& r, const std::string& scene, const std::string& output) {
+    const RenderStats& s = r.stats;
+    nlohmann::json j;
+    j["scene"] = scene;
+    j["output"] = output;
+    j["device"] = s.device;
+    j["build_options"] = s.build_options;
+    j["features"] = s.features;
+    j["kernel_build_seconds"] = s.build_seconds;
+    j["kernel_from_cache"] = s.kernel_from_cache;
+    j["render_seconds"] = s.render_seconds;
+    j["width"] = r.width;
+    j["height"] = r.height;
+    j["bins"] = r.bins.count();
+    j["samples_per_pixel"] = s.samples;
+    j["rays"] = s.rays;
+    j["nonfinite"] = s.nonfinite;
+    j["relative_error"] = s.relative_error;
+    j["stop_reason"] = s.stop_reason;
+    for (const auto& p : s.error_curve)
+        j["error_curve"].push_back({{"seconds", p.seconds}, {"samples", p.samples}, {"relative_error", p.relative_error}});
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream out(tmp);
+        out << j.dump(2) << '\n';
+        if (!out) throw std::runtime_error(fmt::format("{}: cannot write the statistics file", path));
+    }
+    fs::rename(tmp, path);
+}
+
+}  // namespace
+
+int run_render(const RenderCommand& cmd) {
+    // Everything that can be wrong with the input is checked before the render starts, so a bad
+    // input never costs a render and never touches an existing output.
+    Scene scene = load_scene(cmd.scene);
+    if (cmd.bins > 0) scene.spectral.bins = cmd.bins;
+    if (cmd.width > 0) scene.film.width = cmd.width;
+    if (cmd.height > 0) scene.film.height = cmd.height;
+    const std::string output = cmd.output.empty() ? fs::path(cmd.scene).stem().string() + ".png" : cmd.output;
+
+    const ColorPipeline color(cmd.ocio_config);
+    ExportSettings exp;
+    exp.working_space = cmd.working_space;
+    exp.display = cmd.display;
+    exp.exposure_ev = scene.film.exposure_ev + (cmd.exposure_set ? cmd.exposure : 0.0);
+    exp.spectral = cmd.spectral;
+    validate_export(output, color, exp);
+
+    DeviceSession device(cmd.device, cmd.kernel_cache);
+    RenderControls controls;
+    controls.spp = cmd.spp;
+    controls.time_budget_s = cmd.time_budget;
+    controls.target_error = cmd.target_error;
+    controls.generic = cmd.generic;
+    controls.fp64 = cmd.fp64;
+    if (cmd.verbose) {
+        const Features f = cmd.generic ? Features::generic((scene.spectral.bins + 15) / 16, cmd.fp64)
+                                       : analyse_features(scene, cmd.fp64);
+        fmt::print("kernel options: {}\n", f.build_options());
+        fmt::print("colour: {}\n", color.origin());
+        controls.progress = [](double t, int spp, double err) {
+            fmt::print("  {:8.3f} s  {:6d} spp  error {}\n", t, spp, format_error(err));
+        };
+    }
+    const RenderResult result = render(device, scene, controls);
+    const RenderStats& s = result.stats;
+    export_image(output, result, color, exp);
+    if (!cmd.stats_file.empty()) write_stats(cmd.stats_file, result, cmd.scene, output);
+
+    const double pixels = static_cast<double>(result.width) * result.height;
+    const double t = std::max(s.render_seconds, 1e-9);
+    fmt::print("device        {}\n", s.device);
+    fmt::print("kernel build  {:.3f} s ({})\n", s.build_seconds, s.kernel_from_cache ? "cached binary" : "compiled");
+    fmt::print("render        {:.3f} s: {}x{}, {} spp, {} bins (stopped on {})\n", s.render_seconds, result.width,
+               result.height, s.samples, result.bins.count(), s.stop_reason);
+    fmt::print("speed         {}samples/s, {}rays/s, {}wavelength-samples/s\n", human_rate(pixels * s.samples / t),
+               human_rate(static_cast<double>(s.rays) / t), human_rate(pixels * s.samples * result.bins.count() / t));
+    fmt::print("error         {} relative (estimated from two half-images) after {:.3f} s\n",
+               format_error(s.relative_error), s.render_seconds);
+    if (s.nonfinite > 0)
+        fmt::print(stderr, "spectrace: warning: {} NaN/Inf lane values were produced and dropped: this is a bug\n",
+                   s.nonfinite);
+    fmt::print("wrote         {}\n", output);
+    return kExitOk;
+}
+
+int run_devices() {
+    const auto devices = list_devices();
+    fmt::print("OpenCL devices (* = usable):\n{}", describe_devices(devices));
+    for (const auto& d : devices)
+        if (d.usable) return kExitOk;
+    return kExitNoDevice;
+}
+
+int run_check(const std::string& path, bool generic) {
+    const Scene scene = load_scene(path);
+    const Features f = generic ? Features::generic((scene.spectral.bins + 15) / 16, false) : analyse_features(scene);
+    fmt::print("scene         {} (valid)\n", path);
+    fmt::print("contents      {} shapes, {} materials, {} point lights\n", scene.shapes.size(), scene.materials.size(),
+               scene.point_lights.size());
+    fmt::print("image         {}x{}, {} spp, {} bins over {}-{} nm\n", scene.film.width, scene.film.height,
+               scene.render.spp, scene.spectral.bins, scene.spectral.min_nm, scene.spectral.max_nm);
+    std::string names;
+    for (const auto& n : f.names()) names += (names.empty() ? "" : ", ") + n;
+    fmt::print("features      {}\n", names);
+    fmt::print("kernel        kernels/{} ({})\n", f.entry_file(), f.kernel_name());
+    fmt::print("options       {}\n", f.build_options());
+    fmt::print("device memory {:.1f} MiB (estimated)\n", device_bytes(scene) / (1024.0 * 1024.0));
+    return kExitOk;
+}
+
+}  // namespace spectrace

@@ -1,0 +1,33 @@
+// The subcommands of the spectrace command line. Each returns the process exit code.
+#pragma once
+
+#include <string>
+
+#include "color/color_pipeline.h"
+
+namespace spectrace {
+
+struct RenderCommand {
+    std::string scene;
+    std::string output;  // "" = <scene name>.png in the current folder
+    int spp = 0, bins = 0, width = 0, height = 0;
+    double time_budget = -1, target_error = -1;
+    double exposure = 0;
+    bool exposure_set = false;
+    std::string device;
+    std::string ocio_config;
+    DisplayChoice display;
+    std::string working_space = "ACEScg";
+    std::string kernel_cache;
+    std::string stats_file;
+    bool spectral = false;
+    bool generic = false;
+    bool fp64 = false;
+    bool verbose = false;
+};
+
+int run_render(const RenderCommand& cmd);
+int run_devices();
+int run_check(const std::string& scene, bool generic);
+
+}  // namespace spectrace

@@ -1,0 +1,92 @@
+#include "app/image_export.h"
+
+#include <cmath>
+#include <map>
+
+#include <OpenImageIO/imageio.h>
+#include <fmt/format.h>
+
+#include "io/image_output.h"
+#include "util/errors.h"
+
+namespace spectrace {
+
+namespace {
+
+// Chromaticities (R, G, B, white xy) of the scene-linear spaces spectrace's config defines.
+const std::map<std::string, std::vector<float>>& known_chromaticities() {
+    static const std::map<std::string, std::vector<float>> table = {
+        {"ACEScg", {0.713f, 0.293f, 0.165f, 0.830f, 0.128f, 0.044f, 0.32168f, 0.33767f}},
+        {"ACES2065-1", {0.7347f, 0.2653f, 0.0f, 1.0f, 0.0001f, -0.077f, 0.32168f, 0.33767f}},
+        {"Linear Rec.709 (sRGB)", {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f}},
+        {"CIE-XYZ-D65", {1.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.3127f, 0.3290f}},
+    };
+    return table;
+}
+
+// The JCGT 2021 spectral EXR channel name: "S0.550,000000nm" (comma as decimal mark).
+std::string spectral_channel(double nm) {
+    std::string s = fmt::format("{:.6f}", nm);
+    std::replace(s.begin(), s.end(), '.', ',');
+    return "S0." + s + "nm";
+}
+
+}  // namespace
+
+void validate_export(const std::string& path, const ColorPipeline& color, const ExportSettings& settings) {
+    auto out = OIIO::ImageOutput::create(path);
+    if (!out) throw InputError(fmt::format("{}: no image format for this extension (use .exr, .png, .jpg or .tif)", path));
+    if (is_scene_linear_path(path)) {
+        color.xyz_to_colorspace({}, settings.working_space);  // throws for an unknown colour space
+    } else {
+        color.resolve(settings.display);
+        if (settings.spectral) throw InputError(fmt::format("{}: --spectral needs an .exr output", path));
+    }
+}
+
+void export_image(const std::string& path, const RenderResult& result, const ColorPipeline& color,
+                  const ExportSettings& settings) {
+    const float gain = static_cast<float>(std::exp2(settings.exposure_ev));
+    std::vector<float> xyz = result.xyz;
+    for (float& v : xyz) v *= gain;
+
+    ImageToWrite image;
+    image.width = result.width;
+    image.height = result.height;
+    image.string_attributes.emplace_back("Software", "spectrace " SPECTRACE_VERSION);
+    if (is_scene_linear_path(path)) {
+        std::vector<float> rgb = color.xyz_to_colorspace(xyz, settings.working_space);
+        image.string_attributes.emplace_back("oiio:ColorSpace", settings.working_space);
+        image.string_attributes.emplace_back("spectrace:colorSpace", settings.working_space);
+        if (auto it = known_chromaticities().find(settings.working_space); it != known_chromaticities().end())
+            image.chromaticities = it->second;
+        image.channels = {"R", "G", "B"};
+        if (!settings.spectral) {
+            image.pixels = std::move(rgb);
+        } else {
+            // RGB for viewers plus one channel per bin, radiance in W m^-2 sr^-1 nm^-1.
+            const int nb = result.bins.count();
+            for (int b = 0; b < nb; ++b) image.channels.push_back(spectral_channel(result.bins.centre(b)));
+            const std::size_t nch = image.channels.size(), pixels = rgb.size() / 3;
+            image.pixels.resize(pixels * nch);
+            for (std::size_t p = 0; p < pixels; ++p) {
+                for (int k = 0; k < 3; ++k) image.pixels[p * nch + k] = rgb[p * 3 + k];
+                for (int b = 0; b < nb; ++b)
+                    image.pixels[p * nch + 3 + b] = gain * result.spectral[p * nb + b];
+            }
+            image.string_attributes.emplace_back("spectralLayoutVersion", "1.0");
+            image.string_attributes.emplace_back("emissiveUnits", "W.m^-2.sr^-1");
+        }
+        image.storage = ImageToWrite::Storage::Float;
+    } else {
+        const DisplayChoice choice = color.resolve(settings.display);
+        image.pixels = color.xyz_to_display(xyz, choice);
+        image.channels = {"R", "G", "B"};
+        image.storage = display_storage_for(path);
+        image.string_attributes.emplace_back("oiio:ColorSpace", choice.display);
+        image.string_attributes.emplace_back("spectrace:view", choice.view);
+    }
+    write_image(path, image);
+}
+
+}  // namespace spectrace

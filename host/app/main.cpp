@@ -1,0 +1,76 @@
+// spectrace: an OpenCL spectral renderer. See README.md.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "app/commands.h"
+#include "util/errors.h"
+
+int main(int argc, char** argv) {
+    using namespace spectrace;
+    CLI::App app{"spectrace " SPECTRACE_VERSION ": an OpenCL spectral renderer"};
+    app.set_version_flag("--version", "spectrace " SPECTRACE_VERSION);
+    app.require_subcommand(1);
+
+    RenderCommand r;
+    CLI::App* render = app.add_subcommand("render", "render a JSON scene to an image");
+    render->add_option("scene", r.scene, "scene file (JSON)")->required();
+    render->add_option("-o,--output", r.output, "output image: .exr (scene-linear), .png, .jpg, .tif (display)");
+    render->add_option("--spp", r.spp, "samples per pixel (default: the scene's)")->check(CLI::Range(1, 1 << 20));
+    render->add_option("--bins", r.bins, "wavelength bins (default: the scene's)")->check(CLI::Range(1, 1024));
+    render->add_option("--width", r.width, "image width in pixels")->check(CLI::Range(1, 16384));
+    render->add_option("--height", r.height, "image height in pixels")->check(CLI::Range(1, 16384));
+    render->add_option("--time", r.time_budget, "stop after this many seconds (0: no limit)")->check(CLI::NonNegativeNumber);
+    render->add_option("--target-error", r.target_error, "stop at this estimated relative error (e.g. 0.01)")
+        ->check(CLI::Range(0.0, 1.0));
+    render->add_option("--exposure", r.exposure, "exposure in stops, added to the scene's")->check(CLI::Range(-64.0, 64.0));
+    render->add_option("--device", r.device, "OpenCL device: an index from 'spectrace devices' or a name substring");
+    render->add_option("--ocio-config", r.ocio_config, "OpenColorIO config (default: $OCIO, else spectrace's own)");
+    render->add_option("--display", r.display.display, "OCIO display for .png/.jpg/.tif (default: the config's)");
+    render->add_option("--view", r.display.view, "OCIO view (default: the display's)");
+    render->add_option("--look", r.display.look, "OCIO look, replacing the view's ('none' for none)");
+    render->add_option("--working-space", r.working_space, "colour space of .exr pixels")->capture_default_str();
+    render->add_flag("--spectral", r.spectral, "with .exr: also write one channel per wavelength bin");
+    render->add_option("--kernel-cache", r.kernel_cache, "kernel binary cache folder ('off' to disable)");
+    render->add_option("--stats", r.stats_file, "write render statistics (JSON) to this file");
+    render->add_flag("--generic", r.generic, "build the kernel with every feature, not only the scene's");
+    render->add_flag("--fp64", r.fp64, "build the kernel in double precision (reference checks)");
+    render->add_flag("-v,--verbose", r.verbose, "print build options and progress");
+
+    CLI::App* devices = app.add_subcommand("devices", "list OpenCL platforms and devices; * marks usable ones");
+
+    std::string check_scene;
+    bool check_generic = false;
+    CLI::App* check = app.add_subcommand("check", "validate a scene and print the kernel features it needs");
+    check->add_option("scene", check_scene, "scene file (JSON)")->required();
+    check->add_flag("--generic", check_generic, "show the generic kernel's options instead");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return kExitBadInput;
+    }
+    r.exposure_set = render->count("--exposure") > 0;
+
+    try {
+        if (*render) return run_render(r);
+        if (*devices) return run_devices();
+        if (*check) return run_check(check_scene, check_generic);
+    } catch (const InputError& e) {
+        fmt::print(stderr, "spectrace: error: {}\n", e.what());
+        return kExitBadInput;
+    } catch (const NoDeviceError& e) {
+        fmt::print(stderr, "spectrace: error: {}\n", e.what());
+        return kExitNoDevice;
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "spectrace: error: {}\n", e.what());
+        return kExitRuntime;
+    }
+    return kExitRuntime;
+}

@@ -1,0 +1,129 @@
+#include "color/color_pipeline.h"
+
+#include <cstdlib>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "util/embedded_file.h"
+#include "util/errors.h"
+
+namespace OCIO = OCIO_NAMESPACE;
+
+namespace spectrace {
+
+namespace {
+
+std::string join_names(int count, const std::function<const char*(int)>& name) {
+    std::string s;
+    for (int i = 0; i < count; ++i) s += (i ? ", " : "") + fmt::format("\"{}\"", name(i));
+    return s;
+}
+
+}  // namespace
+
+ColorPipeline::ColorPipeline(const std::string& config_path) {
+    try {
+        const char* env = std::getenv("OCIO");
+        if (!config_path.empty()) {
+            config_ = OCIO::Config::CreateFromFile(config_path.c_str());
+            origin_ = config_path;
+        } else if (env && *env) {
+            config_ = OCIO::Config::CreateFromEnv();
+            origin_ = fmt::format("$OCIO ({})", env);
+        } else {
+            std::istringstream text(embedded_config_text());
+            config_ = OCIO::Config::CreateFromStream(text);
+            origin_ = "embedded spectrace.ocio";
+        }
+        config_->validate();
+    } catch (const OCIO::Exception& e) {
+        throw InputError(fmt::format("OpenColorIO config {}: {}", config_path.empty() ? origin_ : config_path, e.what()));
+    }
+    const auto cs = config_->getColorSpace("aces_interchange");
+    if (!cs)
+        throw InputError(fmt::format("OpenColorIO config {} has no aces_interchange role: spectrace needs it to bring "
+                                     "CIE XYZ into the config",
+                                     origin_));
+    interchange_ = cs->getName();
+}
+
+std::vector<float> ColorPipeline::xyz_to_aces(const std::vector<float>& xyz) const {
+    auto to_aces = OCIO::BuiltinTransform::Create();
+    to_aces->setStyle("UTILITY - ACES-AP0_to_CIE-XYZ-D65_BFD");
+    to_aces->setDirection(OCIO::TRANSFORM_DIR_INVERSE);
+    std::vector<float> out = xyz;
+    apply(config_->getProcessor(to_aces), out);
+    return out;
+}
+
+void ColorPipeline::apply(OCIO::ConstProcessorRcPtr processor, std::vector<float>& rgb) const {
+    if (rgb.empty()) return;
+    const auto cpu = processor->getOptimizedCPUProcessor(OCIO::OPTIMIZATION_DEFAULT);
+    OCIO::PackedImageDesc desc(rgb.data(), static_cast<long>(rgb.size() / 3), 1, 3);
+    cpu->apply(desc);
+}
+
+std::vector<float> ColorPipeline::xyz_to_colorspace(const std::vector<float>& xyz, const std::string& colorspace) const {
+    if (!config_->getColorSpace(colorspace.c_str()))
+        throw InputError(fmt::format("colour space \"{}\" is not in the OpenColorIO config {} (it has: {})", colorspace,
+                                     origin_, join_names(config_->getNumColorSpaces(), [&](int i) {
+                                         return config_->getColorSpaceNameByIndex(i);
+                                     })));
+    std::vector<float> out = xyz_to_aces(xyz);
+    apply(config_->getProcessor(interchange_.c_str(), colorspace.c_str()), out);
+    return out;
+}
+
+DisplayChoice ColorPipeline::resolve(const DisplayChoice& c) const {
+    DisplayChoice r = c;
+    if (r.display.empty()) r.display = config_->getDefaultDisplay();
+    bool found = false;
+    for (int i = 0; i < config_->getNumDisplays(); ++i) found |= r.display == config_->getDisplay(i);
+    if (!found)
+        throw InputError(fmt::format("display \"{}\" is not in the OpenColorIO config {} (it has: {})", r.display, origin_,
+                                     join_names(config_->getNumDisplays(), [&](int i) { return config_->getDisplay(i); })));
+    if (r.view.empty()) r.view = config_->getDefaultView(r.display.c_str());
+    found = false;
+    const int views = config_->getNumViews(r.display.c_str());
+    for (int i = 0; i < views; ++i) found |= r.view == config_->getView(r.display.c_str(), i);
+    if (!found)
+        throw InputError(fmt::format("view \"{}\" is not a view of display \"{}\" (it has: {})", r.view, r.display,
+                                     join_names(views, [&](int i) { return config_->getView(r.display.c_str(), i); })));
+    if (!r.look.empty() && r.look != "none" && !config_->getLook(r.look.c_str()))
+        throw InputError(fmt::format("look \"{}\" is not in the OpenColorIO config {} (it has: {})", r.look, origin_,
+                                     join_names(config_->getNumLooks(), [&](int i) { return config_->getLookNameByIndex(i); })));
+    return r;
+}
+
+std::vector<float> ColorPipeline::xyz_to_display(const std::vector<float>& xyz, const DisplayChoice& choice) const {
+    const DisplayChoice c = resolve(choice);
+    auto dvt = OCIO::DisplayViewTransform::Create();
+    dvt->setSrc(interchange_.c_str());
+    dvt->setDisplay(c.display.c_str());
+    dvt->setView(c.view.c_str());
+    auto pipeline = OCIO::LegacyViewingPipeline::Create();
+    pipeline->setDisplayViewTransform(dvt);
+    if (!c.look.empty()) {
+        pipeline->setLooksOverrideEnabled(true);
+        pipeline->setLooksOverride(c.look == "none" ? "" : c.look.c_str());
+    }
+    std::vector<float> out = xyz_to_aces(xyz);
+    apply(pipeline->getProcessor(config_, config_->getCurrentContext()), out);
+    for (float& v : out) v = std::isfinite(v) ? std::min(1.0f, std::max(0.0f, v)) : 0.0f;
+    return out;
+}
+
+}  // namespace spectrace
+
+namespace spectrace {
+
+const std::vector<EmbeddedFile>& embedded_color_files();  // generated from host/color/
+
+const char* ColorPipeline::embedded_config_text() {
+    for (const auto& f : embedded_color_files())
+        if (std::string(f.path) == "spectrace.ocio") return f.text;
+    return "";
+}
+
+}  // namespace spectrace

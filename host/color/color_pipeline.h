@@ -1,0 +1,49 @@
+// Colour management with OpenColorIO. The renderer's native result is scene-linear CIE XYZ (D65);
+// it enters any config by the inverse of the built-in "UTILITY - ACES-AP0_to_CIE-XYZ-D65_BFD"
+// (reaching ACES2065-1) and the config's aces_interchange role, so it works with spectrace's own
+// config (embedded, see spectrace.ocio) and with any ACES-based config the user names.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <OpenColorIO/OpenColorIO.h>
+
+namespace spectrace {
+
+struct DisplayChoice {
+    std::string display;  // "" = the config's default display
+    std::string view;     // "" = the display's default view
+    std::string look;     // "" = the view's own looks; "none" = no look; else a look name
+};
+
+class ColorPipeline {
+public:
+    // config_path "" = $OCIO when set, else spectrace's embedded config.
+    explicit ColorPipeline(const std::string& config_path = "");
+
+    // Where the config came from, e.g. "embedded spectrace.ocio" or a path.
+    const std::string& origin() const { return origin_; }
+    OCIO_NAMESPACE::ConstConfigRcPtr config() const { return config_; }
+
+    // Scene-linear XYZ (3 floats per pixel) to a colour space of the config, e.g. "ACEScg".
+    std::vector<float> xyz_to_colorspace(const std::vector<float>& xyz, const std::string& colorspace) const;
+
+    // Scene-linear XYZ to display-encoded values in [0, 1] through display, view and look.
+    std::vector<float> xyz_to_display(const std::vector<float>& xyz, const DisplayChoice& choice) const;
+
+    // The choice with defaults filled in; throws InputError naming what exists if a name is unknown.
+    DisplayChoice resolve(const DisplayChoice& choice) const;
+
+    // The text of spectrace's own config.
+    static const char* embedded_config_text();
+
+private:
+    std::vector<float> xyz_to_aces(const std::vector<float>& xyz) const;
+    void apply(OCIO_NAMESPACE::ConstProcessorRcPtr processor, std::vector<float>& rgb) const;
+    OCIO_NAMESPACE::ConstConfigRcPtr config_;
+    std::string origin_;
+    std::string interchange_;  // the colour space of the aces_interchange role
+};
+
+}  // namespace spectrace

@@ -1,0 +1,82 @@
+#include "io/image_output.h"
+
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <stdexcept>
+
+#include <OpenImageIO/imageio.h>
+#include <fmt/format.h>
+#include <unistd.h>
+
+namespace spectrace {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string extension_of(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    return ext;
+}
+
+OIIO::TypeDesc type_of(ImageToWrite::Storage s) {
+    switch (s) {
+    case ImageToWrite::Storage::Half: return OIIO::TypeDesc::HALF;
+    case ImageToWrite::Storage::UInt8: return OIIO::TypeDesc::UINT8;
+    case ImageToWrite::Storage::UInt16: return OIIO::TypeDesc::UINT16;
+    default: return OIIO::TypeDesc::FLOAT;
+    }
+}
+
+// A temporary name in the target's folder (so the rename stays on one file system) that keeps the
+// extension, because OpenImageIO picks the format from it.
+std::string temporary_name(const std::string& path) {
+    static std::atomic<int> counter{0};
+    const fs::path p(path);
+    const std::string name = fmt::format(".{}.tmp{}-{}{}", p.stem().string(), static_cast<long>(getpid()), counter++,
+                                         p.extension().string());
+    return (p.parent_path() / name).string();
+}
+
+}  // namespace
+
+bool is_scene_linear_path(const std::string& path) { return extension_of(path) == ".exr"; }
+
+ImageToWrite::Storage display_storage_for(const std::string& path) {
+    const std::string ext = extension_of(path);
+    return (ext == ".tif" || ext == ".tiff") ? ImageToWrite::Storage::UInt16 : ImageToWrite::Storage::UInt8;
+}
+
+void write_image(const std::string& path, const ImageToWrite& image) {
+    const std::string tmp = temporary_name(path);
+    auto out = OIIO::ImageOutput::create(tmp);
+    if (!out)
+        throw std::runtime_error(fmt::format("{}: no image format for extension \"{}\" ({})", path, extension_of(path),
+                                             OIIO::geterror()));
+    const int nch = static_cast<int>(image.channels.size());
+    OIIO::ImageSpec spec(image.width, image.height, nch, type_of(image.storage));
+    spec.channelnames = image.channels;
+    spec.alpha_channel = -1;
+    for (const auto& [k, v] : image.string_attributes) spec.attribute(k, v);
+    if (image.chromaticities.size() == 8)
+        spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), image.chromaticities.data());
+    auto fail = [&](const std::string& what) {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        return std::runtime_error(fmt::format("{}: {}", path, what));
+    };
+    if (!out->open(tmp, spec)) throw fail(out->geterror());
+    if (!out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data())) {
+        const std::string err = out->geterror();
+        out->close();
+        throw fail(err);
+    }
+    if (!out->close()) throw fail(out->geterror());
+    std::error_code ec;
+    fs::rename(tmp, path, ec);
+    if (ec) throw fail(fmt::format("cannot rename the finished image into place: {}", ec.message()));
+}
+
+}  // namespace spectrace

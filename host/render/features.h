@@ -1,0 +1,35 @@
+// What a scene needs from the kernel. The kernel is compiled with exactly these features (as -D
+// options), so code for shapes, materials and lights a scene lacks is left out; the same scene
+// always gives the same option string.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace spectrace {
+
+struct Features {
+    bool sphere = false, plane = false, rectangle = false;
+    bool phong = false, lambert = false, mirror = false;
+    bool point_light = false, ambient = false, background = false;
+    Integrator integrator = Integrator::Whitted;
+    int lane_groups = 1;
+    bool fp64 = false;
+
+    // Every feature on: the generic kernel, for comparison (--generic).
+    static Features generic(int lane_groups, bool fp64);
+
+    // The OpenCL compiler options, in a fixed order.
+    std::string build_options() const;
+    // The feature names that are on, e.g. {"sphere", "phong", "point_light"}.
+    std::vector<std::string> names() const;
+    // The kernel file that holds the integrator's entry point.
+    std::string entry_file() const;
+    std::string kernel_name() const;
+};
+
+Features analyse_features(const Scene& scene, bool fp64 = false);
+
+}  // namespace spectrace

@@ -1,0 +1,222 @@
+#include "render/renderer.h"
+
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "render/packed_scene.h"
+#include "util/errors.h"
+
+namespace spectrace {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// A read-only buffer from a vector; OpenCL forbids zero-sized buffers, so an empty one gets one
+// zeroed element that the kernel never reads.
+template <typename T>
+cl::Buffer input_buffer(const cl::Context& ctx, const std::vector<T>& v) {
+    std::vector<T> data = v.empty() ? std::vector<T>(1, T{}) : v;
+    return cl::Buffer(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, data.size() * sizeof(T), data.data());
+}
+
+bool is_checkpoint(int samples) { return samples >= 2 && (samples & (samples - 1)) == 0; }
+
+}  // namespace
+
+std::vector<float> spectral_to_xyz(const std::vector<float>& spectral, const SpectralBins& bins) {
+    const std::size_t n = static_cast<std::size_t>(bins.count());
+    const std::size_t pixels = spectral.size() / n;
+    const auto& w = bins.xyz_weights();
+    std::vector<float> xyz(pixels * 3, 0.f);
+    for (std::size_t p = 0; p < pixels; ++p) {
+        double acc[3] = {0, 0, 0};
+        for (std::size_t b = 0; b < n; ++b)
+            for (int k = 0; k < 3; ++k) acc[k] += static_cast<double>(spectral[p * n + b]) * w[b][k];
+        for (int k = 0; k < 3; ++k) xyz[p * 3 + k] = static_cast<float>(acc[k]);
+    }
+    return xyz;
+}
+
+double relative_error_from_halves(const std::vector<float>& a_sum, const std::vector<float>& b_sum, int n_a, int n_b) {
+    if (n_a < 1 || n_b < 1 || a_sum.empty()) return -1;
+    // For independent halves with per-sample variance s^2: E[(a - b)^2] = s^2 (1/n_a + 1/n_b), and the
+    // full mean has variance s^2 / (n_a + n_b). eps keeps near-black pixels from dominating: a pixel
+    // counts relative to at least a tenth of the image's mean in that channel.
+    const std::size_t n = a_sum.size();
+    double mean[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < n; ++i) mean[i % 3] += (a_sum[i] + b_sum[i]) / (n_a + n_b);
+    for (double& m : mean) m /= static_cast<double>(n / 3);
+    double sum = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double a = a_sum[i] / n_a, b = b_sum[i] / n_b;
+        const double full = (a_sum[i] + b_sum[i]) / (n_a + n_b);
+        const double s2 = (a - b) * (a - b) / (1.0 / n_a + 1.0 / n_b);
+        const double var = s2 / (n_a + n_b);
+        const double floor = 0.1 * std::abs(mean[i % 3]);
+        const double denom = full * full + floor * floor;
+        sum += denom > 0 ? var / denom : 0.0;
+    }
+    return std::sqrt(sum / static_cast<double>(n));
+}
+
+RenderResult render(DeviceSession& device, const Scene& scene, const RenderControls& controls) {
+    const int spp = controls.spp > 0 ? controls.spp : scene.render.spp;
+    const double budget = controls.time_budget_s >= 0 ? controls.time_budget_s : scene.render.time_budget_s;
+    const double target = controls.target_error >= 0 ? controls.target_error : scene.render.target_error;
+
+    RenderResult result;
+    result.width = scene.film.width;
+    result.height = scene.film.height;
+    result.bins = SpectralBins(scene.spectral.min_nm, scene.spectral.max_nm, scene.spectral.bins);
+    const SpectralBins& bins = result.bins;
+    RenderStats& stats = result.stats;
+
+    const int groups = bins.lane_groups(), lanes = bins.lanes();
+    Features features = controls.generic ? Features::generic(groups, controls.fp64) : analyse_features(scene, controls.fp64);
+    if (controls.fp64 && !device.entry().fp64)
+        throw std::runtime_error(fmt::format("device {} has no cl_khr_fp64: cannot build the fp64 kernel", device.entry().name));
+    stats.device = device.entry().platform_name + ": " + device.entry().name;
+    stats.build_options = features.build_options();
+    stats.features = features.names();
+
+    const BuiltProgram built = device.build(features.entry_file(), stats.build_options);
+    stats.build_seconds = built.build_seconds;
+    stats.kernel_from_cache = built.from_cache;
+
+    const PackedScene packed = pack_scene(scene, spp);
+    const cl::Context& ctx = device.context();
+    cl::CommandQueue& queue = device.queue();
+    const std::size_t pixels = static_cast<std::size_t>(result.width) * static_cast<std::size_t>(result.height);
+    const std::size_t accum_floats = pixels * static_cast<std::size_t>(lanes);
+    const std::size_t global = padded_global_size(pixels * static_cast<std::size_t>(groups));
+
+    cl::Buffer frame(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(StFrame), const_cast<StFrame*>(&packed.frame));
+    cl::Buffer shapes = input_buffer(ctx, packed.shapes);
+    cl::Buffer materials = input_buffer(ctx, packed.materials);
+    cl::Buffer lights = input_buffer(ctx, packed.point_lights);
+    const std::size_t spectrum_rows = std::max<std::size_t>(1, packed.spectra.size());
+    cl::Buffer spectra(ctx, CL_MEM_READ_ONLY, spectrum_rows * static_cast<std::size_t>(lanes) * sizeof(float));
+    cl::Buffer half_a(ctx, CL_MEM_READ_WRITE, accum_floats * sizeof(float));
+    cl::Buffer half_b(ctx, CL_MEM_READ_WRITE, accum_floats * sizeof(float));
+    cl::Buffer counters(ctx, CL_MEM_READ_WRITE, global * sizeof(StCounters));
+    std::vector<float> weights(static_cast<std::size_t>(lanes) * 3);
+    for (int l = 0; l < lanes; ++l)
+        for (int k = 0; k < 3; ++k) weights[static_cast<std::size_t>(l) * 3 + k] = bins.xyz_weights()[l][k];
+    cl::Buffer xyz_weights = input_buffer(ctx, weights);
+    cl::Buffer xyz_halves(ctx, CL_MEM_WRITE_ONLY, pixels * 6 * sizeof(float));
+
+    cl::Kernel kernel(built.program, features.kernel_name().c_str());
+    kernel.setArg(0, frame);
+    kernel.setArg(1, shapes);
+    kernel.setArg(2, materials);
+    kernel.setArg(3, lights);
+    kernel.setArg(4, spectra);
+    kernel.setArg(6, counters);
+    cl::Kernel reduce(built.program, "halves_to_xyz");
+    reduce.setArg(0, half_a);
+    reduce.setArg(1, half_b);
+    reduce.setArg(2, xyz_weights);
+    reduce.setArg(3, static_cast<cl_uint>(pixels));
+    reduce.setArg(4, static_cast<cl_uint>(lanes));
+    reduce.setArg(5, xyz_halves);
+
+    // One small launch of each kernel before the clock starts: PoCL compiles the work-group
+    // function on first launch, which is build time, not render time. The buffers are cleared after.
+    {
+        const auto warm = Clock::now();
+        kernel.setArg(5, half_a);
+        kernel.setArg(7, static_cast<cl_uint>(0));
+        queue.enqueueWriteBuffer(spectra, CL_TRUE, 0, sizeof(float), std::vector<float>(1, 0.f).data());
+        queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(kLocalSize), cl::NDRange(kLocalSize));
+        queue.enqueueNDRangeKernel(reduce, cl::NullRange, cl::NDRange(kLocalSize), cl::NDRange(kLocalSize));
+        queue.finish();
+        stats.build_seconds += seconds_since(warm);
+    }
+    queue.enqueueFillBuffer(half_a, 0.f, 0, accum_floats * sizeof(float));
+    queue.enqueueFillBuffer(half_b, 0.f, 0, accum_floats * sizeof(float));
+    queue.enqueueFillBuffer(counters, static_cast<st_u32>(0), 0, global * sizeof(StCounters));
+
+    const std::vector<float> schedule = bins.wavelength_schedule(static_cast<std::uint32_t>(spp), scene.render.seed,
+                                                                 scene.spectral.jitter);
+    std::vector<float> table;
+    std::vector<float> halves(pixels * 6), xyz_a(pixels * 3), xyz_b(pixels * 3);
+    auto estimate_error = [&](int samples) {
+        const int n_a = (samples + 1) / 2, n_b = samples / 2;
+        if (n_b < 1) return -1.0;
+        queue.enqueueNDRangeKernel(reduce, cl::NullRange, cl::NDRange(padded_global_size(pixels)), cl::NDRange(kLocalSize));
+        queue.enqueueReadBuffer(xyz_halves, CL_TRUE, 0, halves.size() * sizeof(float), halves.data());
+        for (std::size_t p = 0; p < pixels; ++p)
+            for (int k = 0; k < 3; ++k) {
+                xyz_a[p * 3 + k] = halves[p * 6 + k];
+                xyz_b[p * 3 + k] = halves[p * 6 + 3 + k];
+            }
+        return relative_error_from_halves(xyz_a, xyz_b, n_a, n_b);
+    };
+
+    const auto start = Clock::now();
+    auto last_checkpoint = start;
+    int samples = 0;
+    stats.stop_reason = "samples";
+    while (samples < spp) {
+        packed.tabulate_spectra(schedule.data() + static_cast<std::size_t>(samples) * static_cast<std::size_t>(lanes),
+                                bins.count(), lanes, table);
+        queue.enqueueWriteBuffer(spectra, CL_TRUE, 0, table.size() * sizeof(float), table.data());
+        kernel.setArg(5, samples % 2 == 0 ? half_a : half_b);
+        kernel.setArg(7, static_cast<cl_uint>(samples));
+        queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(global), cl::NDRange(kLocalSize));
+        queue.finish();
+        ++samples;
+        const double elapsed = seconds_since(start);
+        const bool timed_out = budget > 0 && elapsed >= budget;
+        if (is_checkpoint(samples) || seconds_since(last_checkpoint) >= 1.0 || timed_out || samples == spp) {
+            last_checkpoint = Clock::now();
+            const double err = estimate_error(samples);
+            stats.error_curve.push_back({seconds_since(start), samples, err});
+            if (controls.progress) controls.progress(seconds_since(start), samples, err);
+            if (target > 0 && err >= 0 && err <= target && samples < spp) {
+                stats.stop_reason = "error";
+                break;
+            }
+        }
+        if (timed_out && samples < spp) {
+            stats.stop_reason = "time";
+            break;
+        }
+    }
+    stats.render_seconds = seconds_since(start);
+    stats.samples = samples;
+    stats.relative_error = stats.error_curve.empty() ? -1 : stats.error_curve.back().relative_error;
+
+    std::vector<StCounters> counts(global);
+    queue.enqueueReadBuffer(counters, CL_TRUE, 0, global * sizeof(StCounters), counts.data());
+    for (const auto& c : counts) {
+        stats.rays += c.rays;
+        stats.nonfinite += c.nonfinite;
+    }
+
+    // Map rather than copy the halves: on a CPU device that is free, and a 1080p, 64-bin render
+    // would otherwise hold two more 0.5 GB copies.
+    const std::size_t nb = static_cast<std::size_t>(bins.count());
+    const std::size_t bytes = accum_floats * sizeof(float);
+    const auto* a = static_cast<const float*>(queue.enqueueMapBuffer(half_a, CL_TRUE, CL_MAP_READ, 0, bytes));
+    const auto* b = static_cast<const float*>(queue.enqueueMapBuffer(half_b, CL_TRUE, CL_MAP_READ, 0, bytes));
+    result.spectral.resize(pixels * nb);
+    const float inv = 1.0f / static_cast<float>(samples);
+    for (std::size_t p = 0; p < pixels; ++p)
+        for (std::size_t k = 0; k < nb; ++k) {
+            const std::size_t i = p * static_cast<std::size_t>(lanes) + k;
+            result.spectral[p * nb + k] = (a[i] + b[i]) * inv;
+        }
+    queue.enqueueUnmapMemObject(half_a, const_cast<float*>(a));
+    queue.enqueueUnmapMemObject(half_b, const_cast<float*>(b));
+    queue.finish();
+    result.xyz = spectral_to_xyz(result.spectral, bins);
+    return result;
+}
+
+}  // namespace spectrace

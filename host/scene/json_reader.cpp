@@ -1,0 +1,138 @@
+#include "scene/json_reader.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace spectrace {
+
+namespace {
+
+// JSON pointer escaping (RFC 6901) so the reported path is a valid pointer.
+std::string escape_key(std::string_view key) {
+    std::string out;
+    for (char c : key) {
+        if (c == '~') out += "~0";
+        else if (c == '/') out += "~1";
+        else out += c;
+    }
+    return out;
+}
+
+std::string format_bound(double v) {
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+    return fmt::format("{}", v);
+}
+
+}  // namespace
+
+void JsonReader::fail(std::string_view expected) const {
+    throw InputError(fmt::format("{}: {}: expected {}, got {}", file_, path_or_root(), expected, type_name()));
+}
+
+std::string JsonReader::type_name() const {
+    const auto& v = *value_;
+    if (v.is_null()) return "null";
+    if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+    if (v.is_number()) return fmt::format("{}", v.get<double>());
+    if (v.is_string()) return fmt::format("\"{}\"", v.get<std::string>());
+    if (v.is_array()) return fmt::format("an array of {}", v.size());
+    return "an object";
+}
+
+void JsonReader::expect_object(std::initializer_list<std::string_view> allowed_keys) const {
+    if (!value_->is_object()) fail("an object");
+    for (const auto& item : value_->items()) {
+        bool known = false;
+        for (auto k : allowed_keys) known = known || (k == item.key());
+        if (!known) {
+            std::string list;
+            for (auto k : allowed_keys) list += (list.empty() ? "" : ", ") + std::string(k);
+            throw InputError(fmt::format("{}: {}/{}: unknown key \"{}\" (expected one of: {})", file_, path_,
+                                         escape_key(item.key()), item.key(), list));
+        }
+    }
+}
+
+bool JsonReader::has(std::string_view key) const {
+    return value_->is_object() && value_->contains(std::string(key));
+}
+
+JsonReader JsonReader::at(std::string_view key) const {
+    if (!value_->is_object()) fail("an object");
+    const auto it = value_->find(std::string(key));
+    if (it == value_->end())
+        throw InputError(fmt::format("{}: {}: missing required key \"{}\"", file_, path_or_root(), key));
+    return JsonReader(*it, file_, path_ + "/" + escape_key(key));
+}
+
+std::optional<JsonReader> JsonReader::find(std::string_view key) const {
+    if (!has(key)) return std::nullopt;
+    return at(key);
+}
+
+std::size_t JsonReader::array_size() const {
+    if (!value_->is_array()) fail("an array");
+    return value_->size();
+}
+
+JsonReader JsonReader::at(std::size_t index) const {
+    if (!value_->is_array() || index >= value_->size()) fail(fmt::format("an array with an element {}", index));
+    return JsonReader((*value_)[index], file_, fmt::format("{}/{}", path_, index));
+}
+
+double JsonReader::number() const {
+    if (!value_->is_number()) fail("a number");
+    const double v = value_->get<double>();
+    if (!std::isfinite(v)) fail("a finite number");
+    return v;
+}
+
+double JsonReader::number_in(double min, double max, bool min_open, bool max_open) const {
+    const double v = number();
+    const bool ok = (min_open ? v > min : v >= min) && (max_open ? v < max : v <= max);
+    if (!ok)
+        fail(fmt::format("a number in {}{}, {}{}", min_open ? "(" : "[", format_bound(min), format_bound(max),
+                         max_open ? ")" : "]"));
+    return v;
+}
+
+int JsonReader::integer_in(long long min, long long max) const {
+    if (!value_->is_number_integer() && !(value_->is_number() && std::floor(value_->get<double>()) == value_->get<double>()))
+        fail(fmt::format("an integer in [{}, {}]", min, max));
+    const double v = value_->get<double>();
+    if (v < static_cast<double>(min) || v > static_cast<double>(max)) fail(fmt::format("an integer in [{}, {}]", min, max));
+    return static_cast<int>(v);
+}
+
+bool JsonReader::boolean() const {
+    if (!value_->is_boolean()) fail("true or false");
+    return value_->get<bool>();
+}
+
+std::string JsonReader::string() const {
+    if (!value_->is_string()) fail("a string");
+    return value_->get<std::string>();
+}
+
+std::array<double, 3> JsonReader::triple() const {
+    if (!value_->is_array() || value_->size() != 3) fail("an array of 3 numbers");
+    return {at(std::size_t{0}).number(), at(std::size_t{1}).number(), at(std::size_t{2}).number()};
+}
+
+Vec3 JsonReader::vec3() const {
+    const auto t = triple();
+    return {t[0], t[1], t[2]};
+}
+
+double JsonReader::number_or(std::string_view key, double fallback, double min, double max) const {
+    if (auto r = find(key)) return r->number_in(min, max);
+    return fallback;
+}
+
+int JsonReader::integer_or(std::string_view key, int fallback, long long min, long long max) const {
+    if (auto r = find(key)) return r->integer_in(min, max);
+    return fallback;
+}
+
+}  // namespace spectrace

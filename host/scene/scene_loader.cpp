@@ -1,0 +1,193 @@
+#include "scene/scene_loader.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "scene/json_reader.h"
+#include "scene/spectrum_reader.h"
+#include "spectral/cie.h"
+
+namespace spectrace {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Vec3 read_direction(const JsonReader& r) {
+    const Vec3 v = r.vec3();
+    if (!(length(v) > 0)) r.fail("a non-zero vector");
+    return v;
+}
+
+void read_camera(const JsonReader& r, Camera& c) {
+    r.expect_object({"position", "look_at", "up", "fov"});
+    c.position = r.at("position").vec3();
+    c.look_at = r.at("look_at").vec3();
+    if (auto up = r.find("up")) c.up = read_direction(*up);
+    if (auto fov = r.find("fov")) c.vertical_fov_deg = fov->number_in(0, 180, true, true);
+    if (!(length(c.look_at - c.position) > 0)) r.at("look_at").fail("a point other than the camera position");
+    if (!(length(cross(c.look_at - c.position, c.up)) > 1e-12 * length(c.look_at - c.position) * length(c.up)))
+        (r.has("up") ? r.at("up") : r).fail("an up vector not parallel to the view direction");
+}
+
+void read_film(const JsonReader& r, Film& f) {
+    r.expect_object({"width", "height", "exposure"});
+    f.width = r.integer_or("width", f.width, 1, 16384);
+    f.height = r.integer_or("height", f.height, 1, 16384);
+    f.exposure_ev = r.number_or("exposure", f.exposure_ev, -64, 64);
+}
+
+void read_spectral(const JsonReader& r, SpectralSettings& s) {
+    r.expect_object({"range", "bins", "sampling"});
+    if (auto range = r.find("range")) {
+        if (range->array_size() != 2) range->fail("[min_nm, max_nm]");
+        s.min_nm = range->at(std::size_t{0}).number_in(cie::kTableMinNm, cie::kTableMaxNm);
+        s.max_nm = range->at(std::size_t{1}).number_in(cie::kTableMinNm, cie::kTableMaxNm);
+        if (!(s.max_nm > s.min_nm)) range->at(std::size_t{1}).fail(fmt::format("a wavelength above {} nm", s.min_nm));
+    }
+    s.bins = r.integer_or("bins", s.bins, 1, 1024);
+    if (auto m = r.find("sampling")) {
+        const std::string v = m->string();
+        if (v == "jittered") s.jitter = true;
+        else if (v == "centres" || v == "centers") s.jitter = false;
+        else m->fail("\"jittered\" or \"centres\"");
+    }
+}
+
+void read_render(const JsonReader& r, RenderSettings& s) {
+    r.expect_object({"integrator", "spp", "max_depth", "seed", "time_budget", "target_error"});
+    if (auto i = r.find("integrator")) {
+        if (i->string() != "whitted") i->fail("\"whitted\" (the only integrator so far)");
+        s.integrator = Integrator::Whitted;
+    }
+    s.spp = r.integer_or("spp", s.spp, 1, 1 << 20);
+    s.max_depth = r.integer_or("max_depth", s.max_depth, 0, 1024);
+    s.seed = static_cast<std::uint32_t>(r.integer_or("seed", static_cast<int>(s.seed), 0, 2147483647));
+    s.time_budget_s = r.number_or("time_budget", s.time_budget_s, 0, kInf);
+    s.target_error = r.number_or("target_error", s.target_error, 0, 1);
+}
+
+Material read_material(const JsonReader& r, const std::string& name) {
+    Material m;
+    m.name = name;
+    const std::string type = r.at("type").string();
+    if (type == "phong") {
+        r.expect_object({"type", "ka", "kd", "ks", "exponent"});
+        m.kind = MaterialKind::Phong;
+        m.ka = r.has("ka") ? read_spectrum(r.at("ka"), SpectrumRole::Reflectance) : Spectrum::constant(0);
+        m.kd = r.has("kd") ? read_spectrum(r.at("kd"), SpectrumRole::Reflectance) : Spectrum::constant(0.5);
+        m.ks = r.number_or("ks", 0.0, 0, 1);
+        m.exponent = r.number_or("exponent", 1.0, 0, 1e7);
+    } else if (type == "lambert" || type == "mirror") {
+        r.expect_object({"type", "reflectance"});
+        m.kind = type == "lambert" ? MaterialKind::Lambert : MaterialKind::Mirror;
+        m.kd = r.has("reflectance") ? read_spectrum(r.at("reflectance"), SpectrumRole::Reflectance)
+                                    : Spectrum::constant(type == "lambert" ? 0.5 : 1.0);
+    } else {
+        r.at("type").fail("\"phong\", \"lambert\" or \"mirror\"");
+    }
+    return m;
+}
+
+Shape read_shape(const JsonReader& r, const std::map<std::string, int>& materials) {
+    Shape s;
+    const std::string type = r.at("type").string();
+    if (type == "sphere") {
+        r.expect_object({"type", "material", "center", "radius"});
+        s.kind = ShapeKind::Sphere;
+        s.centre = r.at("center").vec3();
+        s.radius = r.at("radius").number_in(0, kInf, true);
+    } else if (type == "plane") {
+        r.expect_object({"type", "material", "point", "normal"});
+        s.kind = ShapeKind::Plane;
+        s.point = r.at("point").vec3();
+        s.normal = normalize(read_direction(r.at("normal")));
+    } else if (type == "rectangle") {
+        r.expect_object({"type", "material", "corner", "edge_u", "edge_v"});
+        s.kind = ShapeKind::Rectangle;
+        s.point = r.at("corner").vec3();
+        s.edge_u = read_direction(r.at("edge_u"));
+        s.edge_v = read_direction(r.at("edge_v"));
+        const Vec3 n = cross(s.edge_u, s.edge_v);
+        if (!(length(n) > 1e-12 * length(s.edge_u) * length(s.edge_v)))
+            r.at("edge_v").fail("an edge not parallel to edge_u");
+        s.normal = normalize(n);
+    } else {
+        r.at("type").fail("\"sphere\", \"plane\" or \"rectangle\"");
+    }
+    const JsonReader m = r.at("material");
+    const auto it = materials.find(m.string());
+    if (it == materials.end()) {
+        std::string known;
+        for (const auto& [k, v] : materials) known += (known.empty() ? "" : ", ") + k;
+        m.fail(fmt::format("the name of a material in /materials ({})", known.empty() ? "none defined" : known));
+    }
+    s.material = it->second;
+    return s;
+}
+
+PointLight read_light(const JsonReader& r) {
+    const std::string type = r.at("type").string();
+    if (type != "point") r.at("type").fail("\"point\" (the only light type so far)");
+    r.expect_object({"type", "position", "spectrum", "scale"});
+    PointLight l;
+    l.position = r.at("position").vec3();
+    const Spectrum s = read_spectrum(r.at("spectrum"), SpectrumRole::Emission);
+    l.intensity = Spectrum(s.kind(), s.scale() * r.number_or("scale", 1.0, 0, kInf));
+    return l;
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& text, const std::string& source) {
+    nlohmann::json doc;
+    try {
+        doc = nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error& e) {
+        throw InputError(fmt::format("{}: /: expected valid JSON ({})", source, e.what()));
+    }
+    const JsonReader root(doc, source);
+    root.expect_object({"camera", "film", "spectral", "render", "ambient", "background", "materials", "shapes",
+                        "lights", "description"});
+    Scene scene;
+    scene.source = source;
+    read_camera(root.at("camera"), scene.camera);
+    if (auto f = root.find("film")) read_film(*f, scene.film);
+    if (auto s = root.find("spectral")) read_spectral(*s, scene.spectral);
+    if (auto r = root.find("render")) read_render(*r, scene.render);
+    if (auto a = root.find("ambient")) scene.ambient = read_spectrum(*a, SpectrumRole::Emission);
+    if (auto b = root.find("background")) scene.background = read_spectrum(*b, SpectrumRole::Emission);
+    if (auto d = root.find("description")) d->string();
+
+    std::map<std::string, int> material_index;
+    const JsonReader mats = root.at("materials");
+    if (!mats.value().is_object()) mats.fail("an object of named materials");
+    for (const auto& item : mats.value().items()) {
+        const JsonReader m = mats.at(item.key());
+        material_index[item.key()] = static_cast<int>(scene.materials.size());
+        scene.materials.push_back(read_material(m, item.key()));
+    }
+    const JsonReader shapes = root.at("shapes");
+    for (std::size_t i = 0; i < shapes.array_size(); ++i) scene.shapes.push_back(read_shape(shapes.at(i), material_index));
+    if (auto lights = root.find("lights"))
+        for (std::size_t i = 0; i < lights->array_size(); ++i) scene.point_lights.push_back(read_light(lights->at(i)));
+    return scene;
+}
+
+Scene load_scene(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(fmt::format("{}: /: expected a readable scene file ({})", path, std::strerror(errno)));
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw InputError(fmt::format("{}: /: expected a readable scene file (read error)", path));
+    return parse_scene(text.str(), path);
+}
+
+}  // namespace spectrace

@@ -1,0 +1,53 @@
+#include "spectral/bins.h"
+
+#include <algorithm>
+#include <random>
+
+#include "spectral/cie.h"
+
+namespace spectrace {
+
+namespace {
+
+// SplitMix64: a tiny, well-mixed hash, used to seed per-bin streams reproducibly.
+std::uint64_t splitmix64(std::uint64_t x) {
+    x += 0x9e3779b97f4a7c15ull;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+    return x ^ (x >> 31);
+}
+
+}  // namespace
+
+SpectralBins::SpectralBins(double min_nm, double max_nm, int count)
+    : min_nm_(min_nm), max_nm_(max_nm), count_(count) {
+    const double norm = 1.0 / cie::y_integral_full();
+    xyz_weights_.assign(static_cast<std::size_t>(lanes()), {0.f, 0.f, 0.f});
+    for (int b = 0; b < count_; ++b) {
+        const double a = min_nm_ + b * width();
+        const auto w = cie::cmf_integral(a, a + width());
+        xyz_weights_[b] = {static_cast<float>(w[0] * norm), static_cast<float>(w[1] * norm),
+                           static_cast<float>(w[2] * norm)};
+    }
+}
+
+std::vector<float> SpectralBins::wavelength_schedule(std::uint32_t planned, std::uint32_t seed,
+                                                    bool jitter) const {
+    if (planned == 0) planned = 1;
+    const std::size_t n = static_cast<std::size_t>(lanes());
+    std::vector<float> out(planned * n, static_cast<float>(centre(count_ - 1)));
+    std::vector<std::uint32_t> perm(planned);
+    for (int b = 0; b < count_; ++b) {
+        std::mt19937_64 rng(splitmix64((static_cast<std::uint64_t>(seed) << 32) ^ static_cast<std::uint64_t>(b)));
+        for (std::uint32_t i = 0; i < planned; ++i) perm[i] = i;
+        std::shuffle(perm.begin(), perm.end(), rng);
+        std::uniform_real_distribution<double> uniform(0.0, 1.0);
+        for (std::uint32_t s = 0; s < planned; ++s) {
+            const double u = jitter ? (perm[s] + uniform(rng)) / planned : 0.5;
+            out[s * n + static_cast<std::size_t>(b)] = static_cast<float>(min_nm_ + (b + u) * width());
+        }
+    }
+    return out;
+}
+
+}  // namespace spectrace

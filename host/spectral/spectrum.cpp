@@ -1,0 +1,102 @@
+#include "spectral/spectrum.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "spectral/cie.h"
+#include "spectral/planck.h"
+
+namespace spectrace {
+
+namespace {
+
+// D65 scaled so that its luminance (Y with the renderer's normalisation) is 1.
+double d65_unit_luminance_at(double nm) {
+    static const double k = [] {
+        double y = 0;
+        for (int i = 0; i <= 470; ++i) y += cie::d65_at(360.0 + i) * cie::cmf_at(360.0 + i)[1];
+        // Trapezoid ends: the 1 nm sum minus half of each end sample.
+        y -= 0.5 * (cie::d65_at(360.0) * cie::cmf_at(360.0)[1] + cie::d65_at(830.0) * cie::cmf_at(830.0)[1]);
+        return cie::y_integral_full() / y;
+    }();
+    return cie::d65_at(nm) * k;
+}
+
+struct Evaluate {
+    double nm;
+    double operator()(const ConstantSpectrum& s) const { return s.value; }
+    double operator()(const TabulatedSpectrum& s) const {
+        const auto& p = s.points;
+        if (nm <= p.front().first) return p.front().second;
+        if (nm >= p.back().first) return p.back().second;
+        const auto hi = std::upper_bound(p.begin(), p.end(), nm,
+                                         [](double v, const auto& q) { return v < q.first; });
+        const auto lo = hi - 1;
+        const double t = (nm - lo->first) / (hi->first - lo->first);
+        return lo->second + t * (hi->second - lo->second);
+    }
+    double operator()(const BlackbodySpectrum& s) const {
+        return planck_radiance_per_nm(nm, s.kelvin) /
+               planck_radiance_per_nm(planck_peak_nm(s.kelvin), s.kelvin);
+    }
+    double operator()(const CieIlluminantSpectrum& s) const {
+        return (s.which == CieIlluminantSpectrum::Which::D65 ? cie::d65_at(nm) : cie::illuminant_a_at(nm)) /
+               100.0;
+    }
+    double operator()(const RgbSpectrum& s) const {
+        const double v = s.curve_scale * s.curve.at(nm);
+        return s.emitter ? v * d65_unit_luminance_at(nm) : v;
+    }
+};
+
+}  // namespace
+
+Spectrum Spectrum::from_rgb(const std::array<double, 3>& rgb, bool emitter, double scale) {
+    RgbSpectrum s;
+    s.rgb = rgb;
+    s.emitter = emitter;
+    if (emitter) {
+        const double m = std::max({rgb[0], rgb[1], rgb[2]});
+        if (m <= 0) return Spectrum(ConstantSpectrum{0}, scale);
+        s.curve_scale = 2 * m;
+        s.curve = fit_reflectance_rgb({rgb[0] / (2 * m), rgb[1] / (2 * m), rgb[2] / (2 * m)});
+    } else {
+        s.curve = fit_reflectance_rgb(rgb);
+    }
+    return Spectrum(s, scale);
+}
+
+double Spectrum::at(double nm) const { return scale_ * std::visit(Evaluate{nm}, kind_); }
+
+bool Spectrum::is_zero() const {
+    if (scale_ == 0) return true;
+    if (const auto* c = std::get_if<ConstantSpectrum>(&kind_)) return c->value == 0;
+    if (const auto* t = std::get_if<TabulatedSpectrum>(&kind_))
+        return std::all_of(t->points.begin(), t->points.end(), [](const auto& p) { return p.second == 0; });
+    if (const auto* r = std::get_if<RgbSpectrum>(&kind_))
+        return r->emitter && r->rgb[0] <= 0 && r->rgb[1] <= 0 && r->rgb[2] <= 0;
+    return false;
+}
+
+std::string Spectrum::describe() const {
+    struct Describe {
+        std::string operator()(const ConstantSpectrum& s) const { return fmt::format("constant {}", s.value); }
+        std::string operator()(const TabulatedSpectrum& s) const {
+            return fmt::format("table of {} points", s.points.size());
+        }
+        std::string operator()(const BlackbodySpectrum& s) const { return fmt::format("blackbody {} K", s.kelvin); }
+        std::string operator()(const CieIlluminantSpectrum& s) const {
+            return s.which == CieIlluminantSpectrum::Which::D65 ? "CIE D65" : "CIE A";
+        }
+        std::string operator()(const RgbSpectrum& s) const {
+            return fmt::format("rgb ({}, {}, {})", s.rgb[0], s.rgb[1], s.rgb[2]);
+        }
+    };
+    std::string d = std::visit(Describe{}, kind_);
+    if (scale_ != 1.0) d += fmt::format(" x {}", scale_);
+    return d;
+}
+
+}  // namespace spectrace

@@ -1,0 +1,121 @@
+/* Scalar and vector types, sampling and hashing shared by every kernel.
+ * ST_FP64 builds the whole kernel in double precision for reference checks; buffers stay float. */
+#ifndef SPECTRACE_COMMON_CL
+#define SPECTRACE_COMMON_CL
+
+#include "shared/layout.h"
+
+#ifdef ST_FP64
+#pragma OPENCL EXTENSION cl_khr_fp64 : enable
+typedef double real;
+typedef double2 real2;
+typedef double3 real3;
+typedef double16 real16;
+typedef long16 mask16; /* what relational built-ins return for real16 */
+#define convert_real16 convert_double16
+#define REAL(x) ((double)(x))
+#else
+typedef float real;
+typedef float2 real2;
+typedef float3 real3;
+typedef float16 real16;
+typedef int16 mask16;
+#define convert_real16 convert_float16
+#define REAL(x) ((float)(x))
+#endif
+
+#define ST_PI REAL(3.14159265358979323846)
+
+inline real3 load_real3(__global const float* p) { return (real3)(p[0], p[1], p[2]); }
+inline real3 load_real3c(__constant const float* p) { return (real3)(p[0], p[1], p[2]); }
+
+/* Row `row` of the per-pass spectrum table, lane group `group`. */
+inline real16 spectrum_lanes(__global const float* spectra, uint lanes, uint row, uint group) {
+    return convert_real16(vload16(0, spectra + (size_t)row * lanes + (size_t)group * ST_LANES_PER_GROUP));
+}
+
+/* Zeroes every NaN or Inf lane of v and returns how many there were. */
+inline uint drop_nonfinite(real16* v) {
+    const mask16 bad = isnan(*v) | isinf(*v);
+    if (!any(bad)) return 0;
+    const int16 b = convert_int16(bad); /* -1 where bad */
+    const int8 h = b.lo + b.hi;
+    const int4 q = h.lo + h.hi;
+    const int2 d = q.lo + q.hi;
+    *v = select(*v, (real16)(0), bad);
+    return (uint)(-(d.x + d.y));
+}
+
+/* ---- hashing: counter-based, so every value depends only on (pixel, sample, dimension, seed) ---- */
+
+/* "lowbias32" integer hash (Chris Wellons, hash-prospector). */
+inline uint hash_u32(uint x) {
+    x ^= x >> 16;
+    x *= 0x7feb352du;
+    x ^= x >> 15;
+    x *= 0x846ca68bu;
+    x ^= x >> 16;
+    return x;
+}
+
+inline uint hash_combine(uint a, uint b) { return hash_u32(a ^ (b + 0x9e3779b9u + (a << 6) + (a >> 2))); }
+
+/* A uniform float in [0, 1) from 24 random bits. */
+inline real u32_to_unit(uint x) { return (real)(x >> 8) * REAL(5.9604644775390625e-8); }
+
+/* Kensler's permutation of i in [0, l) by pattern p ("Correlated Multi-Jittered Sampling", 2013). */
+inline uint cmj_permute(uint i, uint l, uint p) {
+    uint w = l - 1;
+    w |= w >> 1; w |= w >> 2; w |= w >> 4; w |= w >> 8; w |= w >> 16;
+    do {
+        i ^= p; i *= 0xe170893du; i ^= p >> 16; i ^= (i & w) >> 4;
+        i ^= p >> 8; i *= 0x0929eb3fu; i ^= p >> 23; i ^= (i & w) >> 1;
+        i *= 1 | p >> 27; i *= 0x6935fa69u; i ^= (i & w) >> 11; i *= 0x74dcb303u;
+        i ^= (i & w) >> 2; i *= 0x9e501cc3u; i ^= (i & w) >> 2; i *= 0xc860a3dfu;
+        i &= w; i ^= i >> 5;
+    } while (i >= l);
+    return (i + p) % l;
+}
+
+inline real cmj_randfloat(uint i, uint p) {
+    i ^= p; i ^= i >> 17; i ^= i >> 10; i *= 0xb36534e5u; i ^= i >> 12;
+    i ^= i >> 21; i *= 0x93fc4795u; i ^= 0xdf6e307fu; i ^= i >> 17; i *= 1 | p >> 18;
+    return u32_to_unit(i);
+}
+
+/* Sample s of n, correlated multi-jittered over an m x k grid (m * k >= n): stratified in 2-D and
+ * in each 1-D projection, for any n. */
+inline real2 cmj_sample(uint s, uint n, uint m, uint k, uint p) {
+    s = cmj_permute(s, n, p * 0x51633e2du);
+    const uint sx = cmj_permute(s % m, m, p * 0x68bc21ebu);
+    const uint sy = cmj_permute(s / m, k, p * 0x02e5be93u);
+    const real jx = cmj_randfloat(s, p * 0x967a889bu);
+    const real jy = cmj_randfloat(s, p * 0x368cc8b7u);
+    return (real2)(((real)(s % m) + ((real)sy + jx) / (real)k) / (real)m,
+                   ((real)(s / m) + ((real)sx + jy) / (real)m) / (real)k);
+}
+
+/* ---- robust ray origins ---- */
+
+/* Moves p off the surface along the geometric normal n by a few ulps of p's own magnitude
+ * (Waechter and Binder, Ray Tracing Gems ch. 6), so a ray leaving p cannot hit the same surface at
+ * t ~ 0 at any scene scale. Near the origin, where ulps vanish, a small fixed offset takes over. */
+#ifdef ST_FP64
+inline real offset_component(real p, real n) {
+    const long of = (long)(REAL(256.0) * REAL(536870912.0) * n); /* 256 float ulps, in double ulps */
+    const real pi = as_double(as_long(p) + (p < 0 ? -of : of));
+    return fabs(p) < REAL(1.0 / 32.0) ? p + REAL(1.0 / 65536.0) * n : pi;
+}
+#else
+inline real offset_component(real p, real n) {
+    const int of = (int)(REAL(256.0) * n);
+    const real pi = as_float(as_int(p) + (p < 0 ? -of : of));
+    return fabs(p) < REAL(1.0 / 32.0) ? p + REAL(1.0 / 65536.0) * n : pi;
+}
+#endif
+
+inline real3 offset_ray_origin(real3 p, real3 n) {
+    return (real3)(offset_component(p.x, n.x), offset_component(p.y, n.y), offset_component(p.z, n.z));
+}
+
+#endif

@@ -1,0 +1,80 @@
+/* Local shading for the whitted integrator: the lecture's Phong model (eq. 11) and Lambert, per
+ * wavelength lane. Each material kind is compiled in only when the scene uses it. */
+#ifndef SPECTRACE_SHADING_CL
+#define SPECTRACE_SHADING_CL
+
+#include "geometry.cl"
+
+/* The light a point light of radiant intensity I (W sr^-1 nm^-1) delivers at distance d is I / d^2
+ * (irradiance at normal incidence): the Ii(lambda) of eq. 11. */
+
+/* Eq. 11 for one light, with L, N, V unit vectors and the cosines clamped at zero:
+ * Ii (Kd (L.N) + Ks (R.V)^n), R = 2 (L.N) N - L the mirror direction of L. */
+inline real16 phong_direct(real16 ii, real16 kd, real ks, real exponent, real3 l, real3 n, real3 v) {
+    const real ln = dot(l, n);
+    if (ln <= 0) return (real16)(0);
+    const real3 r = REAL(2.0) * ln * n - l;
+    const real rv = fmax(dot(r, v), REAL(0.0));
+    /* pow(0, 0) is 1 in OpenCL; an exponent of 0 means a constant specular term, as the formula says. */
+    const real spec = ks * pow(rv, exponent);
+    return ii * (kd * ln + spec);
+}
+
+/* Lambert: radiance rho/pi * E, with E = Ii (L.N) the irradiance. */
+inline real16 lambert_direct(real16 ii, real16 rho, real3 l, real3 n) {
+    const real ln = dot(l, n);
+    if (ln <= 0) return (real16)(0);
+    return ii * rho * (ln / ST_PI);
+}
+
+/* Radiance leaving point p (normal n facing the viewer, v towards the viewer) towards the viewer:
+ * the ambient term plus every unshadowed point light. Counts the shadow rays it traces. */
+inline real16 shade_local(__constant const StFrame* frame, __global const StShape* shapes,
+                          __global const StMaterial* mat, __global const StPointLight* lights,
+                          __global const float* spectra, uint lanes, uint group, real3 p, real3 n, real3 v,
+                          uint* rays) {
+    real16 ka = (real16)(0), kd = (real16)(0);
+    real ks = 0, exponent = 1;
+#ifdef ST_HAS_PHONG
+    if (mat->kind == ST_MATERIAL_PHONG) {
+        ka = spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
+        kd = spectrum_lanes(spectra, lanes, mat->spectrum_b, group);
+        ks = (real)mat->ks;
+        exponent = (real)mat->exponent;
+    }
+#endif
+#ifdef ST_HAS_LAMBERT
+    if (mat->kind == ST_MATERIAL_LAMBERT) {
+        /* Under a uniform ambient radiance Ia, a Lambertian surface reflects rho * Ia. */
+        ka = spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
+        kd = ka;
+    }
+#endif
+    real16 out = (real16)(0);
+#ifdef ST_HAS_AMBIENT
+    out = spectrum_lanes(spectra, lanes, frame->ambient_spectrum, group) * ka;
+#endif
+#ifdef ST_HAS_POINT_LIGHT
+    const real3 origin = offset_ray_origin(p, n);
+    for (uint i = 0; i < frame->point_light_count; ++i) {
+        const real3 to_light = load_real3(lights[i].position) - origin;
+        const real dist2 = dot(to_light, to_light);
+        const real dist = sqrt(dist2);
+        const real3 l = to_light / dist;
+        if (dot(l, n) <= 0) continue;
+        Ray shadow = {origin, l};
+        ++*rays;
+        if (occluded(shapes, frame->shape_count, &shadow, dist)) continue;
+        const real16 ii = spectrum_lanes(spectra, lanes, lights[i].spectrum, group) / dist2;
+#ifdef ST_HAS_PHONG
+        if (mat->kind == ST_MATERIAL_PHONG) out += phong_direct(ii, kd, ks, exponent, l, n, v);
+#endif
+#ifdef ST_HAS_LAMBERT
+        if (mat->kind == ST_MATERIAL_LAMBERT) out += lambert_direct(ii, kd, l, n);
+#endif
+    }
+#endif
+    return out;
+}
+
+#endif

@@ -1,0 +1,112 @@
+/* Buffer layouts and constants shared by the host (C++) and the kernels (OpenCL C 1.2).
+ * This is the only definition of every struct that crosses the host/device boundary: both sides
+ * include this file. Every struct is a multiple of 16 bytes and uses only 32-bit scalars, so the
+ * C++ and OpenCL C layouts agree without packing pragmas. */
+#ifndef SPECTRACE_LAYOUT_H
+#define SPECTRACE_LAYOUT_H
+
+#ifdef __OPENCL_VERSION__
+typedef uint st_u32;
+typedef int st_i32;
+#define ST_STATIC_ASSERT(cond, msg)
+#else
+#include <cstdint>
+typedef std::uint32_t st_u32;
+typedef std::int32_t st_i32;
+#define ST_STATIC_ASSERT(cond, msg) static_assert(cond, msg)
+#endif
+
+/* Wavelength lanes travel in groups of 16 (one float16 per group). */
+#define ST_LANES_PER_GROUP 16
+
+/* Shape kinds. */
+#define ST_SHAPE_SPHERE 0u
+#define ST_SHAPE_PLANE 1u
+#define ST_SHAPE_RECTANGLE 2u
+
+/* Material kinds. */
+#define ST_MATERIAL_PHONG 0u
+#define ST_MATERIAL_LAMBERT 1u
+#define ST_MATERIAL_MIRROR 2u
+
+/* A spectrum is referred to by its row in the per-pass spectrum table; this row means "none". */
+#define ST_NO_SPECTRUM 0xffffffffu
+
+/* One shape. Unused fields are zero.
+ *   sphere:    a = (centre, radius)
+ *   plane:     a = (point on the plane, 0), n = (unit normal, 0)
+ *   rectangle: a = (corner, 0), u = (edge u, 1/|u|^2), v = (edge v, 1/|v|^2), n = (unit normal, 0) */
+typedef struct StShape {
+    st_u32 kind;
+    st_u32 material;
+    st_u32 pad0;
+    st_u32 pad1;
+    float a[4];
+    float u[4];
+    float v[4];
+    float n[4];
+} StShape;
+ST_STATIC_ASSERT(sizeof(StShape) == 80, "StShape layout");
+
+/* One material. Spectra are rows of the per-pass spectrum table.
+ *   phong:   spectrum_a = Ka, spectrum_b = Kd, ks, exponent (the lecture's eq. 11)
+ *   lambert: spectrum_a = reflectance
+ *   mirror:  spectrum_a = reflectance */
+typedef struct StMaterial {
+    st_u32 kind;
+    st_u32 spectrum_a;
+    st_u32 spectrum_b;
+    st_u32 pad0;
+    float ks;
+    float exponent;
+    float pad1;
+    float pad2;
+} StMaterial;
+ST_STATIC_ASSERT(sizeof(StMaterial) == 32, "StMaterial layout");
+
+/* A point light: radiant intensity I(lambda) = spectrum row (scale folded in), W sr^-1 nm^-1. */
+typedef struct StPointLight {
+    float position[4];
+    st_u32 spectrum;
+    st_u32 pad0;
+    st_u32 pad1;
+    st_u32 pad2;
+} StPointLight;
+ST_STATIC_ASSERT(sizeof(StPointLight) == 32, "StPointLight layout");
+
+/* Everything constant over one render. A pinhole camera: the ray through image position (s, t) in
+ * [0,1]^2 (s right, t down) has direction lower_left + s*horizontal + t*vertical from origin. */
+typedef struct StFrame {
+    float origin[4];
+    float top_left[4];   /* direction to the image's top-left corner (unnormalised) */
+    float horizontal[4]; /* full image width, left to right */
+    float vertical[4];   /* full image height, top to bottom */
+    st_u32 width;
+    st_u32 height;
+    st_u32 shape_count;
+    st_u32 material_count;
+    st_u32 point_light_count;
+    st_u32 max_depth;       /* mirror bounces after the camera hit */
+    st_u32 ambient_spectrum;    /* Ia(lambda): uniform ambient radiance, or ST_NO_SPECTRUM */
+    st_u32 background_spectrum; /* radiance of rays that escape, or ST_NO_SPECTRUM */
+    st_u32 spectrum_count;
+    st_u32 lane_groups;
+    st_u32 strata_x; /* sub-pixel strata: sample s lies in cell (s % strata_x, s / strata_x) */
+    st_u32 strata_y;
+    st_u32 seed;
+    st_u32 pad0;
+    st_u32 pad1;
+    st_u32 pad2;
+} StFrame;
+ST_STATIC_ASSERT(sizeof(StFrame) == 128, "StFrame layout");
+
+/* Per-work-item counters, summed by the host after a render. */
+typedef struct StCounters {
+    st_u32 rays;        /* camera, shadow and reflection rays traced */
+    st_u32 nonfinite;   /* lane values that were NaN or Inf (zeroed before accumulation; a bug) */
+    st_u32 pad0;
+    st_u32 pad1;
+} StCounters;
+ST_STATIC_ASSERT(sizeof(StCounters) == 16, "StCounters layout");
+
+#endif
