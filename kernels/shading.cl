@@ -57,14 +57,17 @@ inline real16 shade_local(__constant const StFrame* frame, __global const StShap
 #ifdef ST_HAS_POINT_LIGHT
     const real3 origin = offset_ray_origin(p, n);
     for (uint i = 0; i < frame->point_light_count; ++i) {
-        const real3 to_light = load_real3(lights[i].position) - origin;
+        const real3 light = load_real3(lights[i].position);
+        /* Shading uses the true point; only the shadow ray starts from the offset origin. */
+        const real3 to_light = light - p;
         const real dist2 = dot(to_light, to_light);
-        const real dist = sqrt(dist2);
-        const real3 l = to_light / dist;
+        const real3 l = to_light * rsqrt(dist2);
         if (dot(l, n) <= 0) continue;
-        Ray shadow = {origin, l};
+        const real3 to_light_from_origin = light - origin;
+        const real shadow_dist = length(to_light_from_origin);
+        Ray shadow = {origin, to_light_from_origin / shadow_dist};
         ++*rays;
-        if (occluded(shapes, frame->shape_count, &shadow, dist)) continue;
+        if (occluded(shapes, frame->shape_count, &shadow, shadow_dist)) continue;
         const real16 ii = spectrum_lanes(spectra, lanes, lights[i].spectrum, group) / dist2;
 #ifdef ST_HAS_PHONG
         if (mat->kind == ST_MATERIAL_PHONG) out += phong_direct(ii, kd, ks, exponent, l, n, v);

@@ -1,1 +1,29 @@
+find_package(GTest CONFIG REQUIRED)
+include(GoogleTest)
 
+add_executable(spectrace_tests
+  test_support.cpp
+  test_cie.cpp
+  test_cli.cpp
+  test_color.cpp
+  test_kernel_shading.cpp
+  test_planck.cpp
+  test_render.cpp
+  test_rgb_upsampling.cpp
+  test_scene_errors.cpp)
+target_link_libraries(spectrace_tests PRIVATE spectrace_core GTest::gtest GTest::gtest_main)
+add_dependencies(spectrace_tests spectrace)
+target_compile_definitions(spectrace_tests PRIVATE
+  SPECTRACE_BINARY="$<TARGET_FILE:spectrace>"
+  SPECTRACE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  SPECTRACE_TEST_CACHE_DIR="${CMAKE_BINARY_DIR}/kernel-cache"
+  SPECTRACE_TEST_TMP_DIR="${CMAKE_BINARY_DIR}/test-tmp")
+
+# Kernel caches stay inside the build folder; $OCIO is cleared so the embedded config is tested.
+set(test_env "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;SPECTRACE_CACHE_DIR=${CMAKE_BINARY_DIR}/kernel-cache;OCIO=")
+gtest_discover_tests(spectrace_tests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
+
+find_program(OCIOCHECK ociocheck REQUIRED)
+add_test(NAME ocio_config_validates
+         COMMAND ${CMAKE_COMMAND} -DOCIOCHECK=${OCIOCHECK} -DCONFIG=${CMAKE_SOURCE_DIR}/host/color/spectrace.ocio
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_ociocheck.cmake)

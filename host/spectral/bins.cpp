@@ -36,15 +36,20 @@ std::vector<float> SpectralBins::wavelength_schedule(std::uint32_t planned, std:
     if (planned == 0) planned = 1;
     const std::size_t n = static_cast<std::size_t>(lanes());
     std::vector<float> out(planned * n, static_cast<float>(centre(count_ - 1)));
-    std::vector<std::uint32_t> perm(planned);
-    for (int b = 0; b < count_; ++b) {
-        std::mt19937_64 rng(splitmix64((static_cast<std::uint64_t>(seed) << 32) ^ static_cast<std::uint64_t>(b)));
-        for (std::uint32_t i = 0; i < planned; ++i) perm[i] = i;
-        std::shuffle(perm.begin(), perm.end(), rng);
-        std::uniform_real_distribution<double> uniform(0.0, 1.0);
-        for (std::uint32_t s = 0; s < planned; ++s) {
-            const double u = jitter ? (perm[s] + uniform(rng)) / planned : 0.5;
-            out[s * n + static_cast<std::size_t>(b)] = static_cast<float>(min_nm_ + (b + u) * width());
+    for (std::uint32_t half = 0; half < 2; ++half) {
+        const std::uint32_t count = (planned + 1 - half) / 2;  // samples half, half + 2, ...
+        std::vector<std::uint32_t> perm(count);
+        for (int b = 0; b < count_; ++b) {
+            std::mt19937_64 rng(splitmix64((static_cast<std::uint64_t>(seed) << 32) ^
+                                           (static_cast<std::uint64_t>(b) << 1) ^ half));
+            for (std::uint32_t i = 0; i < count; ++i) perm[i] = i;
+            std::shuffle(perm.begin(), perm.end(), rng);
+            std::uniform_real_distribution<double> uniform(0.0, 1.0);
+            for (std::uint32_t i = 0; i < count; ++i) {
+                const double u = jitter ? (perm[i] + uniform(rng)) / count : 0.5;
+                const std::size_t s = 2 * i + half;
+                out[s * n + static_cast<std::size_t>(b)] = static_cast<float>(min_nm_ + (b + u) * width());
+            }
         }
     }
     return out;

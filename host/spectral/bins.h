@@ -26,9 +26,10 @@ public:
     // 360-830 nm: XYZ = sum over bins of (bin radiance) * weight. Padding lanes get zeros.
     const std::vector<std::array<float, 3>>& xyz_weights() const { return xyz_weights_; }
 
-    // The lane wavelengths of every planned sample, `lanes()` per sample, sample-major. Per bin,
-    // the samples form a Latin hypercube: sample s lies in stratum perm_b(s) of `planned` strata of
-    // the bin, jittered inside it (or every sample takes the bin centre). Every pixel of a pass
+    // The lane wavelengths of every planned sample, `lanes()` per sample, sample-major. Even and
+    // odd samples form two independent halves (the renderer's two half-images); per bin, each
+    // half's samples form a Latin hypercube: its i-th sample lies in stratum perm(i) of the half's
+    // strata of the bin, jittered inside it (or every sample takes the bin centre). Every pixel of a pass
     // shares these wavelengths, which makes spectra a table lookup in the kernel; each pixel's
     // estimate stays unbiased. Padding lanes take the last bin's centre.
     std::vector<float> wavelength_schedule(std::uint32_t planned, std::uint32_t seed, bool jitter) const;

@@ -71,11 +71,11 @@ double d65_at(double nm) {
 }
 
 double illuminant_a_at(double nm) {
-    // CIE 15:2004 eq. 1: S_A(lambda) = 100 (560/lambda)^5 (exp(c2/(2856*560e-9)) - 1)/(exp(c2/(2856 lambda)) - 1)
-    constexpr double c2 = 1.435e-2;
+    // CIE 15:2004 eq. 1: S_A = 100 (560/lambda)^5 (exp(c2/(2848 * 560 nm)) - 1) / (exp(c2/(2848 lambda)) - 1)
+    // with c2 = 1.435e-2 m K: the temperature of 2856 K on today's c2 = 1.4388e-2 m K scale.
+    constexpr double c2 = 1.435e-2, t = 2848.0;
     const double lam = nm * 1e-9;
-    return 100.0 * std::pow(560e-9 / lam, 5.0) * std::expm1(c2 / (2856.0 * 560e-9)) /
-           std::expm1(c2 / (2856.0 * lam));
+    return 100.0 * std::pow(560e-9 / lam, 5.0) * std::expm1(c2 / (t * 560e-9)) / std::expm1(c2 / (t * lam));
 }
 
 std::array<double, 2> chromaticity(const std::array<double, 3>& xyz) {

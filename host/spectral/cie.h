@@ -23,7 +23,7 @@ std::array<double, 3> cmf_integral(double a, double b);
 // 300-830 nm.
 double d65_at(double nm);
 
-// CIE illuminant A: Planck's law at 2856 K (CIE 15 with c2 = 1.435e-2 m K), 100 at 560 nm.
+// CIE illuminant A: Planck's law at 2856 K (CIE 15's formula: 2848 K with c2 = 1.435e-2 m K), 100 at 560 nm.
 double illuminant_a_at(double nm);
 
 // CIE XYZ -> xy chromaticity.

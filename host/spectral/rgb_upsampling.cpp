@@ -28,9 +28,15 @@ struct WeightedObserver {
             for (int k = 0; k < 3; ++k) w[i][k] = c[k] * e;
             ysum += w[i][1];
         }
+        std::array<double, 3> white{0, 0, 0};
         for (auto& r : w)
-            for (double& v : r) v /= ysum;
+            for (int k = 0; k < 3; ++k) white[k] += (r[k] /= ysum);
+        // The D65 table's white (x, y) = (0.312727, 0.329023) differs from the Rec.709 matrix's
+        // rounded (0.3127, 0.3290) in the fifth digit; dividing by it makes a unit reflectance
+        // exactly (1, 1, 1).
+        white_rgb = cie::xyz_to_linear_rec709(white);
     }
+    std::array<double, 3> white_rgb{1, 1, 1};
 };
 
 const WeightedObserver& observer() {
@@ -69,13 +75,15 @@ double SigmoidPolynomial::at(double nm) const {
 }
 
 std::array<double, 3> reflectance_to_rgb(const SigmoidPolynomial& s) {
-    const auto& w = observer().w;
+    const auto& o = observer();
     std::array<double, 3> xyz{0, 0, 0};
     for (int i = 0; i < 471; ++i) {
         const double v = s.at(kMinNm + i);
-        for (int k = 0; k < 3; ++k) xyz[k] += v * w[i][k];
+        for (int k = 0; k < 3; ++k) xyz[k] += v * o.w[i][k];
     }
-    return cie::xyz_to_linear_rec709(xyz);
+    auto rgb = cie::xyz_to_linear_rec709(xyz);
+    for (int k = 0; k < 3; ++k) rgb[k] /= o.white_rgb[k];
+    return rgb;
 }
 
 SigmoidPolynomial fit_reflectance_rgb(const std::array<double, 3>& rgb_in) {

@@ -1,0 +1,115 @@
+// CIE 1931 tables and bin-integrated colour matching.
+#include <gtest/gtest.h>
+
+#include "spectral/bins.h"
+#include "spectral/cie.h"
+#include "spectral/cie_tables.h"
+
+using namespace spectrace;
+
+TEST(Cie, TableSumsMatchTheReference) {
+    double sx = 0, sy = 0, sz = 0;
+    for (const auto& r : cie::kCmf1931) {
+        sx += r.x;
+        sy += r.y;
+        sz += r.z;
+    }
+    EXPECT_NEAR(sx, 106.8655, 1e-4);
+    EXPECT_NEAR(sy, 106.8569, 1e-4);
+    EXPECT_NEAR(sz, 106.8923, 1e-4);
+}
+
+TEST(Cie, TableSpotValues) {
+    EXPECT_DOUBLE_EQ(cie::cmf_at(555)[1], 1.0);
+    const auto c = cie::cmf_at(600);
+    EXPECT_NEAR(c[0], 1.0622, 1e-4);
+    EXPECT_NEAR(c[1], 0.631, 1e-4);
+    EXPECT_NEAR(c[2], 0.0008, 1e-4);
+}
+
+TEST(Cie, IntegralOverTheTableIsTheTrapezoidSum) {
+    const auto all = cie::cmf_integral(360, 830);
+    const auto first = cie::cmf_at(360), last = cie::cmf_at(830);
+    EXPECT_NEAR(all[1], 106.8569 - 0.5 * (first[1] + last[1]), 1e-4);
+    // Integrals add over adjoining intervals with non-integer ends.
+    const auto a = cie::cmf_integral(360, 512.37), b = cie::cmf_integral(512.37, 830);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(a[k] + b[k], all[k], 1e-10);
+    // Over a sub-nanometre interval the integral is the value times the width.
+    const auto small = cie::cmf_integral(555.0, 555.001);
+    EXPECT_NEAR(small[1] / 0.001, 1.0, 1e-4);
+}
+
+TEST(Cie, EqualEnergyWhitePoint) {
+    const auto xy = cie::chromaticity(cie::cmf_integral(360, 830));
+    EXPECT_NEAR(xy[0], 0.33331, 1e-4);
+    EXPECT_NEAR(xy[1], 0.33329, 1e-4);
+}
+
+TEST(Cie, D65WhitePointFromItsTable) {
+    std::array<double, 3> xyz{0, 0, 0};
+    for (int nm = 360; nm <= 830; ++nm) {
+        const auto c = cie::cmf_at(nm);
+        for (int k = 0; k < 3; ++k) xyz[k] += c[k] * cie::d65_at(nm);
+    }
+    const auto xy = cie::chromaticity(xyz);
+    EXPECT_NEAR(xy[0], 0.31271, 1e-4);
+    EXPECT_NEAR(xy[1], 0.32902, 1e-4);
+    EXPECT_NEAR(100 * xyz[0] / xyz[1], 95.047, 1e-2);
+    EXPECT_NEAR(100 * xyz[2] / xyz[1], 108.883, 1e-2);
+    EXPECT_NEAR(cie::d65_at(560), 100.0, 1e-9);
+}
+
+TEST(Cie, IlluminantAIsPlanckAt2856K) {
+    EXPECT_NEAR(cie::illuminant_a_at(560), 100.0, 1e-9);
+    // CIE 15 table for A: 380 nm -> 9.7951, 780 nm -> 241.675.
+    EXPECT_NEAR(cie::illuminant_a_at(380), 9.7951, 1e-3);
+    EXPECT_NEAR(cie::illuminant_a_at(780), 241.675, 1e-2);
+}
+
+TEST(Cie, Rec709MatrixMatchesThePublishedOneAndInverts) {
+    const auto r = cie::xyz_to_linear_rec709({1, 0, 0});
+    EXPECT_NEAR(r[0], 3.2406, 1e-3);
+    EXPECT_NEAR(r[1], -0.9689, 1e-3);
+    EXPECT_NEAR(r[2], 0.0557, 1e-3);
+    const auto back = cie::linear_rec709_to_xyz(cie::xyz_to_linear_rec709({0.3, 0.5, 0.2}));
+    EXPECT_NEAR(back[0], 0.3, 1e-12);
+    EXPECT_NEAR(back[1], 0.5, 1e-12);
+    EXPECT_NEAR(back[2], 0.2, 1e-12);
+}
+
+TEST(Bins, WeightsAreBinIntegralsAndSumToTheRange) {
+    for (int n : {1, 3, 16, 20, 64}) {
+        const SpectralBins bins(380, 780, n);
+        EXPECT_EQ(bins.lanes() % 16, 0);
+        EXPECT_EQ(static_cast<int>(bins.xyz_weights().size()), bins.lanes());
+        std::array<double, 3> sum{0, 0, 0};
+        for (const auto& w : bins.xyz_weights())
+            for (int k = 0; k < 3; ++k) sum[k] += w[k];
+        const auto expect = cie::cmf_integral(380, 780);
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(sum[k], expect[k] / cie::y_integral_full(), 1e-6) << n;
+        for (int l = n; l < bins.lanes(); ++l) EXPECT_EQ(bins.xyz_weights()[l][1], 0.f);
+    }
+}
+
+TEST(Bins, EachHalfOfTheScheduleIsALatinHypercubeInsideEachBin) {
+    const SpectralBins bins(400, 700, 5);
+    for (int spp : {32, 7}) {
+        const auto s = bins.wavelength_schedule(spp, 9, true);
+        for (int half = 0; half < 2; ++half) {
+            const int count = (spp + 1 - half) / 2;
+            for (int b = 0; b < 5; ++b) {
+                std::vector<int> strata(count, 0);
+                for (int i = half; i < spp; i += 2) {
+                    const double nm = s[static_cast<std::size_t>(i * bins.lanes() + b)];
+                    const double u = (nm - 400 - b * bins.width()) / bins.width();
+                    ASSERT_GE(u, 0.0);
+                    ASSERT_LT(u, 1.0);
+                    strata[static_cast<std::size_t>(u * count)]++;
+                }
+                for (int k : strata) EXPECT_EQ(k, 1) << spp;  // every stratum used exactly once
+            }
+        }
+    }
+    const auto centres = bins.wavelength_schedule(4, 9, false);
+    EXPECT_FLOAT_EQ(centres[2], static_cast<float>(bins.centre(2)));
+}

@@ -1,0 +1,103 @@
+// The command line: version, device listing, missing OpenCL, check, and the outputs it writes.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <OpenImageIO/imageio.h>
+
+#include "test_support.h"
+
+using namespace spectrace;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kScene = SPECTRACE_SOURCE_DIR "/scenes/phong-spheres.json";
+const std::string kSmall = " --width 32 --height 20 --spp 2 ";
+
+}  // namespace
+
+TEST(Cli, Version) {
+    const auto r = support::run_spectrace("--version");
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_NE(r.output.find("spectrace " SPECTRACE_VERSION), std::string::npos) << r.output;
+}
+
+TEST(Cli, DevicesListsAndMarksUsableOnes) {
+    const auto r = support::run_spectrace("devices");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("[0] *"), std::string::npos) << r.output;
+}
+
+TEST(Cli, NoOpenClPlatformIsExitThreeWithAClearMessage) {
+    const std::string empty = support::temp_folder("no_icd");
+    for (const std::string cmd : {std::string("devices"), "render '" + kScene + "' -o '" + empty + "/x.png'" + kSmall}) {
+        const auto r = support::run_spectrace(cmd, "OCL_ICD_VENDORS='" + empty + "'");
+        EXPECT_EQ(r.exit_code, 3) << r.output;
+        EXPECT_NE(r.output.find("no OpenCL platform"), std::string::npos) << r.output;
+    }
+    EXPECT_FALSE(fs::exists(empty + "/x.png"));
+}
+
+TEST(Cli, UnknownDeviceListsWhatExists) {
+    const auto r = support::run_spectrace("render '" + kScene + "' -o /tmp/never.png --device 'no-such-gpu'" + kSmall);
+    EXPECT_EQ(r.exit_code, 3) << r.output;
+    EXPECT_NE(r.output.find("no usable OpenCL device matches \"no-such-gpu\""), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("[0] *"), std::string::npos) << r.output;
+}
+
+TEST(Cli, CheckPrintsFeaturesAndOptions) {
+    const auto r = support::run_spectrace("check '" + kScene + "'");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("-DST_HAS_PHONG"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("-DST_HAS_RECTANGLE"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("device memory"), std::string::npos) << r.output;
+    const auto g = support::run_spectrace("check --generic '" + kScene + "'");
+    EXPECT_NE(g.output.find("-DST_HAS_RECTANGLE"), std::string::npos) << g.output;
+}
+
+TEST(Cli, RenderWritesDisplayAndSceneLinearImages) {
+    const std::string dir = support::temp_folder("cli_render");
+    const auto png = support::run_spectrace("render '" + kScene + "' -o '" + dir + "/a.png'" + kSmall + "--verbose");
+    ASSERT_EQ(png.exit_code, 0) << png.output;
+    for (const char* line : {"kernel options: -cl-std=CL1.2", "kernel build", "render ", "rays/s", "error ", "wrote "})
+        EXPECT_NE(png.output.find(line), std::string::npos) << line << "\n" << png.output;
+    EXPECT_TRUE(fs::exists(dir + "/a.png"));
+
+    const auto exr = support::run_spectrace("render '" + kScene + "' -o '" + dir + "/a.exr' --spectral" + kSmall +
+                                            "--stats '" + dir + "/stats.json'");
+    ASSERT_EQ(exr.exit_code, 0) << exr.output;
+    auto in = OIIO::ImageInput::open(dir + "/a.exr");
+    ASSERT_TRUE(in);
+    const OIIO::ImageSpec& spec = in->spec();
+    EXPECT_EQ(spec.width, 32);
+    EXPECT_EQ(spec.format, OIIO::TypeDesc::FLOAT);
+    EXPECT_EQ(spec.get_string_attribute("spectrace:colorSpace"), "ACEScg");
+    EXPECT_EQ(spec.get_string_attribute("spectralLayoutVersion"), "1.0");
+    EXPECT_EQ(spec.get_string_attribute("emissiveUnits"), "W.m^-2.sr^-1");
+    const OIIO::ParamValue* chroma = spec.find_attribute("chromaticities");
+    ASSERT_TRUE(chroma);
+    EXPECT_NEAR(static_cast<const float*>(chroma->data())[0], 0.713f, 1e-6);
+    EXPECT_EQ(spec.nchannels, 3 + 16);
+    bool has_550 = false;
+    for (const auto& n : spec.channelnames) has_550 |= n.rfind("S0.", 0) == 0 && n.find(",") != std::string::npos;
+    EXPECT_TRUE(has_550);
+    in->close();
+    EXPECT_TRUE(fs::exists(dir + "/stats.json"));
+    // Nothing but the outputs: no temporary files left behind.
+    int entries = 0;
+    for (const auto& e : fs::directory_iterator(dir)) entries += e.path().filename().string()[0] == '.' ? 100 : 1;
+    EXPECT_EQ(entries, 3);
+}
+
+TEST(Cli, PngOutputIsBitIdenticalAcrossRuns) {
+    const std::string dir = support::temp_folder("cli_repeat");
+    for (const char* name : {"/1.png", "/2.png"})
+        ASSERT_EQ(support::run_spectrace("render '" + kScene + "' -o '" + dir + name + "'" + kSmall).exit_code, 0);
+    auto read = [](const std::string& p) {
+        std::ifstream in(p, std::ios::binary);
+        return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    };
+    EXPECT_EQ(read(dir + "/1.png"), read(dir + "/2.png"));
+}

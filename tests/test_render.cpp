@@ -1,0 +1,137 @@
+// Whole renders: reproducibility, specialised against generic kernels, fp32 against fp64, the
+// error estimate against a reference, and the stopping rules.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "render/renderer.h"
+#include "scene/scene_loader.h"
+#include "test_support.h"
+
+using namespace spectrace;
+
+namespace {
+
+Scene small_phong_spheres(int width, int height, int spp) {
+    Scene s = load_scene(SPECTRACE_SOURCE_DIR "/scenes/phong-spheres.json");
+    s.film.width = width;
+    s.film.height = height;
+    s.render.spp = spp;
+    return s;
+}
+
+double max_relative_difference(const std::vector<float>& a, const std::vector<float>& b) {
+    double peak = 0, diff = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        peak = std::max(peak, double(std::abs(a[i])));
+        diff = std::max(diff, double(std::abs(a[i] - b[i])));
+    }
+    return diff / peak;
+}
+
+}  // namespace
+
+TEST(Render, PhongSpheresTwiceIsBitIdentical) {
+    const Scene s = small_phong_spheres(64, 40, 4);
+    const RenderResult a = render(support::device(), s);
+    const RenderResult b = render(support::device(), s);
+    ASSERT_EQ(a.spectral.size(), b.spectral.size());
+    EXPECT_EQ(a.spectral, b.spectral);  // exact equality, every float
+    EXPECT_EQ(a.stats.nonfinite, 0u);
+    EXPECT_GT(a.stats.rays, 64u * 40u * 4u);
+}
+
+TEST(Render, SpecialisedAndGenericKernelsGiveTheSameImage) {
+    const Scene s = small_phong_spheres(48, 30, 3);
+    RenderControls generic;
+    generic.generic = true;
+    const RenderResult a = render(support::device(), s);
+    const RenderResult b = render(support::device(), s, generic);
+    EXPECT_NE(a.stats.build_options, b.stats.build_options);
+    EXPECT_LT(max_relative_difference(a.spectral, b.spectral), 1e-5);
+}
+
+TEST(Render, Float32AgreesWithTheFp64Kernel) {
+    if (!support::device().entry().fp64) GTEST_SKIP() << "no fp64";
+    const Scene s = small_phong_spheres(32, 20, 2);
+    RenderControls fp64;
+    fp64.fp64 = true;
+    const RenderResult a = render(support::device(), s);
+    const RenderResult b = render(support::device(), s, fp64);
+    // Same samples, same wavelengths: only rounding differs. A few silhouette pixels may flip
+    // between hit and miss, so compare the image means and the median pixel.
+    double ma = 0, mb = 0;
+    for (std::size_t i = 0; i < a.xyz.size(); ++i) {
+        ma += a.xyz[i];
+        mb += b.xyz[i];
+    }
+    EXPECT_NEAR(ma / mb, 1.0, 1e-3);
+    std::vector<double> d;
+    for (std::size_t i = 0; i < a.xyz.size(); ++i) d.push_back(std::abs(a.xyz[i] - b.xyz[i]) / (std::abs(b.xyz[i]) + 1e-3));
+    std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+    EXPECT_LT(d[d.size() / 2], 1e-4);
+}
+
+TEST(Render, ErrorEstimateTracksTheTrueError) {
+    // The two-halves estimate against the error measured from a much longer reference render with
+    // another seed. Each half is an independent stratified estimate, so the estimate is unbiased
+    // for the variance of the full image up to the noise of the per-pixel ratios, which shrinks
+    // with samples; at 8 samples per half and more it stays within a factor of 1.5 of the truth,
+    // and the two track each other as samples grow (stratified sampling converges faster than
+    // 1/sqrt(spp) here, so the decay itself is not fixed in advance).
+    Scene s = small_phong_spheres(40, 25, 16);
+    const RenderResult r16 = render(support::device(), s);
+    s.render.spp = 64;
+    const RenderResult r64 = render(support::device(), s);
+    s.render.spp = 1024;
+    s.render.seed = 12345;
+    const RenderResult ref = render(support::device(), s);
+    auto true_error = [&](const RenderResult& r) {
+        double mean[3] = {0, 0, 0};
+        const std::size_t n = ref.xyz.size();
+        for (std::size_t i = 0; i < n; ++i) mean[i % 3] += ref.xyz[i] / double(n / 3);
+        double sum = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const double e = r.xyz[i] - ref.xyz[i], floor = 0.1 * mean[i % 3];
+            sum += e * e / (ref.xyz[i] * ref.xyz[i] + floor * floor);
+        }
+        return std::sqrt(sum / double(n));
+    };
+    const double t16 = true_error(r16), t64 = true_error(r64);
+    const double e16 = r16.stats.relative_error, e64 = r64.stats.relative_error;
+    EXPECT_GT(e16, t16 / 1.5);
+    EXPECT_LT(e16, t16 * 1.5);
+    EXPECT_GT(e64, t64 / 1.5);
+    EXPECT_LT(e64, t64 * 1.5);
+    EXPECT_NEAR((e16 / e64) / (t16 / t64), 1.0, 0.3) << e16 << " " << e64 << " " << t16 << " " << t64;
+    EXPECT_GE(r64.stats.error_curve.size(), 5u);  // checkpoints at 2, 4, 8, 16, 32, 64 samples
+}
+
+TEST(Render, StopsOnTimeBudgetAndOnTargetError) {
+    Scene s = small_phong_spheres(32, 20, 1 << 20);
+    RenderControls timed;
+    timed.time_budget_s = 0.3;
+    const RenderResult t = render(support::device(), s, timed);
+    EXPECT_EQ(t.stats.stop_reason, "time");
+    EXPECT_LT(t.stats.samples, 1 << 20);
+    EXPECT_LT(t.stats.render_seconds, 5.0);
+
+    RenderControls targeted;
+    targeted.target_error = 0.05;
+    const RenderResult e = render(support::device(), s, targeted);
+    EXPECT_EQ(e.stats.stop_reason, "error");
+    EXPECT_LE(e.stats.relative_error, 0.05);
+    EXPECT_GT(e.stats.samples, 1);
+}
+
+TEST(Render, ManyBinsUseSeveralLaneGroups) {
+    Scene s = small_phong_spheres(16, 10, 2);
+    s.spectral.bins = 40;  // 3 lane groups, 8 padding lanes
+    const RenderResult r = render(support::device(), s);
+    EXPECT_EQ(r.spectral.size(), 16u * 10u * 40u);
+    EXPECT_NE(r.stats.build_options.find("-DST_LANE_GROUPS=3"), std::string::npos);
+    double sum = 0;
+    for (float v : r.spectral) sum += v;
+    EXPECT_GT(sum, 0);
+    EXPECT_EQ(r.stats.nonfinite, 0u);
+}

@@ -1,0 +1,28 @@
+// Helpers shared by the tests: one OpenCL device session for the whole test binary, scenes from
+// inline JSON, and running the spectrace command line.
+#pragma once
+
+#include <string>
+
+#include "device/device_session.h"
+#include "scene/scene.h"
+
+namespace spectrace::support {
+
+// The first usable device (PoCL's CPU device in CI); kernel binaries cached in the build folder.
+DeviceSession& device();
+
+Scene scene_from_json(const std::string& json);
+
+struct CommandResult {
+    int exit_code = -1;
+    std::string output;  // stdout and stderr together
+};
+
+// Runs the spectrace binary with `args` (a shell fragment); `env` is prepended (e.g. "FOO=1").
+CommandResult run_spectrace(const std::string& args, const std::string& env = "");
+
+// A fresh empty folder under the build tree for one test's files.
+std::string temp_folder(const std::string& name);
+
+}  // namespace spectrace::support
