@@ -58,6 +58,7 @@ add_library(spectrace_core STATIC
   host/render/features.cpp
   host/render/packed_scene.cpp
   host/render/renderer.cpp
+  host/render/subpixel_schedule.cpp
   host/color/color_pipeline.cpp
   host/io/image_output.cpp
   host/app/commands.cpp

@@ -63,38 +63,6 @@ inline uint hash_combine(uint a, uint b) { return hash_u32(a ^ (b + 0x9e3779b9u 
 /* A uniform float in [0, 1) from 24 random bits. */
 inline real u32_to_unit(uint x) { return (real)(x >> 8) * REAL(5.9604644775390625e-8); }
 
-/* Kensler's permutation of i in [0, l) by pattern p ("Correlated Multi-Jittered Sampling", 2013). */
-inline uint cmj_permute(uint i, uint l, uint p) {
-    uint w = l - 1;
-    w |= w >> 1; w |= w >> 2; w |= w >> 4; w |= w >> 8; w |= w >> 16;
-    do {
-        i ^= p; i *= 0xe170893du; i ^= p >> 16; i ^= (i & w) >> 4;
-        i ^= p >> 8; i *= 0x0929eb3fu; i ^= p >> 23; i ^= (i & w) >> 1;
-        i *= 1 | p >> 27; i *= 0x6935fa69u; i ^= (i & w) >> 11; i *= 0x74dcb303u;
-        i ^= (i & w) >> 2; i *= 0x9e501cc3u; i ^= (i & w) >> 2; i *= 0xc860a3dfu;
-        i &= w; i ^= i >> 5;
-    } while (i >= l);
-    return (i + p) % l;
-}
-
-inline real cmj_randfloat(uint i, uint p) {
-    i ^= p; i ^= i >> 17; i ^= i >> 10; i *= 0xb36534e5u; i ^= i >> 12;
-    i ^= i >> 21; i *= 0x93fc4795u; i ^= 0xdf6e307fu; i ^= i >> 17; i *= 1 | p >> 18;
-    return u32_to_unit(i);
-}
-
-/* Sample s of n, correlated multi-jittered over an m x k grid (m * k >= n): stratified in 2-D and
- * in each 1-D projection, for any n. */
-inline real2 cmj_sample(uint s, uint n, uint m, uint k, uint p) {
-    s = cmj_permute(s, n, p * 0x51633e2du);
-    const uint sx = cmj_permute(s % m, m, p * 0x68bc21ebu);
-    const uint sy = cmj_permute(s / m, k, p * 0x02e5be93u);
-    const real jx = cmj_randfloat(s, p * 0x967a889bu);
-    const real jy = cmj_randfloat(s, p * 0x368cc8b7u);
-    return (real2)(((real)(s % m) + ((real)sy + jx) / (real)k) / (real)m,
-                   ((real)(s / m) + ((real)sx + jy) / (real)m) / (real)k);
-}
-
 /* ---- robust ray origins ---- */
 
 /* Moves p off the surface along the geometric normal n by a few ulps of p's own magnitude

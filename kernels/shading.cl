@@ -15,8 +15,10 @@ inline real16 phong_direct(real16 ii, real16 kd, real ks, real exponent, real3 l
     if (ln <= 0) return (real16)(0);
     const real3 r = REAL(2.0) * ln * n - l;
     const real rv = fmax(dot(r, v), REAL(0.0));
-    /* pow(0, 0) is 1 in OpenCL; an exponent of 0 means a constant specular term, as the formula says. */
-    const real spec = ks * pow(rv, exponent);
+    /* powr (x >= 0) is cheaper than pow; an exponent of 0 gives ks even at rv = 0, as the formula
+     * says (powr(0, 0) is NaN, so that case is taken apart). */
+    real spec = 0;
+    if (ks > 0) spec = exponent == 0 ? ks : (rv > 0 ? ks * powr(rv, exponent) : REAL(0.0));
     return ii * (kd * ln + spec);
 }
 

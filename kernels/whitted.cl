@@ -8,7 +8,7 @@
 __kernel void render_whitted(__constant const StFrame* frame, __global const StShape* shapes,
                              __global const StMaterial* materials, __global const StPointLight* lights,
                              __global const float* spectra, __global float* accum,
-                             __global StCounters* counters, const uint sample_index) {
+                             __global StCounters* counters, const uint sample_index, const float2 subpixel) {
     const uint id = get_global_id(0);
     const uint groups = ST_LANE_GROUPS; /* a compile-time constant: the divisions below become cheap */
     const uint pixel = id / groups;
@@ -17,17 +17,13 @@ __kernel void render_whitted(__constant const StFrame* frame, __global const StS
     const uint lanes = groups * ST_LANES_PER_GROUP;
     const uint px = pixel % frame->width, py = pixel / frame->width;
 
-    /* Sub-pixel position: correlated multi-jittered within each half, one pattern per pixel and
-     * half, so each half is a stratified estimate of its own and the halves are independent. */
+    /* Sub-pixel position: the pass's multi-jittered position (shared by all pixels, see
+     * host/render/subpixel_schedule.h) plus this pixel's random toroidal shift for this half. */
     const uint half_index = sample_index & 1u; /* "half" is an OpenCL type name */
-    const uint half_count = (frame->samples_planned + 1u - half_index) / 2u;
     const uint pattern = hash_combine(hash_combine(hash_u32(pixel), frame->seed), half_index);
-    const real2 cmj = cmj_sample(sample_index >> 1, half_count, frame->strata_x, frame->strata_y, pattern);
-    /* A random toroidal shift per pixel and half (Cranley-Patterson rotation): when the half's
-     * count does not fill the m x k grid, the last row of cells is short, and without the shift
-     * the pixel's bottom strip would be under-sampled (a bias that shrinks only with spp). */
-    const real2 shift = (real2)(u32_to_unit(hash_u32(pattern ^ 0x2545f491u)), u32_to_unit(hash_u32(pattern ^ 0x9e3779b9u)));
-    const real2 jitter = cmj + shift - floor(cmj + shift);
+    const real2 shifted = (real2)((real)subpixel.x + u32_to_unit(hash_u32(pattern ^ 0x2545f491u)),
+                                  (real)subpixel.y + u32_to_unit(hash_u32(pattern ^ 0x9e3779b9u)));
+    const real2 jitter = shifted - floor(shifted);
     const real s = ((real)px + jitter.x) / (real)frame->width;
     const real t = ((real)py + jitter.y) / (real)frame->height;
     Ray ray;

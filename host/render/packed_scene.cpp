@@ -42,12 +42,7 @@ PackedScene pack_scene(const Scene& scene, int spp) {
     f.max_depth = static_cast<st_u32>(scene.render.max_depth);
     f.seed = scene.render.seed;
     f.lane_groups = static_cast<st_u32>((scene.spectral.bins + 15) / 16);
-    // Strata for correlated multi-jittered sub-pixel samples of each half (the larger one, with
-    // ceil(spp / 2) samples): m x k cells, m k >= its sample count.
-    const st_u32 half = (static_cast<st_u32>(spp) + 1) / 2;
     f.samples_planned = static_cast<st_u32>(spp);
-    f.strata_x = static_cast<st_u32>(std::max(1.0, std::floor(std::sqrt(static_cast<double>(half)))));
-    f.strata_y = (half + f.strata_x - 1) / f.strata_x;
 
     for (const Material& m : scene.materials) {
         StMaterial d{};

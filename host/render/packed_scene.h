@@ -21,7 +21,7 @@ struct PackedScene {
     void tabulate_spectra(const float* wavelengths, int bins, int lanes, std::vector<float>& table) const;
 };
 
-// `spp` decides the sub-pixel strata (frame.strata_x, strata_y).
+// `spp` is the planned number of samples per pixel.
 PackedScene pack_scene(const Scene& scene, int spp);
 
 }  // namespace spectrace

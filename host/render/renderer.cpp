@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "render/packed_scene.h"
+#include "render/subpixel_schedule.h"
 #include "util/errors.h"
 
 namespace spectrace {
@@ -131,6 +132,7 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
         const auto warm = Clock::now();
         kernel.setArg(5, half_a);
         kernel.setArg(7, static_cast<cl_uint>(0));
+        kernel.setArg(8, cl_float2{{0.5f, 0.5f}});
         queue.enqueueWriteBuffer(spectra, CL_TRUE, 0, sizeof(float), std::vector<float>(1, 0.f).data());
         queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(kLocalSize), cl::NDRange(kLocalSize));
         queue.enqueueNDRangeKernel(reduce, cl::NullRange, cl::NDRange(kLocalSize), cl::NDRange(kLocalSize));
@@ -143,6 +145,7 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
 
     const std::vector<float> schedule = bins.wavelength_schedule(static_cast<std::uint32_t>(spp), scene.render.seed,
                                                                  scene.spectral.jitter);
+    const std::vector<float> subpixel = subpixel_schedule(static_cast<std::uint32_t>(spp), scene.render.seed);
     std::vector<float> table;
     std::vector<float> halves(pixels * 6), xyz_a(pixels * 3), xyz_b(pixels * 3);
     auto estimate_error = [&](int samples) {
@@ -168,6 +171,7 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
         queue.enqueueWriteBuffer(spectra, CL_TRUE, 0, table.size() * sizeof(float), table.data());
         kernel.setArg(5, samples % 2 == 0 ? half_a : half_b);
         kernel.setArg(7, static_cast<cl_uint>(samples));
+        kernel.setArg(8, cl_float2{{subpixel[2 * static_cast<std::size_t>(samples)], subpixel[2 * static_cast<std::size_t>(samples) + 1]}});
         queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(global), cl::NDRange(kLocalSize));
         queue.finish();
         ++samples;

@@ -91,12 +91,12 @@ typedef struct StFrame {
     st_u32 background_spectrum; /* radiance of rays that escape, or ST_NO_SPECTRUM */
     st_u32 spectrum_count;
     st_u32 lane_groups;
-    st_u32 strata_x; /* sub-pixel strata of each half: m x k cells, m k >= its sample count */
-    st_u32 strata_y;
     st_u32 seed;
     st_u32 samples_planned; /* even samples form half A, odd ones half B: two independent estimates */
+    st_u32 pad0;
     st_u32 pad1;
     st_u32 pad2;
+    st_u32 pad3;
 } StFrame;
 ST_STATIC_ASSERT(sizeof(StFrame) == 128, "StFrame layout");
 
