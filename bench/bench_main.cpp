@@ -125,7 +125,7 @@ void register_benchmarks() {
     };
     fixed(benchmark::RegisterBenchmark("fma16_peak", fma_peak));
     fixed(benchmark::RegisterBenchmark("phong_spheres_640x400_16bins", [](benchmark::State& s) {
-        render_scene(s, "phong-spheres", 640, 400, 8, 16, false);
+        render_scene(s, "phong-spheres", 640, 400, 16, 16, false);
     }));
     fixed(benchmark::RegisterBenchmark("phong_spheres_640x400_64bins", [](benchmark::State& s) {
         render_scene(s, "phong-spheres", 640, 400, 4, 64, false);

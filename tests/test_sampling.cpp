@@ -9,7 +9,7 @@
 using namespace spectrace;
 
 TEST(SubpixelSchedule, EachHalfIsMultiJittered) {
-    for (std::uint32_t spp : {32u, 18u, 2u}) {
+    for (std::uint32_t spp : {32u, 18u, 14u, 2u}) {
         const auto s = subpixel_schedule(spp, 5);
         ASSERT_EQ(s.size(), 2u * spp);
         for (std::uint32_t half = 0; half < 2; ++half) {

@@ -126,17 +126,24 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
     reduce.setArg(4, static_cast<cl_uint>(lanes));
     reduce.setArg(5, xyz_halves);
 
-    // One small launch of each kernel before the clock starts: PoCL compiles the work-group
-    // function on first launch, which is build time, not render time. The buffers are cleared after.
+    // One launch of each kernel at its real global size before the clock starts: PoCL compiles
+    // work-group functions on first launch (specialised by grid size), which is build time, not
+    // render time. The render kernel gets a frame of zero pixels, so every work-item returns at once.
     {
         const auto warm = Clock::now();
+        StFrame empty = packed.frame;
+        empty.width = 0;
+        cl::Buffer empty_frame(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(StFrame), &empty);
+        kernel.setArg(0, empty_frame);
         kernel.setArg(5, half_a);
         kernel.setArg(7, static_cast<cl_uint>(0));
         kernel.setArg(8, cl_float2{{0.5f, 0.5f}});
-        queue.enqueueWriteBuffer(spectra, CL_TRUE, 0, sizeof(float), std::vector<float>(1, 0.f).data());
-        queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(kLocalSize), cl::NDRange(kLocalSize));
-        queue.enqueueNDRangeKernel(reduce, cl::NullRange, cl::NDRange(kLocalSize), cl::NDRange(kLocalSize));
+        queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(global), cl::NDRange(kLocalSize));
+        reduce.setArg(3, static_cast<cl_uint>(0));
+        queue.enqueueNDRangeKernel(reduce, cl::NullRange, cl::NDRange(padded_global_size(pixels)), cl::NDRange(kLocalSize));
         queue.finish();
+        kernel.setArg(0, frame);
+        reduce.setArg(3, static_cast<cl_uint>(pixels));
         stats.build_seconds += seconds_since(warm);
     }
     queue.enqueueFillBuffer(half_a, 0.f, 0, accum_floats * sizeof(float));
