@@ -101,3 +101,31 @@ TEST(Cli, PngOutputIsBitIdenticalAcrossRuns) {
     };
     EXPECT_EQ(read(dir + "/1.png"), read(dir + "/2.png"));
 }
+
+TEST(Cli, JpegAndTiffGetDisplayPixelsOfTheirDepth) {
+    const std::string dir = support::temp_folder("cli_formats");
+    for (const char* name : {"/a.jpg", "/a.tif"}) {
+        const auto r = support::run_spectrace("render '" + kScene + "' -o '" + dir + name + "'" + kSmall +
+                                              "--display 'Display P3 - Display' --view Un-tone-mapped");
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        auto in = OIIO::ImageInput::open(dir + name);
+        ASSERT_TRUE(in) << name;
+        EXPECT_EQ(in->spec().format, std::string(name) == "/a.tif" ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
+        EXPECT_EQ(in->spec().nchannels, 3);
+    }
+}
+
+TEST(Cli, OcioEnvironmentVariableAndFlagChooseTheConfig) {
+    const std::string dir = support::temp_folder("cli_ocio");
+    const std::string cfg = SPECTRACE_SOURCE_DIR "/host/color/spectrace.ocio";
+    const auto env = support::run_spectrace("render '" + kScene + "' -o '" + dir + "/a.png' -v" + kSmall, "OCIO='" + cfg + "'");
+    ASSERT_EQ(env.exit_code, 0) << env.output;
+    EXPECT_NE(env.output.find("colour: $OCIO (" + cfg + ")"), std::string::npos) << env.output;
+    const auto flag = support::run_spectrace("render '" + kScene + "' -o '" + dir + "/b.png' -v --ocio-config '" + cfg + "'" + kSmall,
+                                             "OCIO=/nonexistent.ocio");
+    ASSERT_EQ(flag.exit_code, 0) << flag.output;
+    EXPECT_NE(flag.output.find("colour: " + cfg), std::string::npos) << flag.output;
+    const auto bad = support::run_spectrace("render '" + kScene + "' -o '" + dir + "/c.png'" + kSmall, "OCIO=/nonexistent.ocio");
+    EXPECT_EQ(bad.exit_code, 2) << bad.output;
+    EXPECT_FALSE(fs::exists(dir + "/c.png"));
+}
