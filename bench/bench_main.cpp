@@ -5,9 +5,13 @@
 //   spectrace_bench                      all benchmarks, 5 repetitions
 //   spectrace_bench --benchmark_filter=Phong
 //   spectrace_bench --memory             peak resident memory of a 1920x1080, 64-bin render
+//   spectrace_bench --specialisation     every shipped scene: build times and speed, specialised vs generic
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <filesystem>
 #include <cstring>
 #include <map>
 #include <spawn.h>
@@ -119,6 +123,51 @@ int measure_memory() {
     return WIFEXITED(status) && WEXITSTATUS(status) == 0 && gib <= 4.0 ? 0 : 1;
 }
 
+// For every shipped scene: cold and warm kernel build times and samples per second, specialised
+// against generic. Cold builds compile from source with both caches off (PoCL's is disabled for
+// this process); warm builds load spectrace's cached binary. Medians of 5 renders.
+int measure_specialisation() {
+    setenv("POCL_KERNEL_CACHE", "0", 1);  // before the first OpenCL call of this process
+    const std::string cache = "/tmp/spectrace-bench-cache";
+    std::filesystem::remove_all(cache);
+    DeviceSession cold("", "off");
+    DeviceSession warm("", cache);
+    cold.build("bench/fma_peak.cl", "-cl-std=CL1.2");  // the process's first compile pays LLVM's start-up
+    std::vector<std::string> scenes;
+    for (const auto& e : std::filesystem::directory_iterator(SPECTRACE_SOURCE_DIR "/scenes"))
+        if (e.path().extension() == ".json") scenes.push_back(e.path().stem().string());
+    std::sort(scenes.begin(), scenes.end());
+    fmt::print("{:<22} {:<12} {:>9} {:>10} {:>12} {:>13} {:>9}\n", "scene", "kernel", "bins", "cold (s)", "warm (s)",
+               "Msamples/s", "speed-up");
+    for (const auto& name : scenes) {
+        Scene s = load_scene(std::string(SPECTRACE_SOURCE_DIR "/scenes/") + name + ".json");
+        s.render.spp = std::min(s.render.spp, 16);
+        s.render.time_budget_s = 0;
+        s.render.target_error = 0;
+        double rate[2] = {0, 0};
+        for (int generic = 0; generic < 2; ++generic) {
+            RenderControls c;
+            c.generic = generic != 0;
+            const RenderResult first = render(cold, s, c);
+            render(warm, s, c);  // fills the warm cache
+            std::vector<double> builds, rates;
+            for (int i = 0; i < 5; ++i) {
+                const RenderResult r = render(warm, s, c);
+                builds.push_back(r.stats.build_seconds);
+                rates.push_back(double(r.width) * r.height * r.stats.samples / r.stats.render_seconds / 1e6);
+            }
+            std::sort(builds.begin(), builds.end());
+            std::sort(rates.begin(), rates.end());
+            rate[generic] = rates[2];
+            fmt::print("{:<22} {:<12} {:>9} {:>10.3f} {:>12.4f} {:>13.2f} {:>9}\n", name,
+                       generic ? "generic" : "specialised",
+                       fmt::format("{}/{}", first.bins.active().size(), first.bins.count()), first.stats.build_seconds,
+                       builds[2], rates[2], generic ? fmt::format("{:.2f}x", rate[0] / rate[1]) : "");
+        }
+    }
+    return 0;
+}
+
 void register_benchmarks() {
     auto fixed = [](benchmark::internal::Benchmark* b) {
         b->UseManualTime()->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->Iterations(3);
@@ -155,6 +204,7 @@ void print_summary(const MedianCollector& r) {
 int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i)
         if (std::strcmp(argv[i], "--memory") == 0) return spectrace::measure_memory();
+        else if (std::strcmp(argv[i], "--specialisation") == 0) return spectrace::measure_specialisation();
     benchmark::Initialize(&argc, argv);
     spectrace::register_benchmarks();
     spectrace::MedianCollector reporter;

@@ -54,7 +54,8 @@ inline real16 shade_local(__constant const StFrame* frame, __global const StShap
 #endif
     real16 out = (real16)(0);
 #ifdef ST_HAS_AMBIENT
-    out = spectrum_lanes(spectra, lanes, frame->ambient_spectrum, group) * ka;
+    /* The generic kernel has the ambient term compiled in for scenes without one. */
+    if (frame->ambient_spectrum != ST_NO_SPECTRUM) out = spectrum_lanes(spectra, lanes, frame->ambient_spectrum, group) * ka;
 #endif
 #ifdef ST_HAS_POINT_LIGHT
     const real3 origin = offset_ray_origin(p, n);

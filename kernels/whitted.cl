@@ -39,7 +39,8 @@ __kernel void render_whitted(__constant const StFrame* frame, __global const StS
         const Hit hit = intersect_scene(shapes, frame->shape_count, &ray, INFINITY);
         if (hit.shape < 0) {
 #ifdef ST_HAS_BACKGROUND
-            radiance += throughput * spectrum_lanes(spectra, lanes, frame->background_spectrum, group);
+            if (frame->background_spectrum != ST_NO_SPECTRUM)
+                radiance += throughput * spectrum_lanes(spectra, lanes, frame->background_spectrum, group);
 #endif
             break;
         }

@@ -81,13 +81,14 @@ TEST(Bins, WeightsAreBinIntegralsAndSumToTheRange) {
     for (int n : {1, 3, 16, 20, 64}) {
         const SpectralBins bins(380, 780, n);
         EXPECT_EQ(bins.lanes() % 16, 0);
-        EXPECT_EQ(static_cast<int>(bins.xyz_weights().size()), bins.lanes());
+        EXPECT_EQ(static_cast<int>(bins.xyz_weights().size()), n);
+        EXPECT_EQ(static_cast<int>(bins.lane_xyz_weights().size()), bins.lanes());
         std::array<double, 3> sum{0, 0, 0};
         for (const auto& w : bins.xyz_weights())
             for (int k = 0; k < 3; ++k) sum[k] += w[k];
         const auto expect = cie::cmf_integral(380, 780);
         for (int k = 0; k < 3; ++k) EXPECT_NEAR(sum[k], expect[k] / cie::y_integral_full(), 1e-6) << n;
-        for (int l = n; l < bins.lanes(); ++l) EXPECT_EQ(bins.xyz_weights()[l][1], 0.f);
+        for (int l = n; l < bins.lanes(); ++l) EXPECT_EQ(bins.lane_xyz_weights()[static_cast<std::size_t>(l)][1], 0.f);
     }
 }
 

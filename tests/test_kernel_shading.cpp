@@ -85,7 +85,7 @@ void check_shading(bool fp64, double tolerance) {
     auto& dev = support::device();
     if (fp64 && !dev.entry().fp64) GTEST_SKIP() << "device has no fp64";
     const Scene scene = support::scene_from_json(kScene);
-    const PackedScene packed = pack_scene(scene, 1);
+    const PackedScene packed = pack_scene(scene, 1, 1);
     const SpectralBins bins(380, 780, 16);
     const auto wl = bins.wavelength_schedule(1, 1, false);
     std::vector<float> table;
@@ -153,7 +153,7 @@ TEST(KernelShading, SphereNormalIsTheLecturesClosedForm) {
       "materials": {"m": {"type": "lambert"}},
       "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 2.5, "material": "m"},
                  {"type": "sphere", "center": [1, -2, 3], "radius": 0.7, "material": "m"}]})");
-    const PackedScene packed = pack_scene(scene, 1);
+    const PackedScene packed = pack_scene(scene, 1, 1);
     std::vector<float> points;
     std::vector<cl_uint> ids;
     std::vector<Vec3> expect;
@@ -201,7 +201,7 @@ TEST(KernelGeometry, SphereHitsStayOnTheSurfaceFarAway) {
       "camera": {"position": [0, 0, 10], "look_at": [0, 0, 0]},
       "materials": {"m": {"type": "lambert"}},
       "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}]})");
-    const PackedScene packed = pack_scene(scene, 1);
+    const PackedScene packed = pack_scene(scene, 1, 1);
     std::vector<float> origins, dirs;
     const int n = 64;
     for (int i = 0; i < n; ++i) {

@@ -29,11 +29,11 @@ std::string human_rate(double per_second) {
 
 std::string format_error(double e) { return e < 0 ? "unknown (needs 2 samples)" : fmt::format("{:.3g} %", 100 * e); }
 
-// Device memory of a render: the two half accumulators dominate (bins padded to lane groups).
-double device_bytes(const Scene& s) {
+// Device memory of a render: the two half accumulators dominate (traced bins padded to lane groups).
+double device_bytes(const Scene& s, const SpectralBins& bins) {
     const double pixels = static_cast<double>(s.film.width) * s.film.height;
-    const double lanes = ((s.spectral.bins + 15) / 16) * 16.0;
-    const double groups = lanes / 16;
+    const double lanes = bins.lanes();
+    const double groups = bins.lane_groups();
     return pixels * (2 * lanes * 4 + 24) + pixels * groups * sizeof(StCounters) +
            static_cast<double>(s.shapes.size()) * sizeof(StShape);
 }
@@ -52,6 +52,7 @@ void write_stats(const std::string& path, const RenderResult& r, const std::stri
     j["width"] = r.width;
     j["height"] = r.height;
     j["bins"] = r.bins.count();
+    j["bins_traced"] = r.bins.active().size();
     j["samples_per_pixel"] = s.samples;
     j["rays"] = s.rays;
     j["nonfinite"] = s.nonfinite;
@@ -95,7 +96,7 @@ int run_render(const RenderCommand& cmd) {
     controls.generic = cmd.generic;
     controls.fp64 = cmd.fp64;
     if (cmd.verbose) {
-        const Features f = cmd.generic ? Features::generic((scene.spectral.bins + 15) / 16, cmd.fp64)
+        const Features f = cmd.generic ? Features::generic(active_bins(scene, true).lane_groups(), cmd.fp64)
                                        : analyse_features(scene, cmd.fp64);
         fmt::print("kernel options: {}\n", f.build_options());
         fmt::print("colour: {}\n", color.origin());
@@ -112,10 +113,11 @@ int run_render(const RenderCommand& cmd) {
     const double t = std::max(s.render_seconds, 1e-9);
     fmt::print("device        {}\n", s.device);
     fmt::print("kernel build  {:.3f} s ({})\n", s.build_seconds, s.kernel_from_cache ? "cached binary" : "compiled");
-    fmt::print("render        {:.3f} s: {}x{}, {} spp, {} bins (stopped on {})\n", s.render_seconds, result.width,
-               result.height, s.samples, result.bins.count(), s.stop_reason);
+    const double traced = static_cast<double>(result.bins.active().size());
+    fmt::print("render        {:.3f} s: {}x{}, {} spp, {} bins ({} traced) (stopped on {})\n", s.render_seconds,
+               result.width, result.height, s.samples, result.bins.count(), traced, s.stop_reason);
     fmt::print("speed         {}samples/s, {}rays/s, {}wavelength-samples/s\n", human_rate(pixels * s.samples / t),
-               human_rate(static_cast<double>(s.rays) / t), human_rate(pixels * s.samples * result.bins.count() / t));
+               human_rate(static_cast<double>(s.rays) / t), human_rate(pixels * s.samples * traced / t));
     fmt::print("error         {} relative (estimated from two half-images) after {:.3f} s\n",
                format_error(s.relative_error), s.render_seconds);
     if (s.nonfinite > 0)
@@ -135,18 +137,21 @@ int run_devices() {
 
 int run_check(const std::string& path, bool generic) {
     const Scene scene = load_scene(path);
-    const Features f = generic ? Features::generic((scene.spectral.bins + 15) / 16, false) : analyse_features(scene);
+    const SpectralBins bins = active_bins(scene, generic);
+    const Features f = generic ? Features::generic(bins.lane_groups(), false) : analyse_features(scene);
     fmt::print("scene         {} (valid)\n", path);
     fmt::print("contents      {} shapes, {} materials, {} point lights\n", scene.shapes.size(), scene.materials.size(),
                scene.point_lights.size());
     fmt::print("image         {}x{}, {} spp, {} bins over {}-{} nm\n", scene.film.width, scene.film.height,
                scene.render.spp, scene.spectral.bins, scene.spectral.min_nm, scene.spectral.max_nm);
+    fmt::print("bins traced   {} of {} ({} lane groups; left out: bins where no emitter has power or the CMFs vanish)\n",
+               bins.active().size(), bins.count(), bins.lane_groups());
     std::string names;
     for (const auto& n : f.names()) names += (names.empty() ? "" : ", ") + n;
     fmt::print("features      {}\n", names);
     fmt::print("kernel        kernels/{} ({})\n", f.entry_file(), f.kernel_name());
     fmt::print("options       {}\n", f.build_options());
-    fmt::print("device memory {:.1f} MiB (estimated)\n", device_bytes(scene) / (1024.0 * 1024.0));
+    fmt::print("device memory {:.1f} MiB (estimated)\n", device_bytes(scene, bins) / (1024.0 * 1024.0));
     return kExitOk;
 }
 

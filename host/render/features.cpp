@@ -1,5 +1,7 @@
 #include "render/features.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 namespace spectrace {
@@ -74,9 +76,28 @@ Features analyse_features(const Scene& scene, bool fp64) {
     f.ambient = shaded && scene.ambient && !scene.ambient->is_zero();
     f.background = scene.background && !scene.background->is_zero();
     f.integrator = scene.render.integrator;
-    f.lane_groups = (scene.spectral.bins + 15) / 16;
+    f.lane_groups = active_bins(scene).lane_groups();
     f.fp64 = fp64;
     return f;
+}
+
+SpectralBins active_bins(const Scene& scene, bool generic) {
+    const SpectralSettings& s = scene.spectral;
+    const SpectralBins all(s.min_nm, s.max_nm, s.bins);
+    if (generic) return all;
+    std::vector<const Spectrum*> emitters;
+    for (const auto& l : scene.point_lights) emitters.push_back(&l.intensity);
+    if (scene.ambient) emitters.push_back(&*scene.ambient);
+    if (scene.background) emitters.push_back(&*scene.background);
+    std::vector<int> active;
+    for (int b = 0; b < s.bins; ++b) {
+        const double lo = all.lower(b), hi = lo + all.width();
+        const auto& w = all.xyz_weights()[static_cast<std::size_t>(b)];
+        const bool seen = w[0] + w[1] + w[2] > 0;
+        const bool lit = std::any_of(emitters.begin(), emitters.end(), [&](const Spectrum* e) { return !e->is_zero_over(lo, hi); });
+        if (seen && lit) active.push_back(b);
+    }
+    return SpectralBins(s.min_nm, s.max_nm, s.bins, active);
 }
 
 }  // namespace spectrace

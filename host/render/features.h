@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "scene/scene.h"
+#include "spectral/bins.h"
 
 namespace spectrace {
 
@@ -15,7 +16,7 @@ struct Features {
     bool phong = false, lambert = false, mirror = false;
     bool point_light = false, ambient = false, background = false;
     Integrator integrator = Integrator::Whitted;
-    int lane_groups = 1;
+    int lane_groups = 1;   // of the active bins (see active_bins)
     bool fp64 = false;
 
     // Every feature on: the generic kernel, for comparison (--generic).
@@ -31,5 +32,10 @@ struct Features {
 };
 
 Features analyse_features(const Scene& scene, bool fp64 = false);
+
+// The scene's bins with only the active ones traced: a bin is left out when every emitter (point
+// lights, ambient, background) is zero over it, or when the CIE 1931 CMFs vanish over it.
+// `generic`: every bin active.
+SpectralBins active_bins(const Scene& scene, bool generic = false);
 
 }  // namespace spectrace

@@ -33,7 +33,7 @@ void pack_camera(const Scene& scene, StFrame& f) {
 
 }  // namespace
 
-PackedScene pack_scene(const Scene& scene, int spp) {
+PackedScene pack_scene(const Scene& scene, int spp, int lane_groups) {
     PackedScene p;
     StFrame& f = p.frame;
     pack_camera(scene, f);
@@ -41,8 +41,8 @@ PackedScene pack_scene(const Scene& scene, int spp) {
     f.height = static_cast<st_u32>(scene.film.height);
     f.max_depth = static_cast<st_u32>(scene.render.max_depth);
     f.seed = scene.render.seed;
-    f.lane_groups = static_cast<st_u32>((scene.spectral.bins + 15) / 16);
     f.samples_planned = static_cast<st_u32>(spp);
+    f.lane_groups = static_cast<st_u32>(lane_groups);
 
     for (const Material& m : scene.materials) {
         StMaterial d{};
@@ -105,10 +105,10 @@ PackedScene pack_scene(const Scene& scene, int spp) {
     return p;
 }
 
-void PackedScene::tabulate_spectra(const float* wavelengths, int bins, int lanes, std::vector<float>& table) const {
+void PackedScene::tabulate_spectra(const float* wavelengths, int used_lanes, int lanes, std::vector<float>& table) const {
     table.assign(std::max<std::size_t>(1, spectra.size()) * static_cast<std::size_t>(lanes), 0.f);
     for (std::size_t row = 0; row < spectra.size(); ++row)
-        for (int l = 0; l < bins; ++l)
+        for (int l = 0; l < used_lanes; ++l)
             table[row * static_cast<std::size_t>(lanes) + static_cast<std::size_t>(l)] =
                 static_cast<float>(spectra[row].at(wavelengths[l]));
 }

@@ -17,11 +17,11 @@ struct PackedScene {
     std::vector<Spectrum> spectra;  // row i of the per-pass spectrum table
 
     // Fills `table` (spectra.size() rows of `lanes` floats) with every spectrum at the given lane
-    // wavelengths; lanes at or beyond `bins` (padding) get zero.
-    void tabulate_spectra(const float* wavelengths, int bins, int lanes, std::vector<float>& table) const;
+    // wavelengths; lanes at or beyond `used_lanes` (padding) get zero.
+    void tabulate_spectra(const float* wavelengths, int used_lanes, int lanes, std::vector<float>& table) const;
 };
 
-// `spp` is the planned number of samples per pixel.
-PackedScene pack_scene(const Scene& scene, int spp);
+// `spp` is the planned number of samples per pixel, `lane_groups` the groups of 16 wavelength lanes.
+PackedScene pack_scene(const Scene& scene, int spp, int lane_groups);
 
 }  // namespace spectrace

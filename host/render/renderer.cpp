@@ -73,7 +73,7 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
     RenderResult result;
     result.width = scene.film.width;
     result.height = scene.film.height;
-    result.bins = SpectralBins(scene.spectral.min_nm, scene.spectral.max_nm, scene.spectral.bins);
+    result.bins = active_bins(scene, controls.generic);
     const SpectralBins& bins = result.bins;
     RenderStats& stats = result.stats;
 
@@ -89,7 +89,7 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
     stats.build_seconds = built.build_seconds;
     stats.kernel_from_cache = built.from_cache;
 
-    const PackedScene packed = pack_scene(scene, spp);
+    const PackedScene packed = pack_scene(scene, spp, groups);
     const cl::Context& ctx = device.context();
     cl::CommandQueue& queue = device.queue();
     const std::size_t pixels = static_cast<std::size_t>(result.width) * static_cast<std::size_t>(result.height);
@@ -106,8 +106,9 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
     cl::Buffer half_b(ctx, CL_MEM_READ_WRITE, accum_floats * sizeof(float));
     cl::Buffer counters(ctx, CL_MEM_READ_WRITE, global * sizeof(StCounters));
     std::vector<float> weights(static_cast<std::size_t>(lanes) * 3);
+    const auto lane_weights = bins.lane_xyz_weights();
     for (int l = 0; l < lanes; ++l)
-        for (int k = 0; k < 3; ++k) weights[static_cast<std::size_t>(l) * 3 + k] = bins.xyz_weights()[l][k];
+        for (int k = 0; k < 3; ++k) weights[static_cast<std::size_t>(l) * 3 + k] = lane_weights[static_cast<std::size_t>(l)][k];
     cl::Buffer xyz_weights = input_buffer(ctx, weights);
     cl::Buffer xyz_halves(ctx, CL_MEM_WRITE_ONLY, pixels * 6 * sizeof(float));
 
@@ -174,7 +175,7 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
     stats.stop_reason = "samples";
     while (samples < spp) {
         packed.tabulate_spectra(schedule.data() + static_cast<std::size_t>(samples) * static_cast<std::size_t>(lanes),
-                                bins.count(), lanes, table);
+                                static_cast<int>(bins.active().size()), lanes, table);
         queue.enqueueWriteBuffer(spectra, CL_TRUE, 0, table.size() * sizeof(float), table.data());
         kernel.setArg(5, samples % 2 == 0 ? half_a : half_b);
         kernel.setArg(7, static_cast<cl_uint>(samples));
@@ -216,12 +217,13 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
     const std::size_t bytes = accum_floats * sizeof(float);
     const auto* a = static_cast<const float*>(queue.enqueueMapBuffer(half_a, CL_TRUE, CL_MAP_READ, 0, bytes));
     const auto* b = static_cast<const float*>(queue.enqueueMapBuffer(half_b, CL_TRUE, CL_MAP_READ, 0, bytes));
-    result.spectral.resize(pixels * nb);
+    result.spectral.assign(pixels * nb, 0.f);  // bins left out stay zero
     const float inv = 1.0f / static_cast<float>(samples);
+    const auto& active = bins.active();
     for (std::size_t p = 0; p < pixels; ++p)
-        for (std::size_t k = 0; k < nb; ++k) {
-            const std::size_t i = p * static_cast<std::size_t>(lanes) + k;
-            result.spectral[p * nb + k] = (a[i] + b[i]) * inv;
+        for (std::size_t l = 0; l < active.size(); ++l) {
+            const std::size_t i = p * static_cast<std::size_t>(lanes) + l;
+            result.spectral[p * nb + static_cast<std::size_t>(active[l])] = (a[i] + b[i]) * inv;
         }
     queue.enqueueUnmapMemObject(half_a, const_cast<float*>(a));
     queue.enqueueUnmapMemObject(half_b, const_cast<float*>(b));

@@ -20,26 +20,41 @@ std::uint64_t splitmix64(std::uint64_t x) {
 }  // namespace
 
 SpectralBins::SpectralBins(double min_nm, double max_nm, int count)
-    : min_nm_(min_nm), max_nm_(max_nm), count_(count) {
+    : SpectralBins(min_nm, max_nm, count, [count] {
+          std::vector<int> all(static_cast<std::size_t>(count));
+          for (int b = 0; b < count; ++b) all[static_cast<std::size_t>(b)] = b;
+          return all;
+      }()) {}
+
+SpectralBins::SpectralBins(double min_nm, double max_nm, int count, std::vector<int> active)
+    : min_nm_(min_nm), max_nm_(max_nm), count_(count), active_(std::move(active)) {
+    if (active_.empty()) active_.push_back(0);
     const double norm = 1.0 / cie::y_integral_full();
-    xyz_weights_.assign(static_cast<std::size_t>(lanes()), {0.f, 0.f, 0.f});
+    xyz_weights_.resize(static_cast<std::size_t>(count_));
     for (int b = 0; b < count_; ++b) {
-        const double a = min_nm_ + b * width();
-        const auto w = cie::cmf_integral(a, a + width());
-        xyz_weights_[b] = {static_cast<float>(w[0] * norm), static_cast<float>(w[1] * norm),
-                           static_cast<float>(w[2] * norm)};
+        const auto w = cie::cmf_integral(lower(b), lower(b) + width());
+        xyz_weights_[static_cast<std::size_t>(b)] = {static_cast<float>(w[0] * norm), static_cast<float>(w[1] * norm),
+                                                     static_cast<float>(w[2] * norm)};
     }
+}
+
+std::vector<std::array<float, 3>> SpectralBins::lane_xyz_weights() const {
+    std::vector<std::array<float, 3>> out(static_cast<std::size_t>(lanes()), {0.f, 0.f, 0.f});
+    for (int l = 0; l < lanes(); ++l)
+        if (const int b = lane_bin(l); b >= 0) out[static_cast<std::size_t>(l)] = xyz_weights_[static_cast<std::size_t>(b)];
+    return out;
 }
 
 std::vector<float> SpectralBins::wavelength_schedule(std::uint32_t planned, std::uint32_t seed,
                                                     bool jitter) const {
     if (planned == 0) planned = 1;
     const std::size_t n = static_cast<std::size_t>(lanes());
-    std::vector<float> out(planned * n, static_cast<float>(centre(count_ - 1)));
+    std::vector<float> out(planned * n, static_cast<float>(centre(active_.back())));
     for (std::uint32_t half = 0; half < 2; ++half) {
         const std::uint32_t count = (planned + 1 - half) / 2;  // samples half, half + 2, ...
         std::vector<std::uint32_t> perm(count);
-        for (int b = 0; b < count_; ++b) {
+        for (std::size_t lane = 0; lane < active_.size(); ++lane) {
+            const int b = active_[lane];
             std::mt19937_64 rng(splitmix64((static_cast<std::uint64_t>(seed) << 32) ^
                                            (static_cast<std::uint64_t>(b) << 1) ^ half));
             for (std::uint32_t i = 0; i < count; ++i) perm[i] = i;
@@ -48,7 +63,7 @@ std::vector<float> SpectralBins::wavelength_schedule(std::uint32_t planned, std:
             for (std::uint32_t i = 0; i < count; ++i) {
                 const double u = jitter ? (perm[i] + uniform(rng)) / count : 0.5;
                 const std::size_t s = 2 * i + half;
-                out[s * n + static_cast<std::size_t>(b)] = static_cast<float>(min_nm_ + (b + u) * width());
+                out[s * n + lane] = static_cast<float>(min_nm_ + (b + u) * width());
             }
         }
     }

@@ -1,6 +1,10 @@
 // The spectral domain of a render: [min_nm, max_nm] cut into equal bins. Each bin is a stratum: a
 // sample takes one wavelength per bin (jittered inside it, or its centre), so every bin's estimate
-// is the mean spectral radiance over the bin (W m^-2 sr^-1 nm^-1). Bins travel in lane groups of 16.
+// is the mean spectral radiance over the bin (W m^-2 sr^-1 nm^-1).
+//
+// Only active bins are traced: a bin where no emitter has power, or where the colour-matching
+// functions vanish, is left out (its radiance is zero). Active bins travel in lane groups of 16
+// (one float16 each); the last group is padded with lanes of zero weight.
 #pragma once
 
 #include <array>
@@ -11,32 +15,44 @@ namespace spectrace {
 
 class SpectralBins {
 public:
+    // All bins active.
     SpectralBins(double min_nm, double max_nm, int count);
+    // Only the listed bins (increasing, each in [0, count)) active; an empty list keeps bin 0 so
+    // that a render always has one lane group.
+    SpectralBins(double min_nm, double max_nm, int count, std::vector<int> active);
 
     double min_nm() const { return min_nm_; }
     double max_nm() const { return max_nm_; }
     int count() const { return count_; }
     double width() const { return (max_nm_ - min_nm_) / count_; }
+    double lower(int bin) const { return min_nm_ + bin * width(); }
     double centre(int bin) const { return min_nm_ + (bin + 0.5) * width(); }
-    // Bins rounded up to whole groups of 16 lanes; the padding lanes carry zero weight.
-    int lane_groups() const { return (count_ + 15) / 16; }
-    int lanes() const { return lane_groups() * 16; }
 
-    // Integral of the CIE 1931 CMFs over each bin, divided by the integral of y-bar over
-    // 360-830 nm: XYZ = sum over bins of (bin radiance) * weight. Padding lanes get zeros.
+    const std::vector<int>& active() const { return active_; }
+    int lane_groups() const { return (static_cast<int>(active_.size()) + 15) / 16; }
+    int lanes() const { return lane_groups() * 16; }
+    // The bin lane `lane` carries, or -1 for a padding lane.
+    int lane_bin(int lane) const { return lane < static_cast<int>(active_.size()) ? active_[lane] : -1; }
+
+    // Integral of the CIE 1931 CMFs over each bin (all `count()` bins), divided by the integral of
+    // y-bar over 360-830 nm: XYZ = sum over bins of (bin radiance) * weight.
     const std::vector<std::array<float, 3>>& xyz_weights() const { return xyz_weights_; }
+    // The same per lane (`lanes()` entries), zero for padding lanes.
+    std::vector<std::array<float, 3>> lane_xyz_weights() const;
 
     // The lane wavelengths of every planned sample, `lanes()` per sample, sample-major. Even and
     // odd samples form two independent halves (the renderer's two half-images); per bin, each
     // half's samples form a Latin hypercube: its i-th sample lies in stratum perm(i) of the half's
-    // strata of the bin, jittered inside it (or every sample takes the bin centre). Every pixel of a pass
-    // shares these wavelengths, which makes spectra a table lookup in the kernel; each pixel's
-    // estimate stays unbiased. Padding lanes take the last bin's centre.
+    // strata of the bin, jittered inside it (or every sample takes the bin centre). The streams
+    // depend on the bin, not the lane, so leaving bins out changes no other bin's wavelengths.
+    // Every pixel of a pass shares these wavelengths, which makes spectra a table lookup in the
+    // kernel; each pixel's estimate stays unbiased. Padding lanes take the last bin's centre.
     std::vector<float> wavelength_schedule(std::uint32_t planned, std::uint32_t seed, bool jitter) const;
 
 private:
     double min_nm_, max_nm_;
     int count_;
+    std::vector<int> active_;
     std::vector<std::array<float, 3>> xyz_weights_;
 };
 

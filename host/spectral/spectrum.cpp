@@ -80,6 +80,20 @@ bool Spectrum::is_zero() const {
     return false;
 }
 
+bool Spectrum::is_zero_over(double a, double b) const {
+    if (is_zero()) return true;
+    if (std::holds_alternative<ConstantSpectrum>(kind_)) return false;
+    if (at(a) != 0 || at(b) != 0) return false;
+    if (const auto* t = std::get_if<TabulatedSpectrum>(&kind_)) {
+        for (const auto& [nm, v] : t->points)
+            if (nm > a && nm < b && v != 0) return false;
+        return true;
+    }
+    for (double nm = a; nm < b; nm += 0.25)
+        if (at(nm) != 0) return false;
+    return true;
+}
+
 std::string Spectrum::describe() const {
     struct Describe {
         std::string operator()(const ConstantSpectrum& s) const { return fmt::format("constant {}", s.value); }

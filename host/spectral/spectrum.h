@@ -56,6 +56,9 @@ public:
     const Kind& kind() const { return kind_; }
     // True when the spectrum is zero at every wavelength (a constant 0 or a zero scale).
     bool is_zero() const;
+    // True when the spectrum is zero everywhere in [a, b] nm: exact for constants and tables
+    // (piecewise linear: the ends and the knots inside decide), sampled every 0.25 nm otherwise.
+    bool is_zero_over(double a, double b) const;
     // A short description for logs, e.g. "blackbody 5800 K x 2".
     std::string describe() const;
 
