@@ -19,6 +19,7 @@ find_package(OpenColorIO REQUIRED)  # cmake/FindOpenColorIO.cmake
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
+find_package(tinyobjloader CONFIG REQUIRED)
 
 # Kernel sources and the OCIO config are embedded in the binary (cmake/EmbedFiles.cmake).
 file(GLOB_RECURSE SPECTRACE_KERNEL_FILES RELATIVE ${CMAKE_SOURCE_DIR}/kernels
@@ -45,6 +46,12 @@ add_library(spectrace_core STATIC
   host/scene/json_reader.cpp
   host/scene/scene_loader.cpp
   host/scene/spectrum_reader.cpp
+  host/scene/medium_reader.cpp
+  host/scene/shape_reader.cpp
+  host/geometry/bvh.cpp
+  host/geometry/mesh.cpp
+  host/geometry/transform.cpp
+  host/spectral/ior.cpp
   host/spectral/bins.cpp
   host/spectral/cie.cpp
   host/spectral/cie_tables.cpp
@@ -69,7 +76,7 @@ target_include_directories(spectrace_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAK
 target_compile_definitions(spectrace_core PUBLIC SPECTRACE_VERSION="${PROJECT_VERSION}")
 target_compile_options(spectrace_core PRIVATE -Wall -Wextra)
 target_link_libraries(spectrace_core PUBLIC OpenCL::OpenCL OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
-                      nlohmann_json::nlohmann_json fmt::fmt)
+                      nlohmann_json::nlohmann_json fmt::fmt tinyobjloader::tinyobjloader)
 
 add_executable(spectrace host/app/main.cpp)
 target_link_libraries(spectrace PRIVATE spectrace_core CLI11::CLI11)

@@ -9,6 +9,8 @@
 #pragma OPENCL EXTENSION cl_khr_fp64 : enable
 typedef double real;
 typedef double2 real2;
+typedef double4 real4;
+typedef double8 real8;
 typedef double3 real3;
 typedef double16 real16;
 typedef long16 mask16; /* what relational built-ins return for real16 */
@@ -17,6 +19,8 @@ typedef long16 mask16; /* what relational built-ins return for real16 */
 #else
 typedef float real;
 typedef float2 real2;
+typedef float4 real4;
+typedef float8 real8;
 typedef float3 real3;
 typedef float16 real16;
 typedef int16 mask16;
@@ -32,6 +36,24 @@ inline real3 load_real3c(__constant const float* p) { return (real3)(p[0], p[1],
 /* Row `row` of the per-pass spectrum table, lane group `group`. */
 inline real16 spectrum_lanes(__global const float* spectra, uint lanes, uint row, uint group) {
     return convert_real16(vload16(0, spectra + (size_t)row * lanes + (size_t)group * ST_LANES_PER_GROUP));
+}
+
+/* The largest lane. */
+inline real max_lane(real16 v) {
+    const real8 a = fmax(v.lo, v.hi);
+    const real4 b = fmax(a.lo, a.hi);
+    const real2 c = fmax(b.lo, b.hi);
+    return fmax(c.x, c.y);
+}
+
+/* All ones in lane l, zero elsewhere (a select() mask). */
+inline mask16 lane_mask(uint l) {
+    const int16 idx = (int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+#ifdef ST_FP64
+    return convert_long16(idx == (int)l);
+#else
+    return idx == (int)l;
+#endif
 }
 
 /* Zeroes every NaN or Inf lane of v and returns how many there were. */

@@ -12,7 +12,10 @@ typedef struct {
 
 typedef struct {
     real t;
-    int shape; /* -1: no hit */
+    int shape;    /* index into the shape buffer, -1: none */
+    int triangle; /* index into the triangle buffer, -1: none */
+    int face;     /* convex: the face plane hit */
+    real u, v;    /* triangle: barycentric coordinates of vertices 1 and 2 */
 } Hit;
 
 #ifdef ST_HAS_SPHERE
@@ -43,7 +46,60 @@ inline real intersect_plane(const Ray* ray, real3 point, real3 normal, real t_ma
 }
 #endif
 
-inline real intersect_shape(__global const StShape* s, const Ray* ray, real t_max) {
+#ifdef ST_HAS_CONVEX
+/* A convex polyhedron as the intersection of half-spaces (Haines, Graphics Gems II): the ray is
+ * inside between the last entering plane and the first leaving one. Returns the nearer of the two
+ * positive crossings (the far one when the origin is inside) and its face. */
+inline real intersect_convex(__global const StShape* s, __global const StPlane* planes, const Ray* ray,
+                             real t_max, int* face) {
+    /* Early out against the bounding sphere. */
+    const real3 f = ray->origin - load_real3(s->a);
+    const real b = dot(f, ray->direction);
+    const real r2 = (real)s->a[3] * (real)s->a[3];
+    if (dot(f, f) > r2 && (b > 0 || dot(f, f) - b * b > r2)) return -1;
+    real t_in = -INFINITY, t_out = INFINITY;
+    int f_in = -1, f_out = -1;
+    for (uint i = 0; i < s->plane_count; ++i) {
+        __global const StPlane* p = planes + s->plane_first + i;
+        const real3 n = (real3)(p->n[0], p->n[1], p->n[2]);
+        const real dn = dot(ray->direction, n);
+        const real dist = (real)p->d - dot(ray->origin, n); /* > 0: origin inside this half-space */
+        if (dn == 0) {
+            if (dist < 0) return -1;
+            continue;
+        }
+        const real t = dist / dn;
+        if (dn < 0) {
+            if (t > t_in) { t_in = t; f_in = (int)i; }
+        } else {
+            if (t < t_out) { t_out = t; f_out = (int)i; }
+        }
+        if (t_in > t_out) return -1;
+    }
+    if (t_in > 0 && t_in < t_max) { *face = f_in; return t_in; }
+    if (t_out > 0 && t_out < t_max && t_in <= 0) { *face = f_out; return t_out; }
+    return -1;
+}
+#endif
+
+/* Everything a kernel reads about the scene, gathered so functions take one argument. */
+typedef struct {
+    __constant const StFrame* frame;
+    __global const StShape* shapes;
+    __global const StPlane* planes;
+    __global const StTriangle* triangles;
+    __global const float* normals; /* 3 float4 per triangle with vertex normals */
+    __global const StBvhNode* nodes;
+    __global const StMaterial* materials;
+    __global const StPointLight* lights;
+    __global const float* spectra;
+    uint lanes;
+} SceneRefs;
+
+#include "mesh.cl"
+
+/* The nearest hit of shape s closer than t_max (t = -1 for none); sets face for convex shapes. */
+inline real intersect_shape(const SceneRefs* sc, __global const StShape* s, const Ray* ray, real t_max, int* face) {
     switch (s->kind) {
 #ifdef ST_HAS_SPHERE
     case ST_SHAPE_SPHERE:
@@ -64,37 +120,78 @@ inline real intersect_shape(__global const StShape* s, const Ray* ray, real t_ma
         return (a >= 0 && a <= 1 && b >= 0 && b <= 1) ? t : -1;
     }
 #endif
+#ifdef ST_HAS_CONVEX
+    case ST_SHAPE_CONVEX:
+        return intersect_convex(s, sc->planes, ray, t_max, face);
+#endif
     default:
         return -1;
     }
 }
 
-inline Hit intersect_scene(__global const StShape* shapes, uint count, const Ray* ray, real t_max) {
-    Hit hit = {t_max, -1};
-    for (uint i = 0; i < count; ++i) {
-        const real t = intersect_shape(shapes + i, ray, hit.t);
+inline Hit intersect_scene(const SceneRefs* sc, const Ray* ray, real t_max) {
+    Hit hit = {t_max, -1, -1, -1, 0, 0};
+    for (uint i = 0; i < sc->frame->shape_count; ++i) {
+        int face = -1;
+        const real t = intersect_shape(sc, sc->shapes + i, ray, hit.t, &face);
         if (t > 0) {
             hit.t = t;
             hit.shape = (int)i;
+            hit.face = face;
         }
     }
+#ifdef ST_HAS_MESH
+    intersect_mesh(sc, ray, &hit);
+#endif
     return hit;
 }
 
-inline bool occluded(__global const StShape* shapes, uint count, const Ray* ray, real t_max) {
-    for (uint i = 0; i < count; ++i)
-        if (intersect_shape(shapes + i, ray, t_max) > 0) return true;
+inline bool occluded(const SceneRefs* sc, const Ray* ray, real t_max) {
+    for (uint i = 0; i < sc->frame->shape_count; ++i) {
+        int face = -1;
+        if (intersect_shape(sc, sc->shapes + i, ray, t_max, &face) > 0) return true;
+    }
+#ifdef ST_HAS_MESH
+    Hit hit = {t_max, -1, -1, -1, 0, 0};
+    if (intersect_mesh(sc, ray, &hit)) return true;
+#endif
     return false;
 }
 
-/* The geometric normal at p on shape s (unit length, not yet turned towards the viewer). The sphere's
- * is (p - c)/r: in the x-z slice through the centre that is the lecture's [x/r0, 0, sqrt(1 - x^2/r0^2)]. */
-inline real3 shape_normal(__global const StShape* s, real3 p) {
+/* The geometric normal at p of the hit (unit length, not yet turned towards the viewer), and the
+ * shading normal (interpolated vertex normals of a mesh; the geometric one elsewhere). The
+ * sphere's is normalize(p - c): in the x-z slice through the centre that is the lecture's
+ * [x/r0, 0, sqrt(1 - x^2/r0^2)]. */
+inline real3 geometric_normal(const SceneRefs* sc, const Hit* hit, real3 p) {
+#ifdef ST_HAS_MESH
+    if (hit->triangle >= 0) return triangle_normal(sc->triangles + hit->triangle);
+#endif
+    __global const StShape* s = sc->shapes + hit->shape;
 #ifdef ST_HAS_SPHERE
     /* normalize() rather than /r: p carries rounding error, and a unit normal matters more. */
     if (s->kind == ST_SHAPE_SPHERE) return normalize(p - load_real3(s->a));
 #endif
+#ifdef ST_HAS_CONVEX
+    if (s->kind == ST_SHAPE_CONVEX) {
+        __global const StPlane* pl = sc->planes + s->plane_first + hit->face;
+        return (real3)(pl->n[0], pl->n[1], pl->n[2]);
+    }
+#endif
     return load_real3(s->n);
+}
+
+inline real3 shading_normal(const SceneRefs* sc, const Hit* hit, real3 geometric) {
+#ifdef ST_HAS_MESH
+    if (hit->triangle >= 0) return triangle_shading_normal(sc, hit, geometric);
+#endif
+    return geometric;
+}
+
+inline uint hit_material(const SceneRefs* sc, const Hit* hit) {
+#ifdef ST_HAS_MESH
+    if (hit->triangle >= 0) return sc->triangles[hit->triangle].material;
+#endif
+    return sc->shapes[hit->shape].material;
 }
 
 #endif

@@ -1,44 +1,103 @@
 /* Kernels that expose single device functions to the tests, so physics is checked where it runs
  * (in the kernel, in its precision), not only in a host re-implementation. Built with every
- * feature on. One work-item per probe. */
+ * feature on. One work-item per probe. The first nine arguments are the scene, as the renderer
+ * binds them. */
 #include "shading.cl"
+#include "optics.cl"
 
-/* shade_local at given points: per probe, point p, viewer direction v (towards the viewer) and the
- * shape the point lies on; writes lane group 0 (16 floats) per probe. */
-__kernel void probe_shade_local(__constant const StFrame* frame, __global const StShape* shapes,
-                                __global const StMaterial* materials, __global const StPointLight* lights,
-                                __global const float* spectra, __global const float* points,
-                                __global const float* views, __global const uint* shape_ids,
-                                __global float* out) {
+#define ST_PROBE_SCENE_ARGS                                                                          \
+    __constant const StFrame *frame, __global const StShape *shapes, __global const StMaterial *materials, \
+        __global const StPointLight *lights, __global const float *spectra, __global const StPlane *planes, \
+        __global const StTriangle *triangles, __global const float *normals, __global const StBvhNode *nodes
+#define ST_PROBE_SCENE                                                                                \
+    const SceneRefs sc = {frame, shapes, planes, triangles, normals, nodes, materials, lights, spectra, \
+                          frame->lane_groups * ST_LANES_PER_GROUP}
+
+/* shade_local at given points of given shapes, viewer direction v (towards the viewer); lane
+ * group 0 (16 floats) per probe. */
+__kernel void probe_shade_local(ST_PROBE_SCENE_ARGS, __global const float* points, __global const float* views,
+                                __global const uint* shape_ids, __global float* out) {
+    ST_PROBE_SCENE;
     const uint i = get_global_id(0);
     const real3 p = load_real3(points + 4 * i);
     const real3 v = normalize(load_real3(views + 4 * i));
-    __global const StShape* s = shapes + shape_ids[i];
-    real3 n = shape_normal(s, p);
+    Hit hit = {0, (int)shape_ids[i], -1, -1, 0, 0};
+    real3 n = geometric_normal(&sc, &hit, p);
     if (dot(n, v) < 0) n = -n;
     uint rays = 0;
-    const uint lanes = frame->lane_groups * ST_LANES_PER_GROUP;
-    const real16 r = shade_local(frame, shapes, materials + s->material, lights, spectra, lanes, 0, p, n, v, &rays);
+    const real16 r = shade_local(&sc, materials + shapes[shape_ids[i]].material, 0, p, n, v, &rays);
     vstore16(convert_float16(r), i, out);
 }
 
-/* shape_normal at given points of given shapes (4 floats per probe out). */
-__kernel void probe_shape_normal(__global const StShape* shapes, __global const float* points,
-                                 __global const uint* shape_ids, __global float* out) {
+/* The geometric normal at given points of given shapes (4 floats per probe). */
+__kernel void probe_shape_normal(ST_PROBE_SCENE_ARGS, __global const float* points, __global const uint* shape_ids,
+                                 __global float* out) {
+    ST_PROBE_SCENE;
     const uint i = get_global_id(0);
-    const real3 n = shape_normal(shapes + shape_ids[i], load_real3(points + 4 * i));
-    out[4 * i + 0] = (float)n.x;
-    out[4 * i + 1] = (float)n.y;
-    out[4 * i + 2] = (float)n.z;
-    out[4 * i + 3] = 0;
+    Hit hit = {0, (int)shape_ids[i], -1, -1, 0, 0};
+    const real3 n = geometric_normal(&sc, &hit, load_real3(points + 4 * i));
+    vstore4((float4)((float)n.x, (float)n.y, (float)n.z, 0.f), i, out);
 }
 
 /* The nearest hit of rays (origin, direction per probe) with the scene: t, or -1 for a miss. */
-__kernel void probe_intersect(__constant const StFrame* frame, __global const StShape* shapes,
-                              __global const float* origins, __global const float* directions,
+__kernel void probe_intersect(ST_PROBE_SCENE_ARGS, __global const float* origins, __global const float* directions,
                               __global float* t_out) {
+    ST_PROBE_SCENE;
     const uint i = get_global_id(0);
     Ray ray = {load_real3(origins + 4 * i), normalize(load_real3(directions + 4 * i))};
-    const Hit h = intersect_scene(shapes, frame->shape_count, &ray, INFINITY);
-    t_out[i] = h.shape < 0 ? -1.0f : (float)h.t;
+    const Hit h = intersect_scene(&sc, &ray, INFINITY);
+    t_out[i] = (h.shape < 0 && h.triangle < 0) ? -1.0f : (float)h.t;
+}
+
+/* Fresnel reflectance and cos^2 theta_t for (cos_i, eta) pairs: out = (R, cos_t^2) per probe. */
+__kernel void probe_fresnel(__global const float* cos_i, __global const float* eta, __global float* out) {
+    const uint i = get_global_id(0);
+    const real16 e = (real16)((real)eta[i]);
+    const real16 r = fresnel_dielectric((real)cos_i[i], e);
+    const real16 c2 = cos_t_squared((real)cos_i[i], e);
+    out[2 * i] = (float)r.s0;
+    out[2 * i + 1] = (float)c2.s0;
+}
+
+/* Spectrum row `row` of the table at lane group 0 (16 floats). */
+__kernel void probe_spectrum_row(__constant const StFrame* frame, __global const float* spectra, const uint row,
+                                 __global float* out) {
+    const uint lanes = frame->lane_groups * ST_LANES_PER_GROUP;
+    vstore16(convert_float16(spectrum_lanes(spectra, lanes, row, 0)), 0, out);
+}
+
+/* Follows the transmitted branch only, for wavelength lane `lane`, through at most 16 dielectric
+ * interfaces, and returns per probe (final direction xyz, status): status 0 the ray left the scene,
+ * 1 it met total internal reflection (and stops there), 2 it hit a non-dielectric. */
+__kernel void probe_transmitted(ST_PROBE_SCENE_ARGS, __global const float* origins, __global const float* directions,
+                                const uint lane, __global float* out) {
+    ST_PROBE_SCENE;
+    const uint i = get_global_id(0);
+    Ray ray = {load_real3(origins + 4 * i), normalize(load_real3(directions + 4 * i))};
+    float status = 0;
+    for (int k = 0; k < 16; ++k) {
+        const Hit hit = intersect_scene(&sc, &ray, INFINITY);
+        if (hit.shape < 0 && hit.triangle < 0) break;
+        __global const StMaterial* mat = materials + hit_material(&sc, &hit);
+        if (mat->kind != ST_MATERIAL_DIELECTRIC) {
+            status = 2;
+            break;
+        }
+        const real3 p = ray.origin + hit.t * ray.direction;
+        const real3 ng = geometric_normal(&sc, &hit, p);
+        const bool front = dot(ng, ray.direction) < 0;
+        const real3 n = front ? ng : -ng;
+        const real16 n_in = spectrum_lanes(spectra, sc.lanes, mat->spectrum_a, 0);
+        const real16 n_out = spectrum_lanes(spectra, sc.lanes, mat->spectrum_b, 0);
+        const real16 eta = front ? n_out / n_in : n_in / n_out;
+        const real cos_i = fmin(REAL(1.0), -dot(ray.direction, n));
+        const real c2 = lane_of(cos_t_squared(cos_i, eta), lane);
+        if (c2 <= 0) {
+            status = 1;
+            break;
+        }
+        ray.direction = refract_direction(ray.direction, n, cos_i, lane_of(eta, lane), sqrt(c2));
+        ray.origin = offset_ray_origin(p, -n);
+    }
+    vstore4((float4)((float)ray.direction.x, (float)ray.direction.y, (float)ray.direction.z, status), i, out);
 }

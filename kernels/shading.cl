@@ -1,5 +1,6 @@
-/* Local shading for the whitted integrator: the lecture's Phong model (eq. 11) and Lambert, per
- * wavelength lane. Each material kind is compiled in only when the scene uses it. */
+/* Local shading for the whitted integrator: the lecture's Phong model (eq. 11), Lambert and the
+ * Lambertian checkerboard, per wavelength lane. Each material kind is compiled in only when the
+ * scene uses it. */
 #ifndef SPECTRACE_SHADING_CL
 #define SPECTRACE_SHADING_CL
 
@@ -29,18 +30,25 @@ inline real16 lambert_direct(real16 ii, real16 rho, real3 l, real3 n) {
     return ii * rho * (ln / ST_PI);
 }
 
+/* The checkerboard's cell parity at p: cells of size 1/inv_size, counted from half a cell off the
+ * surface along n so that a board lying on a cell boundary does not flicker between cells. */
+inline bool checker_odd(real3 p, real3 n, real inv_size) {
+    const real3 q = floor(p * inv_size + REAL(0.5) * n);
+    return (((int)q.x + (int)q.y + (int)q.z) & 1) != 0;
+}
+
 /* Radiance leaving point p (normal n facing the viewer, v towards the viewer) towards the viewer:
  * the ambient term plus every unshadowed point light. Counts the shadow rays it traces. */
-inline real16 shade_local(__constant const StFrame* frame, __global const StShape* shapes,
-                          __global const StMaterial* mat, __global const StPointLight* lights,
-                          __global const float* spectra, uint lanes, uint group, real3 p, real3 n, real3 v,
-                          uint* rays) {
+inline real16 shade_local(const SceneRefs* sc, __global const StMaterial* mat, uint group, real3 p, real3 n,
+                          real3 v, uint* rays) {
+    __constant const StFrame* frame = sc->frame;
     real16 ka = (real16)(0), kd = (real16)(0);
     real ks = 0, exponent = 1;
+    const bool phong = mat->kind == ST_MATERIAL_PHONG;
 #ifdef ST_HAS_PHONG
-    if (mat->kind == ST_MATERIAL_PHONG) {
-        ka = spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
-        kd = spectrum_lanes(spectra, lanes, mat->spectrum_b, group);
+    if (phong) {
+        ka = spectrum_lanes(sc->spectra, sc->lanes, mat->spectrum_a, group);
+        kd = spectrum_lanes(sc->spectra, sc->lanes, mat->spectrum_b, group);
         ks = (real)mat->ks;
         exponent = (real)mat->exponent;
     }
@@ -48,19 +56,27 @@ inline real16 shade_local(__constant const StFrame* frame, __global const StShap
 #ifdef ST_HAS_LAMBERT
     if (mat->kind == ST_MATERIAL_LAMBERT) {
         /* Under a uniform ambient radiance Ia, a Lambertian surface reflects rho * Ia. */
-        ka = spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
+        ka = spectrum_lanes(sc->spectra, sc->lanes, mat->spectrum_a, group);
+        kd = ka;
+    }
+#endif
+#ifdef ST_HAS_CHECKER
+    if (mat->kind == ST_MATERIAL_CHECKER) {
+        const uint row = checker_odd(p, n, (real)mat->ks) ? mat->spectrum_b : mat->spectrum_a;
+        ka = spectrum_lanes(sc->spectra, sc->lanes, row, group);
         kd = ka;
     }
 #endif
     real16 out = (real16)(0);
 #ifdef ST_HAS_AMBIENT
     /* The generic kernel has the ambient term compiled in for scenes without one. */
-    if (frame->ambient_spectrum != ST_NO_SPECTRUM) out = spectrum_lanes(spectra, lanes, frame->ambient_spectrum, group) * ka;
+    if (frame->ambient_spectrum != ST_NO_SPECTRUM)
+        out = spectrum_lanes(sc->spectra, sc->lanes, frame->ambient_spectrum, group) * ka;
 #endif
 #ifdef ST_HAS_POINT_LIGHT
     const real3 origin = offset_ray_origin(p, n);
     for (uint i = 0; i < frame->point_light_count; ++i) {
-        const real3 light = load_real3(lights[i].position);
+        const real3 light = load_real3(sc->lights[i].position);
         /* Shading uses the true point; only the shadow ray starts from the offset origin. */
         const real3 to_light = light - p;
         const real dist2 = dot(to_light, to_light);
@@ -70,14 +86,15 @@ inline real16 shade_local(__constant const StFrame* frame, __global const StShap
         const real shadow_dist = length(to_light_from_origin);
         Ray shadow = {origin, to_light_from_origin / shadow_dist};
         ++*rays;
-        if (occluded(shapes, frame->shape_count, &shadow, shadow_dist)) continue;
-        const real16 ii = spectrum_lanes(spectra, lanes, lights[i].spectrum, group) / dist2;
+        if (occluded(sc, &shadow, shadow_dist)) continue;
+        const real16 ii = spectrum_lanes(sc->spectra, sc->lanes, sc->lights[i].spectrum, group) / dist2;
 #ifdef ST_HAS_PHONG
-        if (mat->kind == ST_MATERIAL_PHONG) out += phong_direct(ii, kd, ks, exponent, l, n, v);
+        if (phong) {
+            out += phong_direct(ii, kd, ks, exponent, l, n, v);
+            continue;
+        }
 #endif
-#ifdef ST_HAS_LAMBERT
-        if (mat->kind == ST_MATERIAL_LAMBERT) out += lambert_direct(ii, kd, l, n);
-#endif
+        out += lambert_direct(ii, kd, l, n); /* lambert and checker */
     }
 #endif
     return out;

@@ -8,6 +8,7 @@
 #include "render/features.h"
 #include "render/packed_scene.h"
 #include "spectral/bins.h"
+#include "probe_scene.h"
 #include "test_support.h"
 
 using namespace spectrace;
@@ -82,14 +83,11 @@ std::vector<Probe> probes() {
 }
 
 void check_shading(bool fp64, double tolerance) {
-    auto& dev = support::device();
-    if (fp64 && !dev.entry().fp64) GTEST_SKIP() << "device has no fp64";
+    if (fp64 && !support::device().entry().fp64) GTEST_SKIP() << "device has no fp64";
     const Scene scene = support::scene_from_json(kScene);
-    const PackedScene packed = pack_scene(scene, 1, 1);
-    const SpectralBins bins(380, 780, 16);
-    const auto wl = bins.wavelength_schedule(1, 1, false);
-    std::vector<float> table;
-    packed.tabulate_spectra(wl.data(), 16, 16, table);
+    support::ProbeScene probe(scene, support::centre_wavelengths(380, 780), fp64);
+    const PackedScene& packed = probe.packed();
+    const std::vector<float>& table = probe.table();
 
     const auto ps = probes();
     std::vector<float> points, views;
@@ -99,32 +97,14 @@ void check_shading(bool fp64, double tolerance) {
         views.insert(views.end(), {float(p.v.x), float(p.v.y), float(p.v.z), 0.f});
         ids.push_back(0);
     }
-    const auto built = dev.build("probes.cl", Features::generic(1, fp64).build_options());
-    const auto& ctx = dev.context();
-    std::vector<cl::Buffer> keep;  // clSetKernelArg does not retain buffers: keep them alive
-    auto ro = [&](auto& v) {
-        keep.emplace_back(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, v.size() * sizeof(v[0]), v.data());
-        return keep.back();
-    };
-    StFrame frame = packed.frame;
-    std::vector<StFrame> frames{frame};
-    auto shapes = packed.shapes;
-    auto mats = packed.materials;
-    auto lights = packed.point_lights;
-    cl::Buffer out(ctx, CL_MEM_WRITE_ONLY, ps.size() * 16 * sizeof(float));
-    cl::Kernel k(built.program, "probe_shade_local");
-    k.setArg(0, ro(frames));
-    k.setArg(1, ro(shapes));
-    k.setArg(2, ro(mats));
-    k.setArg(3, ro(lights));
-    k.setArg(4, ro(table));
-    k.setArg(5, ro(points));
-    k.setArg(6, ro(views));
-    k.setArg(7, ro(ids));
-    k.setArg(8, out);
-    dev.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(ps.size()));
-    std::vector<float> got(ps.size() * 16);
-    dev.queue().enqueueReadBuffer(out, CL_TRUE, 0, got.size() * sizeof(float), got.data());
+    cl::Kernel k = probe.kernel("probe_shade_local");
+    int a = probe.bind_scene(k);
+    k.setArg(a++, probe.input(points));
+    k.setArg(a++, probe.input(views));
+    k.setArg(a++, probe.input(ids));
+    const cl::Buffer out = probe.output(ps.size() * 16);
+    k.setArg(a++, out);
+    const std::vector<float> got = probe.run(k, ps.size(), out, ps.size() * 16);
 
     int lit = 0;
     for (std::size_t i = 0; i < ps.size(); ++i) {
@@ -146,14 +126,13 @@ TEST(KernelShading, PhongMatchesHostDoubleInFloat32) { check_shading(false, 1e-5
 TEST(KernelShading, PhongMatchesHostDoubleInFp64) { check_shading(true, 1e-6); }
 
 TEST(KernelShading, SphereNormalIsTheLecturesClosedForm) {
-    auto& dev = support::device();
     const double r0 = 2.5;
     const Scene scene = support::scene_from_json(R"({
       "camera": {"position": [0, 0, 10], "look_at": [0, 0, 0]},
       "materials": {"m": {"type": "lambert"}},
       "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 2.5, "material": "m"},
                  {"type": "sphere", "center": [1, -2, 3], "radius": 0.7, "material": "m"}]})");
-    const PackedScene packed = pack_scene(scene, 1, 1);
+    support::ProbeScene probe(scene, support::centre_wavelengths(380, 780));
     std::vector<float> points;
     std::vector<cl_uint> ids;
     std::vector<Vec3> expect;
@@ -171,21 +150,13 @@ TEST(KernelShading, SphereNormalIsTheLecturesClosedForm) {
         ids.push_back(1);
         expect.push_back((p - c) * (1 / 0.7));
     }
-    const auto built = dev.build("probes.cl", Features::generic(1, false).build_options());
-    const auto& ctx = dev.context();
-    auto shapes = packed.shapes;
-    cl::Buffer bs(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, shapes.size() * sizeof(StShape), shapes.data());
-    cl::Buffer bp(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, points.size() * 4, points.data());
-    cl::Buffer bi(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, ids.size() * 4, ids.data());
-    cl::Buffer bo(ctx, CL_MEM_WRITE_ONLY, points.size() * 4);
-    cl::Kernel k(built.program, "probe_shape_normal");
-    k.setArg(0, bs);
-    k.setArg(1, bp);
-    k.setArg(2, bi);
-    k.setArg(3, bo);
-    dev.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(ids.size()));
-    std::vector<float> got(points.size());
-    dev.queue().enqueueReadBuffer(bo, CL_TRUE, 0, got.size() * 4, got.data());
+    cl::Kernel k = probe.kernel("probe_shape_normal");
+    int a = probe.bind_scene(k);
+    k.setArg(a++, probe.input(points));
+    k.setArg(a++, probe.input(ids));
+    const cl::Buffer out = probe.output(points.size());
+    k.setArg(a++, out);
+    const std::vector<float> got = probe.run(k, ids.size(), out, points.size());
     for (std::size_t i = 0; i < ids.size(); ++i) {
         EXPECT_NEAR(got[4 * i], expect[i].x, 2e-6) << i;
         EXPECT_NEAR(got[4 * i + 1], expect[i].y, 2e-6) << i;
@@ -196,12 +167,11 @@ TEST(KernelShading, SphereNormalIsTheLecturesClosedForm) {
 TEST(KernelGeometry, SphereHitsStayOnTheSurfaceFarAway) {
     // Ray Tracing Gems ch. 7: at distance/radius = 1e4 the textbook quadratic puts hits 0.31 r off
     // the surface in float32; the robust form keeps them within about 1.6e-4 r.
-    auto& dev = support::device();
     const Scene scene = support::scene_from_json(R"({
       "camera": {"position": [0, 0, 10], "look_at": [0, 0, 0]},
       "materials": {"m": {"type": "lambert"}},
       "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}]})");
-    const PackedScene packed = pack_scene(scene, 1, 1);
+    support::ProbeScene probe(scene, support::centre_wavelengths(380, 780));
     std::vector<float> origins, dirs;
     const int n = 64;
     for (int i = 0; i < n; ++i) {
@@ -209,24 +179,13 @@ TEST(KernelGeometry, SphereHitsStayOnTheSurfaceFarAway) {
         origins.insert(origins.end(), {0.f, 0.f, 1e4f, 0.f});
         dirs.insert(dirs.end(), {float(a * 1e-4), float(0.3 * a * 1e-4), -1.f, 0.f});
     }
-    const auto built = dev.build("probes.cl", Features::generic(1, false).build_options());
-    const auto& ctx = dev.context();
-    std::vector<StFrame> frames{packed.frame};
-    auto shapes = packed.shapes;
-    cl::Buffer bf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(StFrame), frames.data());
-    cl::Buffer bs(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, shapes.size() * sizeof(StShape), shapes.data());
-    cl::Buffer bo(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, origins.size() * 4, origins.data());
-    cl::Buffer bd(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, dirs.size() * 4, dirs.data());
-    cl::Buffer bt(ctx, CL_MEM_WRITE_ONLY, n * 4);
-    cl::Kernel k(built.program, "probe_intersect");
-    k.setArg(0, bf);
-    k.setArg(1, bs);
-    k.setArg(2, bo);
-    k.setArg(3, bd);
-    k.setArg(4, bt);
-    dev.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(n));
-    std::vector<float> t(n);
-    dev.queue().enqueueReadBuffer(bt, CL_TRUE, 0, n * 4, t.data());
+    cl::Kernel k = probe.kernel("probe_intersect");
+    int a = probe.bind_scene(k);
+    k.setArg(a++, probe.input(origins));
+    k.setArg(a++, probe.input(dirs));
+    const cl::Buffer out = probe.output(n);
+    k.setArg(a++, out);
+    const std::vector<float> t = probe.run(k, n, out, n);
     for (int i = 0; i < n; ++i) {
         ASSERT_GT(t[i], 0) << i;
         const Vec3 d = normalize(Vec3{dirs[4 * i], dirs[4 * i + 1], dirs[4 * i + 2]});

@@ -19,9 +19,16 @@ constexpr Flag kFlags[] = {
     {"sphere", "ST_HAS_SPHERE", &Features::sphere},
     {"plane", "ST_HAS_PLANE", &Features::plane},
     {"rectangle", "ST_HAS_RECTANGLE", &Features::rectangle},
+    {"convex", "ST_HAS_CONVEX", &Features::convex},
+    {"mesh", "ST_HAS_MESH", &Features::mesh},
     {"phong", "ST_HAS_PHONG", &Features::phong},
     {"lambert", "ST_HAS_LAMBERT", &Features::lambert},
     {"mirror", "ST_HAS_MIRROR", &Features::mirror},
+    {"dielectric", "ST_HAS_DIELECTRIC", &Features::dielectric},
+    {"emissive", "ST_HAS_EMISSIVE", &Features::emissive},
+    {"checker", "ST_HAS_CHECKER", &Features::checker},
+    {"dispersion", "ST_HAS_DISPERSION", &Features::dispersion},
+    {"attenuation", "ST_HAS_ATTENUATION", &Features::attenuation},
     {"point_light", "ST_HAS_POINT_LIGHT", &Features::point_light},
     {"ambient", "ST_HAS_AMBIENT", &Features::ambient},
     {"background", "ST_HAS_BACKGROUND", &Features::background},
@@ -59,19 +66,35 @@ std::vector<std::string> Features::names() const {
 std::string Features::entry_file() const { return "whitted.cl"; }
 std::string Features::kernel_name() const { return "render_whitted"; }
 
+bool is_dispersive(const Scene& scene, const Material& m) {
+    return !scene.media[static_cast<std::size_t>(m.inside)].ior.is_constant() ||
+           !scene.media[static_cast<std::size_t>(m.outside)].ior.is_constant();
+}
+
 Features analyse_features(const Scene& scene, bool fp64) {
     Features f;
     for (const auto& s : scene.shapes) {
         f.sphere |= s.kind == ShapeKind::Sphere;
         f.plane |= s.kind == ShapeKind::Plane;
         f.rectangle |= s.kind == ShapeKind::Rectangle;
-        const auto kind = scene.materials[static_cast<std::size_t>(s.material)].kind;
-        f.phong |= kind == MaterialKind::Phong;
-        f.lambert |= kind == MaterialKind::Lambert;
-        f.mirror |= kind == MaterialKind::Mirror;
+        f.convex |= s.kind == ShapeKind::Convex;
+        f.mesh |= s.kind == ShapeKind::Mesh;
+        const Material& m = scene.materials[static_cast<std::size_t>(s.material)];
+        f.phong |= m.kind == MaterialKind::Phong;
+        f.lambert |= m.kind == MaterialKind::Lambert;
+        f.mirror |= m.kind == MaterialKind::Mirror;
+        f.emissive |= m.kind == MaterialKind::Emissive;
+        f.checker |= m.kind == MaterialKind::Checker;
+        if (m.kind == MaterialKind::Dielectric) {
+            f.dielectric = true;
+            f.dispersion |= is_dispersive(scene, m);
+            for (int medium : {m.inside, m.outside})
+                f.attenuation |= scene.media[static_cast<std::size_t>(medium)].attenuation.has_value();
+        }
     }
+    f.attenuation |= scene.media[static_cast<std::size_t>(scene.scene_medium)].attenuation.has_value();
     // A light or an ambient term only matters when something can reflect it.
-    const bool shaded = f.phong || f.lambert;
+    const bool shaded = f.phong || f.lambert || f.checker;
     f.point_light = shaded && !scene.point_lights.empty();
     f.ambient = shaded && scene.ambient && !scene.ambient->is_zero();
     f.background = scene.background && !scene.background->is_zero();
@@ -89,6 +112,8 @@ SpectralBins active_bins(const Scene& scene, bool generic) {
     for (const auto& l : scene.point_lights) emitters.push_back(&l.intensity);
     if (scene.ambient) emitters.push_back(&*scene.ambient);
     if (scene.background) emitters.push_back(&*scene.background);
+    for (const auto& m : scene.materials)
+        if (m.kind == MaterialKind::Emissive) emitters.push_back(&m.kd);
     std::vector<int> active;
     for (int b = 0; b < s.bins; ++b) {
         const double lo = all.lower(b), hi = lo + all.width();

@@ -12,9 +12,11 @@
 namespace spectrace {
 
 struct Features {
-    bool sphere = false, plane = false, rectangle = false;
-    bool phong = false, lambert = false, mirror = false;
+    bool sphere = false, plane = false, rectangle = false, convex = false, mesh = false;
+    bool phong = false, lambert = false, mirror = false, dielectric = false, emissive = false, checker = false;
     bool point_light = false, ambient = false, background = false;
+    bool dispersion = false;   // some dielectric's relative index varies with wavelength
+    bool attenuation = false;  // some medium absorbs
     Integrator integrator = Integrator::Whitted;
     int lane_groups = 1;   // of the active bins (see active_bins)
     bool fp64 = false;
@@ -33,8 +35,11 @@ struct Features {
 
 Features analyse_features(const Scene& scene, bool fp64 = false);
 
+// A dielectric whose inside or outside index varies with wavelength: its lanes refract apart.
+bool is_dispersive(const Scene& scene, const Material& m);
+
 // The scene's bins with only the active ones traced: a bin is left out when every emitter (point
-// lights, ambient, background) is zero over it, or when the CIE 1931 CMFs vanish over it.
+// lights, ambient, background, emissive surfaces) is zero over it, or when the CIE 1931 CMFs vanish over it.
 // `generic`: every bin active.
 SpectralBins active_bins(const Scene& scene, bool generic = false);
 

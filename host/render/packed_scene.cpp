@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "geometry/bvh.h"
+#include "render/features.h"
+
 namespace spectrace {
 
 namespace {
@@ -16,6 +19,48 @@ void store(float* dst, Vec3 v, double w = 0) {
 st_u32 add_spectrum(PackedScene& p, const Spectrum& s) {
     p.spectra.push_back(s);
     return static_cast<st_u32>(p.spectra.size() - 1);
+}
+
+// Every mesh's triangles in one list under one BVH, in leaf order.
+void pack_triangles(const Scene& scene, PackedScene& p) {
+    struct Source {
+        const TriangleMesh* mesh;
+        std::array<int, 3> tri;
+        st_u32 material;
+    };
+    std::vector<Source> sources;
+    BvhInput input;
+    for (const Shape& s : scene.shapes) {
+        if (s.kind != ShapeKind::Mesh) continue;
+        p.skipped_triangles += s.mesh.skipped_degenerate;
+        for (const auto& t : s.mesh.triangles) {
+            sources.push_back({&s.mesh, t, static_cast<st_u32>(s.material)});
+            input.triangles.push_back({s.mesh.positions[t[0]], s.mesh.positions[t[1]], s.mesh.positions[t[2]]});
+        }
+    }
+    if (sources.empty()) return;
+    const Bvh bvh = build_bvh(input);
+    p.bvh_nodes = bvh.nodes;
+    for (int i : bvh.order) {
+        const Source& src = sources[static_cast<std::size_t>(i)];
+        StTriangle t{};
+        const auto& v = input.triangles[static_cast<std::size_t>(i)];
+        for (int k = 0; k < 3; ++k) {
+            t.v0[k] = static_cast<float>(k == 0 ? v[0].x : (k == 1 ? v[0].y : v[0].z));
+            t.v1[k] = static_cast<float>(k == 0 ? v[1].x : (k == 1 ? v[1].y : v[1].z));
+            t.v2[k] = static_cast<float>(k == 0 ? v[2].x : (k == 1 ? v[2].y : v[2].z));
+        }
+        t.material = src.material;
+        t.normals = ST_NO_NORMALS;
+        if (!src.mesh->normals.empty()) {
+            t.normals = static_cast<st_u32>(p.normals.size() / 12);
+            for (int k : src.tri) {
+                const Vec3 n = src.mesh->normals[static_cast<std::size_t>(k)];
+                p.normals.insert(p.normals.end(), {static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z), 0.f});
+            }
+        }
+        p.triangles.push_back(t);
+    }
 }
 
 void pack_camera(const Scene& scene, StFrame& f) {
@@ -44,8 +89,30 @@ PackedScene pack_scene(const Scene& scene, int spp, int lane_groups) {
     f.samples_planned = static_cast<st_u32>(spp);
     f.lane_groups = static_cast<st_u32>(lane_groups);
 
+    // One index row and one attenuation row per medium that a dielectric uses.
+    std::vector<st_u32> ior_row(scene.media.size(), ST_NO_SPECTRUM), att_row(scene.media.size(), ST_NO_SPECTRUM);
+    auto medium_rows = [&](int i) {
+        const auto k = static_cast<std::size_t>(i);
+        if (ior_row[k] == ST_NO_SPECTRUM) {
+            const IorModel ior = scene.media[k].ior;
+            ior_row[k] = add_spectrum(p, Spectrum(FunctionSpectrum{[ior](double nm) { return ior.at(nm); }, ior.name}));
+            if (const auto& a = scene.media[k].attenuation) {
+                // Per metre -> per scene unit.
+                const Spectrum per_metre = *a;
+                const double k_unit = scene.metres_per_unit;
+                att_row[k] = add_spectrum(p, Spectrum(FunctionSpectrum{[per_metre, k_unit](double nm) {
+                                                                           return per_metre.at(nm) * k_unit;
+                                                                       },
+                                                                       "attenuation"}));
+            }
+        }
+    };
+    if (scene.media[static_cast<std::size_t>(scene.scene_medium)].attenuation) medium_rows(scene.scene_medium);
+    f.scene_medium_attenuation = att_row[static_cast<std::size_t>(scene.scene_medium)];
+
     for (const Material& m : scene.materials) {
         StMaterial d{};
+        d.spectrum_a = d.spectrum_b = d.spectrum_c = d.spectrum_d = ST_NO_SPECTRUM;
         switch (m.kind) {
         case MaterialKind::Phong:
             d.kind = ST_MATERIAL_PHONG;
@@ -55,15 +122,32 @@ PackedScene pack_scene(const Scene& scene, int spp, int lane_groups) {
         case MaterialKind::Lambert:
             d.kind = ST_MATERIAL_LAMBERT;
             d.spectrum_a = add_spectrum(p, m.kd);
-            d.spectrum_b = ST_NO_SPECTRUM;
             break;
         case MaterialKind::Mirror:
             d.kind = ST_MATERIAL_MIRROR;
             d.spectrum_a = add_spectrum(p, m.kd);
-            d.spectrum_b = ST_NO_SPECTRUM;
+            break;
+        case MaterialKind::Emissive:
+            d.kind = ST_MATERIAL_EMISSIVE;
+            d.spectrum_a = add_spectrum(p, m.kd);
+            break;
+        case MaterialKind::Checker:
+            d.kind = ST_MATERIAL_CHECKER;
+            d.spectrum_a = add_spectrum(p, m.kd);
+            d.spectrum_b = add_spectrum(p, m.ka);
+            break;
+        case MaterialKind::Dielectric:
+            d.kind = ST_MATERIAL_DIELECTRIC;
+            medium_rows(m.inside);
+            medium_rows(m.outside);
+            d.spectrum_a = ior_row[static_cast<std::size_t>(m.inside)];
+            d.spectrum_b = ior_row[static_cast<std::size_t>(m.outside)];
+            d.spectrum_c = att_row[static_cast<std::size_t>(m.inside)];
+            d.spectrum_d = att_row[static_cast<std::size_t>(m.outside)];
+            d.flags = is_dispersive(scene, m) ? ST_MATERIAL_DISPERSIVE : 0u;
             break;
         }
-        d.ks = static_cast<float>(m.ks);
+        d.ks = static_cast<float>(m.kind == MaterialKind::Checker ? 1.0 / m.cell_size : m.ks);
         d.exponent = static_cast<float>(m.exponent);
         p.materials.push_back(d);
     }
@@ -87,9 +171,31 @@ PackedScene pack_scene(const Scene& scene, int spp, int lane_groups) {
             store(d.v, s.edge_v, 1.0 / dot(s.edge_v, s.edge_v));
             store(d.n, s.normal);
             break;
+        case ShapeKind::Convex: {
+            d.kind = ST_SHAPE_CONVEX;
+            d.plane_first = static_cast<st_u32>(p.planes.size());
+            d.plane_count = static_cast<st_u32>(s.convex.planes.size());
+            for (const auto& pl : s.convex.planes)
+                p.planes.push_back(StPlane{{static_cast<float>(pl[0]), static_cast<float>(pl[1]), static_cast<float>(pl[2])},
+                                           static_cast<float>(pl[3])});
+            // Bounding sphere about the vertex centroid, padded for float rounding.
+            Vec3 c{0, 0, 0};
+            for (const Vec3& v : s.convex.mesh.positions) c = c + v * (1.0 / s.convex.mesh.positions.size());
+            double r = 0;
+            for (const Vec3& v : s.convex.mesh.positions) r = std::max(r, length(v - c));
+            store(d.a, c, r * (1 + 1e-5) + 1e-6 * length(c));
+            break;
+        }
+        case ShapeKind::Mesh:
+            continue;  // triangles go under the BVH below
         }
         p.shapes.push_back(d);
     }
+    pack_triangles(scene, p);
+    f.bvh_node_count = static_cast<st_u32>(p.bvh_nodes.size());
+    f.triangle_count = static_cast<st_u32>(p.triangles.size());
+    f.prune_throughput = static_cast<float>(scene.render.min_branch_weight);
+
     for (const PointLight& l : scene.point_lights) {
         StPointLight d{};
         store(d.position, l.position, 1);

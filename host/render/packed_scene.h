@@ -14,6 +14,11 @@ struct PackedScene {
     std::vector<StShape> shapes;
     std::vector<StMaterial> materials;
     std::vector<StPointLight> point_lights;
+    std::vector<StPlane> planes;          // faces of convex shapes
+    std::vector<StTriangle> triangles;    // every mesh's triangles, in BVH leaf order
+    std::vector<float> normals;           // 3 float4 per triangle with vertex normals
+    std::vector<StBvhNode> bvh_nodes;     // empty without triangles
+    int skipped_triangles = 0;            // zero-area triangles removed on load
     std::vector<Spectrum> spectra;  // row i of the per-pass spectrum table
 
     // Fills `table` (spectra.size() rows of `lanes` floats) with every spectrum at the given lane

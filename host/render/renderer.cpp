@@ -100,6 +100,10 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
     cl::Buffer shapes = input_buffer(ctx, packed.shapes);
     cl::Buffer materials = input_buffer(ctx, packed.materials);
     cl::Buffer lights = input_buffer(ctx, packed.point_lights);
+    cl::Buffer planes = input_buffer(ctx, packed.planes);
+    cl::Buffer triangles = input_buffer(ctx, packed.triangles);
+    cl::Buffer normals = input_buffer(ctx, packed.normals);
+    cl::Buffer nodes = input_buffer(ctx, packed.bvh_nodes);
     const std::size_t spectrum_rows = std::max<std::size_t>(1, packed.spectra.size());
     cl::Buffer spectra(ctx, CL_MEM_READ_ONLY, spectrum_rows * static_cast<std::size_t>(lanes) * sizeof(float));
     cl::Buffer half_a(ctx, CL_MEM_READ_WRITE, accum_floats * sizeof(float));
@@ -119,6 +123,10 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
     kernel.setArg(3, lights);
     kernel.setArg(4, spectra);
     kernel.setArg(6, counters);
+    kernel.setArg(9, planes);
+    kernel.setArg(10, triangles);
+    kernel.setArg(11, normals);
+    kernel.setArg(12, nodes);
     cl::Kernel reduce(built.program, "halves_to_xyz");
     reduce.setArg(0, half_a);
     reduce.setArg(1, half_b);
@@ -209,7 +217,10 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
     for (const auto& c : counts) {
         stats.rays += c.rays;
         stats.nonfinite += c.nonfinite;
+        stats.dropped_branches += c.dropped;
+        stats.lane_splits += c.splits;
     }
+    stats.skipped_triangles = packed.skipped_triangles;
 
     // Map rather than copy the halves: on a CPU device that is free, and a 1080p, 64-bin render
     // would otherwise hold two more 0.5 GB copies.

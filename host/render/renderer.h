@@ -41,6 +41,9 @@ struct RenderStats {
     int samples = 0;                 // per pixel
     std::uint64_t rays = 0;          // camera, shadow and reflection rays
     std::uint64_t nonfinite = 0;     // NaN or Inf lane values dropped (a bug when non-zero)
+    std::uint64_t dropped_branches = 0;  // whitted branches lost to a full branch stack
+    std::uint64_t lane_splits = 0;   // dispersive interfaces where lanes went their own ways
+    int skipped_triangles = 0;       // zero-area triangles removed on load
     double relative_error = -1;      // estimated from the two halves, -1 if unknown
     std::string stop_reason;         // "samples", "time", "error"
     std::vector<ErrorPoint> error_curve;

@@ -23,6 +23,7 @@ public:
 
     const nlohmann::json& value() const { return *value_; }
     const std::string& path() const { return path_; }
+    const std::string& file() const { return file_; }
     std::string path_or_root() const { return path_.empty() ? "/" : path_; }
 
     [[noreturn]] void fail(std::string_view expected) const;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "geometry/mesh.h"
+#include "spectral/ior.h"
 #include "spectral/spectrum.h"
 #include "util/vec3.h"
 
@@ -41,20 +43,30 @@ struct RenderSettings {
     std::uint32_t seed = 1;
     double time_budget_s = 0;   // 0: no limit
     double target_error = 0;    // relative error to stop at; 0: none
+    double min_branch_weight = 1e-4;  // whitted: dielectric branches fainter than this are not traced
 };
 
-enum class MaterialKind { Phong, Lambert, Mirror };
+// An optical medium: a refractive index relative to air and an optional attenuation.
+struct Medium {
+    std::string name;
+    IorModel ior;
+    std::optional<Spectrum> attenuation;  // per metre (Beer-Lambert), converted by metres_per_unit
+};
+
+enum class MaterialKind { Phong, Lambert, Mirror, Dielectric, Emissive, Checker };
 
 struct Material {
     std::string name;
     MaterialKind kind = MaterialKind::Lambert;
-    Spectrum ka;            // phong: ambient reflectance Ka(lambda)
-    Spectrum kd;            // phong: Kd(lambda); lambert and mirror: reflectance
+    Spectrum ka;            // phong: ambient reflectance Ka(lambda); checker: the odd cells' reflectance
+    Spectrum kd;            // phong: Kd; lambert, mirror: reflectance; emissive: radiance; checker: even cells
     double ks = 0;          // phong
     double exponent = 1;    // phong
+    double cell_size = 1;   // checker
+    int inside = -1, outside = -1;  // dielectric: indices into Scene::media
 };
 
-enum class ShapeKind { Sphere, Plane, Rectangle };
+enum class ShapeKind { Sphere, Plane, Rectangle, Convex, Mesh };
 
 struct Shape {
     ShapeKind kind = ShapeKind::Sphere;
@@ -64,6 +76,8 @@ struct Shape {
     Vec3 point;        // plane: a point on it; rectangle: a corner
     Vec3 normal;       // plane: unit normal; rectangle: unit normal (edge_u x edge_v)
     Vec3 edge_u, edge_v;  // rectangle: the two edges from the corner
+    ConvexPolyhedron convex;  // prism, box (world space)
+    TriangleMesh mesh;        // mesh (world space)
 };
 
 struct PointLight {
@@ -73,6 +87,9 @@ struct PointLight {
 
 struct Scene {
     std::string source;  // the file it came from
+    double metres_per_unit = 1;  // converts attenuation per metre into per scene unit
+    std::vector<Medium> media;   // [0] is air, [1] vacuum, then the scene's own
+    int scene_medium = 0;        // the medium around everything (the camera's)
     Camera camera;
     Film film;
     SpectralSettings spectral;

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -11,6 +12,8 @@
 #include <fmt/format.h>
 
 #include "scene/json_reader.h"
+#include "scene/medium_reader.h"
+#include "scene/shape_reader.h"
 #include "scene/spectrum_reader.h"
 #include "spectral/cie.h"
 
@@ -62,7 +65,7 @@ void read_spectral(const JsonReader& r, SpectralSettings& s) {
 }
 
 void read_render(const JsonReader& r, RenderSettings& s) {
-    r.expect_object({"integrator", "spp", "max_depth", "seed", "time_budget", "target_error"});
+    r.expect_object({"integrator", "spp", "max_depth", "seed", "time_budget", "target_error", "min_branch_weight"});
     if (auto i = r.find("integrator")) {
         if (i->string() != "whitted") i->fail("\"whitted\" (the only integrator so far)");
         s.integrator = Integrator::Whitted;
@@ -72,12 +75,24 @@ void read_render(const JsonReader& r, RenderSettings& s) {
     s.seed = static_cast<std::uint32_t>(r.integer_or("seed", static_cast<int>(s.seed), 0, 2147483647));
     s.time_budget_s = r.number_or("time_budget", s.time_budget_s, 0, kInf);
     s.target_error = r.number_or("target_error", s.target_error, 0, 1);
+    s.min_branch_weight = r.number_or("min_branch_weight", s.min_branch_weight, 0, 1);
 }
 
-Material read_material(const JsonReader& r, const std::string& name) {
+// `media` maps medium names to indices in scene.media; inline dielectric media are appended.
+Material read_material(const JsonReader& r, const std::string& name, Scene& scene,
+                       const std::map<std::string, int>& media, std::vector<std::string>& media_paths) {
     Material m;
     m.name = name;
     const std::string type = r.at("type").string();
+    auto medium_named = [&](const JsonReader& key) {
+        const auto it = media.find(key.string());
+        if (it == media.end()) {
+            std::string known;
+            for (const auto& [k, v] : media) known += (known.empty() ? "" : ", ") + k;
+            key.fail(fmt::format("the name of a medium ({})", known));
+        }
+        return it->second;
+    };
     if (type == "phong") {
         r.expect_object({"type", "ka", "kd", "ks", "exponent"});
         m.kind = MaterialKind::Phong;
@@ -90,47 +105,34 @@ Material read_material(const JsonReader& r, const std::string& name) {
         m.kind = type == "lambert" ? MaterialKind::Lambert : MaterialKind::Mirror;
         m.kd = r.has("reflectance") ? read_spectrum(r.at("reflectance"), SpectrumRole::Reflectance)
                                     : Spectrum::constant(type == "lambert" ? 0.5 : 1.0);
+    } else if (type == "emissive") {
+        r.expect_object({"type", "radiance"});
+        m.kind = MaterialKind::Emissive;
+        m.kd = read_spectrum(r.at("radiance"), SpectrumRole::Emission);
+    } else if (type == "checker") {
+        r.expect_object({"type", "even", "odd", "size"});
+        m.kind = MaterialKind::Checker;
+        m.kd = read_spectrum(r.at("even"), SpectrumRole::Reflectance);
+        m.ka = read_spectrum(r.at("odd"), SpectrumRole::Reflectance);
+        m.cell_size = r.at("size").number_in(0, kInf, true);
+    } else if (type == "dielectric") {
+        r.expect_object({"type", "ior", "attenuation", "transmittance", "inside", "outside"});
+        m.kind = MaterialKind::Dielectric;
+        if (r.has("inside") == r.has("ior")) r.fail("a dielectric with either \"ior\" or \"inside\" (a medium name)");
+        if (auto in = r.find("inside")) {
+            if (r.has("attenuation") || r.has("transmittance"))
+                r.fail("attenuation in the medium named by \"inside\", not in the material");
+            m.inside = medium_named(*in);
+        } else {
+            scene.media.push_back(read_medium(r, "material " + name));
+            media_paths.push_back(r.path() + "/ior");
+            m.inside = static_cast<int>(scene.media.size() - 1);
+        }
+        m.outside = r.has("outside") ? medium_named(r.at("outside")) : scene.scene_medium;
     } else {
-        r.at("type").fail("\"phong\", \"lambert\" or \"mirror\"");
+        r.at("type").fail("\"phong\", \"lambert\", \"mirror\", \"dielectric\", \"emissive\" or \"checker\"");
     }
     return m;
-}
-
-Shape read_shape(const JsonReader& r, const std::map<std::string, int>& materials) {
-    Shape s;
-    const std::string type = r.at("type").string();
-    if (type == "sphere") {
-        r.expect_object({"type", "material", "center", "radius"});
-        s.kind = ShapeKind::Sphere;
-        s.centre = r.at("center").vec3();
-        s.radius = r.at("radius").number_in(0, kInf, true);
-    } else if (type == "plane") {
-        r.expect_object({"type", "material", "point", "normal"});
-        s.kind = ShapeKind::Plane;
-        s.point = r.at("point").vec3();
-        s.normal = normalize(read_direction(r.at("normal")));
-    } else if (type == "rectangle") {
-        r.expect_object({"type", "material", "corner", "edge_u", "edge_v"});
-        s.kind = ShapeKind::Rectangle;
-        s.point = r.at("corner").vec3();
-        s.edge_u = read_direction(r.at("edge_u"));
-        s.edge_v = read_direction(r.at("edge_v"));
-        const Vec3 n = cross(s.edge_u, s.edge_v);
-        if (!(length(n) > 1e-12 * length(s.edge_u) * length(s.edge_v)))
-            r.at("edge_v").fail("an edge not parallel to edge_u");
-        s.normal = normalize(n);
-    } else {
-        r.at("type").fail("\"sphere\", \"plane\" or \"rectangle\"");
-    }
-    const JsonReader m = r.at("material");
-    const auto it = materials.find(m.string());
-    if (it == materials.end()) {
-        std::string known;
-        for (const auto& [k, v] : materials) known += (known.empty() ? "" : ", ") + k;
-        m.fail(fmt::format("the name of a material in /materials ({})", known.empty() ? "none defined" : known));
-    }
-    s.material = it->second;
-    return s;
 }
 
 PointLight read_light(const JsonReader& r) {
@@ -155,7 +157,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     }
     const JsonReader root(doc, source);
     root.expect_object({"camera", "film", "spectral", "render", "ambient", "background", "materials", "shapes",
-                        "lights", "description"});
+                        "lights", "description", "media", "medium", "metres_per_unit"});
     Scene scene;
     scene.source = source;
     read_camera(root.at("camera"), scene.camera);
@@ -166,16 +168,49 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     if (auto b = root.find("background")) scene.background = read_spectrum(*b, SpectrumRole::Emission);
     if (auto d = root.find("description")) d->string();
 
+    if (auto m = root.find("metres_per_unit")) scene.metres_per_unit = m->number_in(0, kInf, true);
+
+    // Media: the built-in air and vacuum, then the scene's own.
+    std::map<std::string, int> media;
+    std::vector<std::string> media_paths = {"/media/air", "/media/vacuum"};
+    scene.media.push_back(Medium{"air", IorModel{}, std::nullopt});
+    IorModel vacuum;
+    vacuum.kind = IorModel::Kind::Vacuum;
+    vacuum.name = "vacuum";
+    scene.media.push_back(Medium{"vacuum", vacuum, std::nullopt});
+    media["air"] = 0;
+    media["vacuum"] = 1;
+    if (auto ms = root.find("media")) {
+        if (!ms->value().is_object()) ms->fail("an object of named media");
+        for (const auto& item : ms->value().items()) {
+            const JsonReader m = ms->at(item.key());
+            if (media.count(item.key())) m.fail("a medium name other than the built-in \"air\" and \"vacuum\"");
+            m.expect_object({"ior", "attenuation", "transmittance"});
+            media[item.key()] = static_cast<int>(scene.media.size());
+            scene.media.push_back(read_medium(m, item.key()));
+            media_paths.push_back(m.path() + "/ior");
+        }
+    }
+    if (auto m = root.find("medium")) {
+        const auto it = media.find(m->string());
+        if (it == media.end()) m->fail("the name of a medium (air, vacuum, or one of /media)");
+        scene.scene_medium = it->second;
+    }
+
     std::map<std::string, int> material_index;
     const JsonReader mats = root.at("materials");
     if (!mats.value().is_object()) mats.fail("an object of named materials");
     for (const auto& item : mats.value().items()) {
         const JsonReader m = mats.at(item.key());
         material_index[item.key()] = static_cast<int>(scene.materials.size());
-        scene.materials.push_back(read_material(m, item.key()));
+        scene.materials.push_back(read_material(m, item.key(), scene, media, media_paths));
     }
+    validate_media(scene, media_paths);
+
+    const std::string folder = std::filesystem::path(source).parent_path().string();
     const JsonReader shapes = root.at("shapes");
-    for (std::size_t i = 0; i < shapes.array_size(); ++i) scene.shapes.push_back(read_shape(shapes.at(i), material_index));
+    for (std::size_t i = 0; i < shapes.array_size(); ++i)
+        scene.shapes.push_back(read_shape(shapes.at(i), material_index, folder.empty() ? "." : folder));
     if (auto lights = root.find("lights"))
         for (std::size_t i = 0; i < lights->array_size(); ++i) scene.point_lights.push_back(read_light(lights->at(i)));
     return scene;

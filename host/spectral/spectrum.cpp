@@ -49,6 +49,7 @@ struct Evaluate {
         const double v = s.curve_scale * s.curve.at(nm);
         return s.emitter ? v * d65_unit_luminance_at(nm) : v;
     }
+    double operator()(const FunctionSpectrum& s) const { return s.f(nm); }
 };
 
 }  // namespace
@@ -107,6 +108,7 @@ std::string Spectrum::describe() const {
         std::string operator()(const RgbSpectrum& s) const {
             return fmt::format("rgb ({}, {}, {})", s.rgb[0], s.rgb[1], s.rgb[2]);
         }
+        std::string operator()(const FunctionSpectrum& s) const { return s.what; }
     };
     std::string d = std::visit(Describe{}, kind_);
     if (scale_ != 1.0) d += fmt::format(" x {}", scale_);

@@ -2,6 +2,7 @@
 // never see this type: the host tabulates every spectrum at each pass's lane wavelengths.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <variant>
@@ -40,10 +41,17 @@ struct RgbSpectrum {
     double curve_scale = 1;
 };
 
+// Any function of wavelength computed on the host: refractive indices (ior.h), attenuation derived
+// from a transmittance. `what` describes it for logs.
+struct FunctionSpectrum {
+    std::function<double(double)> f;
+    std::string what;
+};
+
 class Spectrum {
 public:
     using Kind = std::variant<ConstantSpectrum, TabulatedSpectrum, BlackbodySpectrum,
-                              CieIlluminantSpectrum, RgbSpectrum>;
+                              CieIlluminantSpectrum, RgbSpectrum, FunctionSpectrum>;
 
     Spectrum() : kind_(ConstantSpectrum{0}) {}
     explicit Spectrum(Kind kind, double scale = 1.0) : kind_(std::move(kind)), scale_(scale) {}

@@ -19,15 +19,19 @@ typedef std::int32_t st_i32;
 /* Wavelength lanes travel in groups of 16 (one float16 per group). */
 #define ST_LANES_PER_GROUP 16
 
-/* Shape kinds. */
+/* Shape kinds. Triangles are not shapes: they live in their own buffer under a BVH. */
 #define ST_SHAPE_SPHERE 0u
 #define ST_SHAPE_PLANE 1u
 #define ST_SHAPE_RECTANGLE 2u
+#define ST_SHAPE_CONVEX 3u /* prism, box: the intersection of half-spaces */
 
 /* Material kinds. */
 #define ST_MATERIAL_PHONG 0u
 #define ST_MATERIAL_LAMBERT 1u
 #define ST_MATERIAL_MIRROR 2u
+#define ST_MATERIAL_DIELECTRIC 3u
+#define ST_MATERIAL_EMISSIVE 4u
+#define ST_MATERIAL_CHECKER 5u
 
 /* A spectrum is referred to by its row in the per-pass spectrum table; this row means "none". */
 #define ST_NO_SPECTRUM 0xffffffffu
@@ -35,12 +39,14 @@ typedef std::int32_t st_i32;
 /* One shape. Unused fields are zero.
  *   sphere:    a = (centre, radius)
  *   plane:     a = (point on the plane, 0), n = (unit normal, 0)
- *   rectangle: a = (corner, 0), u = (edge u, 1/|u|^2), v = (edge v, 1/|v|^2), n = (unit normal, 0) */
+ *   rectangle: a = (corner, 0), u = (edge u, 1/|u|^2), v = (edge v, 1/|v|^2), n = (unit normal, 0)
+ *   convex:    planes [plane_first, plane_first + plane_count) of the plane buffer; a = bounding
+ *              sphere (centre, radius) for an early out */
 typedef struct StShape {
     st_u32 kind;
     st_u32 material;
-    st_u32 pad0;
-    st_u32 pad1;
+    st_u32 plane_first;
+    st_u32 plane_count;
     float a[4];
     float u[4];
     float v[4];
@@ -48,21 +54,62 @@ typedef struct StShape {
 } StShape;
 ST_STATIC_ASSERT(sizeof(StShape) == 80, "StShape layout");
 
-/* One material. Spectra are rows of the per-pass spectrum table.
- *   phong:   spectrum_a = Ka, spectrum_b = Kd, ks, exponent (the lecture's eq. 11)
- *   lambert: spectrum_a = reflectance
- *   mirror:  spectrum_a = reflectance */
+/* One material. Spectra are rows of the per-pass spectrum table (ST_NO_SPECTRUM: none).
+ *   phong:      spectrum_a = Ka, spectrum_b = Kd, ks, exponent (the lecture's eq. 11)
+ *   lambert:    spectrum_a = reflectance
+ *   mirror:     spectrum_a = reflectance
+ *   dielectric: spectrum_a = index inside, spectrum_b = index outside (both relative to air),
+ *               spectrum_c = attenuation inside, spectrum_d = attenuation outside (per scene unit)
+ *   emissive:   spectrum_a = emitted radiance
+ *   checker:    spectrum_a, spectrum_b = Lambert reflectances of the even and odd cells, ks = 1/cell size */
 typedef struct StMaterial {
     st_u32 kind;
     st_u32 spectrum_a;
     st_u32 spectrum_b;
+    st_u32 spectrum_c;
+    st_u32 spectrum_d;
+    st_u32 flags; /* ST_MATERIAL_DISPERSIVE */
     st_u32 pad0;
+    st_u32 pad1;
     float ks;
     float exponent;
-    float pad1;
     float pad2;
+    float pad3;
 } StMaterial;
-ST_STATIC_ASSERT(sizeof(StMaterial) == 32, "StMaterial layout");
+ST_STATIC_ASSERT(sizeof(StMaterial) == 48, "StMaterial layout");
+
+/* StMaterial.flags: the dielectric's relative index varies with wavelength. */
+#define ST_MATERIAL_DISPERSIVE 1u
+
+/* A face plane of a convex shape: points x with dot(n, x) = d; n is the unit outward normal. */
+typedef struct StPlane {
+    float n[3];
+    float d;
+} StPlane;
+ST_STATIC_ASSERT(sizeof(StPlane) == 16, "StPlane layout");
+
+/* A triangle of a mesh, with its material and, when the mesh has vertex normals, the index of its
+ * three normals (3 float4 each) in the normal buffer (ST_NO_NORMALS otherwise). */
+typedef struct StTriangle {
+    float v0[3];
+    st_u32 material;
+    float v1[3];
+    st_u32 normals;
+    float v2[3];
+    st_u32 pad0;
+} StTriangle;
+ST_STATIC_ASSERT(sizeof(StTriangle) == 48, "StTriangle layout");
+#define ST_NO_NORMALS 0xffffffffu
+
+/* A BVH node. Interior (count == 0): children are nodes left_first and left_first + 1. Leaf:
+ * triangles [left_first, left_first + count). Bounds are rounded outwards to float. */
+typedef struct StBvhNode {
+    float lo[3];
+    st_u32 left_first;
+    float hi[3];
+    st_u32 count;
+} StBvhNode;
+ST_STATIC_ASSERT(sizeof(StBvhNode) == 32, "StBvhNode layout");
 
 /* A point light: radiant intensity I(lambda) = spectrum row (scale folded in), W sr^-1 nm^-1. */
 typedef struct StPointLight {
@@ -93,19 +140,19 @@ typedef struct StFrame {
     st_u32 lane_groups;
     st_u32 seed;
     st_u32 samples_planned; /* even samples form half A, odd ones half B: two independent estimates */
-    st_u32 pad0;
-    st_u32 pad1;
-    st_u32 pad2;
-    st_u32 pad3;
+    st_u32 bvh_node_count;  /* 0: no triangles */
+    st_u32 triangle_count;
+    st_u32 scene_medium_attenuation; /* attenuation of the medium around everything, or ST_NO_SPECTRUM */
+    float prune_throughput;          /* whitted: branches below this throughput are not traced */
 } StFrame;
 ST_STATIC_ASSERT(sizeof(StFrame) == 128, "StFrame layout");
 
 /* Per-work-item counters, summed by the host after a render. */
 typedef struct StCounters {
-    st_u32 rays;        /* camera, shadow and reflection rays traced */
+    st_u32 rays;        /* camera, shadow, reflection and refraction rays traced (per lane after a split) */
     st_u32 nonfinite;   /* lane values that were NaN or Inf (zeroed before accumulation; a bug) */
-    st_u32 pad0;
-    st_u32 pad1;
+    st_u32 dropped;     /* branches not traced because the branch stack was full (biased; reported) */
+    st_u32 splits;      /* dispersive interfaces where the lanes went their own ways */
 } StCounters;
 ST_STATIC_ASSERT(sizeof(StCounters) == 16, "StCounters layout");
 

@@ -1,0 +1,151 @@
+#include "geometry/mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <tiny_obj_loader.h>
+
+#include "util/errors.h"
+
+namespace spectrace {
+
+namespace {
+
+bool finite(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// The faces of a convex polyhedron from its vertices: each triangle of the mesh lies in one face
+// plane; planes are deduplicated.
+std::vector<std::array<double, 4>> planes_of(const TriangleMesh& m) {
+    std::vector<std::array<double, 4>> planes;
+    for (const auto& tri : m.triangles) {
+        const Vec3 a = m.positions[tri[0]], b = m.positions[tri[1]], c = m.positions[tri[2]];
+        const Vec3 n = normalize(cross(b - a, c - a));
+        const double d = dot(n, a);
+        bool known = false;
+        for (const auto& p : planes)
+            known |= std::abs(p[0] * n.x + p[1] * n.y + p[2] * n.z - 1) < 1e-9 && std::abs(p[3] - d) < 1e-9 * (1 + std::abs(d));
+        if (!known) planes.push_back({n.x, n.y, n.z, d});
+    }
+    return planes;
+}
+
+}  // namespace
+
+TriangleMesh load_obj(const std::string& path, const std::string& scene_file, const std::string& json_path) {
+    if (!std::filesystem::exists(path))
+        throw InputError(fmt::format("{}: {}: expected an existing OBJ file, \"{}\" does not exist", scene_file, json_path, path));
+    tinyobj::ObjReaderConfig config;
+    config.triangulate = true;
+    tinyobj::ObjReader reader;
+    if (!reader.ParseFromFile(path, config))
+        throw InputError(fmt::format("{}: {}: expected a readable OBJ file: {}: {}", scene_file, json_path, path, reader.Error()));
+    const auto& attrib = reader.GetAttrib();
+    TriangleMesh mesh;
+    for (std::size_t i = 0; i + 2 < attrib.vertices.size(); i += 3) {
+        const Vec3 v{attrib.vertices[i], attrib.vertices[i + 1], attrib.vertices[i + 2]};
+        if (!finite(v))
+            throw InputError(fmt::format("{}: {}: {}: vertex {} is not finite ({}, {}, {})", scene_file, json_path, path,
+                                         i / 3 + 1, v.x, v.y, v.z));
+        mesh.positions.push_back(v);
+    }
+    // OBJ indexes positions and normals separately: give each distinct (position, normal) pair
+    // its own vertex when the file has normals.
+    const bool with_normals = !attrib.normals.empty();
+    std::vector<Vec3> positions, normals;
+    for (const auto& shape : reader.GetShapes()) {
+        const auto& idx = shape.mesh.indices;
+        for (std::size_t f = 0; f + 2 < idx.size(); f += 3) {
+            std::array<int, 3> tri{};
+            for (int k = 0; k < 3; ++k) {
+                const auto& ix = idx[f + static_cast<std::size_t>(k)];
+                if (ix.vertex_index < 0 || static_cast<std::size_t>(ix.vertex_index) >= mesh.positions.size())
+                    throw InputError(fmt::format("{}: {}: {}: face {} refers to a missing vertex", scene_file, json_path, path, f / 3 + 1));
+                if (with_normals) {
+                    positions.push_back(mesh.positions[static_cast<std::size_t>(ix.vertex_index)]);
+                    Vec3 n{0, 0, 0};
+                    if (ix.normal_index >= 0) {
+                        const auto* p = &attrib.normals[3 * static_cast<std::size_t>(ix.normal_index)];
+                        n = {p[0], p[1], p[2]};
+                    }
+                    if (!finite(n))
+                        throw InputError(fmt::format("{}: {}: {}: a normal of face {} is not finite", scene_file, json_path, path, f / 3 + 1));
+                    normals.push_back(n);
+                    tri[static_cast<std::size_t>(k)] = static_cast<int>(positions.size() - 1);
+                } else {
+                    tri[static_cast<std::size_t>(k)] = ix.vertex_index;
+                }
+            }
+            mesh.triangles.push_back(tri);
+        }
+    }
+    if (with_normals) {
+        // Faces without a normal fall back to their geometric normal.
+        for (const auto& tri : mesh.triangles) {
+            const Vec3 g = cross(positions[tri[1]] - positions[tri[0]], positions[tri[2]] - positions[tri[0]]);
+            for (int k : tri)
+                if (length(normals[k]) == 0) normals[k] = g;
+        }
+        mesh.positions = std::move(positions);
+        mesh.normals.clear();
+        for (const Vec3& n : normals) mesh.normals.push_back(length(n) > 0 ? normalize(n) : Vec3{0, 0, 1});
+    }
+    drop_degenerate_triangles(mesh);
+    return mesh;
+}
+
+void drop_degenerate_triangles(TriangleMesh& mesh) {
+    std::vector<std::array<int, 3>> kept;
+    for (const auto& t : mesh.triangles) {
+        const Vec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
+        const double area2 = length(cross(b - a, c - a));
+        const double scale = std::max({length(b - a), length(c - a), length(c - b)});
+        if (area2 > 1e-12 * scale * scale) kept.push_back(t);
+        else ++mesh.skipped_degenerate;
+    }
+    mesh.triangles = std::move(kept);
+}
+
+void transform_mesh(TriangleMesh& mesh, const Transform& t) {
+    for (Vec3& p : mesh.positions) p = t.point(p);
+    for (Vec3& n : mesh.normals) n = t.normal(n);
+    if (t.determinant() < 0)  // a mirroring transform flips the winding
+        for (auto& tri : mesh.triangles) std::swap(tri[1], tri[2]);
+}
+
+ConvexPolyhedron make_prism(double apex_deg, double side, double length) {
+    const double half = apex_deg * M_PI / 360.0;
+    const double w = side * std::sin(half), h = side * std::cos(half), z = length / 2;
+    ConvexPolyhedron p;
+    auto& m = p.mesh;
+    // Front cross-section (z = -z) then back (z = +z): base left, base right, apex.
+    m.positions = {{-w, 0, -z}, {w, 0, -z}, {0, h, -z}, {-w, 0, z}, {w, 0, z}, {0, h, z}};
+    m.triangles = {{0, 2, 1}, {3, 4, 5},             // the two end caps (outward: -z, +z)
+                   {0, 1, 4}, {0, 4, 3},             // base (outward: -y)
+                   {1, 2, 5}, {1, 5, 4},             // right face
+                   {2, 0, 3}, {2, 3, 5}};            // left face
+    p.planes = planes_of(m);
+    return p;
+}
+
+ConvexPolyhedron make_box(Vec3 s) {
+    ConvexPolyhedron p;
+    auto& m = p.mesh;
+    const double x = s.x / 2, y = s.y / 2, z = s.z / 2;
+    m.positions = {{-x, -y, -z}, {x, -y, -z}, {x, y, -z}, {-x, y, -z}, {-x, -y, z}, {x, -y, z}, {x, y, z}, {-x, y, z}};
+    m.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                   {3, 7, 6}, {3, 6, 2}, {0, 4, 7}, {0, 7, 3}, {1, 2, 6}, {1, 6, 5}};
+    p.planes = planes_of(m);
+    return p;
+}
+
+ConvexPolyhedron transform_polyhedron(const ConvexPolyhedron& in, const Transform& t) {
+    ConvexPolyhedron p;
+    p.mesh = in.mesh;
+    transform_mesh(p.mesh, t);
+    p.planes = planes_of(p.mesh);
+    return p;
+}
+
+}  // namespace spectrace

@@ -1,0 +1,41 @@
+/* Smooth dielectric interfaces: exact unpolarised Fresnel reflectance and Snell refraction, per
+ * wavelength lane. eta = eta_i / eta_t, the index on the incident side over the other. */
+#ifndef SPECTRACE_OPTICS_CL
+#define SPECTRACE_OPTICS_CL
+
+#include "common.cl"
+
+/* cos theta_t^2 = 1 - eta^2 (1 - cos_i^2); negative means total internal reflection. Computed as
+ * 1 - eta^2 sin_i^2 with sin_i^2 from (1 - cos_i)(1 + cos_i), accurate at grazing incidence. */
+inline real16 cos_t_squared(real cos_i, real16 eta) {
+    const real sin2_i = fmax(REAL(0.0), (REAL(1.0) - cos_i) * (REAL(1.0) + cos_i));
+    return REAL(1.0) - eta * eta * sin2_i;
+}
+
+/* Unpolarised reflectance (|r_s|^2 + |r_p|^2) / 2 of an interface with relative index eta for
+ * incidence cosine cos_i >= 0; 1 under total internal reflection. At eta = 1 it is exactly 0. */
+inline real16 fresnel_dielectric(real cos_i, real16 eta) {
+    const real16 c2 = cos_t_squared(cos_i, eta);
+    const mask16 tir = c2 <= 0;
+    const real16 cos_t = sqrt(fmax(c2, (real16)(0)));
+    /* r_s = (eta cos_i - cos_t) / (eta cos_i + cos_t), r_p = (cos_i - eta cos_t) / (cos_i + eta cos_t) */
+    const real16 rs = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
+    const real16 rp = ((real16)(cos_i) - eta * cos_t) / ((real16)(cos_i) + eta * cos_t);
+    real16 r = REAL(0.5) * (rs * rs + rp * rp);
+    /* cos_i = 0 with cos_t > 0 cannot happen (eta <= 1 there gives cos_t = sqrt(1 - eta^2)): the
+     * ratios are finite except for eta = 0, which the host forbids. */
+    return select(r, (real16)(1), tir);
+}
+
+/* The refracted direction for incident unit direction d, unit normal n facing the incident side
+ * (dot(d, n) < 0), relative index eta and cos_t (>= 0). */
+inline real3 refract_direction(real3 d, real3 n, real cos_i, real eta, real cos_t) {
+    return normalize(eta * d + (eta * cos_i - cos_t) * n);
+}
+
+inline real3 reflect_direction(real3 d, real3 n) { return d - REAL(2.0) * dot(d, n) * n; }
+
+/* Lane l of a vector (private memory: a cast, not a switch). */
+inline real lane_of(real16 v, uint l) { return ((const real*)&v)[l]; }
+
+#endif

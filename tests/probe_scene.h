@@ -1,0 +1,45 @@
+// A packed scene on the device for the probe kernels (kernels/probes.cl): the nine scene
+// arguments bound in the renderer's order, and helpers for probe inputs and outputs.
+#pragma once
+
+#include <vector>
+
+#include "render/features.h"
+#include "render/packed_scene.h"
+#include "spectral/bins.h"
+#include "test_support.h"
+
+namespace spectrace::support {
+
+class ProbeScene {
+public:
+    // Packs `scene` with one lane group and tabulates its spectra at the given 16 wavelengths.
+    ProbeScene(const Scene& scene, const std::vector<float>& wavelengths, bool fp64 = false);
+
+    const PackedScene& packed() const { return packed_; }
+    const std::vector<float>& table() const { return table_; }
+    cl::Kernel kernel(const char* name);
+    // Binds the nine scene arguments; returns the index of the next argument.
+    int bind_scene(cl::Kernel& k);
+    template <typename T>
+    cl::Buffer input(const std::vector<T>& v) {
+        std::vector<T> data = v.empty() ? std::vector<T>(1, T{}) : v;  // no zero-sized buffers
+        keep_.emplace_back(device().context(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, data.size() * sizeof(T),
+                           data.data());
+        return keep_.back();
+    }
+    cl::Buffer output(std::size_t floats);
+    std::vector<float> run(cl::Kernel& k, std::size_t global, const cl::Buffer& out, std::size_t floats);
+
+private:
+    PackedScene packed_;
+    std::vector<float> table_;
+    cl::Program program_;
+    std::vector<cl::Buffer> keep_;  // clSetKernelArg does not retain buffers: keep them alive
+    std::vector<cl::Buffer> scene_;
+};
+
+// The 16 lane wavelengths of the bin centres of `bins` bins over [min_nm, max_nm] (16 bins).
+std::vector<float> centre_wavelengths(double min_nm, double max_nm);
+
+}  // namespace spectrace::support
