@@ -5,11 +5,14 @@
 
 #include "common.cl"
 
-/* cos theta_t^2 = 1 - eta^2 (1 - cos_i^2); negative means total internal reflection. Computed as
- * 1 - eta^2 sin_i^2 with sin_i^2 from (1 - cos_i)(1 + cos_i), accurate at grazing incidence. */
+/* cos theta_t^2 = 1 - eta^2 (1 - cos_i^2), negative under total internal reflection. Evaluated
+ * as (1 - eta)(1 + eta) + eta^2 cos_i^2: for eta near 1 at grazing incidence the textbook form
+ * subtracts two numbers near 1 and loses most digits in float32; this form has no cancellation
+ * (1 - eta is exact there). */
 inline real16 cos_t_squared(real cos_i, real16 eta) {
-    const real sin2_i = fmax(REAL(0.0), (REAL(1.0) - cos_i) * (REAL(1.0) + cos_i));
-    return REAL(1.0) - eta * eta * sin2_i;
+    const real16 c2 = ((real16)(1) - eta) * ((real16)(1) + eta) + eta * eta * (cos_i * cos_i);
+    /* eta = 1 is no interface: the ray goes straight on, exactly. */
+    return select(c2, (real16)(cos_i * cos_i), eta == (real16)(1));
 }
 
 /* Unpolarised reflectance (|r_s|^2 + |r_p|^2) / 2 of an interface with relative index eta for
@@ -22,8 +25,8 @@ inline real16 fresnel_dielectric(real cos_i, real16 eta) {
     const real16 rs = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
     const real16 rp = ((real16)(cos_i) - eta * cos_t) / ((real16)(cos_i) + eta * cos_t);
     real16 r = REAL(0.5) * (rs * rs + rp * rp);
-    /* cos_i = 0 with cos_t > 0 cannot happen (eta <= 1 there gives cos_t = sqrt(1 - eta^2)): the
-     * ratios are finite except for eta = 0, which the host forbids. */
+    /* The ratios are finite for every eta > 0 (the host forbids eta = 0); eta = 1 reflects nothing. */
+    r = select(r, (real16)(0), eta == (real16)(1));
     return select(r, (real16)(1), tir);
 }
 

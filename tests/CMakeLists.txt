@@ -7,6 +7,7 @@ add_executable(spectrace_tests
   test_cie.cpp
   test_cli.cpp
   test_color.cpp
+  test_dielectric.cpp
   test_features.cpp
   test_kernel_shading.cpp
   test_planck.cpp

@@ -56,6 +56,9 @@ void write_stats(const std::string& path, const RenderResult& r, const std::stri
     j["samples_per_pixel"] = s.samples;
     j["rays"] = s.rays;
     j["nonfinite"] = s.nonfinite;
+    j["lane_splits"] = s.lane_splits;
+    j["dropped_branches"] = s.dropped_branches;
+    j["skipped_triangles"] = s.skipped_triangles;
     j["relative_error"] = s.relative_error;
     j["stop_reason"] = s.stop_reason;
     for (const auto& p : s.error_curve)
@@ -120,6 +123,10 @@ int run_render(const RenderCommand& cmd) {
                human_rate(static_cast<double>(s.rays) / t), human_rate(pixels * s.samples * traced / t));
     fmt::print("error         {} relative (estimated from two half-images) after {:.3f} s\n",
                format_error(s.relative_error), s.render_seconds);
+    if (s.lane_splits > 0 || s.dropped_branches > 0)
+        fmt::print("dispersion    {} lane splits at dispersive interfaces, {} branches dropped (full stack)\n",
+                   s.lane_splits, s.dropped_branches);
+    if (s.skipped_triangles > 0) fmt::print("meshes        {} zero-area triangles skipped\n", s.skipped_triangles);
     if (s.nonfinite > 0)
         fmt::print(stderr, "spectrace: warning: {} NaN/Inf lane values were produced and dropped: this is a bug\n",
                    s.nonfinite);
