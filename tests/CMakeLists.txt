@@ -9,6 +9,7 @@ add_executable(spectrace_tests
   test_color.cpp
   test_dielectric.cpp
   test_features.cpp
+  test_geometry.cpp
   test_kernel_shading.cpp
   test_planck.cpp
   test_render.cpp

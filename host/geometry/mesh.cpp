@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <tiny_obj_loader.h>
@@ -33,9 +36,33 @@ std::vector<std::array<double, 4>> planes_of(const TriangleMesh& m) {
 
 }  // namespace
 
+// tinyobjloader reads a field it cannot parse ("nan", "inf", "1e999") as 0 without a word, which
+// would turn bad data into a silently wrong mesh: check every vertex and normal line first.
+void check_obj_numbers(const std::string& path, const std::string& scene_file, const std::string& json_path) {
+    std::ifstream in(path);
+    std::string line;
+    int vertex = 0, normal = 0;
+    for (int number = 1; std::getline(in, line); ++number) {
+        std::istringstream fields(line);
+        std::string tag;
+        fields >> tag;
+        if (tag != "v" && tag != "vn") continue;
+        const int index = tag == "v" ? ++vertex : ++normal;
+        std::string field;
+        for (int k = 0; k < 3 && fields >> field; ++k) {
+            char* end = nullptr;
+            const double value = std::strtod(field.c_str(), &end);
+            if (end == field.c_str() || *end != '\0' || !std::isfinite(value))
+                throw InputError(fmt::format("{}: {}: {}:{}: {} {} is not finite (\"{}\")", scene_file, json_path, path, number,
+                                             tag == "v" ? "vertex" : "normal", index, field));
+        }
+    }
+}
+
 TriangleMesh load_obj(const std::string& path, const std::string& scene_file, const std::string& json_path) {
     if (!std::filesystem::exists(path))
         throw InputError(fmt::format("{}: {}: expected an existing OBJ file, \"{}\" does not exist", scene_file, json_path, path));
+    check_obj_numbers(path, scene_file, json_path);
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
     tinyobj::ObjReader reader;
