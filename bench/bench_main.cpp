@@ -21,6 +21,8 @@
 #include <fmt/format.h>
 
 #include "device/device_session.h"
+#include "geometry/bvh.h"
+#include "geometry/mesh.h"
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
 
@@ -69,10 +71,11 @@ void fma_peak(benchmark::State& state) {
 // Renders a scene and reports rays/s, samples/s and wavelength-samples/s of the render loop
 // (kernel build excluded).
 void render_scene(benchmark::State& state, const std::string& name, int width, int height, int spp, int bins,
-                  bool generic) {
+                  bool generic, int lane_width = 16) {
     const Scene s = scene_at(name, width, height, spp, bins);
     RenderControls c;
     c.generic = generic;
+    c.lane_width = lane_width;
     render(device(), s, c);  // warm the kernel cache
     double rays = 0, seconds = 0;
     for (auto _ : state) {
@@ -85,6 +88,83 @@ void render_scene(benchmark::State& state, const std::string& name, int width, i
     state.counters["Mrays/s"] = rays / seconds / 1e6;
     state.counters["Msamples/s"] = samples / seconds / 1e6;
     state.counters["Mwl-samples/s"] = samples * bins / seconds / 1e6;
+}
+
+// A UV sphere of about `triangles` triangles, radius 1 at the origin.
+TriangleMesh uv_sphere(int triangles) {
+    const int rings = static_cast<int>(std::sqrt(triangles / 2.0)), segments = rings;
+    TriangleMesh m;
+    for (int i = 0; i <= rings; ++i)
+        for (int j = 0; j <= segments; ++j) {
+            const double th = M_PI * i / rings, ph = 2 * M_PI * j / segments;
+            m.positions.push_back({std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph)});
+        }
+    for (int i = 0; i < rings; ++i)
+        for (int j = 0; j < segments; ++j) {
+            const int a = i * (segments + 1) + j, b = a + segments + 1;
+            m.triangles.push_back({a, b, a + 1});
+            m.triangles.push_back({a + 1, b, b + 1});
+        }
+    drop_degenerate_triangles(m);  // the poles' slivers
+    return m;
+}
+
+// phong-spheres with its spheres replaced by one 100 000-triangle mesh of the same extent.
+Scene mesh_scene(int width, int height, int spp) {
+    Scene s = scene_at("phong-spheres", width, height, spp, 16);
+    Shape mesh;
+    mesh.kind = ShapeKind::Mesh;
+    mesh.material = s.shapes[1].material;
+    mesh.mesh = uv_sphere(100000);
+    Transform t = then(Transform::scale({2.4, 0.8, 0.8}), Transform::translate({0, 0.8, 0.3}));
+    transform_mesh(mesh.mesh, t);
+    s.shapes = {s.shapes[0], mesh};
+    return s;
+}
+
+// A glass sphere over the checkerboard of dispersion-spheres: constant index (lanes share one
+// ray) or N-SF11 (lanes split at the first interface).
+Scene glass_scene(bool dispersive, int width, int height, int spp) {
+    Scene s = scene_at("dispersion-spheres", width, height, spp, 16);
+    std::vector<Shape> shapes = {s.shapes[1], s.shapes[3]};  // the SF11 sphere and the board
+    if (!dispersive) {
+        Material glass = s.materials[static_cast<std::size_t>(shapes[0].material)];
+        s.media.push_back(Medium{"constant", IorModel{}, std::nullopt});
+        s.media.back().ior.value = 1.7847;
+        glass.inside = static_cast<int>(s.media.size() - 1);
+        s.materials.push_back(glass);
+        shapes[0].material = static_cast<int>(s.materials.size() - 1);
+    }
+    s.shapes = shapes;
+    return s;
+}
+
+void render_built(benchmark::State& state, const Scene& s) {
+    render(device(), s);
+    double rays = 0, seconds = 0, samples = 0;
+    for (auto _ : state) {
+        const RenderResult r = render(device(), s);
+        state.SetIterationTime(r.stats.render_seconds);
+        rays += double(r.stats.rays);
+        seconds += r.stats.render_seconds;
+        samples += double(r.width) * r.height * r.stats.samples;
+    }
+    state.counters["Mrays/s"] = rays / seconds / 1e6;
+    state.counters["Msamples/s"] = samples / seconds / 1e6;
+    state.counters["Mwl-samples/s"] = samples * s.spectral.bins / seconds / 1e6;
+}
+
+void bvh_build(benchmark::State& state) {
+    const TriangleMesh m = uv_sphere(100000);
+    BvhInput in;
+    for (const auto& t : m.triangles) in.triangles.push_back({m.positions[t[0]], m.positions[t[1]], m.positions[t[2]]});
+    for (auto _ : state) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const Bvh b = build_bvh(in);
+        benchmark::DoNotOptimize(b.nodes.data());
+        state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    state.counters["triangles"] = double(in.triangles.size());
 }
 
 // Collects the median of every counter so the closing table can compare them.
@@ -179,9 +259,43 @@ void register_benchmarks() {
     fixed(benchmark::RegisterBenchmark("phong_spheres_640x400_64bins", [](benchmark::State& s) {
         render_scene(s, "phong-spheres", 640, 400, 4, 64, false);
     }));
+    fixed(benchmark::RegisterBenchmark("phong_spheres_640x400_1lane", [](benchmark::State& s) {
+        render_scene(s, "phong-spheres", 640, 400, 16, 1, false, 1);
+    }));
+    fixed(benchmark::RegisterBenchmark("mesh_100k_640x400_16bins", [](benchmark::State& s) {
+        render_built(s, mesh_scene(640, 400, 8));
+    }));
+    fixed(benchmark::RegisterBenchmark("glass_shared_lanes_320x180", [](benchmark::State& s) {
+        render_built(s, glass_scene(false, 320, 180, 8));
+    }));
+    fixed(benchmark::RegisterBenchmark("glass_dispersed_lanes_320x180", [](benchmark::State& s) {
+        render_built(s, glass_scene(true, 320, 180, 8));
+    }));
+    fixed(benchmark::RegisterBenchmark("bvh_build_100k", bvh_build));
+}
+
+void print_summary_table(const MedianCollector& r);
+
+void print_ratio(const std::map<std::string, std::map<std::string, double>>& m, const char* what, const char* a,
+                 const char* b, const char* counter, const char* target) {
+    const auto ia = m.find(a), ib = m.find(b);
+    if (ia == m.end() || ib == m.end()) return;
+    fmt::print("  {:<58} {:>6.2f}x   {}\n", what, ia->second.at(counter) / ib->second.at(counter), target);
 }
 
 void print_summary(const MedianCollector& r) {
+    const auto& m = r.medians;
+    print_summary_table(r);
+    fmt::print("\nratios (same run)\n");
+    print_ratio(m, "cost per ray, 16 lanes over 1 lane (phong-spheres)", "phong_spheres_640x400_1lane",
+                "phong_spheres_640x400_16bins", "Mrays/s", "target <= 1.3x");
+    print_ratio(m, "cost per sample, lanes dispersed over shared (glass sphere)", "glass_shared_lanes_320x180",
+                "glass_dispersed_lanes_320x180", "Msamples/s", "");
+    print_ratio(m, "rays/s, spheres over the 100k-triangle mesh", "phong_spheres_640x400_16bins", "mesh_100k_640x400_16bins",
+                "Mrays/s", "");
+}
+
+void print_summary_table(const MedianCollector& r) {
     const auto& m = r.medians;
     const auto peak = m.find("fma16_peak");
     if (peak == m.end()) return;
@@ -192,7 +306,7 @@ void print_summary(const MedianCollector& r) {
                "wl-samples/FLOP");
     fmt::print("  {:<34} {:>12} {:>14} {:>18} {:>14}\n", "fma16_peak", "-", "-", fmt::format("{:.0f} GFLOP/s", gflops), "-");
     for (const auto& [name, c] : m) {
-        if (name == "fma16_peak" || !c.count("Mrays/s")) continue;
+        if (name == "fma16_peak" || !c.count("Mrays/s")) continue;  // bvh_build has no rays
         fmt::print("  {:<34} {:>12.2f} {:>14.2f} {:>18.1f} {:>14.2e}\n", name, c.at("Mrays/s"), c.at("Mrays/s") / cores,
                    c.at("Mwl-samples/s"), c.at("Mwl-samples/s") * 1e6 / (gflops * 1e9));
     }
@@ -205,6 +319,13 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i)
         if (std::strcmp(argv[i], "--memory") == 0) return spectrace::measure_memory();
         else if (std::strcmp(argv[i], "--specialisation") == 0) return spectrace::measure_specialisation();
+    // Interleave the repetitions of different benchmarks in random order, so the machine's drift
+    // (it is shared) does not favour whichever benchmark ran first.
+    std::vector<char*> args(argv, argv + argc);
+    std::string interleave = "--benchmark_enable_random_interleaving=true";
+    args.push_back(interleave.data());
+    argc = static_cast<int>(args.size());
+    argv = args.data();
     benchmark::Initialize(&argc, argv);
     spectrace::register_benchmarks();
     spectrace::MedianCollector reporter;

@@ -5,6 +5,17 @@
 
 #include "shared/layout.h"
 
+/* Wavelength lanes per lane group: 16 (one float16), or 1 (scalar, to measure what the lanes cost). */
+#ifndef ST_LANE_WIDTH
+#define ST_LANE_WIDTH 16
+#endif
+#if ST_LANE_WIDTH != 16 && ST_LANE_WIDTH != 1
+#error "ST_LANE_WIDTH must be 16 or 1"
+#endif
+#if ST_LANE_WIDTH == 1 && defined(ST_FP64)
+#error "the 1-lane build is float32 only"
+#endif
+
 #ifdef ST_FP64
 #pragma OPENCL EXTENSION cl_khr_fp64 : enable
 typedef double real;
@@ -12,9 +23,9 @@ typedef double2 real2;
 typedef double4 real4;
 typedef double8 real8;
 typedef double3 real3;
-typedef double16 real16;
-typedef long16 mask16; /* what relational built-ins return for real16 */
-#define convert_real16 convert_double16
+typedef double16 lanes_t;
+typedef long16 lmask_t; /* what relational built-ins return for lanes_t */
+#define convert_lanes convert_double16
 #define REAL(x) ((double)(x))
 #else
 typedef float real;
@@ -22,9 +33,15 @@ typedef float2 real2;
 typedef float4 real4;
 typedef float8 real8;
 typedef float3 real3;
-typedef float16 real16;
-typedef int16 mask16;
-#define convert_real16 convert_float16
+#if ST_LANE_WIDTH == 16
+typedef float16 lanes_t;
+typedef int16 lmask_t;
+#define convert_lanes convert_float16
+#else
+typedef float lanes_t;
+typedef int lmask_t;
+#define convert_lanes convert_float
+#endif
 #define REAL(x) ((float)(x))
 #endif
 
@@ -33,13 +50,26 @@ typedef int16 mask16;
 inline real3 load_real3(__global const float* p) { return (real3)(p[0], p[1], p[2]); }
 inline real3 load_real3c(__constant const float* p) { return (real3)(p[0], p[1], p[2]); }
 
+#if ST_LANE_WIDTH == 16
+/* Aligned whole-vector access: every lane group starts at a multiple of 16 floats (64 bytes) of a
+ * buffer, and OpenCL buffers are at least that aligned; vload16 would assume nothing. */
+#define ST_LOAD_LANES(p) (*(__global const float16*)(p))
+#define ST_STORE_LANES(v, p) (*(__global float16*)(p) = (v))
+#define ST_FLOAT_LANES(v) convert_float16(v) /* to the float buffers' precision */
+#else
+#define ST_LOAD_LANES(p) (*(p))
+#define ST_STORE_LANES(v, p) (*(p) = (v))
+#define ST_FLOAT_LANES(v) ((float)(v))
+#endif
+
 /* Row `row` of the per-pass spectrum table, lane group `group`. */
-inline real16 spectrum_lanes(__global const float* spectra, uint lanes, uint row, uint group) {
-    return convert_real16(vload16(0, spectra + (size_t)row * lanes + (size_t)group * ST_LANES_PER_GROUP));
+inline lanes_t spectrum_lanes(__global const float* spectra, uint lanes, uint row, uint group) {
+    return convert_lanes(ST_LOAD_LANES(spectra + (size_t)row * lanes + (size_t)group * ST_LANE_WIDTH));
 }
 
+#if ST_LANE_WIDTH == 16
 /* The largest lane. */
-inline real max_lane(real16 v) {
+inline real max_lane(lanes_t v) {
     const real8 a = fmax(v.lo, v.hi);
     const real4 b = fmax(a.lo, a.hi);
     const real2 c = fmax(b.lo, b.hi);
@@ -47,7 +77,7 @@ inline real max_lane(real16 v) {
 }
 
 /* All ones in lane l, zero elsewhere (a select() mask). */
-inline mask16 lane_mask(uint l) {
+inline lmask_t lane_mask(uint l) {
     const int16 idx = (int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
 #ifdef ST_FP64
     return convert_long16(idx == (int)l);
@@ -57,16 +87,25 @@ inline mask16 lane_mask(uint l) {
 }
 
 /* Zeroes every NaN or Inf lane of v and returns how many there were. */
-inline uint drop_nonfinite(real16* v) {
-    const mask16 bad = isnan(*v) | isinf(*v);
+inline uint drop_nonfinite(lanes_t* v) {
+    const lmask_t bad = isnan(*v) | isinf(*v);
     if (!any(bad)) return 0;
     const int16 b = convert_int16(bad); /* -1 where bad */
     const int8 h = b.lo + b.hi;
     const int4 q = h.lo + h.hi;
     const int2 d = q.lo + q.hi;
-    *v = select(*v, (real16)(0), bad);
+    *v = select(*v, (lanes_t)(0), bad);
     return (uint)(-(d.x + d.y));
 }
+#else
+inline real max_lane(lanes_t v) { return v; }
+inline lmask_t lane_mask(uint l) { return l == 0 ? -1 : 0; }
+inline uint drop_nonfinite(lanes_t* v) {
+    if (isfinite(*v)) return 0;
+    *v = 0;
+    return 1;
+}
+#endif
 
 /* ---- hashing: counter-based, so every value depends only on (pixel, sample, dimension, seed) ---- */
 

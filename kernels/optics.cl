@@ -9,25 +9,25 @@
  * as (1 - eta)(1 + eta) + eta^2 cos_i^2: for eta near 1 at grazing incidence the textbook form
  * subtracts two numbers near 1 and loses most digits in float32; this form has no cancellation
  * (1 - eta is exact there). */
-inline real16 cos_t_squared(real cos_i, real16 eta) {
-    const real16 c2 = ((real16)(1) - eta) * ((real16)(1) + eta) + eta * eta * (cos_i * cos_i);
+inline lanes_t cos_t_squared(real cos_i, lanes_t eta) {
+    const lanes_t c2 = ((lanes_t)(1) - eta) * ((lanes_t)(1) + eta) + eta * eta * (cos_i * cos_i);
     /* eta = 1 is no interface: the ray goes straight on, exactly. */
-    return select(c2, (real16)(cos_i * cos_i), eta == (real16)(1));
+    return select(c2, (lanes_t)(cos_i * cos_i), eta == (lanes_t)(1));
 }
 
 /* Unpolarised reflectance (|r_s|^2 + |r_p|^2) / 2 of an interface with relative index eta for
  * incidence cosine cos_i >= 0; 1 under total internal reflection. At eta = 1 it is exactly 0. */
-inline real16 fresnel_dielectric(real cos_i, real16 eta) {
-    const real16 c2 = cos_t_squared(cos_i, eta);
-    const mask16 tir = c2 <= 0;
-    const real16 cos_t = sqrt(fmax(c2, (real16)(0)));
+inline lanes_t fresnel_dielectric(real cos_i, lanes_t eta) {
+    const lanes_t c2 = cos_t_squared(cos_i, eta);
+    const lmask_t tir = c2 <= 0;
+    const lanes_t cos_t = sqrt(fmax(c2, (lanes_t)(0)));
     /* r_s = (eta cos_i - cos_t) / (eta cos_i + cos_t), r_p = (cos_i - eta cos_t) / (cos_i + eta cos_t) */
-    const real16 rs = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
-    const real16 rp = ((real16)(cos_i) - eta * cos_t) / ((real16)(cos_i) + eta * cos_t);
-    real16 r = REAL(0.5) * (rs * rs + rp * rp);
+    const lanes_t rs = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
+    const lanes_t rp = ((lanes_t)(cos_i) - eta * cos_t) / ((lanes_t)(cos_i) + eta * cos_t);
+    lanes_t r = REAL(0.5) * (rs * rs + rp * rp);
     /* The ratios are finite for every eta > 0 (the host forbids eta = 0); eta = 1 reflects nothing. */
-    r = select(r, (real16)(0), eta == (real16)(1));
-    return select(r, (real16)(1), tir);
+    r = select(r, (lanes_t)(0), eta == (lanes_t)(1));
+    return select(r, (lanes_t)(1), tir);
 }
 
 /* The refracted direction for incident unit direction d, unit normal n facing the incident side
@@ -39,6 +39,6 @@ inline real3 refract_direction(real3 d, real3 n, real cos_i, real eta, real cos_
 inline real3 reflect_direction(real3 d, real3 n) { return d - REAL(2.0) * dot(d, n) * n; }
 
 /* Lane l of a vector (private memory: a cast, not a switch). */
-inline real lane_of(real16 v, uint l) { return ((const real*)&v)[l]; }
+inline real lane_of(lanes_t v, uint l) { return ((const real*)&v)[l]; }
 
 #endif

@@ -11,7 +11,7 @@
         __global const StTriangle *triangles, __global const float *normals, __global const StBvhNode *nodes
 #define ST_PROBE_SCENE                                                                                \
     const SceneRefs sc = {frame, shapes, planes, triangles, normals, nodes, materials, lights, spectra, \
-                          frame->lane_groups * ST_LANES_PER_GROUP}
+                          frame->lane_groups * ST_LANE_WIDTH}
 
 /* shade_local at given points of given shapes, viewer direction v (towards the viewer); lane
  * group 0 (16 floats) per probe. */
@@ -25,7 +25,7 @@ __kernel void probe_shade_local(ST_PROBE_SCENE_ARGS, __global const float* point
     real3 n = geometric_normal(&sc, &hit, p);
     if (dot(n, v) < 0) n = -n;
     uint rays = 0;
-    const real16 r = shade_local(&sc, materials + shapes[shape_ids[i]].material, 0, p, n, v, &rays);
+    const lanes_t r = shade_local(&sc, materials + shapes[shape_ids[i]].material, 0, p, n, v, &rays);
     vstore16(convert_float16(r), i, out);
 }
 
@@ -52,9 +52,9 @@ __kernel void probe_intersect(ST_PROBE_SCENE_ARGS, __global const float* origins
 /* Fresnel reflectance and cos^2 theta_t for (cos_i, eta) pairs: out = (R, cos_t^2) per probe. */
 __kernel void probe_fresnel(__global const float* cos_i, __global const float* eta, __global float* out) {
     const uint i = get_global_id(0);
-    const real16 e = (real16)((real)eta[i]);
-    const real16 r = fresnel_dielectric((real)cos_i[i], e);
-    const real16 c2 = cos_t_squared((real)cos_i[i], e);
+    const lanes_t e = (lanes_t)((real)eta[i]);
+    const lanes_t r = fresnel_dielectric((real)cos_i[i], e);
+    const lanes_t c2 = cos_t_squared((real)cos_i[i], e);
     out[2 * i] = (float)r.s0;
     out[2 * i + 1] = (float)c2.s0;
 }
@@ -62,7 +62,7 @@ __kernel void probe_fresnel(__global const float* cos_i, __global const float* e
 /* Spectrum row `row` of the table at lane group 0 (16 floats). */
 __kernel void probe_spectrum_row(__constant const StFrame* frame, __global const float* spectra, const uint row,
                                  __global float* out) {
-    const uint lanes = frame->lane_groups * ST_LANES_PER_GROUP;
+    const uint lanes = frame->lane_groups * ST_LANE_WIDTH;
     vstore16(convert_float16(spectrum_lanes(spectra, lanes, row, 0)), 0, out);
 }
 
@@ -87,9 +87,9 @@ __kernel void probe_transmitted(ST_PROBE_SCENE_ARGS, __global const float* origi
         const real3 ng = geometric_normal(&sc, &hit, p);
         const bool front = dot(ng, ray.direction) < 0;
         const real3 n = front ? ng : -ng;
-        const real16 n_in = spectrum_lanes(spectra, sc.lanes, mat->spectrum_a, 0);
-        const real16 n_out = spectrum_lanes(spectra, sc.lanes, mat->spectrum_b, 0);
-        const real16 eta = front ? n_out / n_in : n_in / n_out;
+        const lanes_t n_in = spectrum_lanes(spectra, sc.lanes, mat->spectrum_a, 0);
+        const lanes_t n_out = spectrum_lanes(spectra, sc.lanes, mat->spectrum_b, 0);
+        const lanes_t eta = front ? n_out / n_in : n_in / n_out;
         const real cos_i = fmin(REAL(1.0), -dot(ray.direction, n));
         const real c2 = lane_of(cos_t_squared(cos_i, eta), lane);
         if (c2 <= 0) {

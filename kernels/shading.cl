@@ -11,9 +11,9 @@
 
 /* Eq. 11 for one light, with L, N, V unit vectors and the cosines clamped at zero:
  * Ii (Kd (L.N) + Ks (R.V)^n), R = 2 (L.N) N - L the mirror direction of L. */
-inline real16 phong_direct(real16 ii, real16 kd, real ks, real exponent, real3 l, real3 n, real3 v) {
+inline lanes_t phong_direct(lanes_t ii, lanes_t kd, real ks, real exponent, real3 l, real3 n, real3 v) {
     const real ln = dot(l, n);
-    if (ln <= 0) return (real16)(0);
+    if (ln <= 0) return (lanes_t)(0);
     const real3 r = REAL(2.0) * ln * n - l;
     const real rv = fmax(dot(r, v), REAL(0.0));
     /* powr (x >= 0) is cheaper than pow; an exponent of 0 gives ks even at rv = 0, as the formula
@@ -24,9 +24,9 @@ inline real16 phong_direct(real16 ii, real16 kd, real ks, real exponent, real3 l
 }
 
 /* Lambert: radiance rho/pi * E, with E = Ii (L.N) the irradiance. */
-inline real16 lambert_direct(real16 ii, real16 rho, real3 l, real3 n) {
+inline lanes_t lambert_direct(lanes_t ii, lanes_t rho, real3 l, real3 n) {
     const real ln = dot(l, n);
-    if (ln <= 0) return (real16)(0);
+    if (ln <= 0) return (lanes_t)(0);
     return ii * rho * (ln / ST_PI);
 }
 
@@ -39,10 +39,10 @@ inline bool checker_odd(real3 p, real3 n, real inv_size) {
 
 /* Radiance leaving point p (normal n facing the viewer, v towards the viewer) towards the viewer:
  * the ambient term plus every unshadowed point light. Counts the shadow rays it traces. */
-inline real16 shade_local(const SceneRefs* sc, __global const StMaterial* mat, uint group, real3 p, real3 n,
+inline lanes_t shade_local(const SceneRefs* sc, __global const StMaterial* mat, uint group, real3 p, real3 n,
                           real3 v, uint* rays) {
     __constant const StFrame* frame = sc->frame;
-    real16 ka = (real16)(0), kd = (real16)(0);
+    lanes_t ka = (lanes_t)(0), kd = (lanes_t)(0);
     real ks = 0, exponent = 1;
     const bool phong = mat->kind == ST_MATERIAL_PHONG;
 #ifdef ST_HAS_PHONG
@@ -67,7 +67,7 @@ inline real16 shade_local(const SceneRefs* sc, __global const StMaterial* mat, u
         kd = ka;
     }
 #endif
-    real16 out = (real16)(0);
+    lanes_t out = (lanes_t)(0);
 #ifdef ST_HAS_AMBIENT
     /* The generic kernel has the ambient term compiled in for scenes without one. */
     if (frame->ambient_spectrum != ST_NO_SPECTRUM)
@@ -87,7 +87,7 @@ inline real16 shade_local(const SceneRefs* sc, __global const StMaterial* mat, u
         Ray shadow = {origin, to_light_from_origin / shadow_dist};
         ++*rays;
         if (occluded(sc, &shadow, shadow_dist)) continue;
-        const real16 ii = spectrum_lanes(sc->spectra, sc->lanes, sc->lights[i].spectrum, group) / dist2;
+        const lanes_t ii = spectrum_lanes(sc->spectra, sc->lanes, sc->lights[i].spectrum, group) / dist2;
 #ifdef ST_HAS_PHONG
         if (phong) {
             out += phong_direct(ii, kd, ks, exponent, l, n, v);

@@ -19,7 +19,7 @@
 
 typedef struct {
     Ray ray;
-    real16 throughput;
+    lanes_t throughput;
     uint depth; /* specular interactions so far */
     int lane;   /* -1: every lane shares the ray; else the single lane it carries */
 } Branch;
@@ -45,7 +45,7 @@ __kernel void render_whitted(__constant const StFrame* frame, __global const StS
     const uint pixel = id / groups;
     const uint group = id % groups;
     if (pixel >= frame->width * frame->height) return;
-    const uint lanes = groups * ST_LANES_PER_GROUP;
+    const uint lanes = groups * ST_LANE_WIDTH;
     const uint px = pixel % frame->width, py = pixel / frame->width;
     const SceneRefs sc = {frame, shapes, planes, triangles, normals, nodes, materials, lights, spectra, lanes};
     __global StCounters* counter = counters + id;
@@ -65,13 +65,13 @@ __kernel void render_whitted(__constant const StFrame* frame, __global const StS
     stack[top].ray.origin = load_real3c(frame->origin);
     stack[top].ray.direction = normalize(load_real3c(frame->top_left) + s * load_real3c(frame->horizontal) +
                                          t * load_real3c(frame->vertical));
-    stack[top].throughput = (real16)(1);
+    stack[top].throughput = (lanes_t)(1);
     stack[top].depth = 0;
     stack[top].lane = -1;
     ++top;
     const real min_weight = (real)frame->prune_throughput;
 
-    real16 radiance = (real16)(0);
+    lanes_t radiance = (lanes_t)(0);
     uint rays = 0;
     while (top > 0) {
         Branch b = stack[--top];
@@ -121,12 +121,12 @@ __kernel void render_whitted(__constant const StFrame* frame, __global const StS
 #ifdef ST_HAS_DIELECTRIC
             if (mat->kind == ST_MATERIAL_DIELECTRIC) {
                 if (b.depth >= frame->max_depth) break;
-                const real16 n_in = spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
-                const real16 n_out = spectrum_lanes(spectra, lanes, mat->spectrum_b, group);
-                const real16 eta = front ? n_out / n_in : n_in / n_out; /* incident over transmitted */
+                const lanes_t n_in = spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
+                const lanes_t n_out = spectrum_lanes(spectra, lanes, mat->spectrum_b, group);
+                const lanes_t eta = front ? n_out / n_in : n_in / n_out; /* incident over transmitted */
                 const real cos_i = fmin(REAL(1.0), fmax(REAL(0.0), -dot(b.ray.direction, n)));
-                const real16 fr = fresnel_dielectric(cos_i, eta);
-                const real16 c2 = cos_t_squared(cos_i, eta);
+                const lanes_t fr = fresnel_dielectric(cos_i, eta);
+                const lanes_t c2 = cos_t_squared(cos_i, eta);
                 /* Reflection: one shared ray, weighted per lane. */
                 Branch refl = b;
                 refl.throughput = b.throughput * fr;
@@ -135,7 +135,7 @@ __kernel void render_whitted(__constant const StFrame* frame, __global const StS
                 refl.depth = b.depth + 1;
                 /* Transmission: the radiance scales by (eta_i / eta_t)^2 (the camera side over the
                  * light side). Under total internal reflection a lane transmits nothing. */
-                const real16 trans = b.throughput * ((real16)(1) - fr) * eta * eta;
+                const lanes_t trans = b.throughput * ((lanes_t)(1) - fr) * eta * eta;
                 const real3 t_origin = offset_ray_origin(p, -nf);
                 const bool shared = b.lane >= 0 || !(mat->flags & ST_MATERIAL_DISPERSIVE);
                 if (shared) {
@@ -154,11 +154,11 @@ __kernel void render_whitted(__constant const StFrame* frame, __global const StS
                 /* Dispersive: every lane refracts in its own direction, on a branch of its own. */
                 counter->splits += 1;
                 push_branch(stack, &top, &refl, min_weight, counter);
-                for (uint l = 0; l < ST_LANES_PER_GROUP; ++l) {
+                for (uint l = 0; l < ST_LANE_WIDTH; ++l) {
                     const real c2l = lane_of(c2, l);
                     if (c2l <= 0) continue;
                     Branch lane_branch;
-                    lane_branch.throughput = select((real16)(0), trans, lane_mask(l));
+                    lane_branch.throughput = select((lanes_t)(0), trans, lane_mask(l));
                     lane_branch.ray.origin = t_origin;
                     lane_branch.ray.direction = refract_direction(b.ray.direction, n, cos_i, lane_of(eta, l), sqrt(c2l));
                     lane_branch.depth = b.depth + 1;
@@ -175,8 +175,8 @@ __kernel void render_whitted(__constant const StFrame* frame, __global const StS
 
     /* NaN or Inf must never reach the image: count each bad lane (a bug to report) and drop it. */
     const uint nonfinite = drop_nonfinite(&radiance);
-    __global float* dst = accum + (size_t)pixel * lanes + (size_t)group * ST_LANES_PER_GROUP;
-    vstore16(vload16(0, dst) + convert_float16(radiance), 0, dst);
+    __global float* dst = accum + (size_t)pixel * lanes + (size_t)group * ST_LANE_WIDTH;
+    ST_STORE_LANES(ST_LOAD_LANES(dst) + ST_FLOAT_LANES(radiance), dst);
     counter->rays += rays;
     counter->nonfinite += nonfinite;
 }

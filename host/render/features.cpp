@@ -48,7 +48,7 @@ std::string Features::build_options() const {
     // -cl-std=CL1.2 only: never -cl-fast-relaxed-math or -cl-finite-math-only, which break the
     // NaN checks and the accuracy the tests demand.
     std::string o = "-cl-std=CL1.2";
-    o += fmt::format(" -DST_LANE_GROUPS={}", lane_groups);
+    o += fmt::format(" -DST_LANE_GROUPS={} -DST_LANE_WIDTH={}", lane_groups, lane_width);
     if (fp64) o += " -DST_FP64";
     for (const auto& flag : kFlags)
         if (this->*flag.member) o += std::string(" -D") + flag.define;
@@ -104,9 +104,11 @@ Features analyse_features(const Scene& scene, bool fp64) {
     return f;
 }
 
-SpectralBins active_bins(const Scene& scene, bool generic) {
+SpectralBins active_bins(const Scene& scene, bool generic, int lane_width) {
     const SpectralSettings& s = scene.spectral;
-    const SpectralBins all(s.min_nm, s.max_nm, s.bins);
+    std::vector<int> every(static_cast<std::size_t>(s.bins));
+    for (int b = 0; b < s.bins; ++b) every[static_cast<std::size_t>(b)] = b;
+    const SpectralBins all(s.min_nm, s.max_nm, s.bins, every, lane_width);
     if (generic) return all;
     std::vector<const Spectrum*> emitters;
     for (const auto& l : scene.point_lights) emitters.push_back(&l.intensity);
@@ -122,7 +124,7 @@ SpectralBins active_bins(const Scene& scene, bool generic) {
         const bool lit = std::any_of(emitters.begin(), emitters.end(), [&](const Spectrum* e) { return !e->is_zero_over(lo, hi); });
         if (seen && lit) active.push_back(b);
     }
-    return SpectralBins(s.min_nm, s.max_nm, s.bins, active);
+    return SpectralBins(s.min_nm, s.max_nm, s.bins, active, lane_width);
 }
 
 }  // namespace spectrace

@@ -19,6 +19,7 @@ struct Features {
     bool attenuation = false;  // some medium absorbs
     Integrator integrator = Integrator::Whitted;
     int lane_groups = 1;   // of the active bins (see active_bins)
+    int lane_width = 16;   // lanes per group: 16 (float16), or 1 to measure what the lanes cost
     bool fp64 = false;
 
     // Every feature on: the generic kernel, for comparison (--generic).
@@ -41,6 +42,6 @@ bool is_dispersive(const Scene& scene, const Material& m);
 // The scene's bins with only the active ones traced: a bin is left out when every emitter (point
 // lights, ambient, background, emissive surfaces) is zero over it, or when the CIE 1931 CMFs vanish over it.
 // `generic`: every bin active.
-SpectralBins active_bins(const Scene& scene, bool generic = false);
+SpectralBins active_bins(const Scene& scene, bool generic = false, int lane_width = 16);
 
 }  // namespace spectrace

@@ -73,12 +73,14 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
     RenderResult result;
     result.width = scene.film.width;
     result.height = scene.film.height;
-    result.bins = active_bins(scene, controls.generic);
+    result.bins = active_bins(scene, controls.generic, controls.lane_width);
     const SpectralBins& bins = result.bins;
     RenderStats& stats = result.stats;
 
     const int groups = bins.lane_groups(), lanes = bins.lanes();
     Features features = controls.generic ? Features::generic(groups, controls.fp64) : analyse_features(scene, controls.fp64);
+    features.lane_width = controls.lane_width;
+    features.lane_groups = groups;
     if (controls.fp64 && !device.entry().fp64)
         throw std::runtime_error(fmt::format("device {} has no cl_khr_fp64: cannot build the fp64 kernel", device.entry().name));
     stats.device = device.entry().platform_name + ": " + device.entry().name;

@@ -21,6 +21,7 @@ struct RenderControls {
     double target_error = -1;    // < 0: the scene's; 0: none
     bool generic = false;        // build the kernel with every feature
     bool fp64 = false;           // build the kernel in double precision
+    int lane_width = 16;         // 16 (float16 lanes) or 1 (scalar: what the benchmarks compare with)
     // Called at each checkpoint with (seconds, samples, estimated relative error or -1).
     std::function<void(double, int, double)> progress;
 };

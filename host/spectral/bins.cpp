@@ -26,8 +26,8 @@ SpectralBins::SpectralBins(double min_nm, double max_nm, int count)
           return all;
       }()) {}
 
-SpectralBins::SpectralBins(double min_nm, double max_nm, int count, std::vector<int> active)
-    : min_nm_(min_nm), max_nm_(max_nm), count_(count), active_(std::move(active)) {
+SpectralBins::SpectralBins(double min_nm, double max_nm, int count, std::vector<int> active, int lane_width)
+    : min_nm_(min_nm), max_nm_(max_nm), count_(count), active_(std::move(active)), lane_width_(lane_width) {
     if (active_.empty()) active_.push_back(0);
     const double norm = 1.0 / cie::y_integral_full();
     xyz_weights_.resize(static_cast<std::size_t>(count_));

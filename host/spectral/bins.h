@@ -18,8 +18,9 @@ public:
     // All bins active.
     SpectralBins(double min_nm, double max_nm, int count);
     // Only the listed bins (increasing, each in [0, count)) active; an empty list keeps bin 0 so
-    // that a render always has one lane group.
-    SpectralBins(double min_nm, double max_nm, int count, std::vector<int> active);
+    // that a render always has one lane group. `lane_width`: lanes per group, 16 (float16) or 1
+    // (the scalar kernel the benchmarks compare against).
+    SpectralBins(double min_nm, double max_nm, int count, std::vector<int> active, int lane_width = 16);
 
     double min_nm() const { return min_nm_; }
     double max_nm() const { return max_nm_; }
@@ -29,8 +30,9 @@ public:
     double centre(int bin) const { return min_nm_ + (bin + 0.5) * width(); }
 
     const std::vector<int>& active() const { return active_; }
-    int lane_groups() const { return (static_cast<int>(active_.size()) + 15) / 16; }
-    int lanes() const { return lane_groups() * 16; }
+    int lane_width() const { return lane_width_; }
+    int lane_groups() const { return (static_cast<int>(active_.size()) + lane_width_ - 1) / lane_width_; }
+    int lanes() const { return lane_groups() * lane_width_; }
     // The bin lane `lane` carries, or -1 for a padding lane.
     int lane_bin(int lane) const { return lane < static_cast<int>(active_.size()) ? active_[lane] : -1; }
 
@@ -53,6 +55,7 @@ private:
     double min_nm_, max_nm_;
     int count_;
     std::vector<int> active_;
+    int lane_width_;
     std::vector<std::array<float, 3>> xyz_weights_;
 };
 
