@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "probe_scene.h"
+#include "render/renderer.h"
 #include "spectral/ior.h"
 #include "test_support.h"
 
@@ -237,4 +238,79 @@ TEST(Prism, DiamondAt60DegreesTransmitsNothing) {
         const auto dev = kernel_deviation("diamond", 60, alpha, wl);
         for (std::size_t l = 0; l < 16; ++l) EXPECT_TRUE(std::isnan(dev[l])) << alpha << " deg, " << wl[l] << " nm";
     }
+}
+
+namespace {
+
+// The radiance seen straight through a glass slab (n = 1.5, thickness 1) in front of an emissive
+// wall of radiance 1, at the image centre, with a narrow field of view (normal incidence).
+double slab_transmission(const std::string& medium_extra) {
+    const Scene s = support::scene_from_json(fmt::format(R"({{
+      "camera": {{"position": [0, 0, 5], "look_at": [0, 0, 0], "fov": 0.5}},
+      "film": {{"width": 5, "height": 5}},
+      "spectral": {{"range": [500, 600], "bins": 16, "sampling": "centres"}},
+      "render": {{"spp": 2, "max_depth": 64, "min_branch_weight": 0}},
+      "metres_per_unit": 0.01,
+      "materials": {{"glass": {{"type": "dielectric", "ior": 1.5{}}}, "wall": {{"type": "emissive", "radiance": 1}}}},
+      "shapes": [{{"type": "box", "size": [4, 4, 1], "material": "glass"}},
+                 {{"type": "rectangle", "corner": [-5, -5, -3], "edge_u": [10, 0, 0], "edge_v": [0, 10, 0], "material": "wall"}}]}})",
+                                                         medium_extra));
+    const RenderResult r = render(support::device(), s);
+    EXPECT_EQ(r.stats.dropped_branches, 0u);
+    const std::size_t centre = (2 * 5 + 2) * 16;
+    double sum = 0;
+    for (int b = 0; b < 16; ++b) sum += r.spectral[centre + static_cast<std::size_t>(b)];
+    return sum / 16;
+}
+
+}  // namespace
+
+TEST(Slab, AllInternalReflectionsGiveTheReferenceTransmittance) {
+    // ../shared/reference/optics.md: with all internal reflections R = 2 R0 / (1 + R0) = 0.0769,
+    // so T = 1 - R, for R0 = 0.04. (The camera's ray crosses at 0.25 degrees at most: R0 differs
+    // from its normal-incidence value by < 1e-6.)
+    const double r0 = 0.04;
+    EXPECT_NEAR(slab_transmission(""), 1 - 2 * r0 / (1 + r0), 2e-5);
+}
+
+TEST(Slab, BeerLambertAttenuationInside) {
+    // Attenuation 50 per metre over 1 unit = 1 cm: e^-0.5 per crossing. Summing the internal
+    // reflections: T = (1 - R0)^2 a / (1 - R0^2 a^2), a = e^{-sigma d}.
+    const double r0 = 0.04, a = std::exp(-0.5);
+    const double expect = (1 - r0) * (1 - r0) * a / (1 - r0 * r0 * a * a);
+    EXPECT_NEAR(slab_transmission(R"(, "attenuation": 50)"), expect, 2e-5);
+    // The same as a transmittance: 60.65 % left after 1 cm.
+    EXPECT_NEAR(slab_transmission(R"(, "transmittance": {"spectrum": 0.6065306597126334, "distance": 0.01})"), expect, 2e-5);
+}
+
+TEST(Prism, InWaterTheRelativeIndexDecides) {
+    // An N-BK7 prism whose outside medium is water: the deviation follows n_glass / n_water.
+    const Scene s = support::scene_from_json(R"({"camera": {"position": [0, 0, 10], "look_at": [0, 0, 0]},
+        "media": {"water": {"ior": {"catalogue": "water"}}},
+        "medium": "water",
+        "materials": {"g": {"type": "dielectric", "ior": {"catalogue": "N-BK7"}}},
+        "shapes": [{"type": "prism", "apex": 60, "side": 2, "length": 2, "material": "g"}]})");
+    EXPECT_EQ(s.materials[0].outside, s.scene_medium);
+    const auto glass = catalogue_glass("N-BK7"), water = catalogue_glass("water");
+    const double n = glass->at(550) / water->at(550);
+    // Through the probe: a ray in the prism's plane at 40 degrees incidence.
+    support::ProbeScene probe(s, std::vector<float>(16, 550.f));
+    const double half = 30 * kDeg, a = 40 * kDeg;
+    const Vec3 normal{-std::cos(half), std::sin(half), 0}, mid{-std::sin(half), std::cos(half), 0};
+    const Vec3 tangent{std::sin(half), std::cos(half), 0};
+    const Vec3 dir = normalize(-normal * std::cos(a) + tangent * std::sin(a)), origin = mid - dir * 3.0;
+    cl::Kernel k = probe.kernel("probe_transmitted");
+    int arg = probe.bind_scene(k);
+    k.setArg(arg++, probe.input(std::vector<float>{float(origin.x), float(origin.y), float(origin.z), 0}));
+    k.setArg(arg++, probe.input(std::vector<float>{float(dir.x), float(dir.y), float(dir.z), 0}));
+    k.setArg(arg++, cl_uint{0});
+    const cl::Buffer out = probe.output(4);
+    k.setArg(arg++, out);
+    const auto r = probe.run(k, 1, out, 4);
+    ASSERT_EQ(r[3], 0.f);
+    const double dev = std::acos(std::clamp(dot(Vec3{r[0], r[1], r[2]}, dir), -1.0, 1.0)) / kDeg;
+    const double A = 60 * kDeg;
+    const double expect = (a + std::asin(std::sin(A) * std::sqrt(n * n - std::sin(a) * std::sin(a)) - std::cos(A) * std::sin(a)) - A) / kDeg;
+    EXPECT_NEAR(dev, expect, 1e-3);
+    EXPECT_LT(dev, 15.0);  // far less than the ~38 degrees in air
 }
