@@ -137,7 +137,11 @@ __kernel void render_whitted(__constant const StFrame* frame, __global const StS
                  * light side). Under total internal reflection a lane transmits nothing. */
                 const lanes_t trans = b.throughput * ((lanes_t)(1) - fr) * eta * eta;
                 const real3 t_origin = offset_ray_origin(p, -nf);
+#ifdef ST_HAS_DISPERSION
                 const bool shared = b.lane >= 0 || !(mat->flags & ST_MATERIAL_DISPERSIVE);
+#else
+                const bool shared = true; /* no dispersive interface: lanes never diverge */
+#endif
                 if (shared) {
                     /* One index for the whole branch: lane l's when it carries one lane. */
                     const uint l = b.lane >= 0 ? (uint)b.lane : 0u;
@@ -151,6 +155,7 @@ __kernel void render_whitted(__constant const StFrame* frame, __global const StS
                     if (!(max_lane(b.throughput) > min_weight)) break;
                     continue;
                 }
+#ifdef ST_HAS_DISPERSION
                 /* Dispersive: every lane refracts in its own direction, on a branch of its own. */
                 counter->splits += 1;
                 push_branch(stack, &top, &refl, min_weight, counter);
@@ -166,6 +171,7 @@ __kernel void render_whitted(__constant const StFrame* frame, __global const StS
                     push_branch(stack, &top, &lane_branch, min_weight, counter);
                 }
                 break;
+#endif
             }
 #endif
             radiance += b.throughput * shade_local(&sc, mat, group, p, n, v, &rays);

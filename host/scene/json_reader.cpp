@@ -125,6 +125,20 @@ Vec3 JsonReader::vec3() const {
     return {t[0], t[1], t[2]};
 }
 
+Vec3 JsonReader::direction() const {
+    const Vec3 v = vec3();
+    if (!(length(v) > 0)) fail("a non-zero vector");
+    return v;
+}
+
+int JsonReader::name_in(const std::map<std::string, int>& names, std::string_view what) const {
+    const auto it = names.find(string());
+    if (it != names.end()) return it->second;
+    std::string known;
+    for (const auto& [k, v] : names) known += (known.empty() ? "" : ", ") + k;
+    fail(fmt::format("the name of {} ({})", what, known.empty() ? "none defined" : known));
+}
+
 double JsonReader::number_or(std::string_view key, double fallback, double min, double max) const {
     if (auto r = find(key)) return r->number_in(min, max);
     return fallback;

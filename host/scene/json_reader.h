@@ -5,6 +5,7 @@
 
 #include <array>
 #include <initializer_list>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -45,6 +46,10 @@ public:
     bool boolean() const;
     std::string string() const;
     Vec3 vec3() const;
+    Vec3 direction() const;  // a non-zero vec3
+
+    // The value is a string naming an entry of `names`; fails listing them (what: "a material in /materials").
+    int name_in(const std::map<std::string, int>& names, std::string_view what) const;
     std::array<double, 3> triple() const;
 
     // Convenience: an optional key with a default.

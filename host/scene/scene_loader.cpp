@@ -23,17 +23,11 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Vec3 read_direction(const JsonReader& r) {
-    const Vec3 v = r.vec3();
-    if (!(length(v) > 0)) r.fail("a non-zero vector");
-    return v;
-}
-
 void read_camera(const JsonReader& r, Camera& c) {
     r.expect_object({"position", "look_at", "up", "fov"});
     c.position = r.at("position").vec3();
     c.look_at = r.at("look_at").vec3();
-    if (auto up = r.find("up")) c.up = read_direction(*up);
+    if (auto up = r.find("up")) c.up = up->direction();
     if (auto fov = r.find("fov")) c.vertical_fov_deg = fov->number_in(0, 180, true, true);
     if (!(length(c.look_at - c.position) > 0)) r.at("look_at").fail("a point other than the camera position");
     if (!(length(cross(c.look_at - c.position, c.up)) > 1e-12 * length(c.look_at - c.position) * length(c.up)))
@@ -84,15 +78,7 @@ Material read_material(const JsonReader& r, const std::string& name, Scene& scen
     Material m;
     m.name = name;
     const std::string type = r.at("type").string();
-    auto medium_named = [&](const JsonReader& key) {
-        const auto it = media.find(key.string());
-        if (it == media.end()) {
-            std::string known;
-            for (const auto& [k, v] : media) known += (known.empty() ? "" : ", ") + k;
-            key.fail(fmt::format("the name of a medium ({})", known));
-        }
-        return it->second;
-    };
+    auto medium_named = [&](const JsonReader& key) { return key.name_in(media, "a medium"); };
     if (type == "phong") {
         r.expect_object({"type", "ka", "kd", "ks", "exponent"});
         m.kind = MaterialKind::Phong;
@@ -192,9 +178,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
         }
     }
     if (auto m = root.find("medium")) {
-        const auto it = media.find(m->string());
-        if (it == media.end()) m->fail("the name of a medium (air, vacuum, or one of /media)");
-        scene.scene_medium = it->second;
+        scene.scene_medium = m->name_in(media, "a medium");
     }
 
     std::map<std::string, int> material_index;

@@ -12,15 +12,9 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Vec3 read_direction(const JsonReader& r) {
-    const Vec3 v = r.vec3();
-    if (!(length(v) > 0)) r.fail("a non-zero vector");
-    return v;
-}
-
 Transform read_rotation(const JsonReader& r) {
     r.expect_object({"axis", "angle"});
-    return Transform::rotate(read_direction(r.at("axis")), r.at("angle").number());
+    return Transform::rotate(r.at("axis").direction(), r.at("angle").number());
 }
 
 // {"scale": s | [sx, sy, sz], "rotate": {axis, angle} | [{axis, angle}, ...], "translate": [x, y, z]}:
@@ -55,7 +49,7 @@ TriangleMesh read_inline_mesh(const JsonReader& r) {
     for (std::size_t i = 0; i < v.array_size(); ++i) m.positions.push_back(v.at(i).vec3());
     if (auto n = r.find("normals")) {
         if (n->array_size() != m.positions.size()) n->fail(fmt::format("{} normals, one per vertex", m.positions.size()));
-        for (std::size_t i = 0; i < n->array_size(); ++i) m.normals.push_back(normalize(read_direction(n->at(i))));
+        for (std::size_t i = 0; i < n->array_size(); ++i) m.normals.push_back(normalize(n->at(i).direction()));
     }
     const JsonReader idx = r.at("indices");
     for (std::size_t i = 0; i < idx.array_size(); ++i) {
@@ -88,13 +82,13 @@ Shape read_shape(const JsonReader& r, const std::map<std::string, int>& material
         r.expect_object({"type", "material", "point", "normal", "transform"});
         s.kind = ShapeKind::Plane;
         s.point = t.point(r.at("point").vec3());
-        s.normal = t.normal(normalize(read_direction(r.at("normal"))));
+        s.normal = t.normal(normalize(r.at("normal").direction()));
     } else if (type == "rectangle") {
         r.expect_object({"type", "material", "corner", "edge_u", "edge_v", "transform"});
         s.kind = ShapeKind::Rectangle;
         s.point = t.point(r.at("corner").vec3());
-        s.edge_u = t.vector(read_direction(r.at("edge_u")));
-        s.edge_v = t.vector(read_direction(r.at("edge_v")));
+        s.edge_u = t.vector(r.at("edge_u").direction());
+        s.edge_v = t.vector(r.at("edge_v").direction());
         const Vec3 n = cross(s.edge_u, s.edge_v);
         if (!(length(n) > 1e-12 * length(s.edge_u) * length(s.edge_v)))
             r.at("edge_v").fail("an edge not parallel to edge_u");
@@ -127,14 +121,7 @@ Shape read_shape(const JsonReader& r, const std::map<std::string, int>& material
     } else {
         r.at("type").fail("\"sphere\", \"plane\", \"rectangle\", \"prism\", \"box\" or \"mesh\"");
     }
-    const JsonReader m = r.at("material");
-    const auto it = materials.find(m.string());
-    if (it == materials.end()) {
-        std::string known;
-        for (const auto& [k, v] : materials) known += (known.empty() ? "" : ", ") + k;
-        m.fail(fmt::format("the name of a material in /materials ({})", known.empty() ? "none defined" : known));
-    }
-    s.material = it->second;
+    s.material = r.at("material").name_in(materials, "a material in /materials");
     return s;
 }
 
