@@ -126,25 +126,17 @@ inline real u32_to_unit(uint x) { return (real)(x >> 8) * REAL(5.960464477539062
 
 /* ---- robust ray origins ---- */
 
-/* Moves p off the surface along the geometric normal n by a few ulps of p's own magnitude
- * (Waechter and Binder, Ray Tracing Gems ch. 6), so a ray leaving p cannot hit the same surface at
- * t ~ 0 at any scene scale. Near the origin, where ulps vanish, a small fixed offset takes over. */
-#ifdef ST_FP64
-inline real offset_component(real p, real n) {
-    const long of = (long)(REAL(256.0) * REAL(536870912.0) * n); /* 256 float ulps, in double ulps */
-    const real pi = as_double(as_long(p) + (p < 0 ? -of : of));
-    return fabs(p) < REAL(1.0 / 32.0) ? p + REAL(1.0 / 65536.0) * n : pi;
-}
-#else
-inline real offset_component(real p, real n) {
-    const int of = (int)(REAL(256.0) * n);
-    const real pi = as_float(as_int(p) + (p < 0 ? -of : of));
-    return fabs(p) < REAL(1.0 / 32.0) ? p + REAL(1.0 / 65536.0) * n : pi;
-}
-#endif
-
+/* Moves p off the surface along the geometric normal n by an amount proportional to p's largest
+ * coordinate, so a ray leaving p cannot hit the same surface again at t ~ 0 at any scene scale.
+ * A hit point's rounding error is a few ulps of its largest coordinate (and of the ray origin's),
+ * in every component: per-component ulp offsets (Ray Tracing Gems ch. 6) fail on a plane through
+ * y = 0 far from the origin, where y is tiny but its error is not; and a fixed offset near the
+ * origin fails for tiny scenes. The offset is 2^-17 of the magnitude, about 64 float32 ulps, in
+ * the fp64 build too: the scene's geometry is stored in float32 for both. */
 inline real3 offset_ray_origin(real3 p, real3 n) {
-    return (real3)(offset_component(p.x, n.x), offset_component(p.y, n.y), offset_component(p.z, n.z));
+    const real3 a = fabs(p);
+    const real m = fmax(fmax(a.x, a.y), a.z);
+    return p + n * (m * REAL(7.62939453125e-6) + REAL(1e-30));
 }
 
 #endif
