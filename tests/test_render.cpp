@@ -135,3 +135,13 @@ TEST(Render, ManyBinsUseSeveralLaneGroups) {
     EXPECT_GT(sum, 0);
     EXPECT_EQ(r.stats.nonfinite, 0u);
 }
+
+TEST(Render, NonFiniteLanesAreCountedAndNeverReachTheImage) {
+    // A light so strong that its float32 intensity overflows to Inf: every lit lane is Inf.
+    Scene s = small_phong_spheres(24, 16, 2);
+    s.point_lights[0].intensity = Spectrum(s.point_lights[0].intensity.kind(), 1e39);
+    const RenderResult r = render(support::device(), s);
+    EXPECT_GT(r.stats.nonfinite, 0u);
+    for (float v : r.spectral) ASSERT_TRUE(std::isfinite(v));
+    for (float v : r.xyz) ASSERT_TRUE(std::isfinite(v));
+}
