@@ -3,13 +3,14 @@
  * follows both the reflected and the refracted branch, weighted by Fresnel, up to max_depth
  * interactions, keeping the branches it has not followed yet on a small stack. The first
  * non-specular hit is shaded locally (Phong, Lambert or checker, with shadow rays) or adds its
- * emission. Work-item id = pixel * lane_groups + group, so no two work-items write the same
- * memory and repeated renders are bit-identical.
+ * emission. No two work-items write the same memory (camera.cl), so repeated renders are
+ * bit-identical.
  *
  * Lanes: while a path meets only non-dispersive interfaces, its 16 lanes share one ray. At a
  * dispersive interface the reflected branch stays shared (reflection does not depend on the
  * index), and every lane's refracted ray becomes a branch of its own that carries only that lane:
  * no lane is dropped for a "hero" wavelength. */
+#include "camera.cl"
 #include "shading.cl"
 #include "optics.cl"
 
@@ -40,31 +41,15 @@ __kernel void render_whitted(__constant const StFrame* frame, __global const StS
                              __global StCounters* counters, const uint sample_index, const float2 subpixel,
                              __global const StPlane* planes, __global const StTriangle* triangles,
                              __global const float* normals, __global const StBvhNode* nodes) {
-    const uint id = get_global_id(0);
-    const uint groups = ST_LANE_GROUPS; /* a compile-time constant: the divisions below become cheap */
-    const uint pixel = id / groups;
-    const uint group = id % groups;
-    if (pixel >= frame->width * frame->height) return;
-    const uint lanes = groups * ST_LANE_WIDTH;
-    const uint px = pixel % frame->width, py = pixel / frame->width;
+    const WorkItem w = work_item(frame);
+    if (!w.active) return;
+    const uint group = w.group, lanes = w.lanes;
     const SceneRefs sc = {frame, shapes, planes, triangles, normals, nodes, materials, lights, spectra, lanes};
-    __global StCounters* counter = counters + id;
-
-    /* Sub-pixel position: the pass's multi-jittered position (shared by all pixels, see
-     * host/render/subpixel_schedule.h) plus this pixel's random toroidal shift for this half. */
-    const uint half_index = sample_index & 1u; /* "half" is an OpenCL type name */
-    const uint pattern = hash_combine(hash_combine(hash_u32(pixel), frame->seed), half_index);
-    const real2 shifted = (real2)((real)subpixel.x + u32_to_unit(hash_u32(pattern ^ 0x2545f491u)),
-                                  (real)subpixel.y + u32_to_unit(hash_u32(pattern ^ 0x9e3779b9u)));
-    const real2 jitter = shifted - floor(shifted);
-    const real s = ((real)px + jitter.x) / (real)frame->width;
-    const real t = ((real)py + jitter.y) / (real)frame->height;
+    __global StCounters* counter = counters + get_global_id(0);
 
     Branch stack[ST_BRANCH_STACK];
     int top = 0;
-    stack[top].ray.origin = load_real3c(frame->origin);
-    stack[top].ray.direction = normalize(load_real3c(frame->top_left) + s * load_real3c(frame->horizontal) +
-                                         t * load_real3c(frame->vertical));
+    stack[top].ray = camera_ray(frame, w.pixel, sample_index, subpixel);
     stack[top].throughput = (lanes_t)(1);
     stack[top].depth = 0;
     stack[top].lane = -1;
@@ -179,12 +164,7 @@ __kernel void render_whitted(__constant const StFrame* frame, __global const StS
         }
     }
 
-    /* NaN or Inf must never reach the image: count each bad lane (a bug to report) and drop it. */
-    const uint nonfinite = drop_nonfinite(&radiance);
-    __global float* dst = accum + (size_t)pixel * lanes + (size_t)group * ST_LANE_WIDTH;
-    ST_STORE_LANES(ST_LOAD_LANES(dst) + ST_FLOAT_LANES(radiance), dst);
-    counter->rays += rays;
-    counter->nonfinite += nonfinite;
+    accumulate(&w, radiance, rays, accum, counter);
 }
 
 #include "resolve.cl"
