@@ -68,10 +68,14 @@ inline lanes_t shade_local(const SceneRefs* sc, __global const StMaterial* mat, 
     }
 #endif
     lanes_t out = (lanes_t)(0);
+#if defined(ST_HAS_LAMBERT) && defined(ST_HAS_EMISSIVE)
+    if (mat->kind == ST_MATERIAL_LAMBERT && mat->spectrum_b != ST_NO_SPECTRUM)
+        out = spectrum_lanes(sc->spectra, sc->lanes, mat->spectrum_b, group); /* a glowing surface */
+#endif
 #ifdef ST_HAS_AMBIENT
     /* The generic kernel has the ambient term compiled in for scenes without one. */
     if (frame->ambient_spectrum != ST_NO_SPECTRUM)
-        out = spectrum_lanes(sc->spectra, sc->lanes, frame->ambient_spectrum, group) * ka;
+        out += spectrum_lanes(sc->spectra, sc->lanes, frame->ambient_spectrum, group) * ka;
 #endif
 #ifdef ST_HAS_POINT_LIGHT
     const real3 origin = offset_ray_origin(p, n);

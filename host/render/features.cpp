@@ -60,11 +60,12 @@ std::vector<std::string> Features::names() const {
     for (const auto& flag : kFlags)
         if (this->*flag.member) out.emplace_back(flag.name);
     if (fp64) out.emplace_back("fp64");
+    out.emplace_back(integrator == Integrator::Path ? "integrator path" : "integrator whitted");
     return out;
 }
 
-std::string Features::entry_file() const { return "whitted.cl"; }
-std::string Features::kernel_name() const { return "render_whitted"; }
+std::string Features::entry_file() const { return integrator == Integrator::Path ? "path.cl" : "whitted.cl"; }
+std::string Features::kernel_name() const { return integrator == Integrator::Path ? "render_path" : "render_whitted"; }
 
 bool is_dispersive(const Scene& scene, const Material& m) {
     return !scene.media[static_cast<std::size_t>(m.inside)].ior.is_constant() ||
@@ -96,9 +97,11 @@ Features analyse_features(const Scene& scene, bool fp64) {
     // A light or an ambient term only matters when something can reflect it.
     const bool shaded = f.phong || f.lambert || f.checker;
     f.point_light = shaded && !scene.point_lights.empty();
-    f.ambient = shaded && scene.ambient && !scene.ambient->is_zero();
+    // The ambient term belongs to whitted's Phong model; the path integrator's environment is the background.
+    f.ambient = shaded && scene.ambient && !scene.ambient->is_zero() && scene.render.integrator == Integrator::Whitted;
     f.background = scene.background && !scene.background->is_zero();
     f.integrator = scene.render.integrator;
+    for (const auto& m : scene.materials) f.emissive |= m.emission.has_value();
     f.lane_groups = active_bins(scene).lane_groups();
     f.fp64 = fp64;
     return f;
@@ -114,8 +117,10 @@ SpectralBins active_bins(const Scene& scene, bool generic, int lane_width) {
     for (const auto& l : scene.point_lights) emitters.push_back(&l.intensity);
     if (scene.ambient) emitters.push_back(&*scene.ambient);
     if (scene.background) emitters.push_back(&*scene.background);
-    for (const auto& m : scene.materials)
+    for (const auto& m : scene.materials) {
         if (m.kind == MaterialKind::Emissive) emitters.push_back(&m.kd);
+        if (m.emission) emitters.push_back(&*m.emission);
+    }
     std::vector<int> active;
     for (int b = 0; b < s.bins; ++b) {
         const double lo = all.lower(b), hi = lo + all.width();

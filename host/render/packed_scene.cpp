@@ -122,6 +122,7 @@ PackedScene pack_scene(const Scene& scene, int spp, int lane_groups) {
         case MaterialKind::Lambert:
             d.kind = ST_MATERIAL_LAMBERT;
             d.spectrum_a = add_spectrum(p, m.kd);
+            if (m.emission) d.spectrum_b = add_spectrum(p, *m.emission);
             break;
         case MaterialKind::Mirror:
             d.kind = ST_MATERIAL_MIRROR;

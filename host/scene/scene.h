@@ -34,7 +34,7 @@ struct SpectralSettings {
     bool jitter = true;  // false: every sample takes the bin centres
 };
 
-enum class Integrator { Whitted };
+enum class Integrator { Whitted, Path };
 
 struct RenderSettings {
     Integrator integrator = Integrator::Whitted;
@@ -64,6 +64,7 @@ struct Material {
     double exponent = 1;    // phong
     double cell_size = 1;   // checker
     int inside = -1, outside = -1;  // dielectric: indices into Scene::media
+    std::optional<Spectrum> emission;  // lambert: emitted radiance (a glowing diffuse surface)
 };
 
 enum class ShapeKind { Sphere, Plane, Rectangle, Convex, Mesh };

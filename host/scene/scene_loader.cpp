@@ -61,8 +61,10 @@ void read_spectral(const JsonReader& r, SpectralSettings& s) {
 void read_render(const JsonReader& r, RenderSettings& s) {
     r.expect_object({"integrator", "spp", "max_depth", "seed", "time_budget", "target_error", "min_branch_weight"});
     if (auto i = r.find("integrator")) {
-        if (i->string() != "whitted") i->fail("\"whitted\" (the only integrator so far)");
-        s.integrator = Integrator::Whitted;
+        const std::string name = i->string();
+        if (name == "whitted") s.integrator = Integrator::Whitted;
+        else if (name == "path") s.integrator = Integrator::Path;
+        else i->fail("\"whitted\" or \"path\"");
     }
     s.spp = r.integer_or("spp", s.spp, 1, 1 << 20);
     s.max_depth = r.integer_or("max_depth", s.max_depth, 0, 1024);
@@ -87,8 +89,10 @@ Material read_material(const JsonReader& r, const std::string& name, Scene& scen
         m.ks = r.number_or("ks", 0.0, 0, 1);
         m.exponent = r.number_or("exponent", 1.0, 0, 1e7);
     } else if (type == "lambert" || type == "mirror") {
-        r.expect_object({"type", "reflectance"});
+        if (type == "lambert") r.expect_object({"type", "reflectance", "emission"});
+        else r.expect_object({"type", "reflectance"});
         m.kind = type == "lambert" ? MaterialKind::Lambert : MaterialKind::Mirror;
+        if (auto e = r.find("emission")) m.emission = read_spectrum(*e, SpectrumRole::Emission);
         m.kd = r.has("reflectance") ? read_spectrum(r.at("reflectance"), SpectrumRole::Reflectance)
                                     : Spectrum::constant(type == "lambert" ? 0.5 : 1.0);
     } else if (type == "emissive") {
@@ -197,6 +201,11 @@ Scene parse_scene(const std::string& text, const std::string& source) {
         scene.shapes.push_back(read_shape(shapes.at(i), material_index, folder.empty() ? "." : folder));
     if (auto lights = root.find("lights"))
         for (std::size_t i = 0; i < lights->array_size(); ++i) scene.point_lights.push_back(read_light(lights->at(i)));
+    if (scene.render.integrator == Integrator::Path)
+        for (const auto& m : scene.materials)
+            if (m.kind == MaterialKind::Phong)
+                mats.at(m.name).at("type").fail("a material the path integrator renders (lambert, checker, mirror, dielectric, "
+                                                "emissive); \"phong\" is the lecture's model for the whitted integrator");
     return scene;
 }
 

@@ -56,7 +56,7 @@ ST_STATIC_ASSERT(sizeof(StShape) == 80, "StShape layout");
 
 /* One material. Spectra are rows of the per-pass spectrum table (ST_NO_SPECTRUM: none).
  *   phong:      spectrum_a = Ka, spectrum_b = Kd, ks, exponent (the lecture's eq. 11)
- *   lambert:    spectrum_a = reflectance
+ *   lambert:    spectrum_a = reflectance, spectrum_b = emitted radiance or ST_NO_SPECTRUM
  *   mirror:     spectrum_a = reflectance
  *   dielectric: spectrum_a = index inside, spectrum_b = index outside (both relative to air),
  *               spectrum_c = attenuation inside, spectrum_d = attenuation outside (per scene unit)

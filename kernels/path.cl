@@ -1,0 +1,228 @@
+/* The path integrator: an unbiased spectral path tracer. From the camera it samples one direction
+ * per bounce (cosine-weighted at Lambertian surfaces, the specular direction at mirrors, reflection
+ * or refraction by Fresnel probability at dielectrics), adds emission where a path hits an
+ * emitter, and at every Lambertian vertex adds next-event estimation to every point light (a delta
+ * light can only be reached that way, so nothing is counted twice). Russian roulette after three
+ * bounces, on the throughput with the eta^2 radiance factor taken out. Lanes share one path until
+ * a dispersive interface; there the reflected branch stays shared and every lane's refracted ray
+ * continues on a branch of its own (no hero wavelength). The scene's ambient term belongs to the
+ * lecture's Phong model and is not used here: the background is the environment. */
+#include "camera.cl"
+#include "optics.cl"
+#include "shading.cl" /* checker_odd */
+
+#ifndef ST_PATH_STACK
+#define ST_PATH_STACK 20
+#endif
+#define ST_RR_START 3u
+
+typedef struct {
+    Ray ray;
+    lanes_t throughput;
+    real eta_scale; /* product of the (eta_t/eta_i)^2 factors removed from throughput, for roulette */
+    uint depth;
+    int lane; /* -1: every lane shares the ray; else the single lane it carries */
+    uint branch; /* distinguishes the random streams of branches split from one sample */
+} PathBranch;
+
+/* A uniform number for dimension `dim` of branch `branch` of this sample. */
+inline real path_random(uint pattern, uint sample_index, uint branch, uint dim) {
+    return u32_to_unit(hash_combine(hash_combine(pattern, sample_index * 0x9e3779b9u + branch), dim));
+}
+
+/* A direction about n with density cos(theta)/pi (Malley's method over a branchless orthonormal
+ * basis, Duff et al. 2017). */
+inline real3 sample_cosine(real3 n, real u1, real u2) {
+    const real sign = copysign(REAL(1.0), n.z);
+    const real a = REAL(-1.0) / (sign + n.z);
+    const real b = n.x * n.y * a;
+    const real3 t = (real3)(REAL(1.0) + sign * n.x * n.x * a, sign * b, -sign * n.x);
+    const real3 bt = (real3)(b, sign + n.y * n.y * a, -n.y);
+    const real r = sqrt(u1), phi = REAL(2.0) * ST_PI * u2;
+    return normalize(r * cos(phi) * t + r * sin(phi) * bt + sqrt(fmax(REAL(0.0), REAL(1.0) - u1)) * n);
+}
+
+/* Direct light from every point light at a Lambertian point: sum of rho/pi I/d^2 cos, unshadowed. */
+inline lanes_t lambert_point_lights(const SceneRefs* sc, lanes_t rho, uint group, real3 p, real3 n, uint* rays) {
+    lanes_t out = (lanes_t)(0);
+#ifdef ST_HAS_POINT_LIGHT
+    const real3 origin = offset_ray_origin(p, n);
+    for (uint i = 0; i < sc->frame->point_light_count; ++i) {
+        const real3 light = load_real3(sc->lights[i].position);
+        const real3 to_light = light - p;
+        const real dist2 = dot(to_light, to_light);
+        const real3 l = to_light * rsqrt(dist2);
+        const real ln = dot(l, n);
+        if (ln <= 0) continue;
+        const real3 from_origin = light - origin;
+        const real shadow_dist = length(from_origin);
+        Ray shadow = {origin, from_origin / shadow_dist};
+        ++*rays;
+        if (occluded(sc, &shadow, shadow_dist)) continue;
+        out += spectrum_lanes(sc->spectra, sc->lanes, sc->lights[i].spectrum, group) * (ln / (dist2 * ST_PI));
+    }
+#endif
+    return out * rho;
+}
+
+inline void push_path(PathBranch* stack, int* top, const PathBranch* b, __global StCounters* c) {
+    if (!(max_lane(b->throughput) > 0)) return;
+    if (*top >= ST_PATH_STACK) {
+        c->dropped += 1;
+        return;
+    }
+    stack[(*top)++] = *b;
+}
+
+__kernel void render_path(__constant const StFrame* frame, __global const StShape* shapes,
+                          __global const StMaterial* materials, __global const StPointLight* lights,
+                          __global const float* spectra, __global float* accum, __global StCounters* counters,
+                          const uint sample_index, const float2 subpixel, __global const StPlane* planes,
+                          __global const StTriangle* triangles, __global const float* normals,
+                          __global const StBvhNode* nodes) {
+    const WorkItem w = work_item(frame);
+    if (!w.active) return;
+    const uint group = w.group, lanes = w.lanes;
+    const SceneRefs sc = {frame, shapes, planes, triangles, normals, nodes, materials, lights, spectra, lanes};
+    __global StCounters* counter = counters + get_global_id(0);
+    /* Independent streams per pixel, half, sample and lane group. */
+    const uint pattern = hash_combine(pixel_pattern(frame, w.pixel, sample_index), group);
+
+    PathBranch stack[ST_PATH_STACK];
+    int top = 0;
+    stack[0].ray = camera_ray(frame, w.pixel, sample_index, subpixel);
+    stack[0].throughput = (lanes_t)(1);
+    stack[0].eta_scale = 1;
+    stack[0].depth = 0;
+    stack[0].lane = -1;
+    stack[0].branch = 0;
+    top = 1;
+    uint next_branch = 1;
+
+    lanes_t radiance = (lanes_t)(0);
+    uint rays = 0;
+    while (top > 0) {
+        PathBranch b = stack[--top];
+        for (uint dim = 0;; dim += 4) {
+            ++rays;
+            const Hit hit = intersect_scene(&sc, &b.ray, INFINITY);
+            if (hit.shape < 0 && hit.triangle < 0) {
+#ifdef ST_HAS_BACKGROUND
+                if (frame->background_spectrum != ST_NO_SPECTRUM)
+                    radiance += b.throughput * spectrum_lanes(spectra, lanes, frame->background_spectrum, group);
+#endif
+                break;
+            }
+            __global const StMaterial* mat = materials + hit_material(&sc, &hit);
+            const real3 p = b.ray.origin + hit.t * b.ray.direction;
+            const real3 ng = geometric_normal(&sc, &hit, p);
+            const bool front = dot(ng, b.ray.direction) < 0;
+            const real3 nf = front ? ng : -ng;
+            const real3 n = shading_normal(&sc, &hit, nf);
+#ifdef ST_HAS_ATTENUATION
+            {
+                uint att = frame->scene_medium_attenuation;
+                if (mat->kind == ST_MATERIAL_DIELECTRIC) att = front ? mat->spectrum_d : mat->spectrum_c;
+                if (att != ST_NO_SPECTRUM) b.throughput *= exp(-spectrum_lanes(spectra, lanes, att, group) * hit.t);
+            }
+#endif
+#ifdef ST_HAS_EMISSIVE
+            if (mat->kind == ST_MATERIAL_EMISSIVE) {
+                radiance += b.throughput * spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
+                break;
+            }
+#endif
+            if (b.depth >= frame->max_depth) break;
+            /* Russian roulette, on the throughput without the eta^2 radiance factor. */
+            if (b.depth >= ST_RR_START) {
+                const real q = fmin(REAL(0.95), max_lane(b.throughput) * b.eta_scale);
+                if (path_random(pattern, sample_index, b.branch, dim + 3) >= q) break;
+                b.throughput /= q;
+            }
+            ++b.depth;
+            if (mat->kind == ST_MATERIAL_LAMBERT || mat->kind == ST_MATERIAL_CHECKER) {
+                uint row = mat->spectrum_a;
+#ifdef ST_HAS_CHECKER
+                if (mat->kind == ST_MATERIAL_CHECKER && checker_odd(p, nf, (real)mat->ks)) row = mat->spectrum_b;
+#endif
+                const lanes_t rho = spectrum_lanes(spectra, lanes, row, group);
+#if defined(ST_HAS_LAMBERT) && defined(ST_HAS_EMISSIVE)
+                if (mat->kind == ST_MATERIAL_LAMBERT && mat->spectrum_b != ST_NO_SPECTRUM)
+                    radiance += b.throughput * spectrum_lanes(spectra, lanes, mat->spectrum_b, group); /* its emission */
+#endif
+                radiance += b.throughput * lambert_point_lights(&sc, rho, group, p, n, &rays);
+                /* Cosine sampling: f cos / pdf = rho. */
+                b.throughput *= rho;
+                b.ray.origin = offset_ray_origin(p, nf);
+                b.ray.direction = sample_cosine(n, path_random(pattern, sample_index, b.branch, dim),
+                                                path_random(pattern, sample_index, b.branch, dim + 1));
+                if (dot(b.ray.direction, nf) <= 0) break; /* below the geometric surface (shading normals) */
+                continue;
+            }
+#ifdef ST_HAS_MIRROR
+            if (mat->kind == ST_MATERIAL_MIRROR) {
+                b.throughput *= spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
+                b.ray.origin = offset_ray_origin(p, nf);
+                b.ray.direction = normalize(reflect_direction(b.ray.direction, n));
+                continue;
+            }
+#endif
+#ifdef ST_HAS_DIELECTRIC
+            if (mat->kind == ST_MATERIAL_DIELECTRIC) {
+                const lanes_t n_in = spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
+                const lanes_t n_out = spectrum_lanes(spectra, lanes, mat->spectrum_b, group);
+                const lanes_t eta = front ? n_out / n_in : n_in / n_out;
+                const real cos_i = fmin(REAL(1.0), fmax(REAL(0.0), -dot(b.ray.direction, n)));
+                const lanes_t fr = fresnel_dielectric(cos_i, eta);
+                const lanes_t c2 = cos_t_squared(cos_i, eta);
+                const real3 r_dir = normalize(reflect_direction(b.ray.direction, n));
+#ifdef ST_HAS_DISPERSION
+                if (b.lane < 0 && (mat->flags & ST_MATERIAL_DISPERSIVE)) {
+                    /* The lanes part: the reflected branch stays shared, each lane refracts alone. */
+                    counter->splits += 1;
+                    PathBranch refl = b;
+                    refl.throughput = b.throughput * fr;
+                    refl.ray.origin = offset_ray_origin(p, nf);
+                    refl.ray.direction = r_dir;
+                    refl.branch = next_branch++;
+                    push_path(stack, &top, &refl, counter);
+                    const lanes_t trans = b.throughput * ((lanes_t)(1) - fr) * eta * eta;
+                    for (uint l = 0; l < ST_LANE_WIDTH; ++l) {
+                        const real c2l = lane_of(c2, l);
+                        if (c2l <= 0) continue;
+                        PathBranch t = b;
+                        t.throughput = select((lanes_t)(0), trans, lane_mask(l));
+                        t.eta_scale = b.eta_scale / (lane_of(eta, l) * lane_of(eta, l));
+                        t.ray.origin = offset_ray_origin(p, -nf);
+                        t.ray.direction = refract_direction(b.ray.direction, n, cos_i, lane_of(eta, l), sqrt(c2l));
+                        t.lane = (int)l;
+                        t.branch = next_branch++;
+                        push_path(stack, &top, &t, counter);
+                    }
+                    break;
+                }
+#endif
+                /* One index for the branch: choose reflection with probability F of its lane. */
+                const uint l = b.lane >= 0 ? (uint)b.lane : 0u;
+                const real f = lane_of(fr, l), c2l = lane_of(c2, l);
+                if (c2l <= 0 || path_random(pattern, sample_index, b.branch, dim + 2) < f) {
+                    b.throughput *= fr / fmax(f, REAL(1e-30)); /* = 1 in the branch's own lane */
+                    b.ray.origin = offset_ray_origin(p, nf);
+                    b.ray.direction = r_dir;
+                } else {
+                    const real e = lane_of(eta, l);
+                    b.throughput *= ((lanes_t)(1) - fr) * eta * eta / (REAL(1.0) - f);
+                    b.eta_scale /= e * e;
+                    b.ray.origin = offset_ray_origin(p, -nf);
+                    b.ray.direction = refract_direction(b.ray.direction, n, cos_i, e, sqrt(c2l));
+                }
+                continue;
+            }
+#endif
+            break; /* a material this integrator does not render (the host rejects them) */
+        }
+    }
+    accumulate(&w, radiance, rays, accum, counter);
+}
+
+#include "resolve.cl"

@@ -1,0 +1,115 @@
+// The path integrator: a white furnace, agreement with whitted where both are exact, and a glass
+// slab through stochastic Fresnel choices. Fixed seeds; tolerances from the estimator's own
+// spread (the standard error of the mean over pixels), never tuned until green.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "render/renderer.h"
+#include "scene/scene_loader.h"
+#include "test_support.h"
+#include "util/errors.h"
+
+using namespace spectrace;
+
+namespace {
+
+struct MeanAndError {
+    double mean = 0, standard_error = 0;
+};
+
+// Mean over pixels of the mean over bins, with the standard error of that mean.
+MeanAndError pixel_statistics(const RenderResult& r) {
+    const std::size_t bins = static_cast<std::size_t>(r.bins.count()), pixels = r.spectral.size() / bins;
+    std::vector<double> v(pixels, 0.0);
+    for (std::size_t p = 0; p < pixels; ++p) {
+        for (std::size_t b = 0; b < bins; ++b) v[p] += r.spectral[p * bins + b];
+        v[p] /= double(bins);
+    }
+    double m = 0, s2 = 0;
+    for (double x : v) m += x / double(pixels);
+    for (double x : v) s2 += (x - m) * (x - m) / double(pixels - 1);
+    return {m, std::sqrt(s2 / double(pixels))};
+}
+
+}  // namespace
+
+TEST(Path, FurnaceInsideAnEmittingDiffuseSphere) {
+    // A camera inside a closed sphere of albedo a and emission Le sees Le / (1 - a) everywhere.
+    for (const auto& [a, le] : {std::pair{0.5, 0.5}, std::pair{0.8, 0.2}}) {
+        const Scene s = support::scene_from_json(fmt::format(R"({{
+          "camera": {{"position": [0.2, -0.1, 0.3], "look_at": [0, 0, -1], "fov": 90}},
+          "film": {{"width": 24, "height": 24}},
+          "render": {{"integrator": "path", "spp": 32, "max_depth": 1000, "seed": 3}},
+          "materials": {{"wall": {{"type": "lambert", "reflectance": {}, "emission": {}}}}},
+          "shapes": [{{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "wall"}}]}})", a, le));
+        const RenderResult r = render(support::device(), s);
+        const MeanAndError m = pixel_statistics(r);
+        const double expect = le / (1 - a);
+        EXPECT_NEAR(m.mean / expect, 1.0, 0.025) << "albedo " << a;
+        EXPECT_LT(std::abs(m.mean - expect), 4 * m.standard_error + 1e-9) << "albedo " << a << " se " << m.standard_error;
+        EXPECT_EQ(r.stats.nonfinite, 0u);
+    }
+}
+
+TEST(Path, AgreesWithWhittedWithoutSpecularChains) {
+    // A Lambert plane under a point light: both integrators compute the direct light exactly the
+    // same way (indirect light escapes to a black background), so their images agree in the mean.
+    Scene s = load_scene(SPECTRACE_SOURCE_DIR "/scenes/lambert-d65.json");
+    s.film.width = 48;
+    s.film.height = 32;
+    s.render.spp = 8;
+    const RenderResult w = render(support::device(), s);
+    s.render.integrator = Integrator::Path;
+    const RenderResult p = render(support::device(), s);
+    const MeanAndError mw = pixel_statistics(w), mp = pixel_statistics(p);
+    EXPECT_NEAR(mp.mean / mw.mean, 1.0, 1e-3);
+}
+
+TEST(Path, GlassSlabTransmittanceThroughFresnelSampling) {
+    // As the whitted slab test, but each interaction picks reflection or refraction by Fresnel
+    // probability, with Russian roulette: the mean must still be T = 1 - 2 R0 / (1 + R0).
+    const Scene s = support::scene_from_json(R"({
+      "camera": {"position": [0, 0, 5], "look_at": [0, 0, 0], "fov": 0.5},
+      "film": {"width": 16, "height": 16},
+      "spectral": {"range": [500, 600], "bins": 16, "sampling": "centres"},
+      "render": {"integrator": "path", "spp": 64, "max_depth": 64, "seed": 8},
+      "materials": {"glass": {"type": "dielectric", "ior": 1.5}, "wall": {"type": "emissive", "radiance": 1}},
+      "shapes": [{"type": "box", "size": [4, 4, 1], "material": "glass"},
+                 {"type": "rectangle", "corner": [-5, -5, -3], "edge_u": [10, 0, 0], "edge_v": [0, 10, 0], "material": "wall"}]})");
+    const RenderResult r = render(support::device(), s);
+    const MeanAndError m = pixel_statistics(r);
+    const double expect = 1 - 2 * 0.04 / 1.04;
+    EXPECT_LT(std::abs(m.mean - expect), 4 * m.standard_error + 1e-6) << m.mean << " +- " << m.standard_error;
+    EXPECT_NEAR(m.mean, expect, 0.01);
+}
+
+TEST(Path, DispersiveGlassSplitsLanesAndKeepsEveryOne) {
+    Scene s = load_scene(SPECTRACE_SOURCE_DIR "/scenes/dispersion-spheres.json");
+    s.film.width = 40;
+    s.film.height = 24;
+    s.render.spp = 4;
+    s.render.integrator = Integrator::Path;
+    const RenderResult r = render(support::device(), s);
+    EXPECT_GT(r.stats.lane_splits, 0u);
+    EXPECT_EQ(r.stats.nonfinite, 0u);
+    // Every bin received light somewhere: no lane was dropped for a hero wavelength.
+    const std::size_t bins = 16, pixels = r.spectral.size() / bins;
+    for (std::size_t b = 0; b < bins; ++b) {
+        double sum = 0;
+        for (std::size_t p = 0; p < pixels; ++p) sum += r.spectral[p * bins + b];
+        EXPECT_GT(sum, 0.0) << "bin " << b;
+    }
+}
+
+TEST(Path, PhongIsRejectedWithAClearMessage) {
+    try {
+        parse_scene(R"({"camera": {"position": [0, 0, 1], "look_at": [0, 0, 0]}, "render": {"integrator": "path"},
+                        "materials": {"p": {"type": "phong"}}, "shapes": []})", "p.json");
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("/materials/p/type"), std::string::npos) << e.what();
+    }
+}
