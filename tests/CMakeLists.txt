@@ -11,6 +11,7 @@ add_executable(spectrace_tests
   test_features.cpp
   test_geometry.cpp
   test_kernel_shading.cpp
+  test_light.cpp
   test_path.cpp
   test_planck.cpp
   test_render.cpp

@@ -30,6 +30,7 @@ constexpr Flag kFlags[] = {
     {"dispersion", "ST_HAS_DISPERSION", &Features::dispersion},
     {"attenuation", "ST_HAS_ATTENUATION", &Features::attenuation},
     {"point_light", "ST_HAS_POINT_LIGHT", &Features::point_light},
+    {"beam_light", "ST_HAS_BEAM_LIGHT", &Features::beam_light},
     {"ambient", "ST_HAS_AMBIENT", &Features::ambient},
     {"background", "ST_HAS_BACKGROUND", &Features::background},
 };
@@ -60,12 +61,17 @@ std::vector<std::string> Features::names() const {
     for (const auto& flag : kFlags)
         if (this->*flag.member) out.emplace_back(flag.name);
     if (fp64) out.emplace_back("fp64");
-    out.emplace_back(integrator == Integrator::Path ? "integrator path" : "integrator whitted");
+    out.emplace_back(integrator == Integrator::Path ? "integrator path"
+                                                    : (integrator == Integrator::Light ? "integrator light" : "integrator whitted"));
     return out;
 }
 
-std::string Features::entry_file() const { return integrator == Integrator::Path ? "path.cl" : "whitted.cl"; }
-std::string Features::kernel_name() const { return integrator == Integrator::Path ? "render_path" : "render_whitted"; }
+std::string Features::entry_file() const {
+    return integrator == Integrator::Path ? "path.cl" : (integrator == Integrator::Light ? "light.cl" : "whitted.cl");
+}
+std::string Features::kernel_name() const {
+    return integrator == Integrator::Path ? "render_path" : (integrator == Integrator::Light ? "render_light" : "render_whitted");
+}
 
 bool is_dispersive(const Scene& scene, const Material& m) {
     return !scene.media[static_cast<std::size_t>(m.inside)].ior.is_constant() ||
@@ -97,6 +103,9 @@ Features analyse_features(const Scene& scene, bool fp64) {
     // A light or an ambient term only matters when something can reflect it.
     const bool shaded = f.phong || f.lambert || f.checker;
     f.point_light = shaded && !scene.point_lights.empty();
+    // Light tracing starts at the lights, so they matter whatever the surfaces.
+    if (scene.render.integrator == Integrator::Light) f.point_light = !scene.point_lights.empty();
+    f.beam_light = !scene.beam_lights.empty();
     // The ambient term belongs to whitted's Phong model; the path integrator's environment is the background.
     f.ambient = shaded && scene.ambient && !scene.ambient->is_zero() && scene.render.integrator == Integrator::Whitted;
     f.background = scene.background && !scene.background->is_zero();
@@ -115,6 +124,7 @@ SpectralBins active_bins(const Scene& scene, bool generic, int lane_width) {
     if (generic) return all;
     std::vector<const Spectrum*> emitters;
     for (const auto& l : scene.point_lights) emitters.push_back(&l.intensity);
+    for (const auto& l : scene.beam_lights) emitters.push_back(&l.irradiance);
     if (scene.ambient) emitters.push_back(&*scene.ambient);
     if (scene.background) emitters.push_back(&*scene.background);
     for (const auto& m : scene.materials) {

@@ -203,6 +203,14 @@ PackedScene pack_scene(const Scene& scene, int spp, int lane_groups) {
         d.spectrum = add_spectrum(p, l.intensity);
         p.point_lights.push_back(d);
     }
+    for (const BeamLight& l : scene.beam_lights) {
+        StBeamLight d{};
+        store(d.center, l.center, l.radius);
+        store(d.direction, l.direction);
+        d.spectrum = add_spectrum(p, l.irradiance);
+        p.beam_lights.push_back(d);
+    }
+    f.beam_light_count = static_cast<st_u32>(p.beam_lights.size());
     f.ambient_spectrum = scene.ambient ? add_spectrum(p, *scene.ambient) : ST_NO_SPECTRUM;
     f.background_spectrum = scene.background ? add_spectrum(p, *scene.background) : ST_NO_SPECTRUM;
     f.shape_count = static_cast<st_u32>(p.shapes.size());

@@ -14,6 +14,7 @@ struct PackedScene {
     std::vector<StShape> shapes;
     std::vector<StMaterial> materials;
     std::vector<StPointLight> point_lights;
+    std::vector<StBeamLight> beam_lights;
     std::vector<StPlane> planes;          // faces of convex shapes
     std::vector<StTriangle> triangles;    // every mesh's triangles, in BVH leaf order
     std::vector<float> normals;           // 3 float4 per triangle with vertex normals

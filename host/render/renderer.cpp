@@ -91,11 +91,14 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
     stats.build_seconds = built.build_seconds;
     stats.kernel_from_cache = built.from_cache;
 
-    const PackedScene packed = pack_scene(scene, spp, groups);
+    PackedScene packed = pack_scene(scene, spp, groups);
+    packed.frame.light_paths = static_cast<st_u32>(static_cast<std::size_t>(scene.film.width) * scene.film.height);
     const cl::Context& ctx = device.context();
     cl::CommandQueue& queue = device.queue();
     const std::size_t pixels = static_cast<std::size_t>(result.width) * static_cast<std::size_t>(result.height);
     const std::size_t accum_floats = pixels * static_cast<std::size_t>(lanes);
+    // Light tracing: one particle per pixel per pass (the same work as a camera sample).
+    const bool light_tracing = features.integrator == Integrator::Light;
     const std::size_t global = padded_global_size(pixels * static_cast<std::size_t>(groups));
 
     cl::Buffer frame(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(StFrame), const_cast<StFrame*>(&packed.frame));
@@ -106,6 +109,7 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
     cl::Buffer triangles = input_buffer(ctx, packed.triangles);
     cl::Buffer normals = input_buffer(ctx, packed.normals);
     cl::Buffer nodes = input_buffer(ctx, packed.bvh_nodes);
+    cl::Buffer beams = input_buffer(ctx, packed.beam_lights);
     const std::size_t spectrum_rows = std::max<std::size_t>(1, packed.spectra.size());
     cl::Buffer spectra(ctx, CL_MEM_READ_ONLY, spectrum_rows * static_cast<std::size_t>(lanes) * sizeof(float));
     cl::Buffer half_a(ctx, CL_MEM_READ_WRITE, accum_floats * sizeof(float));
@@ -129,6 +133,42 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
     kernel.setArg(10, triangles);
     kernel.setArg(11, normals);
     kernel.setArg(12, nodes);
+    // Light tracing splats into 64-bit fixed point (deterministic), moved into the half-image of the
+    // pass after each pass; the other integrators write their half-image directly.
+    cl::Buffer splats(ctx, CL_MEM_READ_WRITE, light_tracing ? accum_floats * sizeof(cl_long) : sizeof(cl_long));
+    cl::Kernel move_splats;
+    cl::Buffer light_cdf;
+    if (light_tracing) {
+        // Lights chosen in proportion to their power over the traced bins (point lights 4 pi I,
+        // beams pi r^2 E), point lights first, as the kernel expects.
+        std::vector<double> power;
+        auto band = [&](const Spectrum& s) {
+            double sum = 0;
+            for (int b : bins.active())
+                for (int k = 0; k < 8; ++k) sum += s.at(bins.lower(b) + (k + 0.5) * bins.width() / 8) * bins.width() / 8;
+            return sum;
+        };
+        for (const auto& l : scene.point_lights) power.push_back(4 * M_PI * band(l.intensity));
+        for (const auto& l : scene.beam_lights) power.push_back(M_PI * l.radius * l.radius * band(l.irradiance));
+        double total = 0;
+        for (double p : power) total += p;
+        std::vector<float> cdf;
+        double acc = 0;
+        for (double p : power) {
+            acc += total > 0 ? p / total : 1.0 / static_cast<double>(power.size());
+            cdf.push_back(static_cast<float>(acc));
+        }
+        if (!cdf.empty()) cdf.back() = 1.0f;
+        light_cdf = input_buffer(ctx, cdf);
+        kernel.setArg(13, beams);
+        kernel.setArg(14, light_cdf);
+        move_splats = cl::Kernel(built.program, "splats_to_accumulator");
+        move_splats.setArg(0, splats);
+        move_splats.setArg(2, static_cast<cl_uint>(accum_floats));
+        move_splats.setArg(3, static_cast<float>(1.0 / (ST_SPLAT_SCALE * static_cast<double>(packed.frame.light_paths))));
+        queue.enqueueFillBuffer(splats, static_cast<cl_long>(0), 0, accum_floats * sizeof(cl_long));
+    }
+    auto set_target = [&](const cl::Buffer& half) { kernel.setArg(5, light_tracing ? splats : half); };
     cl::Kernel reduce(built.program, "halves_to_xyz");
     reduce.setArg(0, half_a);
     reduce.setArg(1, half_b);
@@ -144,9 +184,10 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
         const auto warm = Clock::now();
         StFrame empty = packed.frame;
         empty.width = 0;
+        empty.light_paths = 0;
         cl::Buffer empty_frame(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(StFrame), &empty);
         kernel.setArg(0, empty_frame);
-        kernel.setArg(5, half_a);
+        set_target(half_a);
         kernel.setArg(7, static_cast<cl_uint>(0));
         kernel.setArg(8, cl_float2{{0.5f, 0.5f}});
         queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(global), cl::NDRange(kLocalSize));
@@ -187,10 +228,15 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
         packed.tabulate_spectra(schedule.data() + static_cast<std::size_t>(samples) * static_cast<std::size_t>(lanes),
                                 static_cast<int>(bins.active().size()), lanes, table);
         queue.enqueueWriteBuffer(spectra, CL_TRUE, 0, table.size() * sizeof(float), table.data());
-        kernel.setArg(5, samples % 2 == 0 ? half_a : half_b);
+        set_target(samples % 2 == 0 ? half_a : half_b);
         kernel.setArg(7, static_cast<cl_uint>(samples));
         kernel.setArg(8, cl_float2{{subpixel[2 * static_cast<std::size_t>(samples)], subpixel[2 * static_cast<std::size_t>(samples) + 1]}});
         queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(global), cl::NDRange(kLocalSize));
+        if (light_tracing) {
+            move_splats.setArg(1, samples % 2 == 0 ? half_a : half_b);
+            queue.enqueueNDRangeKernel(move_splats, cl::NullRange, cl::NDRange(padded_global_size(accum_floats)),
+                                       cl::NDRange(kLocalSize));
+        }
         queue.finish();
         ++samples;
         const double elapsed = seconds_since(start);

@@ -34,7 +34,7 @@ struct SpectralSettings {
     bool jitter = true;  // false: every sample takes the bin centres
 };
 
-enum class Integrator { Whitted, Path };
+enum class Integrator { Whitted, Path, Light };
 
 struct RenderSettings {
     Integrator integrator = Integrator::Whitted;
@@ -86,6 +86,14 @@ struct PointLight {
     Spectrum intensity;  // radiant intensity, W sr^-1 nm^-1 (the scale folded in)
 };
 
+// A collimated beam (sunlight through a slit, a laser): a disk that emits along one direction.
+struct BeamLight {
+    Vec3 center;
+    Vec3 direction;  // unit
+    double radius = 0.01;
+    Spectrum irradiance;  // W m^-2 nm^-1 across the beam (the scale folded in)
+};
+
 struct Scene {
     std::string source;  // the file it came from
     double metres_per_unit = 1;  // converts attenuation per metre into per scene unit
@@ -98,6 +106,7 @@ struct Scene {
     std::vector<Material> materials;
     std::vector<Shape> shapes;
     std::vector<PointLight> point_lights;
+    std::vector<BeamLight> beam_lights;
     std::optional<Spectrum> ambient;     // Ia(lambda), a uniform ambient radiance
     std::optional<Spectrum> background;  // radiance of rays that leave the scene
 };

@@ -64,7 +64,8 @@ void read_render(const JsonReader& r, RenderSettings& s) {
         const std::string name = i->string();
         if (name == "whitted") s.integrator = Integrator::Whitted;
         else if (name == "path") s.integrator = Integrator::Path;
-        else i->fail("\"whitted\" or \"path\"");
+        else if (name == "light") s.integrator = Integrator::Light;
+        else i->fail("\"whitted\", \"path\" or \"light\"");
     }
     s.spp = r.integer_or("spp", s.spp, 1, 1 << 20);
     s.max_depth = r.integer_or("max_depth", s.max_depth, 0, 1024);
@@ -125,9 +126,20 @@ Material read_material(const JsonReader& r, const std::string& name, Scene& scen
     return m;
 }
 
+BeamLight read_beam(const JsonReader& r) {
+    r.expect_object({"type", "center", "direction", "radius", "spectrum", "scale"});
+    BeamLight b;
+    b.center = r.at("center").vec3();
+    b.direction = normalize(r.at("direction").direction());
+    b.radius = r.at("radius").number_in(0, kInf, true);
+    const Spectrum s = read_spectrum(r.at("spectrum"), SpectrumRole::Emission);
+    b.irradiance = Spectrum(s.kind(), s.scale() * r.number_or("scale", 1.0, 0, kInf));
+    return b;
+}
+
 PointLight read_light(const JsonReader& r) {
     const std::string type = r.at("type").string();
-    if (type != "point") r.at("type").fail("\"point\" (the only light type so far)");
+    if (type != "point") r.at("type").fail("\"point\" or \"beam\"");
     r.expect_object({"type", "position", "spectrum", "scale"});
     PointLight l;
     l.position = r.at("position").vec3();
@@ -200,11 +212,15 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     for (std::size_t i = 0; i < shapes.array_size(); ++i)
         scene.shapes.push_back(read_shape(shapes.at(i), material_index, folder.empty() ? "." : folder));
     if (auto lights = root.find("lights"))
-        for (std::size_t i = 0; i < lights->array_size(); ++i) scene.point_lights.push_back(read_light(lights->at(i)));
-    if (scene.render.integrator == Integrator::Path)
+        for (std::size_t i = 0; i < lights->array_size(); ++i) {
+            const JsonReader l = lights->at(i);
+            if (l.at("type").string() == "beam") scene.beam_lights.push_back(read_beam(l));
+            else scene.point_lights.push_back(read_light(l));
+        }
+    if (scene.render.integrator != Integrator::Whitted)
         for (const auto& m : scene.materials)
             if (m.kind == MaterialKind::Phong)
-                mats.at(m.name).at("type").fail("a material the path integrator renders (lambert, checker, mirror, dielectric, "
+                mats.at(m.name).at("type").fail("a material the path and light integrators render (lambert, checker, mirror, dielectric, "
                                                 "emissive); \"phong\" is the lecture's model for the whitted integrator");
     return scene;
 }

@@ -121,6 +121,22 @@ typedef struct StPointLight {
 } StPointLight;
 ST_STATIC_ASSERT(sizeof(StPointLight) == 32, "StPointLight layout");
 
+/* A collimated beam: a disk of radius center[3] about center, emitting along the unit direction
+ * with irradiance E(lambda) = spectrum row (W m^-2 nm^-1, scale folded in) over its cross-section. */
+typedef struct StBeamLight {
+    float center[4];
+    float direction[4];
+    st_u32 spectrum;
+    st_u32 pad0;
+    st_u32 pad1;
+    st_u32 pad2;
+} StBeamLight;
+ST_STATIC_ASSERT(sizeof(StBeamLight) == 48, "StBeamLight layout");
+
+/* Light tracing splats into 64-bit fixed point, so the sum does not depend on the order of the
+ * atomic additions and a render is deterministic for its seed: value = round(x * 2^24). */
+#define ST_SPLAT_SCALE 16777216.0f
+
 /* Everything constant over one render. A pinhole camera: the ray through image position (s, t) in
  * [0,1]^2 (s right, t down) has direction lower_left + s*horizontal + t*vertical from origin. */
 typedef struct StFrame {
@@ -144,8 +160,12 @@ typedef struct StFrame {
     st_u32 triangle_count;
     st_u32 scene_medium_attenuation; /* attenuation of the medium around everything, or ST_NO_SPECTRUM */
     float prune_throughput;          /* whitted: branches below this throughput are not traced */
+    st_u32 beam_light_count;
+    st_u32 light_paths;              /* light tracing: particles per pass */
+    st_u32 pad0;
+    st_u32 pad1;
 } StFrame;
-ST_STATIC_ASSERT(sizeof(StFrame) == 128, "StFrame layout");
+ST_STATIC_ASSERT(sizeof(StFrame) == 144, "StFrame layout");
 
 /* Per-work-item counters, summed by the host after a render. */
 typedef struct StCounters {

@@ -1,0 +1,268 @@
+/* The light integrator: particle tracing. Paths start on the lights (chosen uniformly, each
+ * particle weighted by the light count; position and direction sampled by the light), pass
+ * specular interfaces (mirror; dielectric with Fresnel-probability reflection or refraction, with
+ * no eta^2 factor since a particle carries power, not radiance), and at every Lambertian vertex
+ * connect to the camera: the vertex is projected into the image and, when visible, adds
+ *   beta f cos(theta_x) / (d^2 cos^3(theta_c) A_pixel)
+ * to that pixel, the pinhole camera's importance for the image-plane area A_pixel of a pixel at
+ * distance 1. Paths continue diffusely with Russian roulette. Each pass traces light_paths
+ * particles; the host divides by that count. Splats add into 64-bit fixed point (ST_SPLAT_SCALE)
+ * with integer atomics, so the sum is independent of their order: a render is deterministic for
+ * its seed. Lanes part at dispersive interfaces as in the other integrators. */
+#pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable
+
+#include "camera.cl"
+#include "optics.cl"
+#include "shading.cl" /* checker_odd */
+
+#ifndef ST_LIGHT_STACK
+#define ST_LIGHT_STACK 20
+#endif
+
+typedef struct {
+    Ray ray;
+    lanes_t beta;
+    uint depth;
+    int lane;
+    uint branch;
+} Particle;
+
+inline real light_random(uint pattern, uint branch, uint dim) {
+    return u32_to_unit(hash_combine(hash_combine(pattern, branch * 0x9e3779b9u + 1u), dim));
+}
+
+/* A unit vector, uniform over the sphere. */
+inline real3 sample_sphere(real u1, real u2) {
+    const real z = REAL(1.0) - REAL(2.0) * u1, r = sqrt(fmax(REAL(0.0), REAL(1.0) - z * z));
+    const real phi = REAL(2.0) * ST_PI * u2;
+    return (real3)(r * cos(phi), r * sin(phi), z);
+}
+
+/* Two unit vectors completing n to an orthonormal basis (Duff et al. 2017). */
+inline void basis(real3 n, real3* t, real3* b) {
+    const real sign = copysign(REAL(1.0), n.z);
+    const real a = REAL(-1.0) / (sign + n.z);
+    const real c = n.x * n.y * a;
+    *t = (real3)(REAL(1.0) + sign * n.x * n.x * a, sign * c, -sign * n.x);
+    *b = (real3)(c, sign + n.y * n.y * a, -n.y);
+}
+
+/* Connects a Lambertian vertex p (normal nf facing the arriving particle) to the camera. */
+inline void splat_to_camera(const SceneRefs* sc, real3 p, real3 nf, lanes_t value, __global long* splats, uint group,
+                            uint* rays) {
+    __constant const StFrame* frame = sc->frame;
+    const real3 cam = load_real3c(frame->origin);
+    const real3 w = cam - p;
+    const real dist2 = dot(w, w);
+    const real dist = sqrt(dist2);
+    const real3 wn = w / dist;
+    const real cos_x = dot(nf, wn);
+    if (cos_x <= 0) return; /* the camera is on the other side */
+    const real3 h = load_real3c(frame->horizontal), v = load_real3c(frame->vertical), tl = load_real3c(frame->top_left);
+    const real3 forward = tl + REAL(0.5) * (h + v); /* unit: the image plane lies at distance 1 */
+    const real cos_c = -dot(wn, forward);
+    if (cos_c <= 0) return;
+    const real3 q = -wn / cos_c - tl;
+    const real s = dot(q, h) / dot(h, h), t = dot(q, v) / dot(v, v);
+    if (!(s >= 0 && s < 1 && t >= 0 && t < 1)) return;
+    const real3 origin = offset_ray_origin(p, nf);
+    const real3 to_cam = cam - origin;
+    const real shadow_dist = length(to_cam);
+    Ray shadow = {origin, to_cam / shadow_dist};
+    ++*rays;
+    if (occluded(sc, &shadow, shadow_dist)) return;
+    const real pixel_area = length(h) * length(v) / (real)(frame->width * frame->height);
+    const lanes_t c = value * (cos_x / (ST_PI * dist2 * cos_c * cos_c * cos_c * pixel_area)) * ST_SPLAT_SCALE;
+    const uint px = min((uint)(s * (real)frame->width), frame->width - 1);
+    const uint py = min((uint)(t * (real)frame->height), frame->height - 1);
+    volatile __global long* dst =
+        (volatile __global long*)splats + ((size_t)(py * frame->width + px) * sc->lanes + (size_t)group * ST_LANE_WIDTH);
+    for (uint l = 0; l < ST_LANE_WIDTH; ++l) {
+        const real x = lane_of(c, l);
+        if (x > 0 && isfinite(x)) atom_add(dst + l, (long)(x + REAL(0.5)));
+    }
+}
+
+inline void push_particle(Particle* stack, int* top, const Particle* p, __global StCounters* c) {
+    if (!(max_lane(p->beta) > 0)) return;
+    if (*top >= ST_LIGHT_STACK) {
+        c->dropped += 1;
+        return;
+    }
+    stack[(*top)++] = *p;
+}
+
+__kernel void render_light(__constant const StFrame* frame, __global const StShape* shapes,
+                           __global const StMaterial* materials, __global const StPointLight* lights,
+                           __global const float* spectra, __global long* splats, __global StCounters* counters,
+                           const uint sample_index, const float2 subpixel, __global const StPlane* planes,
+                           __global const StTriangle* triangles, __global const float* normals,
+                           __global const StBvhNode* nodes, __global const StBeamLight* beams,
+                           __global const float* light_cdf) {
+    const uint id = get_global_id(0);
+    const uint groups = ST_LANE_GROUPS;
+    const uint particle = id / groups, group = id % groups;
+    if (particle >= frame->light_paths) return;
+    const uint lanes = groups * ST_LANE_WIDTH;
+    const SceneRefs sc = {frame, shapes, planes, triangles, normals, nodes, materials, lights, spectra, lanes};
+    __global StCounters* counter = counters + id;
+    const uint pattern = hash_combine(hash_combine(hash_u32(particle), frame->seed ^ 0x5bd1e995u),
+                                      hash_combine(sample_index, group));
+    const uint n_lights = frame->point_light_count + frame->beam_light_count;
+    if (n_lights == 0) return;
+
+    /* Emission: choose a light by power (light_cdf: point lights, then beams), then a position and
+     * a direction on it. */
+    Particle stack[ST_LIGHT_STACK];
+    int top = 0;
+    Particle first;
+    const real u = light_random(pattern, 0, 0);
+    uint li = 0;
+    while (li + 1 < n_lights && u >= (real)light_cdf[li]) ++li;
+    const real pmf = (real)light_cdf[li] - (li > 0 ? (real)light_cdf[li - 1] : REAL(0.0));
+    first.beta = (lanes_t)(0);
+#ifdef ST_HAS_POINT_LIGHT
+    if (li < frame->point_light_count) {
+        /* Isotropic: power 4 pi I. */
+        first.ray.origin = load_real3(lights[li].position);
+        first.ray.direction = sample_sphere(light_random(pattern, 0, 1), light_random(pattern, 0, 2));
+        first.beta = spectrum_lanes(spectra, lanes, lights[li].spectrum, group) * (REAL(4.0) * ST_PI / pmf);
+    }
+#endif
+#ifdef ST_HAS_BEAM_LIGHT
+    if (li >= frame->point_light_count) {
+        /* A uniform point of the beam's disk; power E pi r^2. */
+        __global const StBeamLight* bl = beams + (li - frame->point_light_count);
+        const real3 dir = load_real3(bl->direction);
+        real3 t, b;
+        basis(dir, &t, &b);
+        const real r = (real)bl->center[3] * sqrt(light_random(pattern, 0, 1));
+        const real phi = REAL(2.0) * ST_PI * light_random(pattern, 0, 2);
+        first.ray.origin = load_real3(bl->center) + r * (cos(phi) * t + sin(phi) * b);
+        first.ray.direction = dir;
+        first.beta = spectrum_lanes(spectra, lanes, bl->spectrum, group) *
+                     (ST_PI * (real)bl->center[3] * (real)bl->center[3] / pmf);
+    }
+#endif
+    first.depth = 0;
+    first.lane = -1;
+    first.branch = 0;
+    push_particle(stack, &top, &first, counter);
+    uint next_branch = 1;
+
+    uint rays = 0;
+    while (top > 0) {
+        Particle b = stack[--top];
+        for (uint dim = 3;; dim += 4) {
+            ++rays;
+            const Hit hit = intersect_scene(&sc, &b.ray, INFINITY);
+            if (hit.shape < 0 && hit.triangle < 0) break;
+            __global const StMaterial* mat = materials + hit_material(&sc, &hit);
+            const real3 p = b.ray.origin + hit.t * b.ray.direction;
+            const real3 ng = geometric_normal(&sc, &hit, p);
+            const bool front = dot(ng, b.ray.direction) < 0;
+            const real3 nf = front ? ng : -ng;
+            const real3 n = shading_normal(&sc, &hit, nf);
+#ifdef ST_HAS_ATTENUATION
+            {
+                uint att = frame->scene_medium_attenuation;
+                if (mat->kind == ST_MATERIAL_DIELECTRIC) att = front ? mat->spectrum_d : mat->spectrum_c;
+                if (att != ST_NO_SPECTRUM) b.beta *= exp(-spectrum_lanes(spectra, lanes, att, group) * hit.t);
+            }
+#endif
+            if (mat->kind == ST_MATERIAL_EMISSIVE) break; /* emitters absorb */
+            if (b.depth >= frame->max_depth) break;
+            if (b.depth >= 3u) {
+                const real q = fmin(REAL(0.95), max_lane(b.beta) / max_lane(first.beta));
+                if (light_random(pattern, b.branch, dim + 3) >= q) break;
+                b.beta /= q;
+            }
+            ++b.depth;
+            if (mat->kind == ST_MATERIAL_LAMBERT || mat->kind == ST_MATERIAL_CHECKER) {
+                uint row = mat->spectrum_a;
+#ifdef ST_HAS_CHECKER
+                if (mat->kind == ST_MATERIAL_CHECKER && checker_odd(p, nf, (real)mat->ks)) row = mat->spectrum_b;
+#endif
+                const lanes_t rho = spectrum_lanes(spectra, lanes, row, group);
+                splat_to_camera(&sc, p, nf, b.beta * rho, splats, group, &rays);
+                b.beta *= rho; /* cosine sampling: f cos / pdf = rho */
+                real3 t, bt;
+                basis(n, &t, &bt);
+                const real u1 = light_random(pattern, b.branch, dim), u2 = light_random(pattern, b.branch, dim + 1);
+                const real r = sqrt(u1), phi = REAL(2.0) * ST_PI * u2;
+                b.ray.origin = offset_ray_origin(p, nf);
+                b.ray.direction = normalize(r * cos(phi) * t + r * sin(phi) * bt + sqrt(fmax(REAL(0.0), REAL(1.0) - u1)) * n);
+                if (dot(b.ray.direction, nf) <= 0) break;
+                continue;
+            }
+#ifdef ST_HAS_MIRROR
+            if (mat->kind == ST_MATERIAL_MIRROR) {
+                b.beta *= spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
+                b.ray.origin = offset_ray_origin(p, nf);
+                b.ray.direction = normalize(reflect_direction(b.ray.direction, n));
+                continue;
+            }
+#endif
+#ifdef ST_HAS_DIELECTRIC
+            if (mat->kind == ST_MATERIAL_DIELECTRIC) {
+                const lanes_t n_in = spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
+                const lanes_t n_out = spectrum_lanes(spectra, lanes, mat->spectrum_b, group);
+                const lanes_t eta = front ? n_out / n_in : n_in / n_out;
+                const real cos_i = fmin(REAL(1.0), fmax(REAL(0.0), -dot(b.ray.direction, n)));
+                const lanes_t fr = fresnel_dielectric(cos_i, eta);
+                const lanes_t c2 = cos_t_squared(cos_i, eta);
+                const real3 r_dir = normalize(reflect_direction(b.ray.direction, n));
+#ifdef ST_HAS_DISPERSION
+                if (b.lane < 0 && (mat->flags & ST_MATERIAL_DISPERSIVE)) {
+                    counter->splits += 1;
+                    Particle refl = b;
+                    refl.beta = b.beta * fr;
+                    refl.ray.origin = offset_ray_origin(p, nf);
+                    refl.ray.direction = r_dir;
+                    refl.branch = next_branch++;
+                    push_particle(stack, &top, &refl, counter);
+                    const lanes_t trans = b.beta * ((lanes_t)(1) - fr); /* power: no eta^2 */
+                    for (uint l = 0; l < ST_LANE_WIDTH; ++l) {
+                        const real c2l = lane_of(c2, l);
+                        if (c2l <= 0) continue;
+                        Particle t = b;
+                        t.beta = select((lanes_t)(0), trans, lane_mask(l));
+                        t.ray.origin = offset_ray_origin(p, -nf);
+                        t.ray.direction = refract_direction(b.ray.direction, n, cos_i, lane_of(eta, l), sqrt(c2l));
+                        t.lane = (int)l;
+                        t.branch = next_branch++;
+                        push_particle(stack, &top, &t, counter);
+                    }
+                    break;
+                }
+#endif
+                const uint l = b.lane >= 0 ? (uint)b.lane : 0u;
+                const real f = lane_of(fr, l), c2l = lane_of(c2, l);
+                if (c2l <= 0 || light_random(pattern, b.branch, dim + 2) < f) {
+                    b.beta *= fr / fmax(f, REAL(1e-30));
+                    b.ray.origin = offset_ray_origin(p, nf);
+                    b.ray.direction = r_dir;
+                } else {
+                    b.beta *= ((lanes_t)(1) - fr) / (REAL(1.0) - f);
+                    b.ray.origin = offset_ray_origin(p, -nf);
+                    b.ray.direction = refract_direction(b.ray.direction, n, cos_i, lane_of(eta, l), sqrt(c2l));
+                }
+                continue;
+            }
+#endif
+            break;
+        }
+    }
+    counter->rays += rays;
+}
+
+/* Moves one pass's splats into a half-image accumulator (times `scale`: 1 / (ST_SPLAT_SCALE times
+ * the particles of the pass)) and clears them for the next pass. */
+__kernel void splats_to_accumulator(__global long* splats, __global float* accum, const uint count, const float scale) {
+    const uint i = get_global_id(0);
+    if (i >= count) return;
+    accum[i] += (float)splats[i] * scale;
+    splats[i] = 0;
+}
+
+#include "resolve.cl"
