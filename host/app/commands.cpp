@@ -99,8 +99,9 @@ int run_render(const RenderCommand& cmd) {
     controls.generic = cmd.generic;
     controls.fp64 = cmd.fp64;
     if (cmd.verbose) {
-        const Features f = cmd.generic ? Features::generic(active_bins(scene, true).lane_groups(), cmd.fp64)
-                                       : analyse_features(scene, cmd.fp64);
+        Features f = cmd.generic ? Features::generic(active_bins(scene, true).lane_groups(), cmd.fp64)
+                                 : analyse_features(scene, cmd.fp64);
+        f.integrator = scene.render.integrator;
         fmt::print("kernel options: {}\n", f.build_options());
         fmt::print("colour: {}\n", color.origin());
         controls.progress = [](double t, int spp, double err) {
@@ -145,7 +146,8 @@ int run_devices() {
 int run_check(const std::string& path, bool generic) {
     const Scene scene = load_scene(path);
     const SpectralBins bins = active_bins(scene, generic);
-    const Features f = generic ? Features::generic(bins.lane_groups(), false) : analyse_features(scene);
+    Features f = generic ? Features::generic(bins.lane_groups(), false) : analyse_features(scene);
+    f.integrator = scene.render.integrator;
     fmt::print("scene         {} (valid)\n", path);
     fmt::print("contents      {} shapes, {} materials, {} point lights\n", scene.shapes.size(), scene.materials.size(),
                scene.point_lights.size());

@@ -80,6 +80,7 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
     const int groups = bins.lane_groups(), lanes = bins.lanes();
     Features features = controls.generic ? Features::generic(groups, controls.fp64) : analyse_features(scene, controls.fp64);
     features.lane_width = controls.lane_width;
+    features.integrator = scene.render.integrator;  // generic means every feature, not another integrator
     features.lane_groups = groups;
     if (controls.fp64 && !device.entry().fp64)
         throw std::runtime_error(fmt::format("device {} has no cl_khr_fp64: cannot build the fp64 kernel", device.entry().name));
