@@ -8,7 +8,15 @@
  * distance 1. Paths continue diffusely with Russian roulette. Each pass traces light_paths
  * particles; the host divides by that count. Splats add into 64-bit fixed point (ST_SPLAT_SCALE)
  * with integer atomics, so the sum is independent of their order: a render is deterministic for
- * its seed. Lanes part at dispersive interfaces as in the other integrators. */
+ * its seed. Lanes part at dispersive interfaces as in the other integrators.
+ *
+ * As part of the hybrid integrator (ST_HYBRID) it owns only the light that leaves a point or beam
+ * light through a specular interaction first (L S+ ... D E): the path tracer cannot find those
+ * paths, since it reaches a delta light only by a shadow ray from a diffuse vertex. Particles
+ * whose first interaction is diffuse stop there: their light is the path tracer's (L D ... E by
+ * next-event estimation), and emissive surfaces and the background are the path tracer's too.
+ * Beams are ours whole: the path tracer has no next-event estimation to a beam. So every path is
+ * counted once. */
 #pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable
 
 #include "camera.cl"
@@ -25,6 +33,7 @@ typedef struct {
     uint depth;
     int lane;
     uint branch;
+    bool via_specular; /* the first interaction was specular (hybrid: this particle's light is ours) */
 } Particle;
 
 inline real light_random(uint pattern, uint branch, uint dim) {
@@ -121,6 +130,7 @@ __kernel void render_light(__constant const StFrame* frame, __global const StSha
     while (li + 1 < n_lights && u >= (real)light_cdf[li]) ++li;
     const real pmf = (real)light_cdf[li] - (li > 0 ? (real)light_cdf[li - 1] : REAL(0.0));
     first.beta = (lanes_t)(0);
+    first.via_specular = false;
 #ifdef ST_HAS_POINT_LIGHT
     if (li < frame->point_light_count) {
         /* Isotropic: power 4 pi I. */
@@ -140,6 +150,7 @@ __kernel void render_light(__constant const StFrame* frame, __global const StSha
         const real phi = REAL(2.0) * ST_PI * light_random(pattern, 0, 2);
         first.ray.origin = load_real3(bl->center) + r * (cos(phi) * t + sin(phi) * b);
         first.ray.direction = dir;
+        first.via_specular = true; /* hybrid: the path tracer has no way to a beam, so all of it is ours */
         first.beta = spectrum_lanes(spectra, lanes, bl->spectrum, group) *
                      (ST_PI * (real)bl->center[3] * (real)bl->center[3] / pmf);
     }
@@ -178,6 +189,14 @@ __kernel void render_light(__constant const StFrame* frame, __global const StSha
                 b.beta /= q;
             }
             ++b.depth;
+            if (mat->kind == ST_MATERIAL_MIRROR || mat->kind == ST_MATERIAL_DIELECTRIC) {
+                if (b.depth == 1) b.via_specular = true;
+            }
+#ifdef ST_HYBRID
+            else if (!b.via_specular) {
+                break; /* first interaction diffuse: the path tracer's share */
+            }
+#endif
             if (mat->kind == ST_MATERIAL_LAMBERT || mat->kind == ST_MATERIAL_CHECKER) {
                 uint row = mat->spectrum_a;
 #ifdef ST_HAS_CHECKER

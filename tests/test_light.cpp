@@ -70,3 +70,63 @@ TEST(Light, NewtonPrismPutsEveryBinOnTheScreenRedHighest) {
     for (std::size_t b = 0; b < bins; ++b) ASSERT_GT(weight[b], 0.0) << "bin " << b;
     for (std::size_t b = 1; b < bins; ++b) EXPECT_LT(row[b] / weight[b], row[b - 1] / weight[b - 1]) << "bin " << b;
 }
+
+namespace {
+
+// A glass sphere just above a Lambert floor under a point light, seen from a camera that looks
+// under the sphere at the floor (the sphere itself is out of the frame): direct light (the path
+// tracer's share in hybrid) and the caustic the sphere focuses there (the light tracer's share).
+Scene caustic_scene(Integrator integrator) {
+    Scene s = support::scene_from_json(R"({
+      "camera": {"position": [0, 0.04, 2.5], "look_at": [0, 0, 0], "fov": 3},
+      "film": {"width": 48, "height": 32},
+      "render": {"spp": 32, "max_depth": 16, "seed": 4},
+      "materials": {"glass": {"type": "dielectric", "ior": 1.5}, "floor": {"type": "lambert", "reflectance": 0.8}},
+      "shapes": [{"type": "sphere", "center": [0, 0.6, 0], "radius": 0.5, "material": "glass"},
+                 {"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "floor"}],
+      "lights": [{"type": "point", "position": [0.3, 3, 0.2], "spectrum": {"illuminant": "D65"}, "scale": 10}]})");
+    s.render.integrator = integrator;
+    return s;
+}
+
+}  // namespace
+
+TEST(Hybrid, EqualsTheLightTracerWhereOnlyABeamShines) {
+    // In newton-prism every path starts at the beam: the light tracer's share; the path tracer
+    // adds exactly nothing, so hybrid gives light's image bit for bit.
+    Scene s = load_scene(SPECTRACE_SOURCE_DIR "/scenes/newton-prism.json");
+    s.film.width = 48;
+    s.film.height = 27;
+    s.render.spp = 2;
+    s.render.integrator = Integrator::Light;
+    const RenderResult light = render(support::device(), s);
+    s.render.integrator = Integrator::Hybrid;
+    const RenderResult hybrid = render(support::device(), s);
+    EXPECT_EQ(light.spectral, hybrid.spectral);
+}
+
+TEST(Hybrid, CountsEveryPathOnceAndFindsTheCaustic) {
+    // The camera sees only the floor, so light tracing alone finds every path here (direct light
+    // and caustic); hybrid splits the same paths between its two parts, so the two agree in the
+    // mean; the path tracer alone misses the caustic (a point light through glass): darker.
+    // A caustic's estimate is heavy-tailed, so the standard error comes from independent renders
+    // (8 seeds each), not from the per-pixel estimate.
+    auto over_seeds = [](Integrator integrator) {
+        std::vector<double> m;
+        for (std::uint32_t seed = 1; seed <= 8; ++seed) {
+            Scene s = caustic_scene(integrator);
+            s.render.seed = seed;
+            m.push_back(image_mean(render(support::device(), s)));
+        }
+        double mean = 0, var = 0;
+        for (double x : m) mean += x / double(m.size());
+        for (double x : m) var += (x - mean) * (x - mean) / double(m.size() - 1);
+        return std::pair{mean, std::sqrt(var / double(m.size()))};
+    };
+    const auto [light, se_light] = over_seeds(Integrator::Light);
+    const auto [hybrid, se_hybrid] = over_seeds(Integrator::Hybrid);
+    const auto [path, se_path] = over_seeds(Integrator::Path);
+    const double se = std::hypot(se_light, se_hybrid);
+    EXPECT_LT(std::abs(hybrid - light), 4 * se + 1e-3 * light) << hybrid << " vs " << light << " se " << se;
+    EXPECT_LT(path + 8 * std::hypot(se_path, se_hybrid), hybrid) << path << " vs " << hybrid;
+}

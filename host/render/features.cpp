@@ -51,6 +51,7 @@ std::string Features::build_options() const {
     std::string o = "-cl-std=CL1.2";
     o += fmt::format(" -DST_LANE_GROUPS={} -DST_LANE_WIDTH={}", lane_groups, lane_width);
     if (fp64) o += " -DST_FP64";
+    if (hybrid) o += " -DST_HYBRID";
     for (const auto& flag : kFlags)
         if (this->*flag.member) o += std::string(" -D") + flag.define;
     return o;
@@ -61,16 +62,18 @@ std::vector<std::string> Features::names() const {
     for (const auto& flag : kFlags)
         if (this->*flag.member) out.emplace_back(flag.name);
     if (fp64) out.emplace_back("fp64");
-    out.emplace_back(integrator == Integrator::Path ? "integrator path"
-                                                    : (integrator == Integrator::Light ? "integrator light" : "integrator whitted"));
+    static const char* const kNames[] = {"integrator whitted", "integrator path", "integrator light", "integrator hybrid"};
+    out.emplace_back(kNames[static_cast<int>(integrator)]);
     return out;
 }
 
 std::string Features::entry_file() const {
-    return integrator == Integrator::Path ? "path.cl" : (integrator == Integrator::Light ? "light.cl" : "whitted.cl");
+    static const char* const kFiles[] = {"whitted.cl", "path.cl", "light.cl", "path.cl + light.cl"};
+    return kFiles[static_cast<int>(integrator)];
 }
 std::string Features::kernel_name() const {
-    return integrator == Integrator::Path ? "render_path" : (integrator == Integrator::Light ? "render_light" : "render_whitted");
+    static const char* const kKernels[] = {"render_whitted", "render_path", "render_light", "render_path + render_light"};
+    return kKernels[static_cast<int>(integrator)];
 }
 
 bool is_dispersive(const Scene& scene, const Material& m) {
@@ -104,7 +107,8 @@ Features analyse_features(const Scene& scene, bool fp64) {
     const bool shaded = f.phong || f.lambert || f.checker;
     f.point_light = shaded && !scene.point_lights.empty();
     // Light tracing starts at the lights, so they matter whatever the surfaces.
-    if (scene.render.integrator == Integrator::Light) f.point_light = !scene.point_lights.empty();
+    if (scene.render.integrator == Integrator::Light || scene.render.integrator == Integrator::Hybrid)
+        f.point_light = !scene.point_lights.empty();
     f.beam_light = !scene.beam_lights.empty();
     // The ambient term belongs to whitted's Phong model; the path integrator's environment is the background.
     f.ambient = shaded && scene.ambient && !scene.ambient->is_zero() && scene.render.integrator == Integrator::Whitted;

@@ -21,6 +21,7 @@ struct Features {
     int lane_groups = 1;   // of the active bins (see active_bins)
     int lane_width = 16;   // lanes per group: 16 (float16), or 1 to measure what the lanes cost
     bool fp64 = false;
+    bool hybrid = false;  // this kernel is one part of the hybrid integrator (a share of path space)
 
     // Every feature on: the generic kernel, for comparison (--generic).
     static Features generic(int lane_groups, bool fp64);

@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -23,6 +24,30 @@ template <typename T>
 cl::Buffer input_buffer(const cl::Context& ctx, const std::vector<T>& v) {
     std::vector<T> data = v.empty() ? std::vector<T>(1, T{}) : v;
     return cl::Buffer(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, data.size() * sizeof(T), data.data());
+}
+
+// Lights chosen in proportion to their power over the traced bins (point lights 4 pi I, beams
+// pi r^2 E), point lights first, as kernels/light.cl expects.
+std::vector<float> light_selection_cdf(const Scene& scene, const SpectralBins& bins) {
+    std::vector<double> power;
+    auto band = [&](const Spectrum& s) {
+        double sum = 0;
+        for (int b : bins.active())
+            for (int k = 0; k < 8; ++k) sum += s.at(bins.lower(b) + (k + 0.5) * bins.width() / 8) * bins.width() / 8;
+        return sum;
+    };
+    for (const auto& l : scene.point_lights) power.push_back(4 * M_PI * band(l.intensity));
+    for (const auto& l : scene.beam_lights) power.push_back(M_PI * l.radius * l.radius * band(l.irradiance));
+    double total = 0;
+    for (double p : power) total += p;
+    std::vector<float> cdf;
+    double acc = 0;
+    for (double p : power) {
+        acc += total > 0 ? p / total : 1.0 / static_cast<double>(power.size());
+        cdf.push_back(static_cast<float>(acc));
+    }
+    if (!cdf.empty()) cdf.back() = 1.0f;
+    return cdf;
 }
 
 bool is_checkpoint(int samples) { return samples >= 2 && (samples & (samples - 1)) == 0; }
@@ -88,18 +113,42 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
     stats.build_options = features.build_options();
     stats.features = features.names();
 
-    const BuiltProgram built = device.build(features.entry_file(), stats.build_options);
-    stats.build_seconds = built.build_seconds;
-    stats.kernel_from_cache = built.from_cache;
+    // The integrator's parts: hybrid runs the path tracer and the light tracer in every pass, each
+    // on its own share of path space (see kernels/light.cl); the others run one kernel.
+    struct Part {
+        Features features;
+        BuiltProgram built;
+        cl::Kernel kernel;
+        bool splats = false;  // light tracing: splats into fixed point, moved into the half-image
+    };
+    std::vector<Part> parts;
+    const std::vector<Integrator> kinds = features.integrator == Integrator::Hybrid
+                                              ? std::vector<Integrator>{Integrator::Path, Integrator::Light}
+                                              : std::vector<Integrator>{features.integrator};
+    stats.build_options.clear();
+    for (Integrator kind : kinds) {
+        Part part;
+        part.features = features;
+        part.features.integrator = kind;
+        part.features.hybrid = features.integrator == Integrator::Hybrid;
+        const std::string options = part.features.build_options();
+        part.built = device.build(part.features.entry_file(), options);
+        part.kernel = cl::Kernel(part.built.program, part.features.kernel_name().c_str());
+        part.splats = kind == Integrator::Light;
+        stats.build_options += (stats.build_options.empty() ? "" : " ; ") + options;
+        stats.build_seconds += part.built.build_seconds;
+        stats.kernel_from_cache = parts.empty() ? part.built.from_cache : (stats.kernel_from_cache && part.built.from_cache);
+        parts.push_back(std::move(part));
+    }
+    const bool light_tracing = std::any_of(parts.begin(), parts.end(), [](const Part& p) { return p.splats; });
 
     PackedScene packed = pack_scene(scene, spp, groups);
+    // Light tracing: one particle per pixel per pass (the same work as a camera sample).
     packed.frame.light_paths = static_cast<st_u32>(static_cast<std::size_t>(scene.film.width) * scene.film.height);
     const cl::Context& ctx = device.context();
     cl::CommandQueue& queue = device.queue();
     const std::size_t pixels = static_cast<std::size_t>(result.width) * static_cast<std::size_t>(result.height);
     const std::size_t accum_floats = pixels * static_cast<std::size_t>(lanes);
-    // Light tracing: one particle per pixel per pass (the same work as a camera sample).
-    const bool light_tracing = features.integrator == Integrator::Light;
     const std::size_t global = padded_global_size(pixels * static_cast<std::size_t>(groups));
 
     cl::Buffer frame(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(StFrame), const_cast<StFrame*>(&packed.frame));
@@ -122,55 +171,42 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
         for (int k = 0; k < 3; ++k) weights[static_cast<std::size_t>(l) * 3 + k] = lane_weights[static_cast<std::size_t>(l)][k];
     cl::Buffer xyz_weights = input_buffer(ctx, weights);
     cl::Buffer xyz_halves(ctx, CL_MEM_WRITE_ONLY, pixels * 6 * sizeof(float));
-
-    cl::Kernel kernel(built.program, features.kernel_name().c_str());
-    kernel.setArg(0, frame);
-    kernel.setArg(1, shapes);
-    kernel.setArg(2, materials);
-    kernel.setArg(3, lights);
-    kernel.setArg(4, spectra);
-    kernel.setArg(6, counters);
-    kernel.setArg(9, planes);
-    kernel.setArg(10, triangles);
-    kernel.setArg(11, normals);
-    kernel.setArg(12, nodes);
     // Light tracing splats into 64-bit fixed point (deterministic), moved into the half-image of the
     // pass after each pass; the other integrators write their half-image directly.
     cl::Buffer splats(ctx, CL_MEM_READ_WRITE, light_tracing ? accum_floats * sizeof(cl_long) : sizeof(cl_long));
+    cl::Buffer light_cdf = input_buffer(ctx, light_selection_cdf(scene, bins));
+
     cl::Kernel move_splats;
-    cl::Buffer light_cdf;
-    if (light_tracing) {
-        // Lights chosen in proportion to their power over the traced bins (point lights 4 pi I,
-        // beams pi r^2 E), point lights first, as the kernel expects.
-        std::vector<double> power;
-        auto band = [&](const Spectrum& s) {
-            double sum = 0;
-            for (int b : bins.active())
-                for (int k = 0; k < 8; ++k) sum += s.at(bins.lower(b) + (k + 0.5) * bins.width() / 8) * bins.width() / 8;
-            return sum;
-        };
-        for (const auto& l : scene.point_lights) power.push_back(4 * M_PI * band(l.intensity));
-        for (const auto& l : scene.beam_lights) power.push_back(M_PI * l.radius * l.radius * band(l.irradiance));
-        double total = 0;
-        for (double p : power) total += p;
-        std::vector<float> cdf;
-        double acc = 0;
-        for (double p : power) {
-            acc += total > 0 ? p / total : 1.0 / static_cast<double>(power.size());
-            cdf.push_back(static_cast<float>(acc));
+    for (Part& part : parts) {
+        cl::Kernel& k = part.kernel;
+        k.setArg(0, frame);
+        k.setArg(1, shapes);
+        k.setArg(2, materials);
+        k.setArg(3, lights);
+        k.setArg(4, spectra);
+        k.setArg(6, counters);
+        k.setArg(9, planes);
+        k.setArg(10, triangles);
+        k.setArg(11, normals);
+        k.setArg(12, nodes);
+        if (part.splats) {
+            k.setArg(5, splats);
+            k.setArg(13, beams);
+            k.setArg(14, light_cdf);
+            move_splats = cl::Kernel(part.built.program, "splats_to_accumulator");
+            move_splats.setArg(0, splats);
+            move_splats.setArg(2, static_cast<cl_uint>(accum_floats));
+            move_splats.setArg(3, static_cast<float>(1.0 / (ST_SPLAT_SCALE * static_cast<double>(packed.frame.light_paths))));
         }
-        if (!cdf.empty()) cdf.back() = 1.0f;
-        light_cdf = input_buffer(ctx, cdf);
-        kernel.setArg(13, beams);
-        kernel.setArg(14, light_cdf);
-        move_splats = cl::Kernel(built.program, "splats_to_accumulator");
-        move_splats.setArg(0, splats);
-        move_splats.setArg(2, static_cast<cl_uint>(accum_floats));
-        move_splats.setArg(3, static_cast<float>(1.0 / (ST_SPLAT_SCALE * static_cast<double>(packed.frame.light_paths))));
-        queue.enqueueFillBuffer(splats, static_cast<cl_long>(0), 0, accum_floats * sizeof(cl_long));
     }
-    auto set_target = [&](const cl::Buffer& half) { kernel.setArg(5, light_tracing ? splats : half); };
-    cl::Kernel reduce(built.program, "halves_to_xyz");
+    if (light_tracing) queue.enqueueFillBuffer(splats, static_cast<cl_long>(0), 0, accum_floats * sizeof(cl_long));
+    // Binds the pass: its half-image (even samples A, odd B), sample index and sub-pixel position.
+    auto bind_pass = [&](Part& part, const cl::Buffer& half, int sample, cl_float2 sub) {
+        if (!part.splats) part.kernel.setArg(5, half);
+        part.kernel.setArg(7, static_cast<cl_uint>(sample));
+        part.kernel.setArg(8, sub);
+    };
+    cl::Kernel reduce(parts.front().built.program, "halves_to_xyz");
     reduce.setArg(0, half_a);
     reduce.setArg(1, half_b);
     reduce.setArg(2, xyz_weights);
@@ -180,22 +216,22 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
 
     // One launch of each kernel at its real global size before the clock starts: PoCL compiles
     // work-group functions on first launch (specialised by grid size), which is build time, not
-    // render time. The render kernel gets a frame of zero pixels, so every work-item returns at once.
+    // render time. The kernels get a frame of zero pixels and particles: every work-item returns.
     {
         const auto warm = Clock::now();
         StFrame empty = packed.frame;
         empty.width = 0;
         empty.light_paths = 0;
         cl::Buffer empty_frame(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(StFrame), &empty);
-        kernel.setArg(0, empty_frame);
-        set_target(half_a);
-        kernel.setArg(7, static_cast<cl_uint>(0));
-        kernel.setArg(8, cl_float2{{0.5f, 0.5f}});
-        queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(global), cl::NDRange(kLocalSize));
+        for (Part& part : parts) {
+            part.kernel.setArg(0, empty_frame);
+            bind_pass(part, half_a, 0, cl_float2{{0.5f, 0.5f}});
+            queue.enqueueNDRangeKernel(part.kernel, cl::NullRange, cl::NDRange(global), cl::NDRange(kLocalSize));
+        }
         reduce.setArg(3, static_cast<cl_uint>(0));
         queue.enqueueNDRangeKernel(reduce, cl::NullRange, cl::NDRange(padded_global_size(pixels)), cl::NDRange(kLocalSize));
         queue.finish();
-        kernel.setArg(0, frame);
+        for (Part& part : parts) part.kernel.setArg(0, frame);
         reduce.setArg(3, static_cast<cl_uint>(pixels));
         stats.build_seconds += seconds_since(warm);
     }
@@ -229,14 +265,16 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
         packed.tabulate_spectra(schedule.data() + static_cast<std::size_t>(samples) * static_cast<std::size_t>(lanes),
                                 static_cast<int>(bins.active().size()), lanes, table);
         queue.enqueueWriteBuffer(spectra, CL_TRUE, 0, table.size() * sizeof(float), table.data());
-        set_target(samples % 2 == 0 ? half_a : half_b);
-        kernel.setArg(7, static_cast<cl_uint>(samples));
-        kernel.setArg(8, cl_float2{{subpixel[2 * static_cast<std::size_t>(samples)], subpixel[2 * static_cast<std::size_t>(samples) + 1]}});
-        queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(global), cl::NDRange(kLocalSize));
-        if (light_tracing) {
-            move_splats.setArg(1, samples % 2 == 0 ? half_a : half_b);
-            queue.enqueueNDRangeKernel(move_splats, cl::NullRange, cl::NDRange(padded_global_size(accum_floats)),
-                                       cl::NDRange(kLocalSize));
+        const cl::Buffer& half = samples % 2 == 0 ? half_a : half_b;
+        const cl_float2 sub{{subpixel[2 * static_cast<std::size_t>(samples)], subpixel[2 * static_cast<std::size_t>(samples) + 1]}};
+        for (Part& part : parts) {
+            bind_pass(part, half, samples, sub);
+            queue.enqueueNDRangeKernel(part.kernel, cl::NullRange, cl::NDRange(global), cl::NDRange(kLocalSize));
+            if (part.splats) {
+                move_splats.setArg(1, half);
+                queue.enqueueNDRangeKernel(move_splats, cl::NullRange, cl::NDRange(padded_global_size(accum_floats)),
+                                           cl::NDRange(kLocalSize));
+            }
         }
         queue.finish();
         ++samples;

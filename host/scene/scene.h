@@ -34,7 +34,7 @@ struct SpectralSettings {
     bool jitter = true;  // false: every sample takes the bin centres
 };
 
-enum class Integrator { Whitted, Path, Light };
+enum class Integrator { Whitted, Path, Light, Hybrid };
 
 struct RenderSettings {
     Integrator integrator = Integrator::Whitted;

@@ -65,7 +65,8 @@ void read_render(const JsonReader& r, RenderSettings& s) {
         if (name == "whitted") s.integrator = Integrator::Whitted;
         else if (name == "path") s.integrator = Integrator::Path;
         else if (name == "light") s.integrator = Integrator::Light;
-        else i->fail("\"whitted\", \"path\" or \"light\"");
+        else if (name == "hybrid") s.integrator = Integrator::Hybrid;
+        else i->fail("\"whitted\", \"path\", \"light\" or \"hybrid\"");
     }
     s.spp = r.integer_or("spp", s.spp, 1, 1 << 20);
     s.max_depth = r.integer_or("max_depth", s.max_depth, 0, 1024);
@@ -220,7 +221,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     if (scene.render.integrator != Integrator::Whitted)
         for (const auto& m : scene.materials)
             if (m.kind == MaterialKind::Phong)
-                mats.at(m.name).at("type").fail("a material the path and light integrators render (lambert, checker, mirror, dielectric, "
+                mats.at(m.name).at("type").fail("a material the path, light and hybrid integrators render (lambert, checker, mirror, dielectric, "
                                                 "emissive); \"phong\" is the lecture's model for the whitted integrator");
     return scene;
 }
