@@ -20,21 +20,8 @@
 #pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable
 
 #include "camera.cl"
-#include "optics.cl"
 #include "shading.cl" /* checker_odd */
-
-#ifndef ST_LIGHT_STACK
-#define ST_LIGHT_STACK 20
-#endif
-
-typedef struct {
-    Ray ray;
-    lanes_t beta;
-    uint depth;
-    int lane;
-    uint branch;
-    bool via_specular; /* the first interaction was specular (hybrid: this particle's light is ours) */
-} Particle;
+#include "transport.cl"
 
 inline real light_random(uint pattern, uint branch, uint dim) {
     return u32_to_unit(hash_combine(hash_combine(pattern, branch * 0x9e3779b9u + 1u), dim));
@@ -92,15 +79,6 @@ inline void splat_to_camera(const SceneRefs* sc, real3 p, real3 nf, lanes_t valu
     }
 }
 
-inline void push_particle(Particle* stack, int* top, const Particle* p, __global StCounters* c) {
-    if (!(max_lane(p->beta) > 0)) return;
-    if (*top >= ST_LIGHT_STACK) {
-        c->dropped += 1;
-        return;
-    }
-    stack[(*top)++] = *p;
-}
-
 __kernel void render_light(__constant const StFrame* frame, __global const StShape* shapes,
                            __global const StMaterial* materials, __global const StPointLight* lights,
                            __global const float* spectra, __global long* splats, __global StCounters* counters,
@@ -122,21 +100,21 @@ __kernel void render_light(__constant const StFrame* frame, __global const StSha
 
     /* Emission: choose a light by power (light_cdf: point lights, then beams), then a position and
      * a direction on it. */
-    Particle stack[ST_LIGHT_STACK];
+    Branch stack[ST_BRANCH_STACK];
     int top = 0;
-    Particle first;
+    Branch first;
     const real u = light_random(pattern, 0, 0);
     uint li = 0;
     while (li + 1 < n_lights && u >= (real)light_cdf[li]) ++li;
     const real pmf = (real)light_cdf[li] - (li > 0 ? (real)light_cdf[li - 1] : REAL(0.0));
-    first.beta = (lanes_t)(0);
+    first.weight = (lanes_t)(0);
     first.via_specular = false;
 #ifdef ST_HAS_POINT_LIGHT
     if (li < frame->point_light_count) {
         /* Isotropic: power 4 pi I. */
         first.ray.origin = load_real3(lights[li].position);
         first.ray.direction = sample_sphere(light_random(pattern, 0, 1), light_random(pattern, 0, 2));
-        first.beta = spectrum_lanes(spectra, lanes, lights[li].spectrum, group) * (REAL(4.0) * ST_PI / pmf);
+        first.weight = spectrum_lanes(spectra, lanes, lights[li].spectrum, group) * (REAL(4.0) * ST_PI / pmf);
     }
 #endif
 #ifdef ST_HAS_BEAM_LIGHT
@@ -151,42 +129,33 @@ __kernel void render_light(__constant const StFrame* frame, __global const StSha
         first.ray.origin = load_real3(bl->center) + r * (cos(phi) * t + sin(phi) * b);
         first.ray.direction = dir;
         first.via_specular = true; /* hybrid: the path tracer has no way to a beam, so all of it is ours */
-        first.beta = spectrum_lanes(spectra, lanes, bl->spectrum, group) *
+        first.weight = spectrum_lanes(spectra, lanes, bl->spectrum, group) *
                      (ST_PI * (real)bl->center[3] * (real)bl->center[3] / pmf);
     }
 #endif
+    first.eta_scale = 1;
     first.depth = 0;
     first.lane = -1;
     first.branch = 0;
-    push_particle(stack, &top, &first, counter);
+    push_branch(stack, &top, &first, REAL(0.0), counter);
     uint next_branch = 1;
 
     uint rays = 0;
     while (top > 0) {
-        Particle b = stack[--top];
+        Branch b = stack[--top];
         for (uint dim = 3;; dim += 4) {
             ++rays;
             const Hit hit = intersect_scene(&sc, &b.ray, INFINITY);
             if (hit.shape < 0 && hit.triangle < 0) break;
-            __global const StMaterial* mat = materials + hit_material(&sc, &hit);
-            const real3 p = b.ray.origin + hit.t * b.ray.direction;
-            const real3 ng = geometric_normal(&sc, &hit, p);
-            const bool front = dot(ng, b.ray.direction) < 0;
-            const real3 nf = front ? ng : -ng;
-            const real3 n = shading_normal(&sc, &hit, nf);
-#ifdef ST_HAS_ATTENUATION
-            {
-                uint att = frame->scene_medium_attenuation;
-                if (mat->kind == ST_MATERIAL_DIELECTRIC) att = front ? mat->spectrum_d : mat->spectrum_c;
-                if (att != ST_NO_SPECTRUM) b.beta *= exp(-spectrum_lanes(spectra, lanes, att, group) * hit.t);
-            }
-#endif
+            const Surface s = surface_at(&sc, &b.ray, &hit);
+            __global const StMaterial* mat = s.mat;
+            attenuate(&sc, &s, hit.t, group, &b.weight);
             if (mat->kind == ST_MATERIAL_EMISSIVE) break; /* emitters absorb */
             if (b.depth >= frame->max_depth) break;
             if (b.depth >= 3u) {
-                const real q = fmin(REAL(0.95), max_lane(b.beta) / max_lane(first.beta));
+                const real q = fmin(REAL(0.95), max_lane(b.weight) / max_lane(first.weight));
                 if (light_random(pattern, b.branch, dim + 3) >= q) break;
-                b.beta /= q;
+                b.weight /= q;
             }
             ++b.depth;
             if (mat->kind == ST_MATERIAL_MIRROR || mat->kind == ST_MATERIAL_DIELECTRIC) {
@@ -200,72 +169,38 @@ __kernel void render_light(__constant const StFrame* frame, __global const StSha
             if (mat->kind == ST_MATERIAL_LAMBERT || mat->kind == ST_MATERIAL_CHECKER) {
                 uint row = mat->spectrum_a;
 #ifdef ST_HAS_CHECKER
-                if (mat->kind == ST_MATERIAL_CHECKER && checker_odd(p, nf, (real)mat->ks)) row = mat->spectrum_b;
+                if (mat->kind == ST_MATERIAL_CHECKER && checker_odd(s.p, s.nf, (real)mat->ks)) row = mat->spectrum_b;
 #endif
                 const lanes_t rho = spectrum_lanes(spectra, lanes, row, group);
-                splat_to_camera(&sc, p, nf, b.beta * rho, splats, group, &rays);
-                b.beta *= rho; /* cosine sampling: f cos / pdf = rho */
+                splat_to_camera(&sc, s.p, s.nf, b.weight * rho, splats, group, &rays);
+                b.weight *= rho; /* cosine sampling: f cos / pdf = rho */
                 real3 t, bt;
-                basis(n, &t, &bt);
+                basis(s.n, &t, &bt);
                 const real u1 = light_random(pattern, b.branch, dim), u2 = light_random(pattern, b.branch, dim + 1);
                 const real r = sqrt(u1), phi = REAL(2.0) * ST_PI * u2;
-                b.ray.origin = offset_ray_origin(p, nf);
-                b.ray.direction = normalize(r * cos(phi) * t + r * sin(phi) * bt + sqrt(fmax(REAL(0.0), REAL(1.0) - u1)) * n);
-                if (dot(b.ray.direction, nf) <= 0) break;
+                b.ray.origin = offset_ray_origin(s.p, s.nf);
+                b.ray.direction = normalize(r * cos(phi) * t + r * sin(phi) * bt + sqrt(fmax(REAL(0.0), REAL(1.0) - u1)) * s.n);
+                if (dot(b.ray.direction, s.nf) <= 0) break;
                 continue;
             }
 #ifdef ST_HAS_MIRROR
             if (mat->kind == ST_MATERIAL_MIRROR) {
-                b.beta *= spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
-                b.ray.origin = offset_ray_origin(p, nf);
-                b.ray.direction = normalize(reflect_direction(b.ray.direction, n));
+                b.weight *= spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
+                b.ray.origin = offset_ray_origin(s.p, s.nf);
+                b.ray.direction = normalize(reflect_direction(b.ray.direction, s.n));
                 continue;
             }
 #endif
 #ifdef ST_HAS_DIELECTRIC
             if (mat->kind == ST_MATERIAL_DIELECTRIC) {
-                const lanes_t n_in = spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
-                const lanes_t n_out = spectrum_lanes(spectra, lanes, mat->spectrum_b, group);
-                const lanes_t eta = front ? n_out / n_in : n_in / n_out;
-                const real cos_i = fmin(REAL(1.0), fmax(REAL(0.0), -dot(b.ray.direction, n)));
-                const lanes_t fr = fresnel_dielectric(cos_i, eta);
-                const lanes_t c2 = cos_t_squared(cos_i, eta);
-                const real3 r_dir = normalize(reflect_direction(b.ray.direction, n));
+                const Interface it = dielectric_interface(&sc, &s, &b.ray, group);
 #ifdef ST_HAS_DISPERSION
                 if (b.lane < 0 && (mat->flags & ST_MATERIAL_DISPERSIVE)) {
-                    counter->splits += 1;
-                    Particle refl = b;
-                    refl.beta = b.beta * fr;
-                    refl.ray.origin = offset_ray_origin(p, nf);
-                    refl.ray.direction = r_dir;
-                    refl.branch = next_branch++;
-                    push_particle(stack, &top, &refl, counter);
-                    const lanes_t trans = b.beta * ((lanes_t)(1) - fr); /* power: no eta^2 */
-                    for (uint l = 0; l < ST_LANE_WIDTH; ++l) {
-                        const real c2l = lane_of(c2, l);
-                        if (c2l <= 0) continue;
-                        Particle t = b;
-                        t.beta = select((lanes_t)(0), trans, lane_mask(l));
-                        t.ray.origin = offset_ray_origin(p, -nf);
-                        t.ray.direction = refract_direction(b.ray.direction, n, cos_i, lane_of(eta, l), sqrt(c2l));
-                        t.lane = (int)l;
-                        t.branch = next_branch++;
-                        push_particle(stack, &top, &t, counter);
-                    }
+                    split_lanes(stack, &top, &next_branch, &b, &it, &s, false, REAL(0.0), counter);
                     break;
                 }
 #endif
-                const uint l = b.lane >= 0 ? (uint)b.lane : 0u;
-                const real f = lane_of(fr, l), c2l = lane_of(c2, l);
-                if (c2l <= 0 || light_random(pattern, b.branch, dim + 2) < f) {
-                    b.beta *= fr / fmax(f, REAL(1e-30));
-                    b.ray.origin = offset_ray_origin(p, nf);
-                    b.ray.direction = r_dir;
-                } else {
-                    b.beta *= ((lanes_t)(1) - fr) / (REAL(1.0) - f);
-                    b.ray.origin = offset_ray_origin(p, -nf);
-                    b.ray.direction = refract_direction(b.ray.direction, n, cos_i, lane_of(eta, l), sqrt(c2l));
-                }
+                choose_fresnel(&b, &it, &s, light_random(pattern, b.branch, dim + 2), false); /* power: no eta^2 */
                 continue;
             }
 #endif

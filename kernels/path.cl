@@ -8,22 +8,10 @@
  * continues on a branch of its own (no hero wavelength). The scene's ambient term belongs to the
  * lecture's Phong model and is not used here: the background is the environment. */
 #include "camera.cl"
-#include "optics.cl"
 #include "shading.cl" /* checker_odd */
+#include "transport.cl"
 
-#ifndef ST_PATH_STACK
-#define ST_PATH_STACK 20
-#endif
 #define ST_RR_START 3u
-
-typedef struct {
-    Ray ray;
-    lanes_t throughput;
-    real eta_scale; /* product of the (eta_t/eta_i)^2 factors removed from throughput, for roulette */
-    uint depth;
-    int lane; /* -1: every lane shares the ray; else the single lane it carries */
-    uint branch; /* distinguishes the random streams of branches split from one sample */
-} PathBranch;
 
 /* A uniform number for dimension `dim` of branch `branch` of this sample. */
 inline real path_random(uint pattern, uint sample_index, uint branch, uint dim) {
@@ -65,15 +53,6 @@ inline lanes_t lambert_point_lights(const SceneRefs* sc, lanes_t rho, uint group
     return out * rho;
 }
 
-inline void push_path(PathBranch* stack, int* top, const PathBranch* b, __global StCounters* c) {
-    if (!(max_lane(b->throughput) > 0)) return;
-    if (*top >= ST_PATH_STACK) {
-        c->dropped += 1;
-        return;
-    }
-    stack[(*top)++] = *b;
-}
-
 __kernel void render_path(__constant const StFrame* frame, __global const StShape* shapes,
                           __global const StMaterial* materials, __global const StPointLight* lights,
                           __global const float* spectra, __global float* accum, __global StCounters* counters,
@@ -88,134 +67,85 @@ __kernel void render_path(__constant const StFrame* frame, __global const StShap
     /* Independent streams per pixel, half, sample and lane group. */
     const uint pattern = hash_combine(pixel_pattern(frame, w.pixel, sample_index), group);
 
-    PathBranch stack[ST_PATH_STACK];
-    int top = 0;
+    Branch stack[ST_BRANCH_STACK];
     stack[0].ray = camera_ray(frame, w.pixel, sample_index, subpixel);
-    stack[0].throughput = (lanes_t)(1);
+    stack[0].weight = (lanes_t)(1);
     stack[0].eta_scale = 1;
     stack[0].depth = 0;
     stack[0].lane = -1;
     stack[0].branch = 0;
-    top = 1;
+    stack[0].via_specular = false;
+    int top = 1;
     uint next_branch = 1;
 
     lanes_t radiance = (lanes_t)(0);
     uint rays = 0;
     while (top > 0) {
-        PathBranch b = stack[--top];
+        Branch b = stack[--top];
         for (uint dim = 0;; dim += 4) {
             ++rays;
             const Hit hit = intersect_scene(&sc, &b.ray, INFINITY);
             if (hit.shape < 0 && hit.triangle < 0) {
 #ifdef ST_HAS_BACKGROUND
                 if (frame->background_spectrum != ST_NO_SPECTRUM)
-                    radiance += b.throughput * spectrum_lanes(spectra, lanes, frame->background_spectrum, group);
+                    radiance += b.weight * spectrum_lanes(spectra, lanes, frame->background_spectrum, group);
 #endif
                 break;
             }
-            __global const StMaterial* mat = materials + hit_material(&sc, &hit);
-            const real3 p = b.ray.origin + hit.t * b.ray.direction;
-            const real3 ng = geometric_normal(&sc, &hit, p);
-            const bool front = dot(ng, b.ray.direction) < 0;
-            const real3 nf = front ? ng : -ng;
-            const real3 n = shading_normal(&sc, &hit, nf);
-#ifdef ST_HAS_ATTENUATION
-            {
-                uint att = frame->scene_medium_attenuation;
-                if (mat->kind == ST_MATERIAL_DIELECTRIC) att = front ? mat->spectrum_d : mat->spectrum_c;
-                if (att != ST_NO_SPECTRUM) b.throughput *= exp(-spectrum_lanes(spectra, lanes, att, group) * hit.t);
-            }
-#endif
+            const Surface s = surface_at(&sc, &b.ray, &hit);
+            __global const StMaterial* mat = s.mat;
+            attenuate(&sc, &s, hit.t, group, &b.weight);
 #ifdef ST_HAS_EMISSIVE
             if (mat->kind == ST_MATERIAL_EMISSIVE) {
-                radiance += b.throughput * spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
+                radiance += b.weight * spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
                 break;
             }
 #endif
             if (b.depth >= frame->max_depth) break;
             /* Russian roulette, on the throughput without the eta^2 radiance factor. */
             if (b.depth >= ST_RR_START) {
-                const real q = fmin(REAL(0.95), max_lane(b.throughput) * b.eta_scale);
+                const real q = fmin(REAL(0.95), max_lane(b.weight) * b.eta_scale);
                 if (path_random(pattern, sample_index, b.branch, dim + 3) >= q) break;
-                b.throughput /= q;
+                b.weight /= q;
             }
             ++b.depth;
             if (mat->kind == ST_MATERIAL_LAMBERT || mat->kind == ST_MATERIAL_CHECKER) {
                 uint row = mat->spectrum_a;
 #ifdef ST_HAS_CHECKER
-                if (mat->kind == ST_MATERIAL_CHECKER && checker_odd(p, nf, (real)mat->ks)) row = mat->spectrum_b;
+                if (mat->kind == ST_MATERIAL_CHECKER && checker_odd(s.p, s.nf, (real)mat->ks)) row = mat->spectrum_b;
 #endif
                 const lanes_t rho = spectrum_lanes(spectra, lanes, row, group);
 #if defined(ST_HAS_LAMBERT) && defined(ST_HAS_EMISSIVE)
                 if (mat->kind == ST_MATERIAL_LAMBERT && mat->spectrum_b != ST_NO_SPECTRUM)
-                    radiance += b.throughput * spectrum_lanes(spectra, lanes, mat->spectrum_b, group); /* its emission */
+                    radiance += b.weight * spectrum_lanes(spectra, lanes, mat->spectrum_b, group); /* its emission */
 #endif
-                radiance += b.throughput * lambert_point_lights(&sc, rho, group, p, n, &rays);
+                radiance += b.weight * lambert_point_lights(&sc, rho, group, s.p, s.n, &rays);
                 /* Cosine sampling: f cos / pdf = rho. */
-                b.throughput *= rho;
-                b.ray.origin = offset_ray_origin(p, nf);
-                b.ray.direction = sample_cosine(n, path_random(pattern, sample_index, b.branch, dim),
+                b.weight *= rho;
+                b.ray.origin = offset_ray_origin(s.p, s.nf);
+                b.ray.direction = sample_cosine(s.n, path_random(pattern, sample_index, b.branch, dim),
                                                 path_random(pattern, sample_index, b.branch, dim + 1));
-                if (dot(b.ray.direction, nf) <= 0) break; /* below the geometric surface (shading normals) */
+                if (dot(b.ray.direction, s.nf) <= 0) break; /* below the geometric surface (shading normals) */
                 continue;
             }
 #ifdef ST_HAS_MIRROR
             if (mat->kind == ST_MATERIAL_MIRROR) {
-                b.throughput *= spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
-                b.ray.origin = offset_ray_origin(p, nf);
-                b.ray.direction = normalize(reflect_direction(b.ray.direction, n));
+                b.weight *= spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
+                b.ray.origin = offset_ray_origin(s.p, s.nf);
+                b.ray.direction = normalize(reflect_direction(b.ray.direction, s.n));
                 continue;
             }
 #endif
 #ifdef ST_HAS_DIELECTRIC
             if (mat->kind == ST_MATERIAL_DIELECTRIC) {
-                const lanes_t n_in = spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
-                const lanes_t n_out = spectrum_lanes(spectra, lanes, mat->spectrum_b, group);
-                const lanes_t eta = front ? n_out / n_in : n_in / n_out;
-                const real cos_i = fmin(REAL(1.0), fmax(REAL(0.0), -dot(b.ray.direction, n)));
-                const lanes_t fr = fresnel_dielectric(cos_i, eta);
-                const lanes_t c2 = cos_t_squared(cos_i, eta);
-                const real3 r_dir = normalize(reflect_direction(b.ray.direction, n));
+                const Interface it = dielectric_interface(&sc, &s, &b.ray, group);
 #ifdef ST_HAS_DISPERSION
                 if (b.lane < 0 && (mat->flags & ST_MATERIAL_DISPERSIVE)) {
-                    /* The lanes part: the reflected branch stays shared, each lane refracts alone. */
-                    counter->splits += 1;
-                    PathBranch refl = b;
-                    refl.throughput = b.throughput * fr;
-                    refl.ray.origin = offset_ray_origin(p, nf);
-                    refl.ray.direction = r_dir;
-                    refl.branch = next_branch++;
-                    push_path(stack, &top, &refl, counter);
-                    const lanes_t trans = b.throughput * ((lanes_t)(1) - fr) * eta * eta;
-                    for (uint l = 0; l < ST_LANE_WIDTH; ++l) {
-                        const real c2l = lane_of(c2, l);
-                        if (c2l <= 0) continue;
-                        PathBranch t = b;
-                        t.throughput = select((lanes_t)(0), trans, lane_mask(l));
-                        t.eta_scale = b.eta_scale / (lane_of(eta, l) * lane_of(eta, l));
-                        t.ray.origin = offset_ray_origin(p, -nf);
-                        t.ray.direction = refract_direction(b.ray.direction, n, cos_i, lane_of(eta, l), sqrt(c2l));
-                        t.lane = (int)l;
-                        t.branch = next_branch++;
-                        push_path(stack, &top, &t, counter);
-                    }
+                    split_lanes(stack, &top, &next_branch, &b, &it, &s, true, REAL(0.0), counter);
                     break;
                 }
 #endif
-                /* One index for the branch: choose reflection with probability F of its lane. */
-                const uint l = b.lane >= 0 ? (uint)b.lane : 0u;
-                const real f = lane_of(fr, l), c2l = lane_of(c2, l);
-                if (c2l <= 0 || path_random(pattern, sample_index, b.branch, dim + 2) < f) {
-                    b.throughput *= fr / fmax(f, REAL(1e-30)); /* = 1 in the branch's own lane */
-                    b.ray.origin = offset_ray_origin(p, nf);
-                    b.ray.direction = r_dir;
-                } else {
-                    const real e = lane_of(eta, l);
-                    b.throughput *= ((lanes_t)(1) - fr) * eta * eta / (REAL(1.0) - f);
-                    b.eta_scale /= e * e;
-                    b.ray.origin = offset_ray_origin(p, -nf);
-                    b.ray.direction = refract_direction(b.ray.direction, n, cos_i, e, sqrt(c2l));
-                }
+                choose_fresnel(&b, &it, &s, path_random(pattern, sample_index, b.branch, dim + 2), true);
                 continue;
             }
 #endif
