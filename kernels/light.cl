@@ -22,6 +22,7 @@
 #include "camera.cl"
 #include "shading.cl" /* checker_odd */
 #include "transport.cl"
+#include "bsdf.cl"
 
 inline real light_random(uint pattern, uint branch, uint dim) {
     return u32_to_unit(hash_combine(hash_combine(pattern, branch * 0x9e3779b9u + 1u), dim));
@@ -43,36 +44,52 @@ inline void basis(real3 n, real3* t, real3* b) {
     *b = (real3)(c, sign + n.y * n.y * a, -n.y);
 }
 
-/* Connects a Lambertian vertex p (normal nf facing the arriving particle) to the camera. */
-inline void splat_to_camera(const SceneRefs* sc, real3 p, real3 nf, lanes_t value, __global long* splats, uint group,
-                            uint* rays) {
+/* The connection of a surface point to the camera: the direction to it and the factor that
+ * turns f times the particle's power into a splat, cos(theta_x) / (d^2 cos^3(theta_c) A_pixel). */
+typedef struct {
+    bool visible;
+    real3 wo;
+    real factor;
+    size_t index; /* of the pixel's lane group in the splat buffer */
+} CameraLink;
+
+inline CameraLink connect_camera(const SceneRefs* sc, real3 p, real3 nf, uint group, uint* rays) {
     __constant const StFrame* frame = sc->frame;
+    CameraLink link;
+    link.visible = false;
     const real3 cam = load_real3c(frame->origin);
     const real3 w = cam - p;
     const real dist2 = dot(w, w);
     const real dist = sqrt(dist2);
-    const real3 wn = w / dist;
-    const real cos_x = dot(nf, wn);
-    if (cos_x <= 0) return; /* the camera is on the other side */
+    link.wo = w / dist;
+    const real cos_x = dot(nf, link.wo);
+    if (cos_x <= 0) return link; /* the camera is on the other side */
     const real3 h = load_real3c(frame->horizontal), v = load_real3c(frame->vertical), tl = load_real3c(frame->top_left);
     const real3 forward = tl + REAL(0.5) * (h + v); /* unit: the image plane lies at distance 1 */
-    const real cos_c = -dot(wn, forward);
-    if (cos_c <= 0) return;
-    const real3 q = -wn / cos_c - tl;
+    const real cos_c = -dot(link.wo, forward);
+    if (cos_c <= 0) return link;
+    const real3 q = -link.wo / cos_c - tl;
     const real s = dot(q, h) / dot(h, h), t = dot(q, v) / dot(v, v);
-    if (!(s >= 0 && s < 1 && t >= 0 && t < 1)) return;
+    if (!(s >= 0 && s < 1 && t >= 0 && t < 1)) return link;
     const real3 origin = offset_ray_origin(p, nf);
     const real3 to_cam = cam - origin;
     const real shadow_dist = length(to_cam);
     Ray shadow = {origin, to_cam / shadow_dist};
     ++*rays;
-    if (occluded(sc, &shadow, shadow_dist)) return;
+    if (occluded(sc, &shadow, shadow_dist)) return link;
     const real pixel_area = length(h) * length(v) / (real)(frame->width * frame->height);
-    const lanes_t c = value * (cos_x / (ST_PI * dist2 * cos_c * cos_c * cos_c * pixel_area)) * ST_SPLAT_SCALE;
+    link.factor = cos_x / (dist2 * cos_c * cos_c * cos_c * pixel_area);
     const uint px = min((uint)(s * (real)frame->width), frame->width - 1);
     const uint py = min((uint)(t * (real)frame->height), frame->height - 1);
-    volatile __global long* dst =
-        (volatile __global long*)splats + ((size_t)(py * frame->width + px) * sc->lanes + (size_t)group * ST_LANE_WIDTH);
+    link.index = (size_t)(py * frame->width + px) * sc->lanes + (size_t)group * ST_LANE_WIDTH;
+    link.visible = true;
+    return link;
+}
+
+/* Adds value (per lane) to the linked pixel, in fixed point. */
+inline void splat(__global long* splats, const CameraLink* link, lanes_t value) {
+    const lanes_t c = value * (link->factor * ST_SPLAT_SCALE);
+    volatile __global long* dst = (volatile __global long*)splats + link->index;
     for (uint l = 0; l < ST_LANE_WIDTH; ++l) {
         const real x = lane_of(c, l);
         if (x > 0 && isfinite(x)) atom_add(dst + l, (long)(x + REAL(0.5)));
@@ -172,7 +189,8 @@ __kernel void render_light(__constant const StFrame* frame, __global const StSha
                 if (mat->kind == ST_MATERIAL_CHECKER && checker_odd(s.p, s.nf, (real)mat->ks)) row = mat->spectrum_b;
 #endif
                 const lanes_t rho = spectrum_lanes(spectra, lanes, row, group);
-                splat_to_camera(&sc, s.p, s.nf, b.weight * rho, splats, group, &rays);
+                const CameraLink link = connect_camera(&sc, s.p, s.nf, group, &rays);
+                if (link.visible) splat(splats, &link, b.weight * rho / ST_PI);
                 b.weight *= rho; /* cosine sampling: f cos / pdf = rho */
                 real3 t, bt;
                 basis(s.n, &t, &bt);
@@ -183,6 +201,22 @@ __kernel void render_light(__constant const StFrame* frame, __global const StSha
                 if (dot(b.ray.direction, s.nf) <= 0) break;
                 continue;
             }
+#ifdef ST_HAS_GLOSSY
+            if (mat->kind == ST_MATERIAL_GLOSSY) {
+                const lanes_t kd = spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
+                const CameraLink link = connect_camera(&sc, s.p, s.nf, group, &rays);
+                if (link.visible)
+                    splat(splats, &link, b.weight * glossy_f(kd, (real)mat->ks, (real)mat->exponent, b.ray.direction, link.wo, s.n));
+                real3 wo;
+                b.weight *= glossy_sample(kd, (real)mat->ks, (real)mat->exponent, b.ray.direction, s.n,
+                                          light_random(pattern, b.branch, dim + 2), light_random(pattern, b.branch, dim),
+                                          light_random(pattern, b.branch, dim + 1), &wo);
+                if (dot(wo, s.nf) <= 0 || !(max_lane(b.weight) > 0)) break;
+                b.ray.origin = offset_ray_origin(s.p, s.nf);
+                b.ray.direction = wo;
+                continue;
+            }
+#endif
 #ifdef ST_HAS_MIRROR
             if (mat->kind == ST_MATERIAL_MIRROR) {
                 b.weight *= spectrum_lanes(spectra, lanes, mat->spectrum_a, group);

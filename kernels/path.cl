@@ -10,6 +10,7 @@
 #include "camera.cl"
 #include "shading.cl" /* checker_odd */
 #include "transport.cl"
+#include "bsdf.cl"
 
 #define ST_RR_START 3u
 
@@ -30,8 +31,11 @@ inline real3 sample_cosine(real3 n, real u1, real u2) {
     return normalize(r * cos(phi) * t + r * sin(phi) * bt + sqrt(fmax(REAL(0.0), REAL(1.0) - u1)) * n);
 }
 
-/* Direct light from every point light at a Lambertian point: sum of rho/pi I/d^2 cos, unshadowed. */
-inline lanes_t lambert_point_lights(const SceneRefs* sc, lanes_t rho, uint group, real3 p, real3 n, uint* rays) {
+/* Direct light from every point light at a point of a diffuse or glossy surface: the sum over the
+ * unshadowed lights of f I/d^2 cos, with f = rho/pi (Lambert) or the glossy model (glossy). wi is
+ * the arriving direction. */
+inline lanes_t point_lights_direct(const SceneRefs* sc, __global const StMaterial* mat, lanes_t rho, uint group,
+                                   real3 p, real3 n, real3 wi, uint* rays) {
     lanes_t out = (lanes_t)(0);
 #ifdef ST_HAS_POINT_LIGHT
     const real3 origin = offset_ray_origin(p, n);
@@ -47,10 +51,14 @@ inline lanes_t lambert_point_lights(const SceneRefs* sc, lanes_t rho, uint group
         Ray shadow = {origin, from_origin / shadow_dist};
         ++*rays;
         if (occluded(sc, &shadow, shadow_dist)) continue;
-        out += spectrum_lanes(sc->spectra, sc->lanes, sc->lights[i].spectrum, group) * (ln / (dist2 * ST_PI));
+        lanes_t f = rho / ST_PI;
+#ifdef ST_HAS_GLOSSY
+        if (mat->kind == ST_MATERIAL_GLOSSY) f = glossy_f(rho, (real)mat->ks, (real)mat->exponent, wi, l, n);
+#endif
+        out += spectrum_lanes(sc->spectra, sc->lanes, sc->lights[i].spectrum, group) * f * (ln / dist2);
     }
 #endif
-    return out * rho;
+    return out;
 }
 
 __kernel void render_path(__constant const StFrame* frame, __global const StShape* shapes,
@@ -119,7 +127,7 @@ __kernel void render_path(__constant const StFrame* frame, __global const StShap
                 if (mat->kind == ST_MATERIAL_LAMBERT && mat->spectrum_b != ST_NO_SPECTRUM)
                     radiance += b.weight * spectrum_lanes(spectra, lanes, mat->spectrum_b, group); /* its emission */
 #endif
-                radiance += b.weight * lambert_point_lights(&sc, rho, group, s.p, s.n, &rays);
+                radiance += b.weight * point_lights_direct(&sc, mat, rho, group, s.p, s.n, b.ray.direction, &rays);
                 /* Cosine sampling: f cos / pdf = rho. */
                 b.weight *= rho;
                 b.ray.origin = offset_ray_origin(s.p, s.nf);
@@ -128,6 +136,21 @@ __kernel void render_path(__constant const StFrame* frame, __global const StShap
                 if (dot(b.ray.direction, s.nf) <= 0) break; /* below the geometric surface (shading normals) */
                 continue;
             }
+#ifdef ST_HAS_GLOSSY
+            if (mat->kind == ST_MATERIAL_GLOSSY) {
+                const lanes_t kd = spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
+                radiance += b.weight * point_lights_direct(&sc, mat, kd, group, s.p, s.n, b.ray.direction, &rays);
+                real3 wo;
+                b.weight *= glossy_sample(kd, (real)mat->ks, (real)mat->exponent, b.ray.direction, s.n,
+                                          path_random(pattern, sample_index, b.branch, dim + 2),
+                                          path_random(pattern, sample_index, b.branch, dim),
+                                          path_random(pattern, sample_index, b.branch, dim + 1), &wo);
+                if (dot(wo, s.nf) <= 0 || !(max_lane(b.weight) > 0)) break;
+                b.ray.origin = offset_ray_origin(s.p, s.nf);
+                b.ray.direction = wo;
+                continue;
+            }
+#endif
 #ifdef ST_HAS_MIRROR
             if (mat->kind == ST_MATERIAL_MIRROR) {
                 b.weight *= spectrum_lanes(spectra, lanes, mat->spectrum_a, group);

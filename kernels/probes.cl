@@ -101,3 +101,16 @@ __kernel void probe_transmitted(ST_PROBE_SCENE_ARGS, __global const float* origi
     }
     vstore4((float4)((float)ray.direction.x, (float)ray.direction.y, (float)ray.direction.z, status), i, out);
 }
+
+/* Samples the glossy model (kernels/bsdf.cl) once per work-item for arriving direction wi about
+ * normal n: out = (wo, f cos / pdf of lane 0) per sample. */
+__kernel void probe_glossy_sample(const float kd, const float ks, const float exponent, const float4 wi,
+                                  const float4 n, const uint seed, __global float* out) {
+    const uint i = get_global_id(0);
+    const uint h = hash_combine(hash_u32(i), seed);
+    const real u0 = u32_to_unit(hash_combine(h, 1u)), u1 = u32_to_unit(hash_combine(h, 2u)), u2 = u32_to_unit(hash_combine(h, 3u));
+    real3 wo;
+    const lanes_t w = glossy_sample((lanes_t)((real)kd), (real)ks, (real)exponent, normalize((real3)(wi.x, wi.y, wi.z)),
+                                    normalize((real3)(n.x, n.y, n.z)), u0, u1, u2, &wo);
+    vstore4((float4)((float)wo.x, (float)wo.y, (float)wo.z, (float)lane_of(w, 0)), i, out);
+}

@@ -5,6 +5,7 @@
 #define SPECTRACE_SHADING_CL
 
 #include "geometry.cl"
+#include "bsdf.cl"
 
 /* The light a point light of radiant intensity I (W sr^-1 nm^-1) delivers at distance d is I / d^2
  * (irradiance at normal incidence): the Ii(lambda) of eq. 11. */
@@ -60,6 +61,12 @@ inline lanes_t shade_local(const SceneRefs* sc, __global const StMaterial* mat, 
         kd = ka;
     }
 #endif
+#ifdef ST_HAS_GLOSSY
+    if (mat->kind == ST_MATERIAL_GLOSSY) {
+        ka = spectrum_lanes(sc->spectra, sc->lanes, mat->spectrum_a, group);
+        kd = ka;
+    }
+#endif
 #ifdef ST_HAS_CHECKER
     if (mat->kind == ST_MATERIAL_CHECKER) {
         const uint row = checker_odd(p, n, (real)mat->ks) ? mat->spectrum_b : mat->spectrum_a;
@@ -95,6 +102,12 @@ inline lanes_t shade_local(const SceneRefs* sc, __global const StMaterial* mat, 
 #ifdef ST_HAS_PHONG
         if (phong) {
             out += phong_direct(ii, kd, ks, exponent, l, n, v);
+            continue;
+        }
+#endif
+#ifdef ST_HAS_GLOSSY
+        if (mat->kind == ST_MATERIAL_GLOSSY) {
+            out += ii * glossy_f(kd, (real)mat->ks, (real)mat->exponent, -v, l, n) * dot(l, n);
             continue;
         }
 #endif

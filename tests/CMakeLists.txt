@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(spectrace_tests
   test_support.cpp
   probe_scene.cpp
+  test_bsdf.cpp
   test_cie.cpp
   test_cli.cpp
   test_color.cpp

@@ -128,6 +128,10 @@ PackedScene pack_scene(const Scene& scene, int spp, int lane_groups) {
             d.kind = ST_MATERIAL_MIRROR;
             d.spectrum_a = add_spectrum(p, m.kd);
             break;
+        case MaterialKind::Glossy:
+            d.kind = ST_MATERIAL_GLOSSY;
+            d.spectrum_a = add_spectrum(p, m.kd);
+            break;
         case MaterialKind::Emissive:
             d.kind = ST_MATERIAL_EMISSIVE;
             d.spectrum_a = add_spectrum(p, m.kd);

@@ -53,15 +53,15 @@ struct Medium {
     std::optional<Spectrum> attenuation;  // per metre (Beer-Lambert), converted by metres_per_unit
 };
 
-enum class MaterialKind { Phong, Lambert, Mirror, Dielectric, Emissive, Checker };
+enum class MaterialKind { Phong, Lambert, Mirror, Dielectric, Emissive, Checker, Glossy };
 
 struct Material {
     std::string name;
     MaterialKind kind = MaterialKind::Lambert;
     Spectrum ka;            // phong: ambient reflectance Ka(lambda); checker: the odd cells' reflectance
-    Spectrum kd;            // phong: Kd; lambert, mirror: reflectance; emissive: radiance; checker: even cells
-    double ks = 0;          // phong
-    double exponent = 1;    // phong
+    Spectrum kd;            // phong: Kd; lambert, mirror: reflectance; emissive: radiance; checker: even cells; glossy: diffuse
+    double ks = 0;          // phong, glossy
+    double exponent = 1;    // phong, glossy
     double cell_size = 1;   // checker
     int inside = -1, outside = -1;  // dielectric: indices into Scene::media
     std::optional<Spectrum> emission;  // lambert: emitted radiance (a glowing diffuse surface)

@@ -97,6 +97,17 @@ Material read_material(const JsonReader& r, const std::string& name, Scene& scen
         if (auto e = r.find("emission")) m.emission = read_spectrum(*e, SpectrumRole::Emission);
         m.kd = r.has("reflectance") ? read_spectrum(r.at("reflectance"), SpectrumRole::Reflectance)
                                     : Spectrum::constant(type == "lambert" ? 0.5 : 1.0);
+    } else if (type == "glossy") {
+        r.expect_object({"type", "diffuse", "specular", "exponent"});
+        m.kind = MaterialKind::Glossy;
+        m.kd = r.has("diffuse") ? read_spectrum(r.at("diffuse"), SpectrumRole::Reflectance) : Spectrum::constant(0);
+        m.ks = r.number_or("specular", 0.5, 0, 1);
+        m.exponent = r.number_or("exponent", 100.0, 0, 1e7);
+        // Energy conservation: kd(lambda) + ks <= 1 at every wavelength of the range.
+        for (double nm = scene.spectral.min_nm; nm <= scene.spectral.max_nm; nm += 1.0)
+            if (m.kd.at(nm) + m.ks > 1.0 + 1e-12)
+                r.at("specular").fail(fmt::format("specular + diffuse <= 1 (energy conservation); at {} nm diffuse is {:.4f}",
+                                                  nm, m.kd.at(nm)));
     } else if (type == "emissive") {
         r.expect_object({"type", "radiance"});
         m.kind = MaterialKind::Emissive;
@@ -122,7 +133,7 @@ Material read_material(const JsonReader& r, const std::string& name, Scene& scen
         }
         m.outside = r.has("outside") ? medium_named(r.at("outside")) : scene.scene_medium;
     } else {
-        r.at("type").fail("\"phong\", \"lambert\", \"mirror\", \"dielectric\", \"emissive\" or \"checker\"");
+        r.at("type").fail("\"phong\", \"lambert\", \"glossy\", \"mirror\", \"dielectric\", \"emissive\" or \"checker\"");
     }
     return m;
 }
@@ -221,8 +232,8 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     if (scene.render.integrator != Integrator::Whitted)
         for (const auto& m : scene.materials)
             if (m.kind == MaterialKind::Phong)
-                mats.at(m.name).at("type").fail("a material the path, light and hybrid integrators render (lambert, checker, mirror, dielectric, "
-                                                "emissive); \"phong\" is the lecture's model for the whitted integrator");
+                mats.at(m.name).at("type").fail("a material the path, light and hybrid integrators render (lambert, glossy, checker, mirror, "
+                                                "dielectric, emissive); \"phong\" is the lecture's model for the whitted integrator");
     return scene;
 }
 

@@ -32,6 +32,7 @@ typedef std::int32_t st_i32;
 #define ST_MATERIAL_DIELECTRIC 3u
 #define ST_MATERIAL_EMISSIVE 4u
 #define ST_MATERIAL_CHECKER 5u
+#define ST_MATERIAL_GLOSSY 6u
 
 /* A spectrum is referred to by its row in the per-pass spectrum table; this row means "none". */
 #define ST_NO_SPECTRUM 0xffffffffu
@@ -61,7 +62,8 @@ ST_STATIC_ASSERT(sizeof(StShape) == 80, "StShape layout");
  *   dielectric: spectrum_a = index inside, spectrum_b = index outside (both relative to air),
  *               spectrum_c = attenuation inside, spectrum_d = attenuation outside (per scene unit)
  *   emissive:   spectrum_a = emitted radiance
- *   checker:    spectrum_a, spectrum_b = Lambert reflectances of the even and odd cells, ks = 1/cell size */
+ *   checker:    spectrum_a, spectrum_b = Lambert reflectances of the even and odd cells, ks = 1/cell size
+ *   glossy:     spectrum_a = kd, ks, exponent (normalised modified Phong, kernels/bsdf.cl) */
 typedef struct StMaterial {
     st_u32 kind;
     st_u32 spectrum_a;
