@@ -151,6 +151,7 @@ __kernel void render_light(__constant const StFrame* frame, __global const StSha
     }
 #endif
     first.eta_scale = 1;
+    first.last_pdf = 0;
     first.depth = 0;
     first.lane = -1;
     first.branch = 0;

@@ -61,12 +61,80 @@ inline lanes_t point_lights_direct(const SceneRefs* sc, __global const StMateria
     return out;
 }
 
+/* The power heuristic (Veach 1995, beta = 2) for a sample of density a against b. */
+inline real power_heuristic(real a, real b) { return a * a / (a * a + b * b); }
+
+/* Density, per solid angle at the receiving point, of choosing this point of emitter e by
+ * next-event estimation: 1/N for the emitter, 1/area for the point, d^2/|cos| for the measure. */
+inline real emitter_pdf(const SceneRefs* sc, __global const StEmitter* e, real dist2, real cos_l) {
+    return dist2 / ((real)sc->frame->emitter_count * (real)e->area * fmax(fabs(cos_l), REAL(1e-30)));
+}
+
+/* The MIS weight of emission found by the path's own sampled direction: 1 after the camera or a
+ * specular interaction, or when the emitter is not one next-event estimation samples. */
+inline real emission_mis_weight(const SceneRefs* sc, __global const StEmitter* emitters,
+                                __global const uint* shape_emitter, const Hit* hit, const Branch* b) {
+    if (!(b->last_pdf > 0) || hit->shape < 0 || shape_emitter[hit->shape] == 0) return 1;
+    __global const StEmitter* e = emitters + (shape_emitter[hit->shape] - 1);
+    const real3 p = b->ray.origin + hit->t * b->ray.direction;
+    const real3 ng = geometric_normal(sc, hit, p);
+    const real light = emitter_pdf(sc, e, hit->t * hit->t, dot(ng, b->ray.direction));
+    return power_heuristic(b->last_pdf, light);
+}
+
+/* Next-event estimation to one emitter chosen uniformly, a point on it chosen uniformly by area,
+ * weighted against the BSDF's own sampling by the power heuristic. Lambert or glossy at s. */
+inline lanes_t emitters_direct(const SceneRefs* sc, __global const StEmitter* emitters,
+                               __global const StMaterial* mat, lanes_t rho, uint group, const Surface* s, real3 wi,
+                               uint pattern, uint sample_index, uint branch, uint dim, uint* rays) {
+    const uint count = sc->frame->emitter_count;
+    if (count == 0) return (lanes_t)(0);
+    const uint k = min((uint)(path_random(pattern, sample_index, branch, dim) * (real)count), count - 1);
+    __global const StEmitter* e = emitters + k;
+    __global const StShape* shape = sc->shapes + e->shape;
+    const real u1 = path_random(pattern, sample_index, branch, dim + 1);
+    const real u2 = path_random(pattern, sample_index, branch, dim + 2);
+    real3 y, ny;
+    if (shape->kind == ST_SHAPE_SPHERE) {
+        const real z = REAL(1.0) - REAL(2.0) * u1, r = sqrt(fmax(REAL(0.0), REAL(1.0) - z * z));
+        const real phi = REAL(2.0) * ST_PI * u2;
+        ny = (real3)(r * cos(phi), r * sin(phi), z);
+        y = load_real3(shape->a) + (real)shape->a[3] * ny;
+    } else {
+        ny = load_real3(shape->n);
+        y = load_real3(shape->a) + u1 * load_real3(shape->u) + u2 * load_real3(shape->v);
+    }
+    const real3 origin = offset_ray_origin(s->p, s->nf);
+    const real3 to = y - origin;
+    const real dist2 = dot(to, to), dist = sqrt(dist2);
+    const real3 l = to / dist;
+    const real cos_x = dot(l, s->n);
+    if (cos_x <= 0 || dot(l, s->nf) <= 0) return (lanes_t)(0);
+    const real cos_l = dot(ny, l);
+    if (cos_l == 0) return (lanes_t)(0);
+    Ray shadow = {origin, l};
+    ++*rays;
+    if (occluded(sc, &shadow, dist * REAL(0.9999))) return (lanes_t)(0);
+    const real light = emitter_pdf(sc, e, dist2, cos_l);
+    lanes_t f = rho / ST_PI;
+    real bsdf = cos_x / ST_PI;
+#ifdef ST_HAS_GLOSSY
+    if (mat->kind == ST_MATERIAL_GLOSSY) {
+        f = glossy_f(rho, (real)mat->ks, (real)mat->exponent, wi, l, s->n);
+        bsdf = glossy_pdf(rho, (real)mat->ks, (real)mat->exponent, wi, l, s->n);
+    }
+#endif
+    const lanes_t le = spectrum_lanes(sc->spectra, sc->lanes, e->radiance, group);
+    return f * le * (cos_x / light * power_heuristic(light, bsdf));
+}
+
 __kernel void render_path(__constant const StFrame* frame, __global const StShape* shapes,
                           __global const StMaterial* materials, __global const StPointLight* lights,
                           __global const float* spectra, __global float* accum, __global StCounters* counters,
                           const uint sample_index, const float2 subpixel, __global const StPlane* planes,
                           __global const StTriangle* triangles, __global const float* normals,
-                          __global const StBvhNode* nodes) {
+                          __global const StBvhNode* nodes, __global const StEmitter* emitters,
+                          __global const uint* shape_emitter) {
     const WorkItem w = work_item(frame);
     if (!w.active) return;
     const uint group = w.group, lanes = w.lanes;
@@ -83,6 +151,7 @@ __kernel void render_path(__constant const StFrame* frame, __global const StShap
     stack[0].lane = -1;
     stack[0].branch = 0;
     stack[0].via_specular = false;
+    stack[0].last_pdf = 0;
     int top = 1;
     uint next_branch = 1;
 
@@ -90,7 +159,7 @@ __kernel void render_path(__constant const StFrame* frame, __global const StShap
     uint rays = 0;
     while (top > 0) {
         Branch b = stack[--top];
-        for (uint dim = 0;; dim += 4) {
+        for (uint dim = 0;; dim += 8) {
             ++rays;
             const Hit hit = intersect_scene(&sc, &b.ray, INFINITY);
             if (hit.shape < 0 && hit.triangle < 0) {
@@ -105,7 +174,8 @@ __kernel void render_path(__constant const StFrame* frame, __global const StShap
             attenuate(&sc, &s, hit.t, group, &b.weight);
 #ifdef ST_HAS_EMISSIVE
             if (mat->kind == ST_MATERIAL_EMISSIVE) {
-                radiance += b.weight * spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
+                radiance += b.weight * spectrum_lanes(spectra, lanes, mat->spectrum_a, group) *
+                            emission_mis_weight(&sc, emitters, shape_emitter, &hit, &b);
                 break;
             }
 #endif
@@ -125,27 +195,36 @@ __kernel void render_path(__constant const StFrame* frame, __global const StShap
                 const lanes_t rho = spectrum_lanes(spectra, lanes, row, group);
 #if defined(ST_HAS_LAMBERT) && defined(ST_HAS_EMISSIVE)
                 if (mat->kind == ST_MATERIAL_LAMBERT && mat->spectrum_b != ST_NO_SPECTRUM)
-                    radiance += b.weight * spectrum_lanes(spectra, lanes, mat->spectrum_b, group); /* its emission */
+                    radiance += b.weight * spectrum_lanes(spectra, lanes, mat->spectrum_b, group) *
+                                emission_mis_weight(&sc, emitters, shape_emitter, &hit, &b); /* its emission */
 #endif
                 radiance += b.weight * point_lights_direct(&sc, mat, rho, group, s.p, s.n, b.ray.direction, &rays);
+                radiance += b.weight * emitters_direct(&sc, emitters, mat, rho, group, &s, b.ray.direction, pattern,
+                                                       sample_index, b.branch, dim + 4, &rays);
+                b.last_pdf = 0; /* set below once the direction is known */
                 /* Cosine sampling: f cos / pdf = rho. */
                 b.weight *= rho;
                 b.ray.origin = offset_ray_origin(s.p, s.nf);
                 b.ray.direction = sample_cosine(s.n, path_random(pattern, sample_index, b.branch, dim),
                                                 path_random(pattern, sample_index, b.branch, dim + 1));
                 if (dot(b.ray.direction, s.nf) <= 0) break; /* below the geometric surface (shading normals) */
+                b.last_pdf = fmax(dot(b.ray.direction, s.n), REAL(0.0)) / ST_PI;
                 continue;
             }
 #ifdef ST_HAS_GLOSSY
             if (mat->kind == ST_MATERIAL_GLOSSY) {
                 const lanes_t kd = spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
                 radiance += b.weight * point_lights_direct(&sc, mat, kd, group, s.p, s.n, b.ray.direction, &rays);
+                radiance += b.weight * emitters_direct(&sc, emitters, mat, kd, group, &s, b.ray.direction, pattern,
+                                                       sample_index, b.branch, dim + 4, &rays);
+                const real3 wi = b.ray.direction;
                 real3 wo;
                 b.weight *= glossy_sample(kd, (real)mat->ks, (real)mat->exponent, b.ray.direction, s.n,
                                           path_random(pattern, sample_index, b.branch, dim + 2),
                                           path_random(pattern, sample_index, b.branch, dim),
                                           path_random(pattern, sample_index, b.branch, dim + 1), &wo);
                 if (dot(wo, s.nf) <= 0 || !(max_lane(b.weight) > 0)) break;
+                b.last_pdf = glossy_pdf(kd, (real)mat->ks, (real)mat->exponent, wi, wo, s.n);
                 b.ray.origin = offset_ray_origin(s.p, s.nf);
                 b.ray.direction = wo;
                 continue;
@@ -153,6 +232,7 @@ __kernel void render_path(__constant const StFrame* frame, __global const StShap
 #endif
 #ifdef ST_HAS_MIRROR
             if (mat->kind == ST_MATERIAL_MIRROR) {
+                b.last_pdf = 0;
                 b.weight *= spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
                 b.ray.origin = offset_ray_origin(s.p, s.nf);
                 b.ray.direction = normalize(reflect_direction(b.ray.direction, s.n));
@@ -162,6 +242,7 @@ __kernel void render_path(__constant const StFrame* frame, __global const StShap
 #ifdef ST_HAS_DIELECTRIC
             if (mat->kind == ST_MATERIAL_DIELECTRIC) {
                 const Interface it = dielectric_interface(&sc, &s, &b.ray, group);
+                b.last_pdf = 0;
 #ifdef ST_HAS_DISPERSION
                 if (b.lane < 0 && (mat->flags & ST_MATERIAL_DISPERSIVE)) {
                     split_lanes(stack, &top, &next_branch, &b, &it, &s, true, REAL(0.0), counter);

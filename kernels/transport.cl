@@ -72,6 +72,8 @@ typedef struct {
     int lane;           /* -1: every lane shares the ray; else the single lane it carries */
     uint branch;        /* names the branch's random stream */
     bool via_specular;  /* particles: the first interaction was specular */
+    real last_pdf;      /* camera paths: solid-angle density of the last sampled direction; 0 after
+                           the camera or a specular interaction (no light sampling competes) */
 } Branch;
 
 /* Keeps a branch for later unless it is no brighter than min_weight; counts what a full stack

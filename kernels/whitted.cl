@@ -35,6 +35,7 @@ __kernel void render_whitted(__constant const StFrame* frame, __global const StS
     stack[top].lane = -1;
     stack[top].branch = 0;
     stack[top].via_specular = false;
+    stack[top].last_pdf = 0;
     ++top;
     const real min_weight = (real)frame->prune_throughput;
     uint next_branch = 1;

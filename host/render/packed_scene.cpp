@@ -196,6 +196,28 @@ PackedScene pack_scene(const Scene& scene, int spp, int lane_groups) {
         }
         p.shapes.push_back(d);
     }
+    // Emitting rectangles and spheres, for the path tracer's next-event estimation.
+    p.shape_emitter.assign(p.shapes.size(), 0);
+    for (std::size_t i = 0; i < p.shapes.size(); ++i) {
+        const StShape& s = p.shapes[i];
+        const StMaterial& m = p.materials[s.material];
+        st_u32 row = ST_NO_SPECTRUM;
+        if (m.kind == ST_MATERIAL_EMISSIVE) row = m.spectrum_a;
+        if (m.kind == ST_MATERIAL_LAMBERT && m.spectrum_b != ST_NO_SPECTRUM) row = m.spectrum_b;
+        if (row == ST_NO_SPECTRUM || (s.kind != ST_SHAPE_RECTANGLE && s.kind != ST_SHAPE_SPHERE)) continue;
+        StEmitter e{};
+        e.shape = static_cast<st_u32>(i);
+        e.radiance = row;
+        if (s.kind == ST_SHAPE_SPHERE) {
+            e.area = static_cast<float>(4 * M_PI * double(s.a[3]) * s.a[3]);
+        } else {
+            const Vec3 u{s.u[0], s.u[1], s.u[2]}, v{s.v[0], s.v[1], s.v[2]};
+            e.area = static_cast<float>(length(cross(u, v)));
+        }
+        p.emitters.push_back(e);
+        p.shape_emitter[i] = static_cast<st_u32>(p.emitters.size());
+    }
+    f.emitter_count = static_cast<st_u32>(p.emitters.size());
     pack_triangles(scene, p);
     f.bvh_node_count = static_cast<st_u32>(p.bvh_nodes.size());
     f.triangle_count = static_cast<st_u32>(p.triangles.size());

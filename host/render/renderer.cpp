@@ -160,6 +160,8 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
     cl::Buffer normals = input_buffer(ctx, packed.normals);
     cl::Buffer nodes = input_buffer(ctx, packed.bvh_nodes);
     cl::Buffer beams = input_buffer(ctx, packed.beam_lights);
+    cl::Buffer emitters = input_buffer(ctx, packed.emitters);
+    cl::Buffer shape_emitter = input_buffer(ctx, packed.shape_emitter);
     const std::size_t spectrum_rows = std::max<std::size_t>(1, packed.spectra.size());
     cl::Buffer spectra(ctx, CL_MEM_READ_ONLY, spectrum_rows * static_cast<std::size_t>(lanes) * sizeof(float));
     cl::Buffer half_a(ctx, CL_MEM_READ_WRITE, accum_floats * sizeof(float));
@@ -189,6 +191,10 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
         k.setArg(10, triangles);
         k.setArg(11, normals);
         k.setArg(12, nodes);
+        if (part.features.integrator == Integrator::Path) {
+            k.setArg(13, emitters);
+            k.setArg(14, shape_emitter);
+        }
         if (part.splats) {
             k.setArg(5, splats);
             k.setArg(13, beams);

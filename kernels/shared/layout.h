@@ -135,6 +135,16 @@ typedef struct StBeamLight {
 } StBeamLight;
 ST_STATIC_ASSERT(sizeof(StBeamLight) == 48, "StBeamLight layout");
 
+/* A surface emitter that the path tracer samples for next-event estimation: a rectangle or a
+ * sphere whose material emits (emissive, or lambert with emission). Sampled uniformly by area. */
+typedef struct StEmitter {
+    st_u32 shape;     /* index into the shape buffer */
+    st_u32 radiance;  /* spectrum row of the emitted radiance */
+    float area;
+    float pad0;
+} StEmitter;
+ST_STATIC_ASSERT(sizeof(StEmitter) == 16, "StEmitter layout");
+
 /* Light tracing splats into 64-bit fixed point, so the sum does not depend on the order of the
  * atomic additions and a render is deterministic for its seed: value = round(x * 2^24). */
 #define ST_SPLAT_SCALE 16777216.0f
@@ -164,7 +174,7 @@ typedef struct StFrame {
     float prune_throughput;          /* whitted: branches below this throughput are not traced */
     st_u32 beam_light_count;
     st_u32 light_paths;              /* light tracing: particles per pass */
-    st_u32 pad0;
+    st_u32 emitter_count;            /* surface emitters for next-event estimation */
     st_u32 pad1;
 } StFrame;
 ST_STATIC_ASSERT(sizeof(StFrame) == 144, "StFrame layout");
