@@ -5,6 +5,7 @@
 
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
+#include "spectral/ior.h"
 #include "test_support.h"
 
 using namespace spectrace;
@@ -129,4 +130,97 @@ TEST(Hybrid, CountsEveryPathOnceAndFindsTheCaustic) {
     const double se = std::hypot(se_light, se_hybrid);
     EXPECT_LT(std::abs(hybrid - light), 4 * se + 1e-3 * light) << hybrid << " vs " << light << " se " << se;
     EXPECT_LT(path + 8 * std::hypot(se_path, se_hybrid), hybrid) << path << " vs " << hybrid;
+}
+
+namespace {
+
+// Snell's law for unit vectors: d arriving, n the unit normal against d, eta = n_i / n_t.
+bool refract(Vec3 d, Vec3 n, double eta, Vec3* out) {
+    const double ci = -dot(d, n), c2 = 1 - eta * eta * (1 - ci * ci);
+    if (c2 < 0) return false;
+    *out = normalize(d * eta + n * (eta * ci - std::sqrt(c2)));
+    return true;
+}
+
+// Where the beam's central ray meets the screen at wavelength nm: the ray crosses the prism's
+// left face and leaves by its right face (flat faces keep the beam parallel, so the spot is
+// centred on this point), computed in double from Snell's law and the catalogue index.
+Vec3 central_ray_on_screen(const Scene& s, double nm) {
+    const BeamLight& beam = s.beam_lights[0];
+    const auto glass = catalogue_glass("F2");
+    const double n = glass->at(nm);
+    const ConvexPolyhedron& prism = s.shapes[0].convex;
+    auto plane_hit = [](Vec3 o, Vec3 d, const std::array<double, 4>& p) {
+        const Vec3 nn{p[0], p[1], p[2]};
+        return (p[3] - dot(nn, o)) / dot(nn, d);
+    };
+    // The entry face is the one the ray meets first from outside, the exit the one it leaves by.
+    Vec3 o = beam.center, d = beam.direction;
+    double t_in = -1e30, t_out = 1e30;
+    int f_in = -1, f_out = -1;
+    for (int i = 0; i < static_cast<int>(prism.planes.size()); ++i) {
+        const auto& p = prism.planes[static_cast<std::size_t>(i)];
+        const double dn = p[0] * d.x + p[1] * d.y + p[2] * d.z, t = plane_hit(o, d, p);
+        if (dn < 0 && t > t_in) { t_in = t; f_in = i; }
+        if (dn > 0 && t < t_out) { t_out = t; f_out = i; }
+    }
+    const auto& pin = prism.planes[static_cast<std::size_t>(f_in)];
+    o = o + d * t_in;
+    EXPECT_TRUE(refract(d, Vec3{pin[0], pin[1], pin[2]}, 1 / n, &d));
+    double t_exit = 1e30;
+    for (const auto& p : prism.planes) {
+        const double dn = p[0] * d.x + p[1] * d.y + p[2] * d.z;
+        if (dn > 0) t_exit = std::min(t_exit, plane_hit(o, d, p));
+    }
+    o = o + d * t_exit;
+    int exit_face = -1;
+    for (int i = 0; i < static_cast<int>(prism.planes.size()); ++i) {
+        const auto& p = prism.planes[static_cast<std::size_t>(i)];
+        if (std::abs(p[0] * o.x + p[1] * o.y + p[2] * o.z - p[3]) < 1e-9) exit_face = i;
+    }
+    const auto& pout = prism.planes[static_cast<std::size_t>(exit_face)];
+    EXPECT_TRUE(refract(d, -Vec3{pout[0], pout[1], pout[2]}, n, &d));
+    (void)f_out;
+    // The screen: the rectangle's plane.
+    const Shape& screen = s.shapes[1];
+    const double t = dot(screen.point - o, screen.normal) / dot(d, screen.normal);
+    return o + d * t;
+}
+
+// The pinhole camera's image position of a point, in pixels.
+std::array<double, 2> project(const Scene& s, Vec3 x) {
+    const Camera& c = s.camera;
+    const Vec3 f = normalize(c.look_at - c.position), r = normalize(cross(f, c.up)), u = cross(r, f);
+    const double hh = std::tan(c.vertical_fov_deg * M_PI / 360), hw = hh * s.film.width / s.film.height;
+    const Vec3 d = x - c.position;
+    const double xc = dot(d, r) / dot(d, f), yc = dot(d, u) / dot(d, f);
+    return {(xc / hw + 1) / 2 * s.film.width, (1 - yc / hh) / 2 * s.film.height};
+}
+
+}  // namespace
+
+TEST(Light, NewtonPrismPeaksLandWhereSnellsLawPutsThem) {
+    // Each bin's light on the screen is centred where the analytic ray through the prism lands:
+    // the centroid of the bin in the image within one pixel of its projection.
+    Scene s = load_scene(SPECTRACE_SOURCE_DIR "/scenes/newton-prism.json");
+    s.render.spp = 8;
+    s.spectral.bins = 8;
+    s.spectral.jitter = false;
+    const RenderResult r = render(support::device(), s);
+    const std::size_t bins = 8;
+    for (std::size_t b = 0; b < bins; ++b) {
+        double sx = 0, sy = 0, w = 0;
+        for (int y = 0; y < r.height; ++y)
+            for (int x = 0; x < r.width; ++x) {
+                const double v = r.spectral[(static_cast<std::size_t>(y) * r.width + x) * bins + b];
+                sx += v * (x + 0.5);
+                sy += v * (y + 0.5);
+                w += v;
+            }
+        ASSERT_GT(w, 0.0) << "bin " << b;
+        const auto expect = project(s, central_ray_on_screen(s, r.bins.centre(static_cast<int>(b))));
+        if (getenv("SPECTRACE_NEWTON_DEBUG")) printf("bin %zu: centroid %.2f %.2f expected %.2f %.2f\n", b, sx / w, sy / w, expect[0], expect[1]);
+        EXPECT_NEAR(sx / w, expect[0], 1.0) << "bin " << b << " at " << r.bins.centre(static_cast<int>(b)) << " nm";
+        EXPECT_NEAR(sy / w, expect[1], 1.0) << "bin " << b << " at " << r.bins.centre(static_cast<int>(b)) << " nm";
+    }
 }
