@@ -110,8 +110,8 @@ __kernel void render_light(__constant const StFrame* frame, __global const StSha
     const uint lanes = groups * ST_LANE_WIDTH;
     const SceneRefs sc = {frame, shapes, planes, triangles, normals, nodes, materials, lights, spectra, lanes};
     __global StCounters* counter = counters + id;
-    const uint pattern = hash_combine(hash_combine(hash_u32(particle), frame->seed ^ 0x5bd1e995u),
-                                      hash_combine(sample_index, group));
+    /* One stream per particle and pass, shared by the lane groups (see path.cl). */
+    const uint pattern = hash_combine(hash_combine(hash_u32(particle), frame->seed ^ 0x5bd1e995u), hash_u32(sample_index));
     const uint n_lights = frame->point_light_count + frame->beam_light_count;
     if (n_lights == 0) return;
 

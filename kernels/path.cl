@@ -140,8 +140,9 @@ __kernel void render_path(__constant const StFrame* frame, __global const StShap
     const uint group = w.group, lanes = w.lanes;
     const SceneRefs sc = {frame, shapes, planes, triangles, normals, nodes, materials, lights, spectra, lanes};
     __global StCounters* counter = counters + get_global_id(0);
-    /* Independent streams per pixel, half, sample and lane group. */
-    const uint pattern = hash_combine(pixel_pattern(frame, w.pixel, sample_index), group);
+    /* Independent streams per pixel, half and sample, shared by the lane groups (each group's
+     * estimate is unbiased on its own; sharing makes a render independent of how lanes are grouped). */
+    const uint pattern = pixel_pattern(frame, w.pixel, sample_index);
 
     Branch stack[ST_BRANCH_STACK];
     stack[0].ray = camera_ray(frame, w.pixel, sample_index, subpixel);

@@ -4,7 +4,7 @@ namespace spectrace::support {
 
 ProbeScene::ProbeScene(const Scene& scene, const std::vector<float>& wavelengths, bool fp64)
     : packed_(pack_scene(scene, 1, 1)) {
-    packed_.tabulate_spectra(wavelengths.data(), 16, 16, table_);
+    packed_.tabulate_spectra(SpectralBins(380, 780, 16), wavelengths.data(), table_);
     program_ = device().build("probes.cl", Features::generic(1, fp64).build_options()).program;
     std::vector<StFrame> frame{packed_.frame};
     scene_ = {input(frame), input(packed_.shapes), input(packed_.materials), input(packed_.point_lights),

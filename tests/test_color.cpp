@@ -131,3 +131,13 @@ TEST(Color, UnTonemappedSrgbOfMidGreyIsTheSrgbCurve) {
                                           {"sRGB - Display", "Un-tone-mapped", ""});
     for (float v : out) EXPECT_NEAR(v, 0.46135, 2e-3);
 }
+
+TEST(Color, LineSpectraAreExactThroughTheirOwnLanes) {
+    // A line of integrated radiance 1 at 550 nm: Y = y-bar(550) / integral of y-bar, exactly,
+    // whatever the bins (the line never falls on a jittered wavelength).
+    for (int bins : {4, 16}) {
+        const auto xyz = background_xyz(R"({"lines": [[550, 1.0], [610, 0.5]]})", bins);
+        const auto a = cie::cmf_at(550), b = cie::cmf_at(610);
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(xyz[k], (a[k] + 0.5 * b[k]) / cie::y_integral_full(), 1e-6) << bins;
+    }
+}

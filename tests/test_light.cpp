@@ -224,3 +224,39 @@ TEST(Light, NewtonPrismPeaksLandWhereSnellsLawPutsThem) {
         EXPECT_NEAR(sy / w, expect[1], 1.0) << "bin " << b << " at " << r.bins.centre(static_cast<int>(b)) << " nm";
     }
 }
+
+TEST(Light, LaserLinesGetTheirOwnLanesAndLandWhereSnellsLawPutsThem) {
+    Scene s = load_scene(SPECTRACE_SOURCE_DIR "/scenes/laser-prism.json");
+    s.render.spp = 4;
+    const RenderResult r = render(support::device(), s);
+    EXPECT_EQ(r.stats.nonfinite, 0u);
+    ASSERT_EQ(r.bins.lines(), (std::vector<double>{450, 532, 650}));
+    EXPECT_TRUE(r.bins.active().empty());  // no continuous emitter: no bin is traced
+    const std::size_t nb = static_cast<std::size_t>(r.bins.count());
+    for (double nm : r.bins.lines()) {
+        const std::size_t b = static_cast<std::size_t>((nm - s.spectral.min_nm) / r.bins.width());
+        double sx = 0, sy = 0, w = 0;
+        for (int y = 0; y < r.height; ++y)
+            for (int x = 0; x < r.width; ++x) {
+                const double v = r.spectral[(static_cast<std::size_t>(y) * r.width + x) * nb + b];
+                sx += v * (x + 0.5);
+                sy += v * (y + 0.5);
+                w += v;
+            }
+        ASSERT_GT(w, 0.0) << nm;
+        const auto expect = project(s, central_ray_on_screen(s, nm));
+        EXPECT_NEAR(sx / w, expect[0], 1.0) << nm << " nm";
+        EXPECT_NEAR(sy / w, expect[1], 1.0) << nm << " nm";
+    }
+}
+
+TEST(Render, PaddingLanesStayFiniteWithDielectrics) {
+    // 3 bins leave 13 padding lanes; they must see valid indices (no 0/0) and carry no light.
+    Scene s = load_scene(SPECTRACE_SOURCE_DIR "/scenes/tir.json");
+    s.film.width = 40;
+    s.film.height = 24;
+    s.render.spp = 2;
+    s.spectral.bins = 3;
+    const RenderResult r = render(support::device(), s);
+    EXPECT_EQ(r.stats.nonfinite, 0u);
+}

@@ -53,6 +53,7 @@ void write_stats(const std::string& path, const RenderResult& r, const std::stri
     j["height"] = r.height;
     j["bins"] = r.bins.count();
     j["bins_traced"] = r.bins.active().size();
+    j["line_lanes"] = r.bins.lines().size();
     j["samples_per_pixel"] = s.samples;
     j["rays"] = s.rays;
     j["nonfinite"] = s.nonfinite;
@@ -117,9 +118,10 @@ int run_render(const RenderCommand& cmd) {
     const double t = std::max(s.render_seconds, 1e-9);
     fmt::print("device        {}\n", s.device);
     fmt::print("kernel build  {:.3f} s ({})\n", s.build_seconds, s.kernel_from_cache ? "cached binary" : "compiled");
-    const double traced = static_cast<double>(result.bins.active().size());
-    fmt::print("render        {:.3f} s: {}x{}, {} spp, {} bins ({} traced) (stopped on {})\n", s.render_seconds,
-               result.width, result.height, s.samples, result.bins.count(), traced, s.stop_reason);
+    const double traced = static_cast<double>(result.bins.used_lanes());
+    fmt::print("render        {:.3f} s: {}x{}, {} spp, {} bins ({} traced{}) (stopped on {})\n", s.render_seconds,
+               result.width, result.height, s.samples, result.bins.count(), result.bins.active().size(),
+               result.bins.lines().empty() ? "" : fmt::format(", {} line lanes", result.bins.lines().size()), s.stop_reason);
     fmt::print("speed         {}samples/s, {}rays/s, {}wavelength-samples/s\n", human_rate(pixels * s.samples / t),
                human_rate(static_cast<double>(s.rays) / t), human_rate(pixels * s.samples * traced / t));
     fmt::print("error         {} relative (estimated from two half-images) after {:.3f} s\n",
@@ -153,8 +155,9 @@ int run_check(const std::string& path, bool generic) {
                scene.point_lights.size());
     fmt::print("image         {}x{}, {} spp, {} bins over {}-{} nm\n", scene.film.width, scene.film.height,
                scene.render.spp, scene.spectral.bins, scene.spectral.min_nm, scene.spectral.max_nm);
-    fmt::print("bins traced   {} of {} ({} lane groups; left out: bins where no emitter has power or the CMFs vanish)\n",
-               bins.active().size(), bins.count(), bins.lane_groups());
+    fmt::print("bins traced   {} of {} and {} line lanes ({} lane groups; left out: bins where no emitter has power "
+               "or the CMFs vanish)\n",
+               bins.active().size(), bins.count(), bins.lines().size(), bins.lane_groups());
     std::string names;
     for (const auto& n : f.names()) names += (names.empty() ? "" : ", ") + n;
     fmt::print("features      {}\n", names);

@@ -127,7 +127,6 @@ SpectralBins active_bins(const Scene& scene, bool generic, int lane_width) {
     std::vector<int> every(static_cast<std::size_t>(s.bins));
     for (int b = 0; b < s.bins; ++b) every[static_cast<std::size_t>(b)] = b;
     const SpectralBins all(s.min_nm, s.max_nm, s.bins, every, lane_width);
-    if (generic) return all;
     std::vector<const Spectrum*> emitters;
     for (const auto& l : scene.point_lights) emitters.push_back(&l.intensity);
     for (const auto& l : scene.beam_lights) emitters.push_back(&l.irradiance);
@@ -137,15 +136,23 @@ SpectralBins active_bins(const Scene& scene, bool generic, int lane_width) {
         if (m.kind == MaterialKind::Emissive) emitters.push_back(&m.kd);
         if (m.emission) emitters.push_back(&*m.emission);
     }
+    // Every emitter's lines inside the range get a lane each (duplicates merged).
+    std::vector<double> lines;
+    for (const Spectrum* e : emitters)
+        for (double nm : e->line_wavelengths())
+            if (nm >= s.min_nm && nm <= s.max_nm &&
+                std::none_of(lines.begin(), lines.end(), [&](double x) { return std::abs(x - nm) < 1e-6; }))
+                lines.push_back(nm);
+    std::sort(lines.begin(), lines.end());
     std::vector<int> active;
     for (int b = 0; b < s.bins; ++b) {
         const double lo = all.lower(b), hi = lo + all.width();
         const auto& w = all.xyz_weights()[static_cast<std::size_t>(b)];
         const bool seen = w[0] + w[1] + w[2] > 0;
         const bool lit = std::any_of(emitters.begin(), emitters.end(), [&](const Spectrum* e) { return !e->is_zero_over(lo, hi); });
-        if (seen && lit) active.push_back(b);
+        if (generic || (seen && lit)) active.push_back(b);
     }
-    return SpectralBins(s.min_nm, s.max_nm, s.bins, active, lane_width);
+    return SpectralBins(s.min_nm, s.max_nm, s.bins, active, lane_width, lines);
 }
 
 }  // namespace spectrace

@@ -16,8 +16,9 @@ void store(float* dst, Vec3 v, double w = 0) {
     dst[3] = static_cast<float>(w);
 }
 
-st_u32 add_spectrum(PackedScene& p, const Spectrum& s) {
+st_u32 add_spectrum(PackedScene& p, const Spectrum& s, bool emission = false) {
     p.spectra.push_back(s);
+    p.emission.push_back(emission);
     return static_cast<st_u32>(p.spectra.size() - 1);
 }
 
@@ -122,7 +123,7 @@ PackedScene pack_scene(const Scene& scene, int spp, int lane_groups) {
         case MaterialKind::Lambert:
             d.kind = ST_MATERIAL_LAMBERT;
             d.spectrum_a = add_spectrum(p, m.kd);
-            if (m.emission) d.spectrum_b = add_spectrum(p, *m.emission);
+            if (m.emission) d.spectrum_b = add_spectrum(p, *m.emission, true);
             break;
         case MaterialKind::Mirror:
             d.kind = ST_MATERIAL_MIRROR;
@@ -134,7 +135,7 @@ PackedScene pack_scene(const Scene& scene, int spp, int lane_groups) {
             break;
         case MaterialKind::Emissive:
             d.kind = ST_MATERIAL_EMISSIVE;
-            d.spectrum_a = add_spectrum(p, m.kd);
+            d.spectrum_a = add_spectrum(p, m.kd, true);
             break;
         case MaterialKind::Checker:
             d.kind = ST_MATERIAL_CHECKER;
@@ -226,19 +227,19 @@ PackedScene pack_scene(const Scene& scene, int spp, int lane_groups) {
     for (const PointLight& l : scene.point_lights) {
         StPointLight d{};
         store(d.position, l.position, 1);
-        d.spectrum = add_spectrum(p, l.intensity);
+        d.spectrum = add_spectrum(p, l.intensity, true);
         p.point_lights.push_back(d);
     }
     for (const BeamLight& l : scene.beam_lights) {
         StBeamLight d{};
         store(d.center, l.center, l.radius);
         store(d.direction, l.direction);
-        d.spectrum = add_spectrum(p, l.irradiance);
+        d.spectrum = add_spectrum(p, l.irradiance, true);
         p.beam_lights.push_back(d);
     }
     f.beam_light_count = static_cast<st_u32>(p.beam_lights.size());
-    f.ambient_spectrum = scene.ambient ? add_spectrum(p, *scene.ambient) : ST_NO_SPECTRUM;
-    f.background_spectrum = scene.background ? add_spectrum(p, *scene.background) : ST_NO_SPECTRUM;
+    f.ambient_spectrum = scene.ambient ? add_spectrum(p, *scene.ambient, true) : ST_NO_SPECTRUM;
+    f.background_spectrum = scene.background ? add_spectrum(p, *scene.background, true) : ST_NO_SPECTRUM;
     f.shape_count = static_cast<st_u32>(p.shapes.size());
     f.material_count = static_cast<st_u32>(p.materials.size());
     f.point_light_count = static_cast<st_u32>(p.point_lights.size());
@@ -246,12 +247,22 @@ PackedScene pack_scene(const Scene& scene, int spp, int lane_groups) {
     return p;
 }
 
-void PackedScene::tabulate_spectra(const float* wavelengths, int used_lanes, int lanes, std::vector<float>& table) const {
-    table.assign(std::max<std::size_t>(1, spectra.size()) * static_cast<std::size_t>(lanes), 0.f);
+void PackedScene::tabulate_spectra(const SpectralBins& bins, const float* wavelengths, std::vector<float>& table) const {
+    const std::size_t lanes = static_cast<std::size_t>(bins.lanes());
+    table.assign(std::max<std::size_t>(1, spectra.size()) * lanes, 0.f);
     for (std::size_t row = 0; row < spectra.size(); ++row)
-        for (int l = 0; l < used_lanes; ++l)
-            table[row * static_cast<std::size_t>(lanes) + static_cast<std::size_t>(l)] =
-                static_cast<float>(spectra[row].at(wavelengths[l]));
+        for (int l = 0; l < bins.used_lanes(); ++l) {
+            const double nm = wavelengths[l];
+            const bool line = bins.is_line_lane(l);
+            const double v = (line && emission[row]) ? spectra[row].line_value(nm) : spectra[row].at(nm);
+            table[row * lanes + static_cast<std::size_t>(l)] = static_cast<float>(v);
+        }
+    // Padding lanes carry no light (emission 0) but must still see valid materials and indices
+    // (an index of 0 would make 0/0 there): they repeat the last used lane.
+    const std::size_t used = static_cast<std::size_t>(bins.used_lanes());
+    for (std::size_t row = 0; row < spectra.size(); ++row)
+        if (!emission[row] && used > 0)
+            for (std::size_t l = used; l < lanes; ++l) table[row * lanes + l] = table[row * lanes + used - 1];
 }
 
 }  // namespace spectrace

@@ -6,6 +6,7 @@
 
 #include "scene/scene.h"
 #include "shared/layout.h"
+#include "spectral/bins.h"
 
 namespace spectrace {
 
@@ -23,10 +24,13 @@ struct PackedScene {
     std::vector<st_u32> shape_emitter;    // per shape: its emitter index + 1, or 0
     int skipped_triangles = 0;            // zero-area triangles removed on load
     std::vector<Spectrum> spectra;  // row i of the per-pass spectrum table
+    std::vector<bool> emission;     // row i is emitted light (a line spectrum lights only its line lanes)
 
-    // Fills `table` (spectra.size() rows of `lanes` floats) with every spectrum at the given lane
-    // wavelengths; lanes at or beyond `used_lanes` (padding) get zero.
-    void tabulate_spectra(const float* wavelengths, int used_lanes, int lanes, std::vector<float>& table) const;
+    // Fills `table` (spectra.size() rows of bins.lanes() floats) with every spectrum at the given
+    // lane wavelengths. On a line lane an emission row takes its lines' integrated value there
+    // (continuous emitters give nothing: their light is in the bins' lanes); every other row
+    // takes its value at the line. Padding lanes emit nothing and repeat the last lane otherwise.
+    void tabulate_spectra(const SpectralBins& bins, const float* wavelengths, std::vector<float>& table) const;
 };
 
 // `spp` is the planned number of samples per pixel, `lane_groups` the groups of 16 wavelength lanes.

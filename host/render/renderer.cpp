@@ -54,20 +54,6 @@ bool is_checkpoint(int samples) { return samples >= 2 && (samples & (samples - 1
 
 }  // namespace
 
-std::vector<float> spectral_to_xyz(const std::vector<float>& spectral, const SpectralBins& bins) {
-    const std::size_t n = static_cast<std::size_t>(bins.count());
-    const std::size_t pixels = spectral.size() / n;
-    const auto& w = bins.xyz_weights();
-    std::vector<float> xyz(pixels * 3, 0.f);
-    for (std::size_t p = 0; p < pixels; ++p) {
-        double acc[3] = {0, 0, 0};
-        for (std::size_t b = 0; b < n; ++b)
-            for (int k = 0; k < 3; ++k) acc[k] += static_cast<double>(spectral[p * n + b]) * w[b][k];
-        for (int k = 0; k < 3; ++k) xyz[p * 3 + k] = static_cast<float>(acc[k]);
-    }
-    return xyz;
-}
-
 double relative_error_from_halves(const std::vector<float>& a_sum, const std::vector<float>& b_sum, int n_a, int n_b) {
     if (n_a < 1 || n_b < 1 || a_sum.empty()) return -1;
     // For independent halves with per-sample variance s^2: E[(a - b)^2] = s^2 (1/n_a + 1/n_b), and the
@@ -268,8 +254,8 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
     int samples = 0;
     stats.stop_reason = "samples";
     while (samples < spp) {
-        packed.tabulate_spectra(schedule.data() + static_cast<std::size_t>(samples) * static_cast<std::size_t>(lanes),
-                                static_cast<int>(bins.active().size()), lanes, table);
+        packed.tabulate_spectra(bins, schedule.data() + static_cast<std::size_t>(samples) * static_cast<std::size_t>(lanes),
+                                table);
         queue.enqueueWriteBuffer(spectra, CL_TRUE, 0, table.size() * sizeof(float), table.data());
         const cl::Buffer& half = samples % 2 == 0 ? half_a : half_b;
         const cl_float2 sub{{subpixel[2 * static_cast<std::size_t>(samples)], subpixel[2 * static_cast<std::size_t>(samples) + 1]}};
@@ -322,17 +308,24 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
     const auto* a = static_cast<const float*>(queue.enqueueMapBuffer(half_a, CL_TRUE, CL_MAP_READ, 0, bytes));
     const auto* b = static_cast<const float*>(queue.enqueueMapBuffer(half_b, CL_TRUE, CL_MAP_READ, 0, bytes));
     result.spectral.assign(pixels * nb, 0.f);  // bins left out stay zero
+    result.xyz.assign(pixels * 3, 0.f);
     const float inv = 1.0f / static_cast<float>(samples);
-    const auto& active = bins.active();
-    for (std::size_t p = 0; p < pixels; ++p)
-        for (std::size_t l = 0; l < active.size(); ++l) {
-            const std::size_t i = p * static_cast<std::size_t>(lanes) + l;
-            result.spectral[p * nb + static_cast<std::size_t>(active[l])] = (a[i] + b[i]) * inv;
+    const auto lane_xyz = bins.lane_xyz_weights();
+    for (std::size_t p = 0; p < pixels; ++p) {
+        double xyz[3] = {0, 0, 0};
+        for (int l = 0; l < bins.used_lanes(); ++l) {
+            const std::size_t i = p * static_cast<std::size_t>(lanes) + static_cast<std::size_t>(l);
+            const float v = (a[i] + b[i]) * inv;
+            // A line's integrated radiance spread over its bin: the bin's mean radiance.
+            const float bin_value = bins.is_line_lane(l) ? v / static_cast<float>(bins.width()) : v;
+            result.spectral[p * nb + static_cast<std::size_t>(bins.lane_bin(l))] += bin_value;
+            for (int k = 0; k < 3; ++k) xyz[k] += double(v) * lane_xyz[static_cast<std::size_t>(l)][k];
         }
+        for (int k = 0; k < 3; ++k) result.xyz[p * 3 + k] = static_cast<float>(xyz[k]);
+    }
     queue.enqueueUnmapMemObject(half_a, const_cast<float*>(a));
     queue.enqueueUnmapMemObject(half_b, const_cast<float*>(b));
     queue.finish();
-    result.xyz = spectral_to_xyz(result.spectral, bins);
     return result;
 }
 

@@ -50,8 +50,9 @@ struct RenderStats {
     std::vector<ErrorPoint> error_curve;
 };
 
-// The result: mean spectral radiance per bin (W m^-2 sr^-1 nm^-1), pixel-major, `bins` per pixel,
-// and its CIE XYZ (Y = 1 for an equal-energy radiance of 1), 3 per pixel.
+// The result: mean spectral radiance per bin (W m^-2 sr^-1 nm^-1; a line's light spread over its
+// bin), pixel-major, `bins` per pixel, and CIE XYZ (Y = 1 for an equal-energy radiance of 1), 3 per
+// pixel, computed from the lanes (exact for lines).
 struct RenderResult {
     int width = 0, height = 0;
     SpectralBins bins{380, 780, 16};
@@ -61,9 +62,6 @@ struct RenderResult {
 };
 
 RenderResult render(DeviceSession& device, const Scene& scene, const RenderControls& controls = {});
-
-// XYZ per pixel from a spectral image of `bins.count()` values per pixel.
-std::vector<float> spectral_to_xyz(const std::vector<float>& spectral, const SpectralBins& bins);
 
 // The relative error of the mean of two independent half estimates a (n_a samples) and b (n_b),
 // XYZ per pixel, as sqrt(mean over pixels and channels of Var / (value^2 + eps)).

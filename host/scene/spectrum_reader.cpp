@@ -17,10 +17,10 @@ Spectrum read_spectrum(const JsonReader& r, SpectrumRole role) {
     if (r.value().is_number()) return Spectrum::constant(r.number_in(0, vmax));
     if (!r.value().is_object())
         r.fail("a spectrum: a number or an object with one of constant, table, blackbody, illuminant, rgb");
-    r.expect_object({"constant", "table", "blackbody", "illuminant", "rgb", "scale"});
+    r.expect_object({"constant", "table", "blackbody", "illuminant", "rgb", "lines", "scale"});
     int forms = 0;
-    for (const char* k : {"constant", "table", "blackbody", "illuminant", "rgb"}) forms += r.has(k) ? 1 : 0;
-    if (forms != 1) r.fail("a spectrum object with exactly one of constant, table, blackbody, illuminant, rgb");
+    for (const char* k : {"constant", "table", "blackbody", "illuminant", "rgb", "lines"}) forms += r.has(k) ? 1 : 0;
+    if (forms != 1) r.fail("a spectrum object with exactly one of constant, table, blackbody, illuminant, rgb, lines");
     const double scale = r.number_or("scale", 1.0, 0, kInf);
 
     if (auto c = r.find("constant")) return Spectrum(ConstantSpectrum{c->number_in(0, vmax)}, scale);
@@ -38,6 +38,17 @@ Spectrum read_spectrum(const JsonReader& r, SpectrumRole role) {
             table.points.emplace_back(nm, v);
         }
         return Spectrum(table, scale);
+    }
+    if (auto l = r.find("lines")) {
+        if (role != SpectrumRole::Emission) l->fail("lines only for emitters (a reflectance is a continuous spectrum)");
+        LineSpectrum lines;
+        for (std::size_t i = 0; i < l->array_size(); ++i) {
+            const JsonReader p = l->at(i);
+            if (p.array_size() != 2) p.fail("a [nm, value] pair");
+            lines.lines.emplace_back(p.at(std::size_t{0}).number_in(360, 830), p.at(std::size_t{1}).number_in(0, kInf));
+        }
+        if (lines.lines.empty()) l->fail("at least one [nm, value] line");
+        return Spectrum(lines, scale);
     }
     if (auto b = r.find("blackbody")) return Spectrum(BlackbodySpectrum{b->number_in(0, 1e6, true)}, scale);
     if (auto i = r.find("illuminant")) {

@@ -26,9 +26,11 @@ SpectralBins::SpectralBins(double min_nm, double max_nm, int count)
           return all;
       }()) {}
 
-SpectralBins::SpectralBins(double min_nm, double max_nm, int count, std::vector<int> active, int lane_width)
-    : min_nm_(min_nm), max_nm_(max_nm), count_(count), active_(std::move(active)), lane_width_(lane_width) {
-    if (active_.empty()) active_.push_back(0);
+SpectralBins::SpectralBins(double min_nm, double max_nm, int count, std::vector<int> active, int lane_width,
+                           std::vector<double> lines)
+    : min_nm_(min_nm), max_nm_(max_nm), count_(count), active_(std::move(active)), lane_width_(lane_width),
+      lines_(std::move(lines)) {
+    if (active_.empty() && lines_.empty()) active_.push_back(0);
     const double norm = 1.0 / cie::y_integral_full();
     xyz_weights_.resize(static_cast<std::size_t>(count_));
     for (int b = 0; b < count_; ++b) {
@@ -38,10 +40,25 @@ SpectralBins::SpectralBins(double min_nm, double max_nm, int count, std::vector<
     }
 }
 
+int SpectralBins::lane_bin(int lane) const {
+    if (lane < static_cast<int>(active_.size())) return active_[static_cast<std::size_t>(lane)];
+    if (!is_line_lane(lane)) return -1;
+    const double nm = lines_[static_cast<std::size_t>(lane) - active_.size()];
+    return std::clamp(static_cast<int>((nm - min_nm_) / width()), 0, count_ - 1);
+}
+
 std::vector<std::array<float, 3>> SpectralBins::lane_xyz_weights() const {
     std::vector<std::array<float, 3>> out(static_cast<std::size_t>(lanes()), {0.f, 0.f, 0.f});
-    for (int l = 0; l < lanes(); ++l)
-        if (const int b = lane_bin(l); b >= 0) out[static_cast<std::size_t>(l)] = xyz_weights_[static_cast<std::size_t>(b)];
+    for (int l = 0; l < lanes(); ++l) {
+        if (is_line_lane(l)) {
+            const auto c = cie::cmf_at(lines_[static_cast<std::size_t>(l) - active_.size()]);
+            const double k = 1.0 / cie::y_integral_full();
+            out[static_cast<std::size_t>(l)] = {static_cast<float>(c[0] * k), static_cast<float>(c[1] * k),
+                                                static_cast<float>(c[2] * k)};
+        } else if (const int b = lane_bin(l); b >= 0) {
+            out[static_cast<std::size_t>(l)] = xyz_weights_[static_cast<std::size_t>(b)];
+        }
+    }
     return out;
 }
 
@@ -49,7 +66,9 @@ std::vector<float> SpectralBins::wavelength_schedule(std::uint32_t planned, std:
                                                     bool jitter) const {
     if (planned == 0) planned = 1;
     const std::size_t n = static_cast<std::size_t>(lanes());
-    std::vector<float> out(planned * n, static_cast<float>(centre(active_.back())));
+    std::vector<float> out(planned * n, static_cast<float>(active_.empty() ? lines_.back() : centre(active_.back())));
+    for (std::uint32_t s = 0; s < planned; ++s)  // line lanes sit on their lines, every sample
+        for (std::size_t k = 0; k < lines_.size(); ++k) out[s * n + active_.size() + k] = static_cast<float>(lines_[k]);
     for (std::uint32_t half = 0; half < 2; ++half) {
         const std::uint32_t count = (planned + 1 - half) / 2;  // samples half, half + 2, ...
         std::vector<std::uint32_t> perm(count);

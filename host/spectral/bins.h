@@ -7,6 +7,7 @@
 // (one float16 each); the last group is padded with lanes of zero weight.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -20,7 +21,8 @@ public:
     // Only the listed bins (increasing, each in [0, count)) active; an empty list keeps bin 0 so
     // that a render always has one lane group. `lane_width`: lanes per group, 16 (float16) or 1
     // (the scalar kernel the benchmarks compare against).
-    SpectralBins(double min_nm, double max_nm, int count, std::vector<int> active, int lane_width = 16);
+    SpectralBins(double min_nm, double max_nm, int count, std::vector<int> active, int lane_width = 16,
+                 std::vector<double> lines = {});
 
     double min_nm() const { return min_nm_; }
     double max_nm() const { return max_nm_; }
@@ -30,16 +32,22 @@ public:
     double centre(int bin) const { return min_nm_ + (bin + 0.5) * width(); }
 
     const std::vector<int>& active() const { return active_; }
+    // Emission lines inside the range, each with a lane of its own after the bins' lanes.
+    const std::vector<double>& lines() const { return lines_; }
+    int used_lanes() const { return static_cast<int>(active_.size() + lines_.size()); }
     int lane_width() const { return lane_width_; }
-    int lane_groups() const { return (static_cast<int>(active_.size()) + lane_width_ - 1) / lane_width_; }
+    int lane_groups() const { return std::max(1, (used_lanes() + lane_width_ - 1) / lane_width_); }
     int lanes() const { return lane_groups() * lane_width_; }
-    // The bin lane `lane` carries, or -1 for a padding lane.
-    int lane_bin(int lane) const { return lane < static_cast<int>(active_.size()) ? active_[lane] : -1; }
+    // True for a lane that carries a line (at exactly its wavelength, every sample).
+    bool is_line_lane(int lane) const { return lane >= static_cast<int>(active_.size()) && lane < used_lanes(); }
+    // The bin a lane's light lands in (a line's: the bin containing it), or -1 for padding.
+    int lane_bin(int lane) const;
 
     // Integral of the CIE 1931 CMFs over each bin (all `count()` bins), divided by the integral of
     // y-bar over 360-830 nm: XYZ = sum over bins of (bin radiance) * weight.
     const std::vector<std::array<float, 3>>& xyz_weights() const { return xyz_weights_; }
-    // The same per lane (`lanes()` entries), zero for padding lanes.
+    // The same per lane (`lanes()` entries), zero for padding lanes; a line lane's value is the
+    // line's integrated radiance, so its weight is the CMFs at the line over the y-bar integral.
     std::vector<std::array<float, 3>> lane_xyz_weights() const;
 
     // The lane wavelengths of every planned sample, `lanes()` per sample, sample-major. Even and
@@ -56,6 +64,7 @@ private:
     int count_;
     std::vector<int> active_;
     int lane_width_;
+    std::vector<double> lines_;
     std::vector<std::array<float, 3>> xyz_weights_;
 };
 

@@ -50,6 +50,7 @@ struct Evaluate {
         return s.emitter ? v * d65_unit_luminance_at(nm) : v;
     }
     double operator()(const FunctionSpectrum& s) const { return s.f(nm); }
+    double operator()(const LineSpectrum&) const { return 0.0; }
 };
 
 }  // namespace
@@ -71,6 +72,22 @@ Spectrum Spectrum::from_rgb(const std::array<double, 3>& rgb, bool emitter, doub
 
 double Spectrum::at(double nm) const { return scale_ * std::visit(Evaluate{nm}, kind_); }
 
+double Spectrum::line_value(double nm) const {
+    const auto* l = std::get_if<LineSpectrum>(&kind_);
+    if (!l) return 0.0;
+    double sum = 0;
+    for (const auto& [w, v] : l->lines)
+        if (std::abs(w - nm) < 1e-6) sum += v;
+    return scale_ * sum;
+}
+
+std::vector<double> Spectrum::line_wavelengths() const {
+    std::vector<double> out;
+    if (const auto* l = std::get_if<LineSpectrum>(&kind_))
+        for (const auto& [w, v] : l->lines) out.push_back(w);
+    return out;
+}
+
 bool Spectrum::is_zero() const {
     if (scale_ == 0) return true;
     if (const auto* c = std::get_if<ConstantSpectrum>(&kind_)) return c->value == 0;
@@ -78,11 +95,13 @@ bool Spectrum::is_zero() const {
         return std::all_of(t->points.begin(), t->points.end(), [](const auto& p) { return p.second == 0; });
     if (const auto* r = std::get_if<RgbSpectrum>(&kind_))
         return r->emitter && r->rgb[0] <= 0 && r->rgb[1] <= 0 && r->rgb[2] <= 0;
+    if (const auto* l = std::get_if<LineSpectrum>(&kind_))
+        return std::all_of(l->lines.begin(), l->lines.end(), [](const auto& p) { return p.second == 0; });
     return false;
 }
 
 bool Spectrum::is_zero_over(double a, double b) const {
-    if (is_zero()) return true;
+    if (is_zero() || std::holds_alternative<LineSpectrum>(kind_)) return true;  // lines have their own lanes
     if (std::holds_alternative<ConstantSpectrum>(kind_)) return false;
     if (at(a) != 0 || at(b) != 0) return false;
     if (const auto* t = std::get_if<TabulatedSpectrum>(&kind_)) {
@@ -109,6 +128,7 @@ std::string Spectrum::describe() const {
             return fmt::format("rgb ({}, {}, {})", s.rgb[0], s.rgb[1], s.rgb[2]);
         }
         std::string operator()(const FunctionSpectrum& s) const { return s.what; }
+        std::string operator()(const LineSpectrum& s) const { return fmt::format("{} lines", s.lines.size()); }
     };
     std::string d = std::visit(Describe{}, kind_);
     if (scale_ != 1.0) d += fmt::format(" x {}", scale_);

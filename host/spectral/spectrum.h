@@ -41,6 +41,13 @@ struct RgbSpectrum {
     double curve_scale = 1;
 };
 
+// Dirac lines (lasers, sodium, mercury): (nm, integrated value) pairs. Jittered bins never hit a
+// line, so every line gets a lane of its own at exactly its wavelength (SpectralBins); as a
+// continuous spectrum it is zero.
+struct LineSpectrum {
+    std::vector<std::pair<double, double>> lines;
+};
+
 // Any function of wavelength computed on the host: refractive indices (ior.h), attenuation derived
 // from a transmittance. `what` describes it for logs.
 struct FunctionSpectrum {
@@ -51,7 +58,7 @@ struct FunctionSpectrum {
 class Spectrum {
 public:
     using Kind = std::variant<ConstantSpectrum, TabulatedSpectrum, BlackbodySpectrum,
-                              CieIlluminantSpectrum, RgbSpectrum, FunctionSpectrum>;
+                              CieIlluminantSpectrum, RgbSpectrum, FunctionSpectrum, LineSpectrum>;
 
     Spectrum() : kind_(ConstantSpectrum{0}) {}
     explicit Spectrum(Kind kind, double scale = 1.0) : kind_(std::move(kind)), scale_(scale) {}
@@ -59,7 +66,11 @@ public:
     static Spectrum constant(double v) { return Spectrum(ConstantSpectrum{v}); }
     static Spectrum from_rgb(const std::array<double, 3>& rgb, bool emitter, double scale = 1.0);
 
-    double at(double nm) const;
+    double at(double nm) const;  // the continuous part (lines contribute nothing here)
+    // The integrated value of the lines exactly at nm (0 for continuous spectra).
+    double line_value(double nm) const;
+    // The wavelengths of its lines (empty for continuous spectra).
+    std::vector<double> line_wavelengths() const;
     double scale() const { return scale_; }
     const Kind& kind() const { return kind_; }
     // True when the spectrum is zero at every wavelength (a constant 0 or a zero scale).
