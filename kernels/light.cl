@@ -128,10 +128,25 @@ __kernel void render_light(__constant const StFrame* frame, __global const StSha
     first.via_specular = false;
 #ifdef ST_HAS_POINT_LIGHT
     if (li < frame->point_light_count) {
-        /* Isotropic: power 4 pi I. */
-        first.ray.origin = load_real3(lights[li].position);
-        first.ray.direction = sample_sphere(light_random(pattern, 0, 1), light_random(pattern, 0, 2));
-        first.weight = spectrum_lanes(spectra, lanes, lights[li].spectrum, group) * (REAL(4.0) * ST_PI / pmf);
+        /* Isotropic, or within a spot light's outer cone: the direction uniform over the sphere or
+         * the cone (solid angle 4 pi or 2 pi (1 - cos_outer)), weighted by the cone factor. */
+        __global const StPointLight* pl = lights + li;
+        first.ray.origin = load_real3(pl->position);
+        const real cos_outer = (real)pl->direction[3];
+        real solid_angle = REAL(4.0) * ST_PI;
+        if (cos_outer < REAL(-1.0)) {
+            first.ray.direction = sample_sphere(light_random(pattern, 0, 1), light_random(pattern, 0, 2));
+        } else {
+            const real3 axis = load_real3(pl->direction);
+            real3 t, bt;
+            basis(axis, &t, &bt);
+            const real z = REAL(1.0) - light_random(pattern, 0, 1) * (REAL(1.0) - cos_outer);
+            const real r = sqrt(fmax(REAL(0.0), REAL(1.0) - z * z)), phi = REAL(2.0) * ST_PI * light_random(pattern, 0, 2);
+            first.ray.direction = normalize(r * cos(phi) * t + r * sin(phi) * bt + z * axis);
+            solid_angle = REAL(2.0) * ST_PI * (REAL(1.0) - cos_outer);
+        }
+        const real cone = cone_factor(dot(first.ray.direction, load_real3(pl->direction)), cos_outer, (real)pl->cos_inner);
+        first.weight = spectrum_lanes(spectra, lanes, pl->spectrum, group) * (solid_angle * cone / pmf);
     }
 #endif
 #ifdef ST_HAS_BEAM_LIGHT

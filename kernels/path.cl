@@ -55,7 +55,8 @@ inline lanes_t point_lights_direct(const SceneRefs* sc, __global const StMateria
 #ifdef ST_HAS_GLOSSY
         if (mat->kind == ST_MATERIAL_GLOSSY) f = glossy_f(rho, (real)mat->ks, (real)mat->exponent, wi, l, n);
 #endif
-        out += spectrum_lanes(sc->spectra, sc->lanes, sc->lights[i].spectrum, group) * f * (ln / dist2);
+        out += spectrum_lanes(sc->spectra, sc->lanes, sc->lights[i].spectrum, group) * f *
+               (ln * spot_factor(sc->lights + i, l) / dist2);
     }
 #endif
     return out;
@@ -124,7 +125,9 @@ inline lanes_t emitters_direct(const SceneRefs* sc, __global const StEmitter* em
         bsdf = glossy_pdf(rho, (real)mat->ks, (real)mat->exponent, wi, l, s->n);
     }
 #endif
-    const lanes_t le = spectrum_lanes(sc->spectra, sc->lanes, e->radiance, group);
+    lanes_t le = spectrum_lanes(sc->spectra, sc->lanes, e->radiance, group);
+    __global const StMaterial* em = sc->materials + shape->material;
+    if (em->kind == ST_MATERIAL_EMISSIVE) le *= cone_factor(fabs(cos_l), (real)em->ks, (real)em->exponent);
     return f * le * (cos_x / light * power_heuristic(light, bsdf));
 }
 
@@ -176,7 +179,8 @@ __kernel void render_path(__constant const StFrame* frame, __global const StShap
 #ifdef ST_HAS_EMISSIVE
             if (mat->kind == ST_MATERIAL_EMISSIVE) {
                 radiance += b.weight * spectrum_lanes(spectra, lanes, mat->spectrum_a, group) *
-                            emission_mis_weight(&sc, emitters, shape_emitter, &hit, &b);
+                            (emission_mis_weight(&sc, emitters, shape_emitter, &hit, &b) *
+                             cone_factor(-dot(b.ray.direction, s.nf), (real)mat->ks, (real)mat->exponent));
                 break;
             }
 #endif

@@ -31,6 +31,12 @@ inline lanes_t lambert_direct(lanes_t ii, lanes_t rho, real3 l, real3 n) {
     return ii * rho * (ln / ST_PI);
 }
 
+/* A point light's cone factor towards a point in direction l from the point (l towards the light). */
+inline real spot_factor(__global const StPointLight* light, real3 l) {
+    const real3 axis = load_real3(light->direction);
+    return cone_factor(-dot(l, axis), (real)light->direction[3], (real)light->cos_inner);
+}
+
 /* The checkerboard's cell parity at p: cells of size 1/inv_size, counted from half a cell off the
  * surface along n so that a board lying on a cell boundary does not flicker between cells. */
 inline bool checker_odd(real3 p, real3 n, real inv_size) {
@@ -98,7 +104,9 @@ inline lanes_t shade_local(const SceneRefs* sc, __global const StMaterial* mat, 
         Ray shadow = {origin, to_light_from_origin / shadow_dist};
         ++*rays;
         if (occluded(sc, &shadow, shadow_dist)) continue;
-        const lanes_t ii = spectrum_lanes(sc->spectra, sc->lanes, sc->lights[i].spectrum, group) / dist2;
+        const real cone = spot_factor(sc->lights + i, l);
+        if (cone <= 0) continue;
+        const lanes_t ii = spectrum_lanes(sc->spectra, sc->lanes, sc->lights[i].spectrum, group) * (cone / dist2);
 #ifdef ST_HAS_PHONG
         if (phong) {
             out += phong_direct(ii, kd, ks, exponent, l, n, v);

@@ -61,7 +61,8 @@ __kernel void render_whitted(__constant const StFrame* frame, __global const StS
             const real3 v = -b.ray.direction;
 #ifdef ST_HAS_EMISSIVE
             if (mat->kind == ST_MATERIAL_EMISSIVE) {
-                radiance += b.weight * spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
+                radiance += b.weight * spectrum_lanes(spectra, lanes, mat->spectrum_a, group) *
+                            cone_factor(-dot(b.ray.direction, nf), (real)mat->ks, (real)mat->exponent);
                 break;
             }
 #endif

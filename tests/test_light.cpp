@@ -6,6 +6,7 @@
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
 #include "spectral/ior.h"
+#include "util/errors.h"
 #include "test_support.h"
 
 using namespace spectrace;
@@ -259,4 +260,80 @@ TEST(Render, PaddingLanesStayFiniteWithDielectrics) {
     s.spectral.bins = 3;
     const RenderResult r = render(support::device(), s);
     EXPECT_EQ(r.stats.nonfinite, 0u);
+}
+
+TEST(Light, SpotLightConeAgreesBetweenWhittedAndTheLightTracer) {
+    // A spot light over a plane: whitted evaluates the cone on each shadow ray; the light tracer
+    // samples directions inside the cone. Same image mean; and the cone darkens the image against
+    // a point light of the same intensity, while the centre, inside the cone, stays as bright.
+    const std::string scene = R"({
+      "camera": {"position": [0, 2.2, 4.5], "look_at": [0, 0, 0], "fov": 50},
+      "film": {"width": 48, "height": 32},
+      "render": {"spp": 64, "seed": 3},
+      "materials": {"white": {"type": "lambert", "reflectance": 0.8}},
+      "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "white"}],
+      "lights": [LIGHT]})";
+    auto make = [&](const std::string& light) {
+        std::string s = scene;
+        s.replace(s.find("LIGHT"), 5, light);
+        return support::scene_from_json(s);
+    };
+    Scene spot = make(R"({"type": "spot", "position": [0, 2.5, 0], "direction": [0, -1, 0], "angle": 30, "inner_angle": 20,
+                          "spectrum": {"illuminant": "D65"}, "scale": 12})");
+    Scene point = make(R"({"type": "point", "position": [0, 2.5, 0], "spectrum": {"illuminant": "D65"}, "scale": 12})");
+    const RenderResult ws = render(support::device(), spot), wp = render(support::device(), point);
+    EXPECT_LT(image_mean(ws), 0.8 * image_mean(wp));
+    double max_s = 0, max_p = 0;
+    for (std::size_t i = 1; i < ws.xyz.size(); i += 3) {
+        max_s = std::max(max_s, double(ws.xyz[i]));
+        max_p = std::max(max_p, double(wp.xyz[i]));
+    }
+    EXPECT_NEAR(max_s / max_p, 1.0, 1e-3);
+    spot.render.integrator = Integrator::Light;
+    const RenderResult ls = render(support::device(), spot);
+    const double se = ls.stats.relative_error / std::sqrt(48.0 * 32.0);
+    EXPECT_LT(std::abs(image_mean(ls) / image_mean(ws) - 1), 4 * se + 2e-3) << "se " << se;
+}
+
+TEST(Path, EmissionConeAgreesBetweenLightSamplingAndBsdfSampling) {
+    // A coned area light over a floor. As a rectangle it is sampled by next-event estimation
+    // (with MIS); as a mesh of two triangles it is found only by the BSDF's own sampling. Both are
+    // unbiased, so the image means agree; the cone's cut-off shows as the dark outer floor.
+    const std::string base = R"({
+      "camera": {"position": [0, 1.5, 3], "look_at": [0, 0, 0], "fov": 60},
+      "film": {"width": 32, "height": 24},
+      "render": {"integrator": "path", "spp": 32, "max_depth": 4, "seed": 5},
+      "materials": {"floor": {"type": "lambert", "reflectance": 0.7},
+                    "lamp": {"type": "emissive", "radiance": 4, "cone": {"angle": 35, "inner_angle": 25}}},
+      "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "floor"}, LAMP]})";
+    auto make = [&](const std::string& lamp) {
+        std::string s = base;
+        s.replace(s.find("LAMP"), 4, lamp);
+        return support::scene_from_json(s);
+    };
+    const Scene rect = make(R"({"type": "rectangle", "corner": [-0.3, 1.5, -0.3], "edge_u": [0.6, 0, 0], "edge_v": [0, 0, 0.6], "material": "lamp"})");
+    const Scene mesh = make(R"({"type": "mesh", "material": "lamp", "vertices": [[-0.3, 1.5, -0.3], [0.3, 1.5, -0.3], [0.3, 1.5, 0.3], [-0.3, 1.5, 0.3]],
+                               "indices": [[0, 1, 2], [0, 2, 3]]})");
+    // The means over 8 seeds each, with their standard errors (BSDF-only sampling of a small
+    // light is heavy-tailed: the spread over independent renders is the honest error bar).
+    auto over_seeds = [](Scene s, double* error) {
+        std::vector<double> m;
+        double err = 0;
+        for (std::uint32_t seed = 1; seed <= 8; ++seed) {
+            s.render.seed = seed;
+            const RenderResult r = render(support::device(), s);
+            m.push_back(image_mean(r));
+            err += r.stats.relative_error / 8;
+        }
+        double mean = 0, var = 0;
+        for (double x : m) mean += x / 8;
+        for (double x : m) var += (x - mean) * (x - mean) / 7;
+        *error = err;
+        return std::pair{mean, std::sqrt(var / 8)};
+    };
+    double err_a = 0, err_b = 0;
+    const auto [ma, sa] = over_seeds(rect, &err_a);
+    const auto [mb, sb] = over_seeds(mesh, &err_b);
+    EXPECT_LT(std::abs(ma - mb), 4 * std::hypot(sa, sb) + 1e-3 * mb) << ma << " vs " << mb;
+    EXPECT_LT(err_a, err_b);  // light sampling helps
 }

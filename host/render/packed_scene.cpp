@@ -227,6 +227,8 @@ PackedScene pack_scene(const Scene& scene, int spp, int lane_groups) {
     for (const PointLight& l : scene.point_lights) {
         StPointLight d{};
         store(d.position, l.position, 1);
+        store(d.direction, l.direction, l.cos_outer);
+        d.cos_inner = static_cast<float>(l.cos_inner);
         d.spectrum = add_spectrum(p, l.intensity, true);
         p.point_lights.push_back(d);
     }

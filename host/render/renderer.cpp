@@ -36,7 +36,8 @@ std::vector<float> light_selection_cdf(const Scene& scene, const SpectralBins& b
             for (int k = 0; k < 8; ++k) sum += s.at(bins.lower(b) + (k + 0.5) * bins.width() / 8) * bins.width() / 8;
         return sum;
     };
-    for (const auto& l : scene.point_lights) power.push_back(4 * M_PI * band(l.intensity));
+    for (const auto& l : scene.point_lights)
+        power.push_back((l.cos_outer < -1 ? 4 * M_PI : 2 * M_PI * (1 - l.cos_outer)) * band(l.intensity));
     for (const auto& l : scene.beam_lights) power.push_back(M_PI * l.radius * l.radius * band(l.irradiance));
     double total = 0;
     for (double p : power) total += p;

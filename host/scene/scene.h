@@ -60,8 +60,8 @@ struct Material {
     MaterialKind kind = MaterialKind::Lambert;
     Spectrum ka;            // phong: ambient reflectance Ka(lambda); checker: the odd cells' reflectance
     Spectrum kd;            // phong: Kd; lambert, mirror: reflectance; emissive: radiance; checker: even cells; glossy: diffuse
-    double ks = 0;          // phong, glossy
-    double exponent = 1;    // phong, glossy
+    double ks = 0;          // phong, glossy; emissive: cos of the emission cone's outer half-angle (-2: none)
+    double exponent = 1;    // phong, glossy; emissive: the cone's inner cosine
     double cell_size = 1;   // checker
     int inside = -1, outside = -1;  // dielectric: indices into Scene::media
     std::optional<Spectrum> emission;  // lambert: emitted radiance (a glowing diffuse surface)
@@ -84,6 +84,9 @@ struct Shape {
 struct PointLight {
     Vec3 position;
     Spectrum intensity;  // radiant intensity, W sr^-1 nm^-1 (the scale folded in)
+    // A spot light: full intensity within cos_inner of the axis, smooth to zero at cos_outer.
+    Vec3 direction{0, 0, -1};
+    double cos_outer = -2, cos_inner = -2;  // -2: no cone (a point light)
 };
 
 // A collimated beam (sunlight through a slit, a laser): a disk that emits along one direction.

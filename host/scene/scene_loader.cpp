@@ -76,6 +76,15 @@ void read_render(const JsonReader& r, RenderSettings& s) {
     s.min_branch_weight = r.number_or("min_branch_weight", s.min_branch_weight, 0, 1);
 }
 
+// The keys "angle" (outer half-angle) and "inner_angle" (where the falloff starts; default: angle,
+// a hard edge) of r, in degrees, as cosines.
+void read_cone_angles(const JsonReader& r, double& cos_outer, double& cos_inner) {
+    const double outer = r.at("angle").number_in(0, 180, true);
+    const double inner = r.number_or("inner_angle", outer, 0, outer);
+    cos_outer = std::cos(outer * M_PI / 180);
+    cos_inner = std::cos(inner * M_PI / 180);
+}
+
 // `media` maps medium names to indices in scene.media; inline dielectric media are appended.
 Material read_material(const JsonReader& r, const std::string& name, Scene& scene,
                        const std::map<std::string, int>& media, std::vector<std::string>& media_paths) {
@@ -109,9 +118,14 @@ Material read_material(const JsonReader& r, const std::string& name, Scene& scen
                 r.at("specular").fail(fmt::format("specular + diffuse <= 1 (energy conservation); at {} nm diffuse is {:.4f}",
                                                   nm, m.kd.at(nm)));
     } else if (type == "emissive") {
-        r.expect_object({"type", "radiance"});
+        r.expect_object({"type", "radiance", "cone"});
         m.kind = MaterialKind::Emissive;
         m.kd = read_spectrum(r.at("radiance"), SpectrumRole::Emission);
+        m.ks = m.exponent = -2;
+        if (auto cone = r.find("cone")) {
+            cone->expect_object({"angle", "inner_angle"});
+            read_cone_angles(*cone, m.ks, m.exponent);
+        }
     } else if (type == "checker") {
         r.expect_object({"type", "even", "odd", "size"});
         m.kind = MaterialKind::Checker;
@@ -151,9 +165,15 @@ BeamLight read_beam(const JsonReader& r) {
 
 PointLight read_light(const JsonReader& r) {
     const std::string type = r.at("type").string();
-    if (type != "point") r.at("type").fail("\"point\" or \"beam\"");
-    r.expect_object({"type", "position", "spectrum", "scale"});
+    if (type != "point" && type != "spot") r.at("type").fail("\"point\", \"spot\" or \"beam\"");
     PointLight l;
+    if (type == "spot") {
+        r.expect_object({"type", "position", "direction", "angle", "inner_angle", "spectrum", "scale"});
+        l.direction = normalize(r.at("direction").direction());
+        read_cone_angles(r, l.cos_outer, l.cos_inner);
+    } else {
+        r.expect_object({"type", "position", "spectrum", "scale"});
+    }
     l.position = r.at("position").vec3();
     const Spectrum s = read_spectrum(r.at("spectrum"), SpectrumRole::Emission);
     l.intensity = Spectrum(s.kind(), s.scale() * r.number_or("scale", 1.0, 0, kInf));

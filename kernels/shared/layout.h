@@ -61,7 +61,8 @@ ST_STATIC_ASSERT(sizeof(StShape) == 80, "StShape layout");
  *   mirror:     spectrum_a = reflectance
  *   dielectric: spectrum_a = index inside, spectrum_b = index outside (both relative to air),
  *               spectrum_c = attenuation inside, spectrum_d = attenuation outside (per scene unit)
- *   emissive:   spectrum_a = emitted radiance
+ *   emissive:   spectrum_a = emitted radiance; ks = cos of the emission cone's outer half-angle
+ *               about the normal (-2: no cone), exponent = its inner cosine
  *   checker:    spectrum_a, spectrum_b = Lambert reflectances of the even and odd cells, ks = 1/cell size
  *   glossy:     spectrum_a = kd, ks, exponent (normalised modified Phong, kernels/bsdf.cl) */
 typedef struct StMaterial {
@@ -113,15 +114,17 @@ typedef struct StBvhNode {
 } StBvhNode;
 ST_STATIC_ASSERT(sizeof(StBvhNode) == 32, "StBvhNode layout");
 
-/* A point light: radiant intensity I(lambda) = spectrum row (scale folded in), W sr^-1 nm^-1. */
+/* A point light: radiant intensity I(lambda) = spectrum row (scale folded in), W sr^-1 nm^-1, times
+ * a spot light's cone factor (smoothstep from cos_outer to cos_inner about the axis). */
 typedef struct StPointLight {
     float position[4];
+    float direction[4]; /* spot lights: the unit axis, w = cos of the outer half-angle (-2: no cone) */
     st_u32 spectrum;
+    float cos_inner;    /* spot lights: full intensity inside this cosine, smooth to cos_outer */
     st_u32 pad0;
     st_u32 pad1;
-    st_u32 pad2;
 } StPointLight;
-ST_STATIC_ASSERT(sizeof(StPointLight) == 32, "StPointLight layout");
+ST_STATIC_ASSERT(sizeof(StPointLight) == 48, "StPointLight layout");
 
 /* A collimated beam: a disk of radius center[3] about center, emitting along the unit direction
  * with irradiance E(lambda) = spectrum row (W m^-2 nm^-1, scale folded in) over its cross-section. */
