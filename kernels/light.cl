@@ -102,7 +102,7 @@ __kernel void render_light(__constant const StFrame* frame, __global const StSha
                            const uint sample_index, const float2 subpixel, __global const StPlane* planes,
                            __global const StTriangle* triangles, __global const float* normals,
                            __global const StBvhNode* nodes, __global const StBeamLight* beams,
-                           __global const float* light_cdf) {
+                           __global const float* light_cdf, __global const StEmitter* emitters) {
     const uint id = get_global_id(0);
     const uint groups = ST_LANE_GROUPS;
     const uint particle = id / groups, group = id % groups;
@@ -112,9 +112,15 @@ __kernel void render_light(__constant const StFrame* frame, __global const StSha
     __global StCounters* counter = counters + id;
     /* One stream per particle and pass, shared by the lane groups (see path.cl). */
     const uint pattern = hash_combine(hash_combine(hash_u32(particle), frame->seed ^ 0x5bd1e995u), hash_u32(sample_index));
+#ifdef ST_HYBRID
+    /* Area lights are the path tracer's in hybrid: it finds all their light. */
     const uint n_lights = frame->point_light_count + frame->beam_light_count;
+#else
+    const uint n_lights = frame->point_light_count + frame->beam_light_count + frame->emitter_count;
+#endif
     if (n_lights == 0) return;
 
+    uint rays = 0;
     /* Emission: choose a light by power (light_cdf: point lights, then beams), then a position and
      * a direction on it. */
     Branch stack[ST_BRANCH_STACK];
@@ -167,13 +173,53 @@ __kernel void render_light(__constant const StFrame* frame, __global const StSha
 #endif
     first.eta_scale = 1;
     first.last_pdf = 0;
+#ifndef ST_HYBRID
+    if (li >= frame->point_light_count + frame->beam_light_count) {
+        /* An emitting rectangle or sphere: a point uniform by area; first its own light straight
+         * to the camera (the emitter seen directly), then a particle from a random side with a
+         * cosine-weighted direction about that side's normal: power Le pi A 2, times the cone. */
+        __global const StEmitter* e = emitters + (li - frame->point_light_count - frame->beam_light_count);
+        __global const StShape* shape = shapes + e->shape;
+        __global const StMaterial* em = materials + shape->material;
+        const real u1 = light_random(pattern, 0, 1), u2 = light_random(pattern, 0, 2);
+        real3 y, ny;
+        if (shape->kind == ST_SHAPE_SPHERE) {
+            ny = sample_sphere(u1, u2);
+            y = load_real3(shape->a) + (real)shape->a[3] * ny;
+        } else {
+            ny = load_real3(shape->n);
+            y = load_real3(shape->a) + u1 * load_real3(shape->u) + u2 * load_real3(shape->v);
+        }
+        const lanes_t le = spectrum_lanes(spectra, lanes, e->radiance, group);
+        {
+            const real3 toward = dot(ny, load_real3c(frame->origin) - y) > 0 ? ny : -ny;
+            uint r0 = 0;
+            const CameraLink link = connect_camera(&sc, y, toward, group, &r0);
+            rays += r0;
+            if (link.visible) {
+                real cone_c = 1;
+                if (em->kind == ST_MATERIAL_EMISSIVE) cone_c = cone_factor(dot(link.wo, toward), (real)em->ks, (real)em->exponent);
+                splat(splats, &link, le * ((real)e->area * cone_c / pmf));
+            }
+        }
+        if (light_random(pattern, 0, 3) < REAL(0.5)) ny = -ny;
+        real3 t, bt;
+        basis(ny, &t, &bt);
+        const real v1 = light_random(pattern, 0, 4), v2 = light_random(pattern, 0, 5);
+        const real r = sqrt(v1), phi = REAL(2.0) * ST_PI * v2, cz = sqrt(fmax(REAL(0.0), REAL(1.0) - v1));
+        first.ray.origin = offset_ray_origin(y, ny);
+        first.ray.direction = normalize(r * cos(phi) * t + r * sin(phi) * bt + cz * ny);
+        real cone = 1;
+        if (em->kind == ST_MATERIAL_EMISSIVE) cone = cone_factor(cz, (real)em->ks, (real)em->exponent);
+        first.weight = le * (ST_PI * (real)e->area * REAL(2.0) * cone / pmf);
+    }
+#endif
     first.depth = 0;
     first.lane = -1;
     first.branch = 0;
     push_branch(stack, &top, &first, REAL(0.0), counter);
     uint next_branch = 1;
 
-    uint rays = 0;
     while (top > 0) {
         Branch b = stack[--top];
         for (uint dim = 3;; dim += 4) {

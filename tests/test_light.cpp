@@ -337,3 +337,37 @@ TEST(Path, EmissionConeAgreesBetweenLightSamplingAndBsdfSampling) {
     EXPECT_LT(std::abs(ma - mb), 4 * std::hypot(sa, sb) + 1e-3 * mb) << ma << " vs " << mb;
     EXPECT_LT(err_a, err_b);  // light sampling helps
 }
+
+TEST(Light, PathAndLightAgreeWithAnAreaLightAndNoSpecularChains) {
+    // A Lambert floor and sphere under an emitting rectangle that the camera also sees: the path
+    // tracer (next-event estimation with MIS) and the light tracer (particles from the rectangle,
+    // and the rectangle's own points splatted to the camera) estimate the same image; means over 8
+    // seeds each agree within four standard errors.
+    const Scene base = support::scene_from_json(R"({
+      "camera": {"position": [0, 1.2, 3], "look_at": [0, 0.3, 0], "fov": 50},
+      "film": {"width": 32, "height": 24},
+      "render": {"spp": 16, "max_depth": 6},
+      "materials": {"floor": {"type": "lambert", "reflectance": 0.6},
+                    "ball": {"type": "lambert", "reflectance": {"rgb": [0.7, 0.3, 0.2]}},
+                    "lamp": {"type": "emissive", "radiance": {"blackbody": 5000, "scale": 6}}},
+      "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "floor"},
+                 {"type": "sphere", "center": [0.3, 0.35, 0], "radius": 0.35, "material": "ball"},
+                 {"type": "rectangle", "corner": [-0.6, 1.6, -0.4], "edge_u": [0.5, 0, 0], "edge_v": [0, 0, 0.5], "material": "lamp"}]})");
+    auto over_seeds = [&](Integrator integrator) {
+        std::vector<double> m;
+        for (std::uint32_t seed = 1; seed <= 8; ++seed) {
+            Scene s = base;
+            s.render.integrator = integrator;
+            s.render.seed = seed;
+            m.push_back(image_mean(render(support::device(), s)));
+        }
+        double mean = 0, var = 0;
+        for (double x : m) mean += x / 8;
+        for (double x : m) var += (x - mean) * (x - mean) / 7;
+        return std::pair{mean, std::sqrt(var / 8)};
+    };
+    const auto [path, se_path] = over_seeds(Integrator::Path);
+    const auto [light, se_light] = over_seeds(Integrator::Light);
+    EXPECT_GT(light, 0.0);
+    EXPECT_LT(std::abs(path - light), 4 * std::hypot(se_path, se_light) + 1e-3 * path) << path << " vs " << light;
+}

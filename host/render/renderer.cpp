@@ -27,8 +27,10 @@ cl::Buffer input_buffer(const cl::Context& ctx, const std::vector<T>& v) {
 }
 
 // Lights chosen in proportion to their power over the traced bins (point lights 4 pi I, beams
-// pi r^2 E), point lights first, as kernels/light.cl expects.
-std::vector<float> light_selection_cdf(const Scene& scene, const SpectralBins& bins) {
+// pi r^2 E, area lights 2 pi A Le), in the order kernels/light.cl expects: point lights, beams,
+// then (not in hybrid, where they are the path tracer's) area lights.
+std::vector<float> light_selection_cdf(const Scene& scene, const PackedScene& packed, const SpectralBins& bins,
+                                       bool area_lights) {
     std::vector<double> power;
     auto band = [&](const Spectrum& s) {
         double sum = 0;
@@ -39,6 +41,8 @@ std::vector<float> light_selection_cdf(const Scene& scene, const SpectralBins& b
     for (const auto& l : scene.point_lights)
         power.push_back((l.cos_outer < -1 ? 4 * M_PI : 2 * M_PI * (1 - l.cos_outer)) * band(l.intensity));
     for (const auto& l : scene.beam_lights) power.push_back(M_PI * l.radius * l.radius * band(l.irradiance));
+    if (area_lights)  // both sides of every emitting rectangle and sphere: 2 pi A Le
+        for (const auto& e : packed.emitters) power.push_back(2 * M_PI * e.area * band(packed.spectra[e.radiance]));
     double total = 0;
     for (double p : power) total += p;
     std::vector<float> cdf;
@@ -163,7 +167,8 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
     // Light tracing splats into 64-bit fixed point (deterministic), moved into the half-image of the
     // pass after each pass; the other integrators write their half-image directly.
     cl::Buffer splats(ctx, CL_MEM_READ_WRITE, light_tracing ? accum_floats * sizeof(cl_long) : sizeof(cl_long));
-    cl::Buffer light_cdf = input_buffer(ctx, light_selection_cdf(scene, bins));
+    cl::Buffer light_cdf =
+        input_buffer(ctx, light_selection_cdf(scene, packed, bins, features.integrator == Integrator::Light));
 
     cl::Kernel move_splats;
     for (Part& part : parts) {
@@ -186,6 +191,7 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
             k.setArg(5, splats);
             k.setArg(13, beams);
             k.setArg(14, light_cdf);
+            k.setArg(15, emitters);
             move_splats = cl::Kernel(part.built.program, "splats_to_accumulator");
             move_splats.setArg(0, splats);
             move_splats.setArg(2, static_cast<cl_uint>(accum_floats));
