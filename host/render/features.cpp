@@ -47,7 +47,7 @@ Features Features::generic(int lane_groups, bool fp64) {
 }
 
 std::string Features::build_options() const {
-    // -cl-std=CL1.2 only: never -cl-fast-relaxed-math or -cl-finite-math-only, which break the
+    // -cl-std=CL1.2 only: never the fast-relaxed-math or finite-math-only options, which break the
     // NaN checks and the accuracy the tests demand.
     std::string o = "-cl-std=CL1.2";
     o += fmt::format(" -DST_LANE_GROUPS={} -DST_LANE_WIDTH={}", lane_groups, lane_width);
