@@ -21,7 +21,15 @@ inline void onb(real3 n, real3* t, real3* b) {
     *b = (real3)(c, sign + n.y * n.y * a, -n.y);
 }
 
-/* A direction about axis with density cos(theta)/pi over the hemisphere of axis. */
+/* A unit vector, uniform over the sphere. */
+inline real3 sample_sphere(real u1, real u2) {
+    const real z = REAL(1.0) - REAL(2.0) * u1, r = sqrt(fmax(REAL(0.0), REAL(1.0) - z * z));
+    const real phi = REAL(2.0) * ST_PI * u2;
+    return (real3)(r * cos(phi), r * sin(phi), z);
+}
+
+/* A direction about axis with density cos(theta)/pi over the hemisphere of axis (Malley's method
+ * over a branchless orthonormal basis, Duff et al. 2017). */
 inline real3 sample_cosine_about(real3 axis, real u1, real u2) {
     real3 t, b;
     onb(axis, &t, &b);

@@ -28,22 +28,6 @@ inline real light_random(uint pattern, uint branch, uint dim) {
     return u32_to_unit(hash_combine(hash_combine(pattern, branch * 0x9e3779b9u + 1u), dim));
 }
 
-/* A unit vector, uniform over the sphere. */
-inline real3 sample_sphere(real u1, real u2) {
-    const real z = REAL(1.0) - REAL(2.0) * u1, r = sqrt(fmax(REAL(0.0), REAL(1.0) - z * z));
-    const real phi = REAL(2.0) * ST_PI * u2;
-    return (real3)(r * cos(phi), r * sin(phi), z);
-}
-
-/* Two unit vectors completing n to an orthonormal basis (Duff et al. 2017). */
-inline void basis(real3 n, real3* t, real3* b) {
-    const real sign = copysign(REAL(1.0), n.z);
-    const real a = REAL(-1.0) / (sign + n.z);
-    const real c = n.x * n.y * a;
-    *t = (real3)(REAL(1.0) + sign * n.x * n.x * a, sign * c, -sign * n.x);
-    *b = (real3)(c, sign + n.y * n.y * a, -n.y);
-}
-
 /* The connection of a surface point to the camera: the direction to it and the factor that
  * turns f times the particle's power into a splat, cos(theta_x) / (d^2 cos^3(theta_c) A_pixel). */
 typedef struct {
@@ -145,7 +129,7 @@ __kernel void render_light(__constant const StFrame* frame, __global const StSha
         } else {
             const real3 axis = load_real3(pl->direction);
             real3 t, bt;
-            basis(axis, &t, &bt);
+            onb(axis, &t, &bt);
             const real z = REAL(1.0) - light_random(pattern, 0, 1) * (REAL(1.0) - cos_outer);
             const real r = sqrt(fmax(REAL(0.0), REAL(1.0) - z * z)), phi = REAL(2.0) * ST_PI * light_random(pattern, 0, 2);
             first.ray.direction = normalize(r * cos(phi) * t + r * sin(phi) * bt + z * axis);
@@ -161,7 +145,7 @@ __kernel void render_light(__constant const StFrame* frame, __global const StSha
         __global const StBeamLight* bl = beams + (li - frame->point_light_count);
         const real3 dir = load_real3(bl->direction);
         real3 t, b;
-        basis(dir, &t, &b);
+        onb(dir, &t, &b);
         const real r = (real)bl->center[3] * sqrt(light_random(pattern, 0, 1));
         const real phi = REAL(2.0) * ST_PI * light_random(pattern, 0, 2);
         first.ray.origin = load_real3(bl->center) + r * (cos(phi) * t + sin(phi) * b);
@@ -203,12 +187,9 @@ __kernel void render_light(__constant const StFrame* frame, __global const StSha
             }
         }
         if (light_random(pattern, 0, 3) < REAL(0.5)) ny = -ny;
-        real3 t, bt;
-        basis(ny, &t, &bt);
-        const real v1 = light_random(pattern, 0, 4), v2 = light_random(pattern, 0, 5);
-        const real r = sqrt(v1), phi = REAL(2.0) * ST_PI * v2, cz = sqrt(fmax(REAL(0.0), REAL(1.0) - v1));
         first.ray.origin = offset_ray_origin(y, ny);
-        first.ray.direction = normalize(r * cos(phi) * t + r * sin(phi) * bt + cz * ny);
+        first.ray.direction = sample_cosine_about(ny, light_random(pattern, 0, 4), light_random(pattern, 0, 5));
+        const real cz = dot(first.ray.direction, ny);
         real cone = 1;
         if (em->kind == ST_MATERIAL_EMISSIVE) cone = cone_factor(cz, (real)em->ks, (real)em->exponent);
         first.weight = le * (ST_PI * (real)e->area * REAL(2.0) * cone / pmf);
@@ -254,12 +235,9 @@ __kernel void render_light(__constant const StFrame* frame, __global const StSha
                 const CameraLink link = connect_camera(&sc, s.p, s.nf, group, &rays);
                 if (link.visible) splat(splats, &link, b.weight * rho / ST_PI);
                 b.weight *= rho; /* cosine sampling: f cos / pdf = rho */
-                real3 t, bt;
-                basis(s.n, &t, &bt);
-                const real u1 = light_random(pattern, b.branch, dim), u2 = light_random(pattern, b.branch, dim + 1);
-                const real r = sqrt(u1), phi = REAL(2.0) * ST_PI * u2;
                 b.ray.origin = offset_ray_origin(s.p, s.nf);
-                b.ray.direction = normalize(r * cos(phi) * t + r * sin(phi) * bt + sqrt(fmax(REAL(0.0), REAL(1.0) - u1)) * s.n);
+                b.ray.direction = sample_cosine_about(s.n, light_random(pattern, b.branch, dim),
+                                                      light_random(pattern, b.branch, dim + 1));
                 if (dot(b.ray.direction, s.nf) <= 0) break;
                 continue;
             }

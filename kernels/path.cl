@@ -19,18 +19,6 @@ inline real path_random(uint pattern, uint sample_index, uint branch, uint dim) 
     return u32_to_unit(hash_combine(hash_combine(pattern, sample_index * 0x9e3779b9u + branch), dim));
 }
 
-/* A direction about n with density cos(theta)/pi (Malley's method over a branchless orthonormal
- * basis, Duff et al. 2017). */
-inline real3 sample_cosine(real3 n, real u1, real u2) {
-    const real sign = copysign(REAL(1.0), n.z);
-    const real a = REAL(-1.0) / (sign + n.z);
-    const real b = n.x * n.y * a;
-    const real3 t = (real3)(REAL(1.0) + sign * n.x * n.x * a, sign * b, -sign * n.x);
-    const real3 bt = (real3)(b, sign + n.y * n.y * a, -n.y);
-    const real r = sqrt(u1), phi = REAL(2.0) * ST_PI * u2;
-    return normalize(r * cos(phi) * t + r * sin(phi) * bt + sqrt(fmax(REAL(0.0), REAL(1.0) - u1)) * n);
-}
-
 /* Direct light from every point light at a point of a diffuse or glossy surface: the sum over the
  * unshadowed lights of f I/d^2 cos, with f = rho/pi (Lambert) or the glossy model (glossy). wi is
  * the arriving direction. */
@@ -97,9 +85,7 @@ inline lanes_t emitters_direct(const SceneRefs* sc, __global const StEmitter* em
     const real u2 = path_random(pattern, sample_index, branch, dim + 2);
     real3 y, ny;
     if (shape->kind == ST_SHAPE_SPHERE) {
-        const real z = REAL(1.0) - REAL(2.0) * u1, r = sqrt(fmax(REAL(0.0), REAL(1.0) - z * z));
-        const real phi = REAL(2.0) * ST_PI * u2;
-        ny = (real3)(r * cos(phi), r * sin(phi), z);
+        ny = sample_sphere(u1, u2);
         y = load_real3(shape->a) + (real)shape->a[3] * ny;
     } else {
         ny = load_real3(shape->n);
@@ -148,14 +134,7 @@ __kernel void render_path(__constant const StFrame* frame, __global const StShap
     const uint pattern = pixel_pattern(frame, w.pixel, sample_index);
 
     Branch stack[ST_BRANCH_STACK];
-    stack[0].ray = camera_ray(frame, w.pixel, sample_index, subpixel);
-    stack[0].weight = (lanes_t)(1);
-    stack[0].eta_scale = 1;
-    stack[0].depth = 0;
-    stack[0].lane = -1;
-    stack[0].branch = 0;
-    stack[0].via_specular = false;
-    stack[0].last_pdf = 0;
+    stack[0] = camera_branch(frame, w.pixel, sample_index, subpixel);
     int top = 1;
     uint next_branch = 1;
 
@@ -210,7 +189,7 @@ __kernel void render_path(__constant const StFrame* frame, __global const StShap
                 /* Cosine sampling: f cos / pdf = rho. */
                 b.weight *= rho;
                 b.ray.origin = offset_ray_origin(s.p, s.nf);
-                b.ray.direction = sample_cosine(s.n, path_random(pattern, sample_index, b.branch, dim),
+                b.ray.direction = sample_cosine_about(s.n, path_random(pattern, sample_index, b.branch, dim),
                                                 path_random(pattern, sample_index, b.branch, dim + 1));
                 if (dot(b.ray.direction, s.nf) <= 0) break; /* below the geometric surface (shading normals) */
                 b.last_pdf = fmax(dot(b.ray.direction, s.n), REAL(0.0)) / ST_PI;

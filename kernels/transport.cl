@@ -5,7 +5,7 @@
 #ifndef SPECTRACE_TRANSPORT_CL
 #define SPECTRACE_TRANSPORT_CL
 
-#include "geometry.cl"
+#include "camera.cl"
 #include "optics.cl"
 
 #ifndef ST_BRANCH_STACK
@@ -75,6 +75,20 @@ typedef struct {
     real last_pdf;      /* camera paths: solid-angle density of the last sampled direction; 0 after
                            the camera or a specular interaction (no light sampling competes) */
 } Branch;
+
+/* The branch a camera sample starts with: every lane shares the camera ray at full weight. */
+inline Branch camera_branch(__constant const StFrame* frame, uint pixel, uint sample_index, float2 subpixel) {
+    Branch b;
+    b.ray = camera_ray(frame, pixel, sample_index, subpixel);
+    b.weight = (lanes_t)(1);
+    b.eta_scale = 1;
+    b.depth = 0;
+    b.lane = -1;
+    b.branch = 0;
+    b.via_specular = false;
+    b.last_pdf = 0;
+    return b;
+}
 
 /* Keeps a branch for later unless it is no brighter than min_weight; counts what a full stack
  * loses (a bias, reported). */

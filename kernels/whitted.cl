@@ -28,14 +28,7 @@ __kernel void render_whitted(__constant const StFrame* frame, __global const StS
 
     Branch stack[ST_BRANCH_STACK];
     int top = 0;
-    stack[top].ray = camera_ray(frame, w.pixel, sample_index, subpixel);
-    stack[top].weight = (lanes_t)(1);
-    stack[top].eta_scale = 1;
-    stack[top].depth = 0;
-    stack[top].lane = -1;
-    stack[top].branch = 0;
-    stack[top].via_specular = false;
-    stack[top].last_pdf = 0;
+    stack[top] = camera_branch(frame, w.pixel, sample_index, subpixel);
     ++top;
     const real min_weight = (real)frame->prune_throughput;
     uint next_branch = 1;

@@ -13,11 +13,7 @@ using namespace spectrace;
 
 namespace {
 
-double image_mean(const RenderResult& r) {
-    double m = 0;
-    for (std::size_t i = 1; i < r.xyz.size(); i += 3) m += r.xyz[i];  // Y
-    return m / double(r.xyz.size() / 3);
-}
+double image_mean(const RenderResult& r) { return support::image_mean_luminance(r.xyz); }
 
 }  // namespace
 
@@ -114,16 +110,8 @@ TEST(Hybrid, CountsEveryPathOnceAndFindsTheCaustic) {
     // A caustic's estimate is heavy-tailed, so the standard error comes from independent renders
     // (8 seeds each), not from the per-pixel estimate.
     auto over_seeds = [](Integrator integrator) {
-        std::vector<double> m;
-        for (std::uint32_t seed = 1; seed <= 8; ++seed) {
-            Scene s = caustic_scene(integrator);
-            s.render.seed = seed;
-            m.push_back(image_mean(render(support::device(), s)));
-        }
-        double mean = 0, var = 0;
-        for (double x : m) mean += x / double(m.size());
-        for (double x : m) var += (x - mean) * (x - mean) / double(m.size() - 1);
-        return std::pair{mean, std::sqrt(var / double(m.size()))};
+        const auto s = support::over_seeds(caustic_scene(integrator));
+        return std::pair{s.mean, s.standard_error};
     };
     const auto [light, se_light] = over_seeds(Integrator::Light);
     const auto [hybrid, se_hybrid] = over_seeds(Integrator::Hybrid);
@@ -317,19 +305,9 @@ TEST(Path, EmissionConeAgreesBetweenLightSamplingAndBsdfSampling) {
     // The means over 8 seeds each, with their standard errors (BSDF-only sampling of a small
     // light is heavy-tailed: the spread over independent renders is the honest error bar).
     auto over_seeds = [](Scene s, double* error) {
-        std::vector<double> m;
-        double err = 0;
-        for (std::uint32_t seed = 1; seed <= 8; ++seed) {
-            s.render.seed = seed;
-            const RenderResult r = render(support::device(), s);
-            m.push_back(image_mean(r));
-            err += r.stats.relative_error / 8;
-        }
-        double mean = 0, var = 0;
-        for (double x : m) mean += x / 8;
-        for (double x : m) var += (x - mean) * (x - mean) / 7;
-        *error = err;
-        return std::pair{mean, std::sqrt(var / 8)};
+        const auto st = support::over_seeds(s);
+        *error = st.relative_error;
+        return std::pair{st.mean, st.standard_error};
     };
     double err_a = 0, err_b = 0;
     const auto [ma, sa] = over_seeds(rect, &err_a);
@@ -354,17 +332,10 @@ TEST(Light, PathAndLightAgreeWithAnAreaLightAndNoSpecularChains) {
                  {"type": "sphere", "center": [0.3, 0.35, 0], "radius": 0.35, "material": "ball"},
                  {"type": "rectangle", "corner": [-0.6, 1.6, -0.4], "edge_u": [0.5, 0, 0], "edge_v": [0, 0, 0.5], "material": "lamp"}]})");
     auto over_seeds = [&](Integrator integrator) {
-        std::vector<double> m;
-        for (std::uint32_t seed = 1; seed <= 8; ++seed) {
-            Scene s = base;
-            s.render.integrator = integrator;
-            s.render.seed = seed;
-            m.push_back(image_mean(render(support::device(), s)));
-        }
-        double mean = 0, var = 0;
-        for (double x : m) mean += x / 8;
-        for (double x : m) var += (x - mean) * (x - mean) / 7;
-        return std::pair{mean, std::sqrt(var / 8)};
+        Scene s = base;
+        s.render.integrator = integrator;
+        const auto st = support::over_seeds(s);
+        return std::pair{st.mean, st.standard_error};
     };
     const auto [path, se_path] = over_seeds(Integrator::Path);
     const auto [light, se_light] = over_seeds(Integrator::Light);

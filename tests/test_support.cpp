@@ -1,11 +1,13 @@
 #include "test_support.h"
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <sys/wait.h>
 
+#include "render/renderer.h"
 #include "scene/scene_loader.h"
 
 namespace spectrace::support {
@@ -27,6 +29,28 @@ CommandResult run_spectrace(const std::string& args, const std::string& env) {
     const int status = pclose(pipe.release());
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
+}
+
+double image_mean_luminance(const std::vector<float>& xyz) {
+    double m = 0;
+    for (std::size_t i = 1; i < xyz.size(); i += 3) m += xyz[i];
+    return m / double(xyz.size() / 3);
+}
+
+SeedStatistics over_seeds(Scene scene, int seeds) {
+    std::vector<double> m;
+    SeedStatistics s;
+    for (int seed = 1; seed <= seeds; ++seed) {
+        scene.render.seed = static_cast<std::uint32_t>(seed);
+        const RenderResult r = render(device(), scene);
+        m.push_back(image_mean_luminance(r.xyz));
+        s.relative_error += r.stats.relative_error / seeds;
+    }
+    double var = 0;
+    for (double x : m) s.mean += x / seeds;
+    for (double x : m) var += (x - s.mean) * (x - s.mean) / (seeds - 1);
+    s.standard_error = std::sqrt(var / seeds);
+    return s;
 }
 
 std::string temp_folder(const std::string& name) {

@@ -22,6 +22,17 @@ struct CommandResult {
 // Runs the spectrace binary with `args` (a shell fragment); `env` is prepended (e.g. "FOO=1").
 CommandResult run_spectrace(const std::string& args, const std::string& env = "");
 
+// The luminance (Y) of a render averaged over its pixels.
+double image_mean_luminance(const std::vector<float>& xyz);
+
+// Renders `scene` with seeds 1..seeds and returns the mean image luminance, its standard error
+// over the seeds (the honest error bar for heavy-tailed estimators such as caustics), and the
+// renders' mean estimated relative error.
+struct SeedStatistics {
+    double mean = 0, standard_error = 0, relative_error = 0;
+};
+SeedStatistics over_seeds(Scene scene, int seeds = 8);
+
 // A fresh empty folder under the build tree for one test's files.
 std::string temp_folder(const std::string& name);
 
