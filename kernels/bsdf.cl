@@ -1,17 +1,34 @@
-/* Reflection models with sampling and densities, for the path and light integrators.
+/* The non-specular scattering of a surface, with sampling and densities, for every integrator.
  *
- * glossy: the normalised, energy-conserving modified Phong model (Lafortune and Willems 1994),
- *   f(wi, wo) = kd/pi + ks (n + 2)/(2 pi) cos^n(alpha),  alpha the angle between wo and the mirror
- *   direction of wi, with kd + ks <= 1 (checked on load), so no lane returns more than it receives.
- * Sampling picks the diffuse part with probability Pd = mean(kd) / (mean(kd) + ks), else the lobe
- * about the mirror direction, and weights by f cos / pdf with the mixture density, so every lane's
- * estimate is unbiased. The lobe's cos(alpha) = u^(1/(n+1)) is computed as exp(ln u/(n+1)) and
- * sin(alpha) as sqrt(-expm1(2 ln u/(n+1))): the textbook 1 - cos^2 loses every digit in float32
- * once n reaches about 1e6. */
+ * A surface scatters with up to four parts, each weighted per wavelength lane:
+ *   reflect   rho      Lambertian reflection, f = rho/pi on the arriving side;
+ *   transmit  tau_d    Lambertian transmission, f = tau_d/pi on the far side (diffuse transmission);
+ *   pass      tau_s    specular transmission straight through a thin sheet (a delta);
+ *   lobe      ks       the normalised, energy-conserving modified Phong lobe (Lafortune and
+ *                      Willems 1994), ks (n + 2)/(2 pi) cos^n(alpha), alpha measured from the
+ *                      mirror direction (glossy) or from the direction back to the source (retro).
+ * The host checks rho + tau_d + tau_s + ks <= 1 at every wavelength, so no lane returns more than
+ * it receives; what is left is absorbed. Both lobe axes conserve energy alike: the retro axis is
+ * the mirror axis turned by 180 degrees about the normal, which leaves the hemisphere's integral
+ * unchanged.
+ *
+ * Sampling picks a part with a probability proportional to a bound on its weight (its largest lane)
+ * and then a direction: cosine-weighted about the normal (reflect) or its opposite (transmit), the
+ * arriving direction itself (pass), or the lobe about its axis. The weight f |cos| / pdf uses the
+ * mixture density of all non-delta parts, so every lane's estimate is unbiased. The lobe's
+ * cos(alpha) = u^(1/(n+1)) is exp(ln u/(n+1)) and sin(alpha) is sqrt(-expm1(2 ln u/(n+1))): the
+ * textbook 1 - cos^2 loses every digit in float32 once n reaches about 1e6.
+ *
+ * Conventions: wi is the arriving direction (towards the surface), wo leaves it; n is the shading
+ * normal on the arriving side. */
 #ifndef SPECTRACE_BSDF_CL
 #define SPECTRACE_BSDF_CL
 
-#include "common.cl"
+#include "geometry.cl"
+
+#if defined(ST_HAS_GLOSSY) || defined(ST_HAS_RETROREFLECTIVE)
+#define ST_HAS_LOBE
+#endif
 
 inline void onb(real3 n, real3* t, real3* b) {
     const real sign = copysign(REAL(1.0), n.z);
@@ -48,43 +65,142 @@ inline real3 sample_phong_lobe(real3 axis, real exponent, real u1, real u2) {
     return normalize(sin_a * cos(phi) * t + sin_a * sin(phi) * b + cos_a * axis);
 }
 
-inline real phong_lobe_cos(real3 wo, real3 r) { return fmax(REAL(0.0), dot(wo, r)); }
-
-/* f(wi -> wo) cos(theta_o) is not included. wi points towards the surface (the arriving
- * direction), wo away from it; n faces wo's side. */
-inline lanes_t glossy_f(lanes_t kd, real ks, real exponent, real3 wi, real3 wo, real3 n) {
-    if (dot(wo, n) <= 0) return (lanes_t)(0);
-    const real3 r = wi - REAL(2.0) * dot(wi, n) * n; /* mirror direction of the arriving ray */
-    const real c = phong_lobe_cos(wo, r);
-    const real lobe = c > 0 ? ks * (exponent + REAL(2.0)) / (REAL(2.0) * ST_PI) * pow(c, exponent) : REAL(0.0);
-    return kd / ST_PI + lobe;
+/* The checkerboard's cell parity at p: cells of size 1/inv_size, counted from half a cell off the
+ * surface along n so that a board lying on a cell boundary does not flicker between cells. */
+inline bool checker_odd(real3 p, real3 n, real inv_size) {
+    const real3 q = floor(p * inv_size + REAL(0.5) * n);
+    return (((int)q.x + (int)q.y + (int)q.z) & 1) != 0;
 }
 
-inline real glossy_diffuse_probability(lanes_t kd, real ks) {
-    const real d = max_lane(kd); /* a bound on every lane's diffuse part */
-    return d + ks > 0 ? d / (d + ks) : REAL(1.0);
+typedef struct {
+    lanes_t reflect;  /* rho */
+    lanes_t transmit; /* tau_d */
+    lanes_t pass;     /* tau_s */
+    real lobe;        /* ks */
+    real exponent;
+    bool retro;       /* the lobe's axis points back along the arriving ray */
+    /* The choice probabilities of sampling (they sum to 1 unless nothing scatters). */
+    real p_reflect, p_transmit, p_pass, p_lobe;
+} Scatter;
+
+/* Sets the choice probabilities from the parts' weights. */
+inline void scatter_choose_by_weight(Scatter* s) {
+    const real r = max_lane(s->reflect), t = max_lane(s->transmit), p = max_lane(s->pass), l = s->lobe;
+    const real sum = r + t + p + l;
+    const real inv = sum > 0 ? REAL(1.0) / sum : REAL(0.0);
+    s->p_reflect = r * inv;
+    s->p_transmit = t * inv;
+    s->p_pass = p * inv;
+    s->p_lobe = l * inv;
 }
 
-inline real glossy_pdf(lanes_t kd, real ks, real exponent, real3 wi, real3 wo, real3 n) {
-    if (dot(wo, n) <= 0) return 0;
-    const real pd = glossy_diffuse_probability(kd, ks);
-    const real3 r = wi - REAL(2.0) * dot(wi, n) * n;
-    const real c = phong_lobe_cos(wo, r);
-    const real lobe = c > 0 ? (exponent + REAL(1.0)) / (REAL(2.0) * ST_PI) * pow(c, exponent) : REAL(0.0);
-    return pd * dot(wo, n) / ST_PI + (REAL(1.0) - pd) * lobe;
+/* The material kinds that scatter through this model (phong is the lecture's whitted model;
+ * mirror and dielectric are purely specular; emissive absorbs). */
+inline bool scatters(uint kind) {
+    return kind == ST_MATERIAL_LAMBERT || kind == ST_MATERIAL_CHECKER || kind == ST_MATERIAL_GLOSSY ||
+           kind == ST_MATERIAL_RETROREFLECTIVE || kind == ST_MATERIAL_TRANSLUCENT;
 }
 
-/* Samples wo; returns f cos / pdf per lane (zero when the direction falls below the surface). */
-inline lanes_t glossy_sample(lanes_t kd, real ks, real exponent, real3 wi, real3 n, real u0, real u1, real u2,
-                             real3* wo) {
-    const real pd = glossy_diffuse_probability(kd, ks);
-    const real3 r = wi - REAL(2.0) * dot(wi, n) * n;
-    *wo = u0 < pd ? sample_cosine_about(n, u1, u2) : sample_phong_lobe(r, exponent, u1, u2);
-    const real cos_o = dot(*wo, n);
-    if (cos_o <= 0) return (lanes_t)(0);
-    const real pdf = glossy_pdf(kd, ks, exponent, wi, *wo, n);
+/* The scattering of material mat at point p (geometric normal nf on the arriving side). */
+inline Scatter material_scatter(const SceneRefs* sc, __global const StMaterial* mat, real3 p, real3 nf, uint group) {
+    Scatter s;
+    uint row = mat->spectrum_a; /* every scattering kind keeps its diffuse reflectance there */
+#ifdef ST_HAS_CHECKER
+    if (mat->kind == ST_MATERIAL_CHECKER && checker_odd(p, nf, (real)mat->ks)) row = mat->spectrum_b;
+#endif
+    s.reflect = spectrum_lanes(sc->spectra, sc->lanes, row, group);
+    s.transmit = (lanes_t)(0);
+    s.pass = (lanes_t)(0);
+    s.lobe = 0;
+    s.exponent = 1;
+    s.retro = false;
+#ifdef ST_HAS_LOBE
+    if (mat->kind == ST_MATERIAL_GLOSSY || mat->kind == ST_MATERIAL_RETROREFLECTIVE) {
+        s.lobe = (real)mat->ks;
+        s.exponent = (real)mat->exponent;
+        s.retro = mat->kind == ST_MATERIAL_RETROREFLECTIVE;
+    }
+#endif
+#ifdef ST_HAS_TRANSLUCENT
+    if (mat->kind == ST_MATERIAL_TRANSLUCENT) {
+        s.transmit = spectrum_lanes(sc->spectra, sc->lanes, mat->spectrum_b, group);
+        if (mat->spectrum_c != ST_NO_SPECTRUM) s.pass = spectrum_lanes(sc->spectra, sc->lanes, mat->spectrum_c, group);
+    }
+#endif
+    scatter_choose_by_weight(&s);
+    return s;
+}
+
+/* Whether any light reaches the far side diffusely (lights behind the surface matter). */
+inline bool scatter_transmits(const Scatter* s) { return s->p_transmit > 0; }
+
+#ifdef ST_HAS_LOBE
+inline real3 lobe_axis(const Scatter* s, real3 wi, real3 n) {
+    return s->retro ? -wi : wi - REAL(2.0) * dot(wi, n) * n;
+}
+
+/* cos^n(alpha) of the lobe towards wo (0 outside the lobe's hemisphere). */
+inline real lobe_cos_n(const Scatter* s, real3 wi, real3 wo, real3 n) {
+    const real c = dot(wo, lobe_axis(s, wi, n));
+    return c > 0 ? pow(c, s->exponent) : REAL(0.0);
+}
+#endif
+
+/* f(wi -> wo) of the non-delta parts, per lane (the cosine is not included). */
+inline lanes_t scatter_f(const Scatter* s, real3 wi, real3 wo, real3 n) {
+    const real c = dot(wo, n);
+    if (c < 0) return s->transmit / ST_PI;
+    if (!(c > 0)) return (lanes_t)(0);
+    lanes_t f = s->reflect / ST_PI;
+#ifdef ST_HAS_LOBE
+    if (s->lobe > 0) f += s->lobe * (s->exponent + REAL(2.0)) / (REAL(2.0) * ST_PI) * lobe_cos_n(s, wi, wo, n);
+#endif
+    return f;
+}
+
+/* The solid-angle density with which scatter_sample picks the non-delta direction wo. Lobe samples
+ * below the surface are discarded (weight 0), so the lobe counts only above it. */
+inline real scatter_pdf(const Scatter* s, real3 wi, real3 wo, real3 n) {
+    const real c = dot(wo, n);
+    if (c < 0) return s->p_transmit * (-c) / ST_PI;
+    if (!(c > 0)) return 0;
+    real pdf = s->p_reflect * c / ST_PI;
+#ifdef ST_HAS_LOBE
+    if (s->p_lobe > 0) pdf += s->p_lobe * (s->exponent + REAL(1.0)) / (REAL(2.0) * ST_PI) * lobe_cos_n(s, wi, wo, n);
+#endif
+    return pdf;
+}
+
+/* Samples wo; returns f |cos| / pdf per lane (tau_s / p_pass for the delta part, with *delta set),
+ * zero when nothing scatters or a lobe sample falls below the surface. */
+inline lanes_t scatter_sample(const Scatter* s, real3 wi, real3 n, real u0, real u1, real u2, real3* wo, bool* delta) {
+    *delta = false;
+    *wo = n;
+    /* The part: 0 reflect, 1 transmit, 2 pass, 3 lobe; a u0 that rounding puts above the sum of
+     * the probabilities goes to the last part there is. */
+    uint part = 3;
+    if (u0 < s->p_reflect) part = 0;
+    else if (u0 < s->p_reflect + s->p_transmit) part = 1;
+    else if (u0 < s->p_reflect + s->p_transmit + s->p_pass) part = 2;
+    if (part == 3 && !(s->p_lobe > 0)) part = s->p_pass > 0 ? 2u : s->p_transmit > 0 ? 1u : 0u;
+    if (part == 0) {
+        if (!(s->p_reflect > 0)) return (lanes_t)(0); /* nothing scatters */
+        *wo = sample_cosine_about(n, u1, u2);
+    } else if (part == 1) {
+        *wo = sample_cosine_about(-n, u1, u2);
+    } else if (part == 2) {
+        *delta = true;
+        *wo = wi;
+        return s->pass / s->p_pass;
+    } else {
+#ifdef ST_HAS_LOBE
+        *wo = sample_phong_lobe(lobe_axis(s, wi, n), s->exponent, u1, u2);
+        if (!(dot(*wo, n) > 0)) return (lanes_t)(0);
+#endif
+    }
+    const real pdf = scatter_pdf(s, wi, *wo, n);
     if (!(pdf > 0)) return (lanes_t)(0);
-    return glossy_f(kd, ks, exponent, wi, *wo, n) * (cos_o / pdf);
+    return scatter_f(s, wi, *wo, n) * (fabs(dot(*wo, n)) / pdf);
 }
 
 #endif

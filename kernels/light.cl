@@ -1,26 +1,25 @@
-/* The light integrator: particle tracing. Paths start on the lights (chosen uniformly, each
- * particle weighted by the light count; position and direction sampled by the light), pass
- * specular interfaces (mirror; dielectric with Fresnel-probability reflection or refraction, with
- * no eta^2 factor since a particle carries power, not radiance), and at every Lambertian vertex
- * connect to the camera: the vertex is projected into the image and, when visible, adds
+/* The light integrator: particle tracing. Paths start on the lights (chosen by power; position
+ * and direction sampled by the light), pass specular interfaces (mirror; dielectric with
+ * Fresnel-probability reflection or refraction, with no eta^2 factor since a particle carries
+ * power, not radiance), and at every scattering vertex (kernels/bsdf.cl) connect to the camera:
+ * the vertex is projected into the image and, when visible, adds
  *   beta f cos(theta_x) / (d^2 cos^3(theta_c) A_pixel)
  * to that pixel, the pinhole camera's importance for the image-plane area A_pixel of a pixel at
- * distance 1. Paths continue diffusely with Russian roulette. Each pass traces light_paths
- * particles; the host divides by that count. Splats add into 64-bit fixed point (ST_SPLAT_SCALE)
- * with integer atomics, so the sum is independent of their order: a render is deterministic for
- * its seed. Lanes part at dispersive interfaces as in the other integrators.
+ * distance 1. Paths continue by the scattering model's sampling, with Russian roulette. Each pass
+ * traces light_paths particles; the host divides by that count. Splats add into 64-bit fixed
+ * point (ST_SPLAT_SCALE) with integer atomics, so the sum is independent of their order: a render
+ * is deterministic for its seed. Lanes part at dispersive interfaces as in the other integrators.
  *
  * As part of the hybrid integrator (ST_HYBRID) it owns only the light that leaves a point or beam
- * light through a specular interaction first (L S+ ... D E): the path tracer cannot find those
- * paths, since it reaches a delta light only by a shadow ray from a diffuse vertex. Particles
- * whose first interaction is diffuse stop there: their light is the path tracer's (L D ... E by
- * next-event estimation), and emissive surfaces and the background are the path tracer's too.
- * Beams are ours whole: the path tracer has no next-event estimation to a beam. So every path is
- * counted once. */
+ * light through a specular interaction first (L S+ ... D E; a mixed transmitter's straight pass
+ * is specular): the path tracer cannot find those paths, since it reaches a delta light only by a
+ * shadow ray from a diffuse vertex. Particles whose first interaction is diffuse stop there: their
+ * light is the path tracer's (L D ... E by next-event estimation), and emissive surfaces and the
+ * background are the path tracer's too. Beams are ours whole: the path tracer has no next-event
+ * estimation to a beam. So every path is counted once. */
 #pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable
 
 #include "camera.cl"
-#include "shading.cl" /* checker_odd */
 #include "transport.cl"
 #include "bsdf.cl"
 
@@ -221,42 +220,36 @@ __kernel void render_light(__constant const StFrame* frame, __global const StSha
             if (mat->kind == ST_MATERIAL_MIRROR || mat->kind == ST_MATERIAL_DIELECTRIC) {
                 if (b.depth == 1) b.via_specular = true;
             }
+            if (scatters(mat->kind)) {
 #ifdef ST_HYBRID
-            else if (!b.via_specular) {
-                break; /* first interaction diffuse: the path tracer's share */
-            }
+                /* Hybrid: a particle that has met only this surface is the path tracer's unless
+                 * it leaves through a specular part (a mixed transmitter's straight pass). */
+                const bool owned = b.via_specular;
+#else
+                const bool owned = true;
 #endif
-            if (mat->kind == ST_MATERIAL_LAMBERT || mat->kind == ST_MATERIAL_CHECKER) {
-                uint row = mat->spectrum_a;
-#ifdef ST_HAS_CHECKER
-                if (mat->kind == ST_MATERIAL_CHECKER && checker_odd(s.p, s.nf, (real)mat->ks)) row = mat->spectrum_b;
-#endif
-                const lanes_t rho = spectrum_lanes(spectra, lanes, row, group);
-                const CameraLink link = connect_camera(&sc, s.p, s.nf, group, &rays);
-                if (link.visible) splat(splats, &link, b.weight * rho / ST_PI);
-                b.weight *= rho; /* cosine sampling: f cos / pdf = rho */
-                b.ray.origin = offset_ray_origin(s.p, s.nf);
-                b.ray.direction = sample_cosine_about(s.n, light_random(pattern, b.branch, dim),
-                                                      light_random(pattern, b.branch, dim + 1));
-                if (dot(b.ray.direction, s.nf) <= 0) break;
-                continue;
-            }
-#ifdef ST_HAS_GLOSSY
-            if (mat->kind == ST_MATERIAL_GLOSSY) {
-                const lanes_t kd = spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
-                const CameraLink link = connect_camera(&sc, s.p, s.nf, group, &rays);
-                if (link.visible)
-                    splat(splats, &link, b.weight * glossy_f(kd, (real)mat->ks, (real)mat->exponent, b.ray.direction, link.wo, s.n));
+                const Scatter bs = material_scatter(&sc, mat, s.p, s.nf, group);
+                const real3 wi = b.ray.direction;
+                if (owned) {
+                    /* Towards the camera from the side it is on (either side of a sheet that transmits). */
+                    real3 facing = s.nf;
+                    if (scatter_transmits(&bs) && dot(load_real3c(frame->origin) - s.p, s.nf) < 0) facing = -s.nf;
+                    const CameraLink link = connect_camera(&sc, s.p, facing, group, &rays);
+                    if (link.visible) splat(splats, &link, b.weight * scatter_f(&bs, wi, link.wo, s.n));
+                }
                 real3 wo;
-                b.weight *= glossy_sample(kd, (real)mat->ks, (real)mat->exponent, b.ray.direction, s.n,
-                                          light_random(pattern, b.branch, dim + 2), light_random(pattern, b.branch, dim),
-                                          light_random(pattern, b.branch, dim + 1), &wo);
-                if (dot(wo, s.nf) <= 0 || !(max_lane(b.weight) > 0)) break;
-                b.ray.origin = offset_ray_origin(s.p, s.nf);
+                bool delta;
+                b.weight *= scatter_sample(&bs, wi, s.n, light_random(pattern, b.branch, dim + 2),
+                                           light_random(pattern, b.branch, dim),
+                                           light_random(pattern, b.branch, dim + 1), &wo, &delta);
+                if (!owned && !delta) break; /* first interaction diffuse: the path tracer's share */
+                if (delta && b.depth == 1) b.via_specular = true;
+                const real side = dot(wo, s.nf);
+                if (!(fabs(side) > 0) || (side > 0) != (dot(wo, s.n) > 0) || !(max_lane(b.weight) > 0)) break;
+                b.ray.origin = offset_ray_origin(s.p, side > 0 ? s.nf : -s.nf);
                 b.ray.direction = wo;
                 continue;
             }
-#endif
 #ifdef ST_HAS_MIRROR
             if (mat->kind == ST_MATERIAL_MIRROR) {
                 b.weight *= spectrum_lanes(spectra, lanes, mat->spectrum_a, group);

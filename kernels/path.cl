@@ -1,14 +1,16 @@
 /* The path integrator: an unbiased spectral path tracer. From the camera it samples one direction
- * per bounce (cosine-weighted at Lambertian surfaces, the specular direction at mirrors, reflection
- * or refraction by Fresnel probability at dielectrics), adds emission where a path hits an
- * emitter, and at every Lambertian vertex adds next-event estimation to every point light (a delta
- * light can only be reached that way, so nothing is counted twice). Russian roulette after three
- * bounces, on the throughput with the eta^2 radiance factor taken out. Lanes share one path until
- * a dispersive interface; there the reflected branch stays shared and every lane's refracted ray
- * continues on a branch of its own (no hero wavelength). The scene's ambient term belongs to the
- * lecture's Phong model and is not used here: the background is the environment. */
+ * per bounce (by the scattering model at Lambert, checker, glossy, retro-reflective and
+ * translucent surfaces, kernels/bsdf.cl; the specular direction at mirrors; reflection or
+ * refraction by Fresnel probability at dielectrics), adds emission where a path hits an emitter,
+ * and at every scattering vertex adds next-event estimation: to every point light (a delta light
+ * can only be reached that way, so nothing is counted twice) and to one emitting surface, weighted
+ * against the scattering's own sampling by multiple importance sampling. Russian roulette after
+ * three bounces, on the throughput with the eta^2 radiance factor taken out. Lanes share one path
+ * until a dispersive interface; there the reflected branch stays shared and every lane's refracted
+ * ray continues on a branch of its own (no hero wavelength). The scene's ambient term belongs to
+ * the lecture's Phong model and is not used here: the background is the environment. */
 #include "camera.cl"
-#include "shading.cl" /* checker_odd */
+#include "shading.cl" /* spot_factor */
 #include "transport.cl"
 #include "bsdf.cl"
 
@@ -19,32 +21,29 @@ inline real path_random(uint pattern, uint sample_index, uint branch, uint dim) 
     return u32_to_unit(hash_combine(hash_combine(pattern, sample_index * 0x9e3779b9u + branch), dim));
 }
 
-/* Direct light from every point light at a point of a diffuse or glossy surface: the sum over the
- * unshadowed lights of f I/d^2 cos, with f = rho/pi (Lambert) or the glossy model (glossy). wi is
- * the arriving direction. */
-inline lanes_t point_lights_direct(const SceneRefs* sc, __global const StMaterial* mat, lanes_t rho, uint group,
-                                   real3 p, real3 n, real3 wi, uint* rays) {
+/* Direct light from every point light at a scattering point: the sum over the unshadowed lights of
+ * f I/d^2 |cos|, lights behind the surface included when it transmits. wi is the arriving direction. */
+inline lanes_t point_lights_direct(const SceneRefs* sc, const Scatter* bs, uint group, const Surface* s, real3 wi,
+                                   uint* rays) {
     lanes_t out = (lanes_t)(0);
 #ifdef ST_HAS_POINT_LIGHT
-    const real3 origin = offset_ray_origin(p, n);
+    const bool both_sides = scatter_transmits(bs);
     for (uint i = 0; i < sc->frame->point_light_count; ++i) {
         const real3 light = load_real3(sc->lights[i].position);
-        const real3 to_light = light - p;
+        const real3 to_light = light - s->p;
         const real dist2 = dot(to_light, to_light);
         const real3 l = to_light * rsqrt(dist2);
-        const real ln = dot(l, n);
-        if (ln <= 0) continue;
+        const real ln = dot(l, s->n);
+        if (!(ln > 0) && !(both_sides && ln < 0)) continue;
+        if ((dot(l, s->nf) > 0) != (ln > 0)) continue; /* shading and geometric normals disagree */
+        const real3 origin = offset_ray_origin(s->p, ln > 0 ? s->nf : -s->nf);
         const real3 from_origin = light - origin;
         const real shadow_dist = length(from_origin);
         Ray shadow = {origin, from_origin / shadow_dist};
         ++*rays;
         if (occluded(sc, &shadow, shadow_dist)) continue;
-        lanes_t f = rho / ST_PI;
-#ifdef ST_HAS_GLOSSY
-        if (mat->kind == ST_MATERIAL_GLOSSY) f = glossy_f(rho, (real)mat->ks, (real)mat->exponent, wi, l, n);
-#endif
-        out += spectrum_lanes(sc->spectra, sc->lanes, sc->lights[i].spectrum, group) * f *
-               (ln * spot_factor(sc->lights + i, l) / dist2);
+        out += spectrum_lanes(sc->spectra, sc->lanes, sc->lights[i].spectrum, group) * scatter_f(bs, wi, l, s->n) *
+               (fabs(ln) * spot_factor(sc->lights + i, l) / dist2);
     }
 #endif
     return out;
@@ -72,10 +71,10 @@ inline real emission_mis_weight(const SceneRefs* sc, __global const StEmitter* e
 }
 
 /* Next-event estimation to one emitter chosen uniformly, a point on it chosen uniformly by area,
- * weighted against the BSDF's own sampling by the power heuristic. Lambert or glossy at s. */
-inline lanes_t emitters_direct(const SceneRefs* sc, __global const StEmitter* emitters,
-                               __global const StMaterial* mat, lanes_t rho, uint group, const Surface* s, real3 wi,
-                               uint pattern, uint sample_index, uint branch, uint dim, uint* rays) {
+ * weighted against the scattering's own sampling by the power heuristic. */
+inline lanes_t emitters_direct(const SceneRefs* sc, __global const StEmitter* emitters, const Scatter* bs, uint group,
+                               const Surface* s, real3 wi, uint pattern, uint sample_index, uint branch, uint dim,
+                               uint* rays) {
     const uint count = sc->frame->emitter_count;
     if (count == 0) return (lanes_t)(0);
     const uint k = min((uint)(path_random(pattern, sample_index, branch, dim) * (real)count), count - 1);
@@ -91,30 +90,25 @@ inline lanes_t emitters_direct(const SceneRefs* sc, __global const StEmitter* em
         ny = load_real3(shape->n);
         y = load_real3(shape->a) + u1 * load_real3(shape->u) + u2 * load_real3(shape->v);
     }
-    const real3 origin = offset_ray_origin(s->p, s->nf);
+    const bool front = dot(y - s->p, s->nf) > 0;
+    if (!front && !scatter_transmits(bs)) return (lanes_t)(0);
+    const real3 origin = offset_ray_origin(s->p, front ? s->nf : -s->nf);
     const real3 to = y - origin;
     const real dist2 = dot(to, to), dist = sqrt(dist2);
     const real3 l = to / dist;
     const real cos_x = dot(l, s->n);
-    if (cos_x <= 0 || dot(l, s->nf) <= 0) return (lanes_t)(0);
+    if (!(fabs(cos_x) > 0) || (cos_x > 0) != (dot(l, s->nf) > 0)) return (lanes_t)(0);
     const real cos_l = dot(ny, l);
     if (cos_l == 0) return (lanes_t)(0);
     Ray shadow = {origin, l};
     ++*rays;
     if (occluded(sc, &shadow, dist * REAL(0.9999))) return (lanes_t)(0);
     const real light = emitter_pdf(sc, e, dist2, cos_l);
-    lanes_t f = rho / ST_PI;
-    real bsdf = cos_x / ST_PI;
-#ifdef ST_HAS_GLOSSY
-    if (mat->kind == ST_MATERIAL_GLOSSY) {
-        f = glossy_f(rho, (real)mat->ks, (real)mat->exponent, wi, l, s->n);
-        bsdf = glossy_pdf(rho, (real)mat->ks, (real)mat->exponent, wi, l, s->n);
-    }
-#endif
+    const real bsdf = scatter_pdf(bs, wi, l, s->n);
     lanes_t le = spectrum_lanes(sc->spectra, sc->lanes, e->radiance, group);
     __global const StMaterial* em = sc->materials + shape->material;
     if (em->kind == ST_MATERIAL_EMISSIVE) le *= cone_factor(fabs(cos_l), (real)em->ks, (real)em->exponent);
-    return f * le * (cos_x / light * power_heuristic(light, bsdf));
+    return scatter_f(bs, wi, l, s->n) * le * (fabs(cos_x) / light * power_heuristic(light, bsdf));
 }
 
 __kernel void render_path(__constant const StFrame* frame, __global const StShape* shapes,
@@ -171,49 +165,30 @@ __kernel void render_path(__constant const StFrame* frame, __global const StShap
                 b.weight /= q;
             }
             ++b.depth;
-            if (mat->kind == ST_MATERIAL_LAMBERT || mat->kind == ST_MATERIAL_CHECKER) {
-                uint row = mat->spectrum_a;
-#ifdef ST_HAS_CHECKER
-                if (mat->kind == ST_MATERIAL_CHECKER && checker_odd(s.p, s.nf, (real)mat->ks)) row = mat->spectrum_b;
-#endif
-                const lanes_t rho = spectrum_lanes(spectra, lanes, row, group);
+            if (scatters(mat->kind)) {
 #if defined(ST_HAS_LAMBERT) && defined(ST_HAS_EMISSIVE)
                 if (mat->kind == ST_MATERIAL_LAMBERT && mat->spectrum_b != ST_NO_SPECTRUM)
                     radiance += b.weight * spectrum_lanes(spectra, lanes, mat->spectrum_b, group) *
                                 emission_mis_weight(&sc, emitters, shape_emitter, &hit, &b); /* its emission */
 #endif
-                radiance += b.weight * point_lights_direct(&sc, mat, rho, group, s.p, s.n, b.ray.direction, &rays);
-                radiance += b.weight * emitters_direct(&sc, emitters, mat, rho, group, &s, b.ray.direction, pattern,
-                                                       sample_index, b.branch, dim + 4, &rays);
-                b.last_pdf = 0; /* set below once the direction is known */
-                /* Cosine sampling: f cos / pdf = rho. */
-                b.weight *= rho;
-                b.ray.origin = offset_ray_origin(s.p, s.nf);
-                b.ray.direction = sample_cosine_about(s.n, path_random(pattern, sample_index, b.branch, dim),
-                                                path_random(pattern, sample_index, b.branch, dim + 1));
-                if (dot(b.ray.direction, s.nf) <= 0) break; /* below the geometric surface (shading normals) */
-                b.last_pdf = fmax(dot(b.ray.direction, s.n), REAL(0.0)) / ST_PI;
-                continue;
-            }
-#ifdef ST_HAS_GLOSSY
-            if (mat->kind == ST_MATERIAL_GLOSSY) {
-                const lanes_t kd = spectrum_lanes(spectra, lanes, mat->spectrum_a, group);
-                radiance += b.weight * point_lights_direct(&sc, mat, kd, group, s.p, s.n, b.ray.direction, &rays);
-                radiance += b.weight * emitters_direct(&sc, emitters, mat, kd, group, &s, b.ray.direction, pattern,
-                                                       sample_index, b.branch, dim + 4, &rays);
+                const Scatter bs = material_scatter(&sc, mat, s.p, s.nf, group);
                 const real3 wi = b.ray.direction;
+                radiance += b.weight * point_lights_direct(&sc, &bs, group, &s, wi, &rays);
+                radiance += b.weight * emitters_direct(&sc, emitters, &bs, group, &s, wi, pattern, sample_index,
+                                                       b.branch, dim + 4, &rays);
                 real3 wo;
-                b.weight *= glossy_sample(kd, (real)mat->ks, (real)mat->exponent, b.ray.direction, s.n,
-                                          path_random(pattern, sample_index, b.branch, dim + 2),
-                                          path_random(pattern, sample_index, b.branch, dim),
-                                          path_random(pattern, sample_index, b.branch, dim + 1), &wo);
-                if (dot(wo, s.nf) <= 0 || !(max_lane(b.weight) > 0)) break;
-                b.last_pdf = glossy_pdf(kd, (real)mat->ks, (real)mat->exponent, wi, wo, s.n);
-                b.ray.origin = offset_ray_origin(s.p, s.nf);
+                bool delta;
+                b.weight *= scatter_sample(&bs, wi, s.n, path_random(pattern, sample_index, b.branch, dim + 2),
+                                           path_random(pattern, sample_index, b.branch, dim),
+                                           path_random(pattern, sample_index, b.branch, dim + 1), &wo, &delta);
+                const real side = dot(wo, s.nf);
+                /* Lost below the geometric surface (shading normals), or nothing scattered. */
+                if (!(fabs(side) > 0) || (side > 0) != (dot(wo, s.n) > 0) || !(max_lane(b.weight) > 0)) break;
+                b.last_pdf = delta ? REAL(0.0) : scatter_pdf(&bs, wi, wo, s.n);
+                b.ray.origin = offset_ray_origin(s.p, side > 0 ? s.nf : -s.nf);
                 b.ray.direction = wo;
                 continue;
             }
-#endif
 #ifdef ST_HAS_MIRROR
             if (mat->kind == ST_MATERIAL_MIRROR) {
                 b.last_pdf = 0;

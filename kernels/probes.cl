@@ -25,7 +25,7 @@ __kernel void probe_shade_local(ST_PROBE_SCENE_ARGS, __global const float* point
     real3 n = geometric_normal(&sc, &hit, p);
     if (dot(n, v) < 0) n = -n;
     uint rays = 0;
-    const lanes_t r = shade_local(&sc, materials + shapes[shape_ids[i]].material, 0, p, n, v, &rays);
+    const lanes_t r = shade_local(&sc, materials + shapes[shape_ids[i]].material, 0, p, n, n, v, &rays);
     vstore16(convert_float16(r), i, out);
 }
 
@@ -102,15 +102,28 @@ __kernel void probe_transmitted(ST_PROBE_SCENE_ARGS, __global const float* origi
     vstore4((float4)((float)ray.direction.x, (float)ray.direction.y, (float)ray.direction.z, status), i, out);
 }
 
-/* Samples the glossy model (kernels/bsdf.cl) once per work-item for arriving direction wi about
- * normal n: out = (wo, f cos / pdf of lane 0) per sample. */
-__kernel void probe_glossy_sample(const float kd, const float ks, const float exponent, const float4 wi,
-                                  const float4 n, const uint seed, __global float* out) {
+/* Samples the scattering model (kernels/bsdf.cl) of material kind `kind` with constant lanes
+ * (reflect, transmit, pass, lobe weight, exponent in parts) once per work-item, for arriving
+ * direction wi about normal n: out = (wo, f |cos| / pdf of lane 0, delta, scatter_pdf(wo), 0, 0)
+ * per sample. */
+__kernel void probe_scatter_sample(const uint kind, const float4 parts, const float exponent, const float4 wi,
+                                   const float4 n, const uint seed, __global float* out) {
     const uint i = get_global_id(0);
     const uint h = hash_combine(hash_u32(i), seed);
     const real u0 = u32_to_unit(hash_combine(h, 1u)), u1 = u32_to_unit(hash_combine(h, 2u)), u2 = u32_to_unit(hash_combine(h, 3u));
+    Scatter s;
+    s.reflect = (lanes_t)((real)parts.x);
+    s.transmit = (lanes_t)((real)parts.y);
+    s.pass = (lanes_t)((real)parts.z);
+    s.lobe = (real)parts.w;
+    s.exponent = (real)exponent;
+    s.retro = kind == ST_MATERIAL_RETROREFLECTIVE;
+    scatter_choose_by_weight(&s);
+    const real3 d = normalize((real3)(wi.x, wi.y, wi.z)), nn = normalize((real3)(n.x, n.y, n.z));
     real3 wo;
-    const lanes_t w = glossy_sample((lanes_t)((real)kd), (real)ks, (real)exponent, normalize((real3)(wi.x, wi.y, wi.z)),
-                                    normalize((real3)(n.x, n.y, n.z)), u0, u1, u2, &wo);
-    vstore4((float4)((float)wo.x, (float)wo.y, (float)wo.z, (float)lane_of(w, 0)), i, out);
+    bool delta;
+    const lanes_t w = scatter_sample(&s, d, nn, u0, u1, u2, &wo, &delta);
+    const real pdf = delta ? REAL(0.0) : scatter_pdf(&s, d, wo, nn);
+    vstore8((float8)((float)wo.x, (float)wo.y, (float)wo.z, (float)lane_of(w, 0), delta ? 1.f : 0.f, (float)pdf, 0.f, 0.f),
+            i, out);
 }

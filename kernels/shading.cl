@@ -1,6 +1,6 @@
-/* Local shading for the whitted integrator: the lecture's Phong model (eq. 11), Lambert and the
- * Lambertian checkerboard, per wavelength lane. Each material kind is compiled in only when the
- * scene uses it. */
+/* Local shading for the whitted integrator: the lecture's Phong model (eq. 11), and every other
+ * non-specular material through its scattering model (kernels/bsdf.cl), per wavelength lane. Each
+ * material kind is compiled in only when the scene uses it. */
 #ifndef SPECTRACE_SHADING_CL
 #define SPECTRACE_SHADING_CL
 
@@ -24,62 +24,32 @@ inline lanes_t phong_direct(lanes_t ii, lanes_t kd, real ks, real exponent, real
     return ii * (kd * ln + spec);
 }
 
-/* Lambert: radiance rho/pi * E, with E = Ii (L.N) the irradiance. */
-inline lanes_t lambert_direct(lanes_t ii, lanes_t rho, real3 l, real3 n) {
-    const real ln = dot(l, n);
-    if (ln <= 0) return (lanes_t)(0);
-    return ii * rho * (ln / ST_PI);
-}
-
 /* A point light's cone factor towards a point in direction l from the point (l towards the light). */
 inline real spot_factor(__global const StPointLight* light, real3 l) {
     const real3 axis = load_real3(light->direction);
     return cone_factor(-dot(l, axis), (real)light->direction[3], (real)light->cos_inner);
 }
 
-/* The checkerboard's cell parity at p: cells of size 1/inv_size, counted from half a cell off the
- * surface along n so that a board lying on a cell boundary does not flicker between cells. */
-inline bool checker_odd(real3 p, real3 n, real inv_size) {
-    const real3 q = floor(p * inv_size + REAL(0.5) * n);
-    return (((int)q.x + (int)q.y + (int)q.z) & 1) != 0;
-}
-
-/* Radiance leaving point p (normal n facing the viewer, v towards the viewer) towards the viewer:
- * the ambient term plus every unshadowed point light. Counts the shadow rays it traces. */
-inline lanes_t shade_local(const SceneRefs* sc, __global const StMaterial* mat, uint group, real3 p, real3 n,
-                          real3 v, uint* rays) {
+/* Radiance leaving point p towards the viewer (v towards the viewer; nf the geometric and n the
+ * shading normal, both on the viewer's side): the ambient term plus every unshadowed point light,
+ * on either side of a surface that transmits. Counts the shadow rays it traces. */
+inline lanes_t shade_local(const SceneRefs* sc, __global const StMaterial* mat, uint group, real3 p, real3 nf,
+                           real3 n, real3 v, uint* rays) {
     __constant const StFrame* frame = sc->frame;
-    lanes_t ka = (lanes_t)(0), kd = (lanes_t)(0);
-    real ks = 0, exponent = 1;
     const bool phong = mat->kind == ST_MATERIAL_PHONG;
+    lanes_t ka = (lanes_t)(0), kd = (lanes_t)(0);
+    Scatter bs;
 #ifdef ST_HAS_PHONG
     if (phong) {
         ka = spectrum_lanes(sc->spectra, sc->lanes, mat->spectrum_a, group);
         kd = spectrum_lanes(sc->spectra, sc->lanes, mat->spectrum_b, group);
-        ks = (real)mat->ks;
-        exponent = (real)mat->exponent;
-    }
+    } else
 #endif
-#ifdef ST_HAS_LAMBERT
-    if (mat->kind == ST_MATERIAL_LAMBERT) {
-        /* Under a uniform ambient radiance Ia, a Lambertian surface reflects rho * Ia. */
-        ka = spectrum_lanes(sc->spectra, sc->lanes, mat->spectrum_a, group);
-        kd = ka;
+    {
+        bs = material_scatter(sc, mat, p, nf, group);
+        /* Under a uniform ambient radiance Ia, a diffuse surface returns (rho + tau_d) Ia. */
+        ka = bs.reflect + bs.transmit;
     }
-#endif
-#ifdef ST_HAS_GLOSSY
-    if (mat->kind == ST_MATERIAL_GLOSSY) {
-        ka = spectrum_lanes(sc->spectra, sc->lanes, mat->spectrum_a, group);
-        kd = ka;
-    }
-#endif
-#ifdef ST_HAS_CHECKER
-    if (mat->kind == ST_MATERIAL_CHECKER) {
-        const uint row = checker_odd(p, n, (real)mat->ks) ? mat->spectrum_b : mat->spectrum_a;
-        ka = spectrum_lanes(sc->spectra, sc->lanes, row, group);
-        kd = ka;
-    }
-#endif
     lanes_t out = (lanes_t)(0);
 #if defined(ST_HAS_LAMBERT) && defined(ST_HAS_EMISSIVE)
     if (mat->kind == ST_MATERIAL_LAMBERT && mat->spectrum_b != ST_NO_SPECTRUM)
@@ -91,14 +61,17 @@ inline lanes_t shade_local(const SceneRefs* sc, __global const StMaterial* mat, 
         out += spectrum_lanes(sc->spectra, sc->lanes, frame->ambient_spectrum, group) * ka;
 #endif
 #ifdef ST_HAS_POINT_LIGHT
-    const real3 origin = offset_ray_origin(p, n);
+    const bool both_sides = !phong && scatter_transmits(&bs);
     for (uint i = 0; i < frame->point_light_count; ++i) {
         const real3 light = load_real3(sc->lights[i].position);
         /* Shading uses the true point; only the shadow ray starts from the offset origin. */
         const real3 to_light = light - p;
         const real dist2 = dot(to_light, to_light);
         const real3 l = to_light * rsqrt(dist2);
-        if (dot(l, n) <= 0) continue;
+        const real ln = dot(l, n);
+        if (!(ln > 0) && !(both_sides && ln < 0)) continue;
+        if ((dot(l, nf) > 0) != (ln > 0)) continue; /* shading and geometric normals disagree */
+        const real3 origin = offset_ray_origin(p, ln > 0 ? nf : -nf);
         const real3 to_light_from_origin = light - origin;
         const real shadow_dist = length(to_light_from_origin);
         Ray shadow = {origin, to_light_from_origin / shadow_dist};
@@ -109,17 +82,11 @@ inline lanes_t shade_local(const SceneRefs* sc, __global const StMaterial* mat, 
         const lanes_t ii = spectrum_lanes(sc->spectra, sc->lanes, sc->lights[i].spectrum, group) * (cone / dist2);
 #ifdef ST_HAS_PHONG
         if (phong) {
-            out += phong_direct(ii, kd, ks, exponent, l, n, v);
+            out += phong_direct(ii, kd, (real)mat->ks, (real)mat->exponent, l, n, v);
             continue;
         }
 #endif
-#ifdef ST_HAS_GLOSSY
-        if (mat->kind == ST_MATERIAL_GLOSSY) {
-            out += ii * glossy_f(kd, (real)mat->ks, (real)mat->exponent, -v, l, n) * dot(l, n);
-            continue;
-        }
-#endif
-        out += lambert_direct(ii, kd, l, n); /* lambert and checker */
+        out += ii * scatter_f(&bs, -v, l, n) * fabs(ln);
     }
 #endif
     return out;

@@ -2,8 +2,8 @@
  * one pixel for one lane group (16 wavelengths). At mirrors the path reflects; at dielectrics it
  * follows both the reflected and the refracted branch, weighted by Fresnel, up to max_depth
  * interactions, keeping the branches it has not followed yet on a small stack. The first
- * non-specular hit is shaded locally (Phong, Lambert or checker, with shadow rays) or adds its
- * emission. No two work-items write the same memory (camera.cl), so repeated renders are
+ * non-specular hit is shaded locally (with shadow rays) or adds its emission; a mixed transmitter
+ * is shaded and also followed straight through, weighted by its specular transmittance. No two work-items write the same memory (camera.cl), so repeated renders are
  * bit-identical.
  *
  * Lanes: while a path meets only non-dispersive interfaces, its 16 lanes share one ray. At a
@@ -109,7 +109,17 @@ __kernel void render_whitted(__constant const StFrame* frame, __global const StS
 #endif
             }
 #endif
-            radiance += b.weight * shade_local(&sc, mat, group, p, n, v, &rays);
+            radiance += b.weight * shade_local(&sc, mat, group, p, nf, n, v, &rays);
+#ifdef ST_HAS_TRANSLUCENT
+            /* A mixed transmitter also passes light straight through: follow that like a mirror. */
+            if (mat->kind == ST_MATERIAL_TRANSLUCENT && mat->spectrum_c != ST_NO_SPECTRUM && b.depth < frame->max_depth) {
+                b.weight *= spectrum_lanes(spectra, lanes, mat->spectrum_c, group);
+                b.ray.origin = offset_ray_origin(p, -nf);
+                ++b.depth;
+                if (!(max_lane(b.weight) > min_weight)) break;
+                continue;
+            }
+#endif
             break;
         }
     }

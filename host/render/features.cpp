@@ -28,6 +28,8 @@ constexpr Flag kFlags[] = {
     {"emissive", "ST_HAS_EMISSIVE", &Features::emissive},
     {"checker", "ST_HAS_CHECKER", &Features::checker},
     {"glossy", "ST_HAS_GLOSSY", &Features::glossy},
+    {"retroreflective", "ST_HAS_RETROREFLECTIVE", &Features::retroreflective},
+    {"translucent", "ST_HAS_TRANSLUCENT", &Features::translucent},
     {"dispersion", "ST_HAS_DISPERSION", &Features::dispersion},
     {"attenuation", "ST_HAS_ATTENUATION", &Features::attenuation},
     {"point_light", "ST_HAS_POINT_LIGHT", &Features::point_light},
@@ -97,6 +99,8 @@ Features analyse_features(const Scene& scene, bool fp64) {
         f.emissive |= m.kind == MaterialKind::Emissive;
         f.checker |= m.kind == MaterialKind::Checker;
         f.glossy |= m.kind == MaterialKind::Glossy;
+        f.retroreflective |= m.kind == MaterialKind::Retroreflective;
+        f.translucent |= m.kind == MaterialKind::Translucent;
         if (m.kind == MaterialKind::Dielectric) {
             f.dielectric = true;
             f.dispersion |= is_dispersive(scene, m);
@@ -106,7 +110,7 @@ Features analyse_features(const Scene& scene, bool fp64) {
     }
     f.attenuation |= scene.media[static_cast<std::size_t>(scene.scene_medium)].attenuation.has_value();
     // A light or an ambient term only matters when something can reflect it.
-    const bool shaded = f.phong || f.lambert || f.checker || f.glossy;
+    const bool shaded = f.phong || f.lambert || f.checker || f.glossy || f.retroreflective || f.translucent;
     f.point_light = shaded && !scene.point_lights.empty();
     // Light tracing starts at the lights, so they matter whatever the surfaces.
     if (scene.render.integrator == Integrator::Light || scene.render.integrator == Integrator::Hybrid)

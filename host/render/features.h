@@ -15,6 +15,8 @@ struct Features {
     bool sphere = false, plane = false, rectangle = false, convex = false, mesh = false;
     bool phong = false, lambert = false, mirror = false, dielectric = false, emissive = false, checker = false;
     bool glossy = false;
+    bool retroreflective = false;
+    bool translucent = false;  // diffuse and mixed transmission
     bool point_light = false, beam_light = false, ambient = false, background = false;
     bool dispersion = false;   // some dielectric's relative index varies with wavelength
     bool attenuation = false;  // some medium absorbs

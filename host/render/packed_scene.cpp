@@ -130,8 +130,15 @@ PackedScene pack_scene(const Scene& scene, int spp, int lane_groups) {
             d.spectrum_a = add_spectrum(p, m.kd);
             break;
         case MaterialKind::Glossy:
-            d.kind = ST_MATERIAL_GLOSSY;
+        case MaterialKind::Retroreflective:
+            d.kind = m.kind == MaterialKind::Glossy ? ST_MATERIAL_GLOSSY : ST_MATERIAL_RETROREFLECTIVE;
             d.spectrum_a = add_spectrum(p, m.kd);
+            break;
+        case MaterialKind::Translucent:
+            d.kind = ST_MATERIAL_TRANSLUCENT;
+            d.spectrum_a = add_spectrum(p, m.kd);
+            d.spectrum_b = add_spectrum(p, m.kt);
+            if (m.specular_transmittance) d.spectrum_c = add_spectrum(p, *m.specular_transmittance);
             break;
         case MaterialKind::Emissive:
             d.kind = ST_MATERIAL_EMISSIVE;

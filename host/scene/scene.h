@@ -53,15 +53,20 @@ struct Medium {
     std::optional<Spectrum> attenuation;  // per metre (Beer-Lambert), converted by metres_per_unit
 };
 
-enum class MaterialKind { Phong, Lambert, Mirror, Dielectric, Emissive, Checker, Glossy };
+// Translucent: a thin two-sided sheet (the scene types diffuse_transmission and mixed_transmission).
+enum class MaterialKind { Phong, Lambert, Mirror, Dielectric, Emissive, Checker, Glossy, Translucent, Retroreflective };
 
 struct Material {
     std::string name;
     MaterialKind kind = MaterialKind::Lambert;
     Spectrum ka;            // phong: ambient reflectance Ka(lambda); checker: the odd cells' reflectance
-    Spectrum kd;            // phong: Kd; lambert, mirror: reflectance; emissive: radiance; checker: even cells; glossy: diffuse
-    double ks = 0;          // phong, glossy; emissive: cos of the emission cone's outer half-angle (-2: none)
-    double exponent = 1;    // phong, glossy; emissive: the cone's inner cosine
+    Spectrum kd;            // phong: Kd; lambert, mirror, translucent: reflectance; emissive: radiance;
+                            // checker: even cells; glossy, retroreflective: diffuse
+    Spectrum kt;            // translucent: diffuse transmittance
+    std::optional<Spectrum> specular_transmittance;  // translucent: straight through (mixed transmission)
+    double ks = 0;          // phong, glossy; retroreflective: the retro lobe's weight;
+                            // emissive: cos of the emission cone's outer half-angle (-2: none)
+    double exponent = 1;    // phong, glossy, retroreflective; emissive: the cone's inner cosine
     double cell_size = 1;   // checker
     int inside = -1, outside = -1;  // dielectric: indices into Scene::media
     std::optional<Spectrum> emission;  // lambert: emitted radiance (a glowing diffuse surface)

@@ -5,6 +5,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <initializer_list>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -85,6 +87,25 @@ void read_cone_angles(const JsonReader& r, double& cos_outer, double& cos_inner)
     cos_inner = std::cos(inner * M_PI / 180);
 }
 
+// Energy conservation: what a material reflects and transmits, total(nm), is at most 1 at every
+// wavelength of the scene's range; the error names the last of `keys` the material has.
+void check_energy(const JsonReader& r, const Scene& scene, std::initializer_list<const char*> keys,
+                  const std::function<double(double)>& total) {
+    for (double nm = scene.spectral.min_nm; nm <= scene.spectral.max_nm; nm += 1.0) {
+        const double t = total(nm);
+        if (t <= 1.0 + 1e-12) continue;
+        std::string named, last;
+        for (const char* k : keys)
+            if (r.has(k)) {
+                named += (named.empty() ? "" : " + ") + std::string(k);
+                last = k;
+            }
+        const JsonReader where = last.empty() ? r : r.at(last);
+        where.fail(fmt::format("{} <= 1 at every wavelength (energy conservation); at {} nm the sum is {:.4f}",
+                               named.empty() ? "the parts' sum" : named, nm, t));
+    }
+}
+
 // `media` maps medium names to indices in scene.media; inline dielectric media are appended.
 Material read_material(const JsonReader& r, const std::string& name, Scene& scene,
                        const std::map<std::string, int>& media, std::vector<std::string>& media_paths) {
@@ -106,17 +127,29 @@ Material read_material(const JsonReader& r, const std::string& name, Scene& scen
         if (auto e = r.find("emission")) m.emission = read_spectrum(*e, SpectrumRole::Emission);
         m.kd = r.has("reflectance") ? read_spectrum(r.at("reflectance"), SpectrumRole::Reflectance)
                                     : Spectrum::constant(type == "lambert" ? 0.5 : 1.0);
-    } else if (type == "glossy") {
-        r.expect_object({"type", "diffuse", "specular", "exponent"});
-        m.kind = MaterialKind::Glossy;
+    } else if (type == "glossy" || type == "retroreflective") {
+        const char* lobe = type == "glossy" ? "specular" : "retro";
+        r.expect_object({"type", "diffuse", lobe, "exponent"});
+        m.kind = type == "glossy" ? MaterialKind::Glossy : MaterialKind::Retroreflective;
         m.kd = r.has("diffuse") ? read_spectrum(r.at("diffuse"), SpectrumRole::Reflectance) : Spectrum::constant(0);
-        m.ks = r.number_or("specular", 0.5, 0, 1);
-        m.exponent = r.number_or("exponent", 100.0, 0, 1e7);
-        // Energy conservation: kd(lambda) + ks <= 1 at every wavelength of the range.
-        for (double nm = scene.spectral.min_nm; nm <= scene.spectral.max_nm; nm += 1.0)
-            if (m.kd.at(nm) + m.ks > 1.0 + 1e-12)
-                r.at("specular").fail(fmt::format("specular + diffuse <= 1 (energy conservation); at {} nm diffuse is {:.4f}",
-                                                  nm, m.kd.at(nm)));
+        m.ks = r.number_or(lobe, type == "glossy" ? 0.5 : 0.8, 0, 1);
+        m.exponent = r.number_or("exponent", type == "glossy" ? 100.0 : 30.0, 0, 1e7);
+        check_energy(r, scene, {"diffuse", lobe}, [&](double nm) { return m.kd.at(nm) + m.ks; });
+    } else if (type == "diffuse_transmission" || type == "mixed_transmission") {
+        const bool mixed = type == "mixed_transmission";
+        const char* diffuse_t = mixed ? "diffuse_transmittance" : "transmittance";
+        if (mixed) r.expect_object({"type", "reflectance", diffuse_t, "specular_transmittance"});
+        else r.expect_object({"type", "reflectance", diffuse_t});
+        m.kind = MaterialKind::Translucent;
+        auto reflectance = [&](const char* key, double fallback) {
+            return r.has(key) ? read_spectrum(r.at(key), SpectrumRole::Reflectance) : Spectrum::constant(fallback);
+        };
+        m.kd = reflectance("reflectance", 0.0);
+        m.kt = reflectance(diffuse_t, mixed ? 0.2 : 0.5);
+        if (mixed) m.specular_transmittance = reflectance("specular_transmittance", 0.5);
+        check_energy(r, scene, {"reflectance", diffuse_t, "specular_transmittance"}, [&](double nm) {
+            return m.kd.at(nm) + m.kt.at(nm) + (m.specular_transmittance ? m.specular_transmittance->at(nm) : 0.0);
+        });
     } else if (type == "emissive") {
         r.expect_object({"type", "radiance", "cone"});
         m.kind = MaterialKind::Emissive;
@@ -147,7 +180,8 @@ Material read_material(const JsonReader& r, const std::string& name, Scene& scen
         }
         m.outside = r.has("outside") ? medium_named(r.at("outside")) : scene.scene_medium;
     } else {
-        r.at("type").fail("\"phong\", \"lambert\", \"glossy\", \"mirror\", \"dielectric\", \"emissive\" or \"checker\"");
+        r.at("type").fail("\"phong\", \"lambert\", \"glossy\", \"retroreflective\", \"diffuse_transmission\", "
+                          "\"mixed_transmission\", \"mirror\", \"dielectric\", \"emissive\" or \"checker\"");
     }
     return m;
 }
@@ -252,8 +286,8 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     if (scene.render.integrator != Integrator::Whitted)
         for (const auto& m : scene.materials)
             if (m.kind == MaterialKind::Phong)
-                mats.at(m.name).at("type").fail("a material the path, light and hybrid integrators render (lambert, glossy, checker, mirror, "
-                                                "dielectric, emissive); \"phong\" is the lecture's model for the whitted integrator");
+                mats.at(m.name).at("type").fail("a material the path, light and hybrid integrators render (lambert, glossy, retroreflective, "
+                                                "diffuse_transmission, mixed_transmission, checker, mirror, dielectric, emissive); \"phong\" is the lecture's model for the whitted integrator");
     return scene;
 }
 

@@ -33,6 +33,8 @@ typedef std::int32_t st_i32;
 #define ST_MATERIAL_EMISSIVE 4u
 #define ST_MATERIAL_CHECKER 5u
 #define ST_MATERIAL_GLOSSY 6u
+#define ST_MATERIAL_TRANSLUCENT 7u     /* diffuse and mixed transmission (a thin sheet) */
+#define ST_MATERIAL_RETROREFLECTIVE 8u
 
 /* A spectrum is referred to by its row in the per-pass spectrum table; this row means "none". */
 #define ST_NO_SPECTRUM 0xffffffffu
@@ -64,7 +66,10 @@ ST_STATIC_ASSERT(sizeof(StShape) == 80, "StShape layout");
  *   emissive:   spectrum_a = emitted radiance; ks = cos of the emission cone's outer half-angle
  *               about the normal (-2: no cone), exponent = its inner cosine
  *   checker:    spectrum_a, spectrum_b = Lambert reflectances of the even and odd cells, ks = 1/cell size
- *   glossy:     spectrum_a = kd, ks, exponent (normalised modified Phong, kernels/bsdf.cl) */
+ *   glossy:     spectrum_a = kd, ks, exponent (normalised modified Phong, kernels/bsdf.cl)
+ *   translucent: spectrum_a = diffuse reflectance, spectrum_b = diffuse transmittance, spectrum_c =
+ *               specular transmittance straight through, or ST_NO_SPECTRUM (kernels/bsdf.cl)
+ *   retroreflective: as glossy, with the lobe about the direction back to the source */
 typedef struct StMaterial {
     st_u32 kind;
     st_u32 spectrum_a;
