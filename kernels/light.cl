@@ -23,6 +23,10 @@
 #include "transport.cl"
 #include "bsdf.cl"
 
+/* Random dimensions 0 .. ST_EMISSION_DIMS - 1 of branch 0 choose the light, the point and the
+ * direction of emission; the vertices use those above. */
+#define ST_EMISSION_DIMS 6u
+
 inline real light_random(uint pattern, uint branch, uint dim) {
     return u32_to_unit(hash_combine(hash_combine(pattern, branch * 0x9e3779b9u + 1u), dim));
 }
@@ -202,7 +206,9 @@ __kernel void render_light(__constant const StFrame* frame, __global const StSha
 
     while (top > 0) {
         Branch b = stack[--top];
-        for (uint dim = 3;; dim += 4) {
+        /* Branch 0's dimensions below ST_EMISSION_DIMS are the emission's: sharing them made the
+         * first bounce's direction depend on the emitting side's choice. */
+        for (uint dim = ST_EMISSION_DIMS;; dim += 4) {
             ++rays;
             const Hit hit = intersect_scene(&sc, &b.ray, INFINITY);
             if (hit.shape < 0 && hit.triangle < 0) break;

@@ -49,6 +49,18 @@ std::vector<BadCase> bad_cases() {
         {"unknown_material", with(R"("material": "m")", R"("material": "glass")"), "/shapes/0/material", "name of a material"},
         {"bad_spectrum", with(R"({"illuminant": "D65"})", R"({"illuminant": "D50"})"), "/lights/0/spectrum/illuminant", "\"D65\" or \"A\""},
         {"reflectance_above_one", with(R"("kd": 0.5)", R"("kd": 1.5)"), "/materials/m/kd", "[0, 1]"},
+        {"glossy_over_one", with(R"({"type": "phong", "kd": 0.5, "ks": 0.2, "exponent": 10})",
+                                 R"({"type": "glossy", "diffuse": 0.5, "specular": 0.6})"),
+         "/materials/m/specular", "diffuse + specular <= 1"},
+        {"retro_over_one", with(R"({"type": "phong", "kd": 0.5, "ks": 0.2, "exponent": 10})",
+                                R"({"type": "retroreflective", "diffuse": {"rgb": [0.1, 0.2, 0.6]}, "retro": 0.5})"),
+         "/materials/m/retro", "diffuse + retro <= 1"},
+        {"transmission_over_one", with(R"({"type": "phong", "kd": 0.5, "ks": 0.2, "exponent": 10})",
+                                       R"({"type": "diffuse_transmission", "reflectance": 0.6, "transmittance": 0.6})"),
+         "/materials/m/transmittance", "reflectance + transmittance <= 1"},
+        {"mixed_over_one", with(R"({"type": "phong", "kd": 0.5, "ks": 0.2, "exponent": 10})",
+                                R"({"type": "mixed_transmission", "diffuse_transmittance": 0.3, "specular_transmittance": 0.8})"),
+         "/materials/m/specular_transmittance", "diffuse_transmittance + specular_transmittance <= 1"},
         {"not_json", "{ this is not json", "/", "valid JSON"},
     };
 }
