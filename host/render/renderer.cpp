@@ -55,6 +55,18 @@ std::vector<float> light_selection_cdf(const Scene& scene, const PackedScene& pa
     return cdf;
 }
 
+// Whether a camera path can find any light: a point light (by next-event estimation), an emitting
+// surface or the background. Beams are the light tracer's alone, so a hybrid render of a scene
+// lit only by beams leaves its path part out: it would add exactly zero.
+bool camera_paths_find_light(const Scene& scene) {
+    if (!scene.point_lights.empty() || (scene.background && !scene.background->is_zero())) return true;
+    for (const auto& shape : scene.shapes) {
+        const Material& m = scene.materials[static_cast<std::size_t>(shape.material)];
+        if (m.kind == MaterialKind::Emissive || m.emission) return true;
+    }
+    return false;
+}
+
 bool is_checkpoint(int samples) { return samples >= 2 && (samples & (samples - 1)) == 0; }
 
 }  // namespace
@@ -105,7 +117,8 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
     stats.features = features.names();
 
     // The integrator's parts: hybrid runs the path tracer and the light tracer in every pass, each
-    // on its own share of path space (see kernels/light.cl); the others run one kernel.
+    // on its own share of path space (see kernels/light.cl), the path tracer only where camera
+    // paths can find light; the others run one kernel.
     struct Part {
         Features features;
         BuiltProgram built;
@@ -113,9 +126,11 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
         bool splats = false;  // light tracing: splats into fixed point, moved into the half-image
     };
     std::vector<Part> parts;
-    const std::vector<Integrator> kinds = features.integrator == Integrator::Hybrid
-                                              ? std::vector<Integrator>{Integrator::Path, Integrator::Light}
-                                              : std::vector<Integrator>{features.integrator};
+    std::vector<Integrator> kinds{features.integrator};
+    if (features.integrator == Integrator::Hybrid) {
+        kinds = {Integrator::Light};
+        if (camera_paths_find_light(scene)) kinds.insert(kinds.begin(), Integrator::Path);
+    }
     stats.build_options.clear();
     for (Integrator kind : kinds) {
         Part part;
