@@ -183,11 +183,14 @@ inline lanes_t scatter_sample(const Scatter* s, real3 wi, real3 n, real u0, real
     else if (u0 < s->p_reflect + s->p_transmit) part = 1;
     else if (u0 < s->p_reflect + s->p_transmit + s->p_pass) part = 2;
     if (part == 3 && !(s->p_lobe > 0)) part = s->p_pass > 0 ? 2u : s->p_transmit > 0 ? 1u : 0u;
+    /* Without a lobe each diffuse part's f |cos| / pdf is its weight over its probability. */
     if (part == 0) {
         if (!(s->p_reflect > 0)) return (lanes_t)(0); /* nothing scatters */
         *wo = sample_cosine_about(n, u1, u2);
+        if (!(s->p_lobe > 0)) return s->reflect / s->p_reflect;
     } else if (part == 1) {
         *wo = sample_cosine_about(-n, u1, u2);
+        return s->transmit / s->p_transmit; /* the lobe has no density below the surface */
     } else if (part == 2) {
         *delta = true;
         *wo = wi;
