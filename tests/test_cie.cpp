@@ -1,6 +1,9 @@
 // CIE 1931 tables and bin-integrated colour matching.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <functional>
+
 #include "spectral/bins.h"
 #include "spectral/cie.h"
 #include "spectral/cie_tables.h"
@@ -113,4 +116,45 @@ TEST(Bins, EachHalfOfTheScheduleIsALatinHypercubeInsideEachBin) {
     }
     const auto centres = bins.wavelength_schedule(4, 9, false);
     EXPECT_FLOAT_EQ(centres[2], static_cast<float>(bins.centre(2)));
+}
+
+TEST(Bins, ImportanceSamplingKeepsEveryBinUnbiasedAndFindsANarrowPeak) {
+    // A 2 nm wide emission peak inside a 20 nm bin. The bin's mean of f = the peak is estimated by
+    // sum of f(nm) * weight over the schedule's samples: with the density set to the peak the
+    // estimate must stay unbiased (over 400 seeds, within four standard errors of the exact mean,
+    // as with uniform jitter) and its spread must shrink.
+    auto peak = [](double nm) { return std::exp(-0.5 * std::pow((nm - 551.3) / 1.0, 2)) + 0.02; };
+    double exact = 0;
+    for (int i = 0; i < 200000; ++i) exact += peak(540 + (i + 0.5) * 20.0 / 200000) / 200000;
+    auto estimate = [&](const SpectralBins& bins, std::uint32_t seed, int spp) {
+        const auto s = bins.wavelength_schedule(static_cast<std::uint32_t>(spp), seed, true);
+        double sum = 0;
+        for (int i = 0; i < spp; ++i) {
+            const double nm = s[static_cast<std::size_t>(i * bins.lanes() + 1)];
+            EXPECT_GE(nm, 540.0);
+            EXPECT_LT(nm, 560.0);
+            sum += peak(nm) * bins.lane_weight(1, nm);
+        }
+        return sum / spp;
+    };
+    SpectralBins uniform(520, 580, 3), importance(520, 580, 3);
+    importance.set_sampling_density(peak);
+    ASSERT_TRUE(importance.importance_sampled());
+    EXPECT_EQ(uniform.lane_weight(1, 550), 1.0);
+    std::array<double, 2> mean{}, var{};
+    const int seeds = 400, spp = 4;
+    std::array<std::vector<double>, 2> values;
+    for (std::uint32_t seed = 1; seed <= seeds; ++seed) {
+        values[0].push_back(estimate(uniform, seed, spp));
+        values[1].push_back(estimate(importance, seed, spp));
+    }
+    for (int k = 0; k < 2; ++k) {
+        for (double v : values[k]) mean[k] += v / seeds;
+        for (double v : values[k]) var[k] += (v - mean[k]) * (v - mean[k]) / (seeds - 1);
+        EXPECT_LT(std::abs(mean[k] - exact), 4 * std::sqrt(var[k] / seeds)) << (k ? "importance" : "uniform");
+    }
+    // Measured about 6x at 4 samples per pixel; each variance is known to 7 % from 400 seeds.
+    EXPECT_LT(var[1], var[0] / 4) << "variance " << var[1] << " vs uniform " << var[0];
+    // The weights are bounded by the uniform half of the density.
+    for (double nm = 540.01; nm < 560; nm += 0.1) EXPECT_LE(importance.lane_weight(1, nm), 2.0 + 1e-12);
 }

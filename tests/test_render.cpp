@@ -145,3 +145,29 @@ TEST(Render, NonFiniteLanesAreCountedAndNeverReachTheImage) {
     for (float v : r.spectral) ASSERT_TRUE(std::isfinite(v));
     for (float v : r.xyz) ASSERT_TRUE(std::isfinite(v));
 }
+
+TEST(Render, WavelengthImportanceSamplingIsUnbiasedAndLessNoisyOnASpikyLamp) {
+    // A lamp whose tabulated spectrum is mostly two narrow peaks (a fluorescent tube's kind), over
+    // a white plane. "importance" draws each bin's wavelengths by the lamp's spectrum (with a
+    // uniform half) and weights them; the image means over 8 seeds agree with uniform jitter
+    // within four standard errors, and the estimated error is smaller.
+    const std::string base = R"({
+      "camera": {"position": [0, 2, 3], "look_at": [0, 0, 0], "fov": 50},
+      "film": {"width": 32, "height": 24},
+      "spectral": {"bins": 8, "sampling": "SAMPLING"},
+      "render": {"spp": 4},
+      "materials": {"white": {"type": "lambert", "reflectance": {"rgb": [0.8, 0.5, 0.3]}}},
+      "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "white"}],
+      "lights": [{"type": "point", "position": [0, 2, 0], "scale": 3, "spectrum": {"table": [
+        [380, 0.05], [540, 0.05], [542, 1], [544, 1], [546, 0.05], [608, 0.05], [610, 0.8], [613, 0.8], [615, 0.05], [780, 0.05]]}}]})";
+    auto run = [&](const char* sampling) {
+        std::string json = base;
+        json.replace(json.find("SAMPLING"), 8, sampling);
+        return support::over_seeds(support::scene_from_json(json));
+    };
+    const auto uniform = run("jittered"), importance = run("importance");
+    EXPECT_LT(std::abs(uniform.mean - importance.mean), 4 * std::hypot(uniform.standard_error, importance.standard_error))
+        << uniform.mean << " vs " << importance.mean;
+    EXPECT_LT(importance.relative_error, uniform.relative_error);
+    EXPECT_LT(importance.standard_error, uniform.standard_error);
+}

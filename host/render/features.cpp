@@ -156,7 +156,22 @@ SpectralBins active_bins(const Scene& scene, bool generic, int lane_width) {
         const bool lit = std::any_of(emitters.begin(), emitters.end(), [&](const Spectrum* e) { return !e->is_zero_over(lo, hi); });
         if (generic || (seen && lit)) active.push_back(b);
     }
-    return SpectralBins(s.min_nm, s.max_nm, s.bins, active, lane_width, lines);
+    SpectralBins bins(s.min_nm, s.max_nm, s.bins, active, lane_width, lines);
+    if (s.importance && s.jitter) {
+        // The emitters' spectra, each scaled to a peak of 1 over the range, summed.
+        std::vector<std::pair<const Spectrum*, double>> scaled;
+        for (const Spectrum* e : emitters) {
+            double peak = 0;
+            for (double nm = s.min_nm; nm <= s.max_nm; nm += 0.25) peak = std::max(peak, e->at(nm));
+            if (peak > 0) scaled.emplace_back(e, 1 / peak);
+        }
+        bins.set_sampling_density([scaled](double nm) {
+            double sum = 0;
+            for (const auto& [e, k] : scaled) sum += e->at(nm) * k;
+            return sum;
+        });
+    }
+    return bins;
 }
 
 }  // namespace spectrace

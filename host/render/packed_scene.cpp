@@ -263,7 +263,10 @@ void PackedScene::tabulate_spectra(const SpectralBins& bins, const float* wavele
         for (int l = 0; l < bins.used_lanes(); ++l) {
             const double nm = wavelengths[l];
             const bool line = bins.is_line_lane(l);
-            const double v = (line && emission[row]) ? spectra[row].line_value(nm) : spectra[row].at(nm);
+            double v = (line && emission[row]) ? spectra[row].line_value(nm) : spectra[row].at(nm);
+            // Radiance is linear in what the lights emit, so a lane's importance weight is folded
+            // into the emission rows.
+            if (emission[row]) v *= bins.lane_weight(l, nm);
             table[row * lanes + static_cast<std::size_t>(l)] = static_cast<float>(v);
         }
     // Padding lanes carry no light (emission 0) but must still see valid materials and indices

@@ -54,9 +54,9 @@ void read_spectral(const JsonReader& r, SpectralSettings& s) {
     s.bins = r.integer_or("bins", s.bins, 1, 1024);
     if (auto m = r.find("sampling")) {
         const std::string v = m->string();
-        if (v == "jittered") s.jitter = true;
-        else if (v == "centres" || v == "centers") s.jitter = false;
-        else m->fail("\"jittered\" or \"centres\"");
+        s.jitter = v != "centres" && v != "centers";
+        s.importance = v == "importance";
+        if (v != "jittered" && v != "importance" && s.jitter) m->fail("\"jittered\", \"importance\" or \"centres\"");
     }
 }
 

@@ -1,6 +1,7 @@
 #include "spectral/bins.h"
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "spectral/cie.h"
@@ -80,13 +81,48 @@ std::vector<float> SpectralBins::wavelength_schedule(std::uint32_t planned, std:
             std::shuffle(perm.begin(), perm.end(), rng);
             std::uniform_real_distribution<double> uniform(0.0, 1.0);
             for (std::uint32_t i = 0; i < count; ++i) {
-                const double u = jitter ? (perm[i] + uniform(rng)) / count : 0.5;
+                double u = jitter ? (perm[i] + uniform(rng)) / count : 0.5;
+                if (!cdf_.empty()) {  // invert the piecewise-constant distribution
+                    const auto& c = cdf_[lane];
+                    const int k = std::clamp(static_cast<int>(std::upper_bound(c.begin(), c.end(), u) - c.begin()) - 1, 0,
+                                             kSubBins - 1);
+                    const double p = sub_bin_probability(lane, k);
+                    // Kept a hair inside the piece, so the float wavelength finds the same piece
+                    // (and weight) again in lane_weight().
+                    u = (k + std::clamp(p > 0 ? (u - c[k]) / p : 0.5, 1e-4, 1 - 1e-4)) / kSubBins;
+                }
                 const std::size_t s = 2 * i + half;
-                out[s * n + lane] = static_cast<float>(min_nm_ + (b + u) * width());
+                out[s * n + lane] = static_cast<float>(std::min(min_nm_ + (b + u) * width(), std::nextafter(lower(b) + width(), lower(b))));
             }
         }
     }
     return out;
+}
+
+void SpectralBins::set_sampling_density(const std::function<double(double)>& density) {
+    cdf_.assign(active_.size(), {});
+    const double piece = width() / kSubBins;
+    for (std::size_t lane = 0; lane < active_.size(); ++lane) {
+        std::array<double, kSubBins> mass{};
+        double total = 0;
+        for (int k = 0; k < kSubBins; ++k) {
+            for (int q = 0; q < 4; ++q) mass[k] += std::max(0.0, density(lower(active_[lane]) + (k + (q + 0.5) / 4) * piece));
+            total += mass[k];
+        }
+        auto& c = cdf_[lane];
+        c.assign(kSubBins + 1, 0.0);
+        for (int k = 0; k < kSubBins; ++k)
+            c[k + 1] = c[k] + (total > 0 ? 0.5 / kSubBins + 0.5 * mass[k] / total : 1.0 / kSubBins);
+        c[kSubBins] = 1.0;
+    }
+}
+
+double SpectralBins::lane_weight(int lane, double nm) const {
+    if (cdf_.empty() || lane < 0 || lane >= static_cast<int>(active_.size())) return 1.0;
+    const auto l = static_cast<std::size_t>(lane);
+    const double u = (nm - lower(active_[l])) / width();
+    const int k = std::clamp(static_cast<int>(u * kSubBins), 0, kSubBins - 1);
+    return 1.0 / (kSubBins * sub_bin_probability(l, k));
 }
 
 }  // namespace spectrace

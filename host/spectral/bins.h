@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace spectrace {
@@ -57,15 +58,33 @@ public:
     // depend on the bin, not the lane, so leaving bins out changes no other bin's wavelengths.
     // Every pixel of a pass shares these wavelengths, which makes spectra a table lookup in the
     // kernel; each pixel's estimate stays unbiased. Padding lanes take the last bin's centre.
+    // With a sampling density, the stratified position u in a bin maps to a wavelength through the
+    // inverse of that density's distribution over the bin instead of linearly.
     std::vector<float> wavelength_schedule(std::uint32_t planned, std::uint32_t seed, bool jitter) const;
 
+    // Importance sampling inside the bins: wavelengths are drawn with density p proportional to
+    // 1/2 uniform + 1/2 density(nm) over each bin (piecewise constant on kSubBins pieces; the
+    // uniform half keeps p > 0 wherever light may be), and a lane's value is weighted by
+    // 1 / (width p), so every bin's estimate stays the unbiased mean over the bin and no weight
+    // exceeds 2. A density that is zero over a bin leaves it uniform.
+    void set_sampling_density(const std::function<double(double)>& density);
+    bool importance_sampled() const { return !cdf_.empty(); }
+    // The weight 1 / (width p(nm)) of lane `lane` at wavelength nm: 1 without a density, for line
+    // lanes and for padding.
+    double lane_weight(int lane, double nm) const;
+    static constexpr int kSubBins = 32;
+
 private:
+    // The density's distribution over sub-bin k of active lane l: cdf_[l][k] .. cdf_[l][k + 1].
+    double sub_bin_probability(std::size_t lane, int k) const { return cdf_[lane][k + 1] - cdf_[lane][k]; }
+
     double min_nm_, max_nm_;
     int count_;
     std::vector<int> active_;
     int lane_width_;
     std::vector<double> lines_;
     std::vector<std::array<float, 3>> xyz_weights_;
+    std::vector<std::vector<double>> cdf_;  // per active lane, kSubBins + 1 values from 0 to 1; empty: uniform
 };
 
 }  // namespace spectrace
