@@ -182,6 +182,7 @@ TEST(ScatterSampling, ChiSquareEnergyAndSharesForEveryLobeAndAngle) {
         {"glossy", G, 0.0, 0, 0, 1.0, 1e5, 60, M, 0.03},
         {"glossy grazing", G, 0.2, 0, 0, 0.8, 10, 85, M, M_PI},
         {"glossy grazing", G, 0.0, 0, 0, 1.0, 1e3, 89, M, 0.3},
+        {"retro", RR, 0.3, 0, 0, 0.7, 1, 50, R, M_PI},
         {"retro", RR, 0.2, 0, 0, 0.8, 10, 30, R, M_PI},
         {"retro", RR, 0.0, 0, 0, 1.0, 1e3, 60, R, 0.3},
         {"retro", RR, 0.0, 0, 0, 1.0, 1e5, 45, R, 0.03},

@@ -171,3 +171,22 @@ TEST(Render, WavelengthImportanceSamplingIsUnbiasedAndLessNoisyOnASpikyLamp) {
     EXPECT_LT(importance.relative_error, uniform.relative_error);
     EXPECT_LT(importance.standard_error, uniform.standard_error);
 }
+
+TEST(Render, TheOneLaneKernelBuildsForEveryIntegratorAndWhittedMatchesIt) {
+    // The scalar (1-lane) build that the benchmarks compare with must build, generic, for every
+    // integrator; whitted is deterministic, so its image equals the 16-lane one.
+    Scene s = load_scene(SPECTRACE_SOURCE_DIR "/scenes/retroreflector.json");
+    s.film.width = 24;
+    s.film.height = 16;
+    s.render.spp = 2;
+    RenderControls one_lane;
+    one_lane.lane_width = 1;
+    one_lane.generic = true;
+    for (Integrator i : {Integrator::Whitted, Integrator::Path, Integrator::Light, Integrator::Hybrid}) {
+        s.render.integrator = i;
+        const RenderResult a = render(support::device(), s, one_lane);
+        EXPECT_EQ(a.stats.nonfinite, 0u);
+        EXPECT_GT(support::image_mean_luminance(a.xyz), 0.0);
+        if (i == Integrator::Whitted) EXPECT_LT(max_relative_difference(a.spectral, render(support::device(), s).spectral), 1e-4);
+    }
+}
