@@ -6,6 +6,7 @@
 //   spectrace_bench --benchmark_filter=Phong
 //   spectrace_bench --memory             peak resident memory of a 1920x1080, 64-bin render
 //   spectrace_bench --specialisation     every shipped scene: build times and speed, specialised vs generic
+//   spectrace_bench --integrators        paths and wavelength-samples per second of path, light and hybrid
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -248,6 +249,42 @@ int measure_specialisation() {
     return 0;
 }
 
+// Paths per second (camera samples for path, particles for light, both for hybrid: one of each
+// per pixel and pass) and wavelength-samples per second (paths times traced lanes) of each
+// integrator on issue 4's scenes and the material demos, at their own resolution and 4 spp.
+// Medians of 5 renders after a warm-up render (kernel built and cached); the error is the
+// estimated relative error after those 4 passes.
+int measure_integrators() {
+    const char* scenes[] = {"newton-prism", "laser-prism", "cornell-spectral", "rear-projection", "retroreflector"};
+    const std::pair<Integrator, const char*> integrators[] = {
+        {Integrator::Path, "path"}, {Integrator::Light, "light"}, {Integrator::Hybrid, "hybrid"}};
+    fmt::print("{:<18} {:<8} {:>12} {:>11} {:>20} {:>9}\n", "scene", "part", "Mpaths/s", "Mrays/s", "Mwl-samples/s", "error");
+    for (const char* name : scenes)
+        for (const auto& [integrator, label] : integrators) {
+            Scene s = load_scene(std::string(SPECTRACE_SOURCE_DIR "/scenes/") + name + ".json");
+            s.render.integrator = integrator;
+            s.render.spp = 4;
+            s.render.time_budget_s = 0;
+            s.render.target_error = 0;
+            render(device(), s);  // builds and caches the kernels
+            std::vector<double> paths, rays, lanes;
+            double error = 0;
+            for (int i = 0; i < 5; ++i) {
+                const RenderResult r = render(device(), s);
+                const double t = std::max(r.stats.render_seconds, 1e-9);
+                const double p = double(r.width) * r.height * r.stats.samples / t;
+                paths.push_back(p / 1e6);
+                rays.push_back(double(r.stats.rays) / t / 1e6);
+                lanes.push_back(p * r.bins.used_lanes() / 1e6);
+                error = r.stats.relative_error;  // the same every time: a render is deterministic for its seed
+            }
+            for (auto* v : {&paths, &rays, &lanes}) std::sort(v->begin(), v->end());
+            fmt::print("{:<18} {:<8} {:>12.3f} {:>11.2f} {:>20.1f} {:>8.2f}%\n", name, label, paths[2], rays[2], lanes[2],
+                       error * 100);
+        }
+    return 0;
+}
+
 void register_benchmarks() {
     auto fixed = [](benchmark::internal::Benchmark* b) {
         b->UseManualTime()->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->Iterations(3);
@@ -319,6 +356,7 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i)
         if (std::strcmp(argv[i], "--memory") == 0) return spectrace::measure_memory();
         else if (std::strcmp(argv[i], "--specialisation") == 0) return spectrace::measure_specialisation();
+        else if (std::strcmp(argv[i], "--integrators") == 0) return spectrace::measure_integrators();
     // Interleave the repetitions of different benchmarks in random order, so the machine's drift
     // (it is shared) does not favour whichever benchmark ran first.
     std::vector<char*> args(argv, argv + argc);
