@@ -11,12 +11,13 @@
  * is deterministic for its seed. Lanes part at dispersive interfaces as in the other integrators.
  *
  * As part of the hybrid integrator (ST_HYBRID) it owns only the light that leaves a point or beam
- * light through a specular interaction first (L S+ ... D E; a mixed transmitter's straight pass
- * is specular): the path tracer cannot find those paths, since it reaches a delta light only by a
- * shadow ray from a diffuse vertex. Particles whose first interaction is diffuse stop there: their
- * light is the path tracer's (L D ... E by next-event estimation), and emissive surfaces and the
- * background are the path tracer's too. Beams are ours whole: the path tracer has no next-event
- * estimation to a beam. So every path is counted once. */
+ * light through a mirror or dielectric first (L S+ ... D E): the path tracer cannot find those
+ * paths, since it reaches a delta light only by a shadow ray from a diffuse vertex. Straight
+ * passes through thin sheets decide nothing, since shadow rays and camera links cross them.
+ * Particles whose first bend is diffuse stop there: their light is the path tracer's (L D ... E by
+ * next-event estimation), and emissive surfaces and the background are the path tracer's too.
+ * Beams are ours whole: the path tracer has no next-event estimation to a beam. So every path is
+ * counted once. */
 #pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable
 
 #include "camera.cl"
@@ -37,6 +38,7 @@ typedef struct {
     bool visible;
     real3 wo;
     real factor;
+    lanes_t through; /* the straight passes' transmittance on the way */
     size_t index; /* of the pixel's lane group in the splat buffer */
 } CameraLink;
 
@@ -63,7 +65,8 @@ inline CameraLink connect_camera(const SceneRefs* sc, real3 p, real3 nf, uint gr
     const real shadow_dist = length(to_cam);
     Ray shadow = {origin, to_cam / shadow_dist};
     ++*rays;
-    if (occluded(sc, &shadow, shadow_dist)) return link;
+    link.through = transmittance_along(sc, &shadow, shadow_dist, group);
+    if (!(max_lane(link.through) > 0)) return link;
     const real pixel_area = length(h) * length(v) / (real)(frame->width * frame->height);
     link.factor = cos_x / (dist2 * cos_c * cos_c * cos_c * pixel_area);
     const uint px = min((uint)(s * (real)frame->width), frame->width - 1);
@@ -75,7 +78,7 @@ inline CameraLink connect_camera(const SceneRefs* sc, real3 p, real3 nf, uint gr
 
 /* Adds value (per lane) to the linked pixel, in fixed point. */
 inline void splat(__global long* splats, const CameraLink* link, lanes_t value) {
-    const lanes_t c = value * (link->factor * ST_SPLAT_SCALE);
+    const lanes_t c = value * link->through * (link->factor * ST_SPLAT_SCALE);
     volatile __global long* dst = (volatile __global long*)splats + link->index;
     for (uint l = 0; l < ST_LANE_WIDTH; ++l) {
         const real x = lane_of(c, l);
@@ -160,6 +163,8 @@ __kernel void render_light(__constant const StFrame* frame, __global const StSha
 #endif
     first.eta_scale = 1;
     first.last_pdf = 0;
+    first.pass_distance = 0;
+    first.bends = 0;
 #ifndef ST_HYBRID
     if (li >= frame->point_light_count + frame->beam_light_count) {
         /* An emitting rectangle or sphere: a point uniform by area; first its own light straight
@@ -223,13 +228,16 @@ __kernel void render_light(__constant const StFrame* frame, __global const StSha
                 b.weight /= q;
             }
             ++b.depth;
+            /* Hybrid ownership is decided by the first interaction that bends the path: straight
+             * passes before it are crossed by the path tracer's shadow rays too. */
             if (mat->kind == ST_MATERIAL_MIRROR || mat->kind == ST_MATERIAL_DIELECTRIC) {
-                if (b.depth == 1) b.via_specular = true;
+                if (b.bends == 0) b.via_specular = true;
+                ++b.bends;
             }
             if (scatters(mat->kind)) {
 #ifdef ST_HYBRID
-                /* Hybrid: a particle that has met only this surface is the path tracer's unless
-                 * it leaves through a specular part (a mixed transmitter's straight pass). */
+                /* Hybrid: a particle whose first bend is diffuse is the path tracer's; a straight
+                 * pass decides nothing (the particle goes on, still unowned). */
                 const bool owned = b.via_specular;
 #else
                 const bool owned = true;
@@ -248,8 +256,8 @@ __kernel void render_light(__constant const StFrame* frame, __global const StSha
                 b.weight *= scatter_sample(&bs, wi, s.n, light_random(pattern, b.branch, dim + 2),
                                            light_random(pattern, b.branch, dim),
                                            light_random(pattern, b.branch, dim + 1), &wo, &delta);
-                if (!owned && !delta) break; /* first interaction diffuse: the path tracer's share */
-                if (delta && b.depth == 1) b.via_specular = true;
+                if (!delta) ++b.bends;
+                if (!owned && !delta) break; /* first bend diffuse: the path tracer's share */
                 const real side = dot(wo, s.nf);
                 if (!(fabs(side) > 0) || (side > 0) != (dot(wo, s.n) > 0) || !(max_lane(b.weight) > 0)) break;
                 b.ray.origin = offset_ray_origin(s.p, side > 0 ? s.nf : -s.nf);

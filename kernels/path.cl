@@ -41,9 +41,10 @@ inline lanes_t point_lights_direct(const SceneRefs* sc, const Scatter* bs, uint 
         const real shadow_dist = length(from_origin);
         Ray shadow = {origin, from_origin / shadow_dist};
         ++*rays;
-        if (occluded(sc, &shadow, shadow_dist)) continue;
+        const lanes_t through = transmittance_along(sc, &shadow, shadow_dist, group);
+        if (!(max_lane(through) > 0)) continue;
         out += spectrum_lanes(sc->spectra, sc->lanes, sc->lights[i].spectrum, group) * scatter_f(bs, wi, l, s->n) *
-               (fabs(ln) * spot_factor(sc->lights + i, l) / dist2);
+               through * (fabs(ln) * spot_factor(sc->lights + i, l) / dist2);
     }
 #endif
     return out;
@@ -59,14 +60,17 @@ inline real emitter_pdf(const SceneRefs* sc, __global const StEmitter* e, real d
 }
 
 /* The MIS weight of emission found by the path's own sampled direction: 1 after the camera or a
- * specular interaction, or when the emitter is not one next-event estimation samples. */
+ * specular interaction, or when the emitter is not one next-event estimation samples. Straight
+ * passes since the last scattering vertex do not bend the ray, so the densities are those of that
+ * vertex, at the whole distance from it (next-event estimation crosses the same passes). */
 inline real emission_mis_weight(const SceneRefs* sc, __global const StEmitter* emitters,
                                 __global const uint* shape_emitter, const Hit* hit, const Branch* b) {
     if (!(b->last_pdf > 0) || hit->shape < 0 || shape_emitter[hit->shape] == 0) return 1;
     __global const StEmitter* e = emitters + (shape_emitter[hit->shape] - 1);
     const real3 p = b->ray.origin + hit->t * b->ray.direction;
     const real3 ng = geometric_normal(sc, hit, p);
-    const real light = emitter_pdf(sc, e, hit->t * hit->t, dot(ng, b->ray.direction));
+    const real d = b->pass_distance + hit->t;
+    const real light = emitter_pdf(sc, e, d * d, dot(ng, b->ray.direction));
     return power_heuristic(b->last_pdf, light);
 }
 
@@ -102,13 +106,14 @@ inline lanes_t emitters_direct(const SceneRefs* sc, __global const StEmitter* em
     if (cos_l == 0) return (lanes_t)(0);
     Ray shadow = {origin, l};
     ++*rays;
-    if (occluded(sc, &shadow, dist * REAL(0.9999))) return (lanes_t)(0);
+    const lanes_t through = transmittance_along(sc, &shadow, dist * REAL(0.9999), group);
+    if (!(max_lane(through) > 0)) return (lanes_t)(0);
     const real light = emitter_pdf(sc, e, dist2, cos_l);
     const real bsdf = scatter_pdf(bs, wi, l, s->n);
     lanes_t le = spectrum_lanes(sc->spectra, sc->lanes, e->radiance, group);
     __global const StMaterial* em = sc->materials + shape->material;
     if (em->kind == ST_MATERIAL_EMISSIVE) le *= cone_factor(fabs(cos_l), (real)em->ks, (real)em->exponent);
-    return scatter_f(bs, wi, l, s->n) * le * (fabs(cos_x) / light * power_heuristic(light, bsdf));
+    return scatter_f(bs, wi, l, s->n) * le * through * (fabs(cos_x) / light * power_heuristic(light, bsdf));
 }
 
 __kernel void render_path(__constant const StFrame* frame, __global const StShape* shapes,
@@ -184,7 +189,12 @@ __kernel void render_path(__constant const StFrame* frame, __global const StShap
                 const real side = dot(wo, s.nf);
                 /* Lost below the geometric surface (shading normals), or nothing scattered. */
                 if (!(fabs(side) > 0) || (side > 0) != (dot(wo, s.n) > 0) || !(max_lane(b.weight) > 0)) break;
-                b.last_pdf = delta ? REAL(0.0) : scatter_pdf(&bs, wi, wo, s.n);
+                if (delta) {
+                    b.pass_distance += hit.t; /* straight through: the last vertex's density still holds */
+                } else {
+                    b.last_pdf = scatter_pdf(&bs, wi, wo, s.n);
+                    b.pass_distance = 0;
+                }
                 b.ray.origin = offset_ray_origin(s.p, side > 0 ? s.nf : -s.nf);
                 b.ray.direction = wo;
                 continue;

@@ -76,10 +76,11 @@ inline lanes_t shade_local(const SceneRefs* sc, __global const StMaterial* mat, 
         const real shadow_dist = length(to_light_from_origin);
         Ray shadow = {origin, to_light_from_origin / shadow_dist};
         ++*rays;
-        if (occluded(sc, &shadow, shadow_dist)) continue;
+        const lanes_t through = transmittance_along(sc, &shadow, shadow_dist, group);
+        if (!(max_lane(through) > 0)) continue;
         const real cone = spot_factor(sc->lights + i, l);
         if (cone <= 0) continue;
-        const lanes_t ii = spectrum_lanes(sc->spectra, sc->lanes, sc->lights[i].spectrum, group) * (cone / dist2);
+        const lanes_t ii = spectrum_lanes(sc->spectra, sc->lanes, sc->lights[i].spectrum, group) * through * (cone / dist2);
 #ifdef ST_HAS_PHONG
         if (phong) {
             out += phong_direct(ii, kd, (real)mat->ks, (real)mat->exponent, l, n, v);

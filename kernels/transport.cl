@@ -74,6 +74,8 @@ typedef struct {
     bool via_specular;  /* particles: the first interaction was specular */
     real last_pdf;      /* camera paths: solid-angle density of the last sampled direction; 0 after
                            the camera or a specular interaction (no light sampling competes) */
+    real pass_distance; /* camera paths: distance travelled through straight passes since then */
+    uint bends;         /* particles: interactions other than straight passes */
 } Branch;
 
 /* The branch a camera sample starts with: every lane shares the camera ray at full weight. */
@@ -87,6 +89,8 @@ inline Branch camera_branch(__constant const StFrame* frame, uint pixel, uint sa
     b.branch = 0;
     b.via_specular = false;
     b.last_pdf = 0;
+    b.pass_distance = 0;
+    b.bends = 0;
     return b;
 }
 

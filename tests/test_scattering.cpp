@@ -33,21 +33,31 @@ MeanAndError over_seeds(Scene s, Integrator integrator) {
 }  // namespace
 
 TEST(Scattering, WhittedAndPathAgreeOnDirectLightThroughASheetAndOffARetroreflector) {
-    // A point light above a diffusely transmitting sheet, seen from below, and a retro-reflective
-    // sphere lit by a light beside the camera. With one interaction the path tracer's next-event
-    // estimation is whitted's shadow-ray shading, lights behind the sheet included, so the images
+    // A point light above a diffusely transmitting sheet, seen from below, a retro-reflective
+    // sphere lit by a light beside the camera, and a third light behind a mixed transmitter behind
+    // the camera (its straight pass lets it light the floor and the sphere). With one interaction the path tracer's next-event estimation is whitted's
+    // shadow-ray shading, lights behind the sheet and through the pass included, so the images
     // agree but for rounding.
     const Scene s = support::scene_from_json(R"({
       "camera": {"position": [0, -0.2, 3], "look_at": [0, 0.3, 0], "fov": 55},
       "film": {"width": 40, "height": 30},
       "render": {"integrator": "whitted", "spp": 4, "max_depth": 1},
       "materials": {"sheet": {"type": "diffuse_transmission", "reflectance": 0.25, "transmittance": {"rgb": [0.7, 0.5, 0.2]}},
-                    "retro": {"type": "retroreflective", "diffuse": 0.1, "retro": 0.85, "exponent": 40}},
+                    "retro": {"type": "retroreflective", "diffuse": 0.1, "retro": 0.85, "exponent": 40},
+                    "window": {"type": "mixed_transmission", "diffuse_transmittance": 0.2, "specular_transmittance": {"rgb": [0.3, 0.6, 0.5]}},
+                    "floor": {"type": "lambert", "reflectance": 0.5}},
       "shapes": [{"type": "rectangle", "corner": [-1.5, 1, -1], "edge_u": [0, 0, 2], "edge_v": [3, 0, 0], "material": "sheet"},
+                 {"type": "rectangle", "corner": [-2, -0.6, 3.6], "edge_u": [4, 0, 0], "edge_v": [0, 2.6, 0], "material": "window"},
+                 {"type": "plane", "point": [0, -0.6, 0], "normal": [0, 1, 0], "material": "floor"},
                  {"type": "sphere", "center": [0.4, 0.2, 0], "radius": 0.35, "material": "retro"}],
       "lights": [{"type": "point", "position": [-0.5, 2.5, 0], "spectrum": {"illuminant": "D65"}, "scale": 4},
-                 {"type": "point", "position": [0.3, -0.1, 3], "spectrum": {"blackbody": 4000}, "scale": 2}]})");
+                 {"type": "point", "position": [0.3, -0.1, 3], "spectrum": {"blackbody": 4000}, "scale": 2},
+                 {"type": "point", "position": [-0.4, 0.6, 4.5], "spectrum": {"blackbody": 6500}, "scale": 10}]})");
     const RenderResult w = render(support::device(), s);
+    Scene shut = s;  // the window without its straight pass: the light behind it is gone
+    for (auto& m : shut.materials)
+        if (m.name == "window") m.specular_transmittance = Spectrum::constant(0);
+    EXPECT_LT(support::image_mean_luminance(render(support::device(), shut).xyz), 0.9 * support::image_mean_luminance(w.xyz));
     Scene p = s;
     p.render.integrator = Integrator::Path;
     const RenderResult r = render(support::device(), p);
@@ -84,32 +94,47 @@ TEST(Scattering, PathAndLightAgreeWithTransmittingSheetsAndARetroreflector) {
         << path.mean << " +- " << path.standard_error << " vs " << light.mean << " +- " << light.standard_error;
 }
 
-TEST(Hybrid, CountsLightThroughAMixedTransmittersStraightPassOnce) {
-    // A point light above a mixed transmitter over a floor. Light that passes straight through and
-    // then lights the floor (L S D E) is the light tracer's; light the sheet transmits diffusely
-    // is the path tracer's (next-event estimation from the sheet's underside). Hybrid must equal
-    // the light tracer, which finds everything here, and the path tracer alone must miss the
-    // straight part.
+TEST(Scattering, StraightPassesAreCrossedByShadowRaysAndCameraLinksAlike) {
+    // A point light and an area light above a mixed transmitter, a floor below it, and a camera
+    // above looking down through it. The straight pass does not bend rays, so the path tracer's
+    // shadow rays (to both lights, with MIS against the BSDF sampling that passes the sheet) and
+    // the light tracer's camera connections cross it with tau_s; hybrid leaves light whose first
+    // bend is diffuse to the path tracer even behind a pass. All three agree over 8 seeds within
+    // four standard errors, and the pass adds light that a sheet without it does not let through.
     const std::string base = R"({
-      "camera": {"position": [0, 0.5, 3], "look_at": [0, 0, 0], "fov": 50},
+      "camera": {"position": [0, 2.2, 2.2], "look_at": [0, 0, 0], "fov": 45},
       "film": {"width": 32, "height": 24},
       "render": {"spp": 16, "max_depth": 6},
       "materials": {"floor": {"type": "lambert", "reflectance": 0.7},
-                    "sheet": {"type": "mixed_transmission", "reflectance": 0.1, "diffuse_transmittance": DIFFUSE, "specular_transmittance": PASS}},
+                    "lamp": {"type": "emissive", "radiance": {"blackbody": 4500, "scale": 3}},
+                    "sheet": {"type": "mixed_transmission", "reflectance": 0.1, "diffuse_transmittance": 0.3, "specular_transmittance": PASS}},
       "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "floor"},
-                 {"type": "rectangle", "corner": [-1.5, 1, -1.5], "edge_u": [0, 0, 3], "edge_v": [3, 0, 0], "material": "sheet"}],
-      "lights": [{"type": "point", "position": [0.2, 1.8, -0.3], "spectrum": {"illuminant": "D65"}, "scale": 3}]})";
-    const Scene s = support::scene_from_json(fill(base, {{"DIFFUSE", "0.3"}, {"PASS", "0.5"}}));
-    const auto hybrid = over_seeds(s, Integrator::Hybrid);
-    const auto light = over_seeds(s, Integrator::Light);
+                 {"type": "rectangle", "corner": [-1.5, 1, -1.5], "edge_u": [0, 0, 3], "edge_v": [3, 0, 0], "material": "sheet"},
+                 {"type": "rectangle", "corner": [-0.2, 1.5, -0.8], "edge_u": [1.0, 0, 0], "edge_v": [0, 0, 1.0], "material": "lamp"}],
+      "lights": [{"type": "point", "position": [-0.3, 1.6, -0.2], "spectrum": {"illuminant": "D65"}, "scale": 0.5}]})";
+    const Scene s = support::scene_from_json(fill(base, {{"PASS", "0.5"}}));
     const auto path = over_seeds(s, Integrator::Path);
-    const double se = std::hypot(hybrid.standard_error, light.standard_error);
-    EXPECT_LT(std::abs(hybrid.mean - light.mean), 4 * se + 1e-3 * light.mean) << hybrid.mean << " vs " << light.mean;
-    // The straight pass carries most of the light to the floor; without it the path tracer sees
-    // what a sheet without the pass shows.
-    const auto no_pass = over_seeds(support::scene_from_json(fill(base, {{"DIFFUSE", "0.3"}, {"PASS", "0"}})), Integrator::Path);
-    EXPECT_LT(std::abs(path.mean - no_pass.mean), 4 * std::hypot(path.standard_error, no_pass.standard_error) + 1e-3 * path.mean);
-    EXPECT_GT(light.mean, path.mean + 10 * std::hypot(light.standard_error, path.standard_error));
+    const auto light = over_seeds(s, Integrator::Light);
+    const auto hybrid = over_seeds(s, Integrator::Hybrid);
+    for (const auto& [name, other] : {std::pair{"light", light}, std::pair{"hybrid", hybrid}})
+        EXPECT_LT(std::abs(path.mean - other.mean), 4 * std::hypot(path.standard_error, other.standard_error) + 1e-3 * path.mean)
+            << "path " << path.mean << " +- " << path.standard_error << " vs " << name << " " << other.mean << " +- "
+            << other.standard_error;
+    const auto opaque_pass = over_seeds(support::scene_from_json(fill(base, {{"PASS", "0"}})), Integrator::Path);
+    EXPECT_GT(path.mean, opaque_pass.mean + 10 * std::hypot(path.standard_error, opaque_pass.standard_error));
+    // With a mirror on the floor the hybrid light tracer has a share (the point light's L S D E,
+    // which the path tracer cannot find): a straight pass before the mirror or before a diffuse
+    // bend must not decide ownership, or hybrid would count L pass D E twice.
+    std::string with_mirror = fill(base, {{"PASS", "0.5"}});
+    with_mirror.replace(with_mirror.find(R"("shapes": [)"), 11,
+                        R"("shapes": [{"type": "rectangle", "corner": [-0.9, 0.02, -0.9], "edge_u": [0.6, 0, 0], "edge_v": [0, 0.3, 0.4], "material": "mirror"}, )");
+    with_mirror.replace(with_mirror.find(R"("materials": {)"), 14, R"("materials": {"mirror": {"type": "mirror", "reflectance": 0.9}, )");
+    const Scene m = support::scene_from_json(with_mirror);
+    const auto light_m = over_seeds(m, Integrator::Light);
+    const auto hybrid_m = over_seeds(m, Integrator::Hybrid);
+    EXPECT_LT(std::abs(light_m.mean - hybrid_m.mean), 4 * std::hypot(light_m.standard_error, hybrid_m.standard_error) + 1e-3 * light_m.mean)
+        << "with a mirror: light " << light_m.mean << " +- " << light_m.standard_error << " vs hybrid " << hybrid_m.mean << " +- "
+        << hybrid_m.standard_error;
 }
 
 TEST(Scattering, PathAndLightAgreeUnderAFrostedCeiling) {

@@ -30,6 +30,7 @@ constexpr Flag kFlags[] = {
     {"glossy", "ST_HAS_GLOSSY", &Features::glossy},
     {"retroreflective", "ST_HAS_RETROREFLECTIVE", &Features::retroreflective},
     {"translucent", "ST_HAS_TRANSLUCENT", &Features::translucent},
+    {"straight_pass", "ST_HAS_PASS", &Features::straight_pass},
     {"dispersion", "ST_HAS_DISPERSION", &Features::dispersion},
     {"attenuation", "ST_HAS_ATTENUATION", &Features::attenuation},
     {"point_light", "ST_HAS_POINT_LIGHT", &Features::point_light},
@@ -101,6 +102,7 @@ Features analyse_features(const Scene& scene, bool fp64) {
         f.glossy |= m.kind == MaterialKind::Glossy;
         f.retroreflective |= m.kind == MaterialKind::Retroreflective;
         f.translucent |= m.kind == MaterialKind::Translucent;
+        f.straight_pass |= m.kind == MaterialKind::Translucent && m.specular_transmittance.has_value();
         if (m.kind == MaterialKind::Dielectric) {
             f.dielectric = true;
             f.dispersion |= is_dispersive(scene, m);

@@ -17,6 +17,7 @@ struct Features {
     bool glossy = false;
     bool retroreflective = false;
     bool translucent = false;  // diffuse and mixed transmission
+    bool straight_pass = false;  // mixed transmission: shadow rays and camera links cross it
     bool point_light = false, beam_light = false, ambient = false, background = false;
     bool dispersion = false;   // some dielectric's relative index varies with wavelength
     bool attenuation = false;  // some medium absorbs

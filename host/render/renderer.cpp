@@ -67,6 +67,18 @@ bool camera_paths_find_light(const Scene& scene) {
     return false;
 }
 
+// Whether the hybrid integrator's light tracer owns any light (kernels/light.cl): a beam's, or a
+// point light's whose first bend is a mirror or a dielectric.
+bool light_tracer_owns_light(const Scene& scene) {
+    if (!scene.beam_lights.empty()) return true;
+    if (scene.point_lights.empty()) return false;
+    for (const auto& shape : scene.shapes) {
+        const MaterialKind k = scene.materials[static_cast<std::size_t>(shape.material)].kind;
+        if (k == MaterialKind::Mirror || k == MaterialKind::Dielectric) return true;
+    }
+    return false;
+}
+
 bool is_checkpoint(int samples) { return samples >= 2 && (samples & (samples - 1)) == 0; }
 
 }  // namespace
@@ -117,8 +129,8 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
     stats.features = features.names();
 
     // The integrator's parts: hybrid runs the path tracer and the light tracer in every pass, each
-    // on its own share of path space (see kernels/light.cl), the path tracer only where camera
-    // paths can find light; the others run one kernel.
+    // on its own share of path space (see kernels/light.cl), each only where it owns some light;
+    // the others run one kernel.
     struct Part {
         Features features;
         BuiltProgram built;
@@ -128,8 +140,10 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
     std::vector<Part> parts;
     std::vector<Integrator> kinds{features.integrator};
     if (features.integrator == Integrator::Hybrid) {
-        kinds = {Integrator::Light};
-        if (camera_paths_find_light(scene)) kinds.insert(kinds.begin(), Integrator::Path);
+        // Each part only where it owns some light; a scene lit by nothing keeps the path part.
+        kinds.clear();
+        if (camera_paths_find_light(scene) || !light_tracer_owns_light(scene)) kinds.push_back(Integrator::Path);
+        if (light_tracer_owns_light(scene)) kinds.push_back(Integrator::Light);
     }
     stats.build_options.clear();
     for (Integrator kind : kinds) {
