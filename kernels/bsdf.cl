@@ -142,11 +142,11 @@ inline lanes_t transmittance_along(const SceneRefs* sc, const Ray* ray, real t_m
     Ray r = *ray;
     const real3 end = ray->origin + t_max * ray->direction;
     real left = t_max;
-    for (uint k = 0; k < ST_MAX_PASSES; ++k) {
+    for (uint k = 0;; ++k) {
         const Hit h = intersect_scene(sc, &r, left);
         if (h.shape < 0 && h.triangle < 0) return through;
         __global const StMaterial* m = sc->materials + hit_material(sc, &h);
-        if (m->kind != ST_MATERIAL_TRANSLUCENT || m->spectrum_c == ST_NO_SPECTRUM) return (lanes_t)(0);
+        if (k == ST_MAX_PASSES || m->kind != ST_MATERIAL_TRANSLUCENT || m->spectrum_c == ST_NO_SPECTRUM) return (lanes_t)(0);
         through *= spectrum_lanes(sc->spectra, sc->lanes, m->spectrum_c, group);
         const real3 p = r.origin + h.t * r.direction;
         const real3 ng = geometric_normal(sc, &h, p);
@@ -154,7 +154,6 @@ inline lanes_t transmittance_along(const SceneRefs* sc, const Ray* ray, real t_m
         left = dot(end - r.origin, r.direction);
         if (!(left > 0)) return through;
     }
-    return (lanes_t)(0);
 #else
     return occluded(sc, ray, t_max) ? (lanes_t)(0) : (lanes_t)(1);
 #endif

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "render/renderer.h"
 #include "test_support.h"
 
@@ -161,4 +163,30 @@ TEST(Scattering, PathAndLightAgreeUnderAFrostedCeiling) {
         EXPECT_LT(std::abs(path.mean - light.mean), 4 * std::hypot(path.standard_error, light.standard_error) + 1e-3 * path.mean)
             << lamp << ": " << path.mean << " +- " << path.standard_error << " vs " << light.mean << " +- " << light.standard_error;
     }
+}
+
+TEST(Scattering, ShadowRaysCrossUpToEightStackedStraightPasses) {
+    // A floor lit by a point light above a stack of N clear sheets (straight pass 0.8, nothing
+    // else), wide enough that every visible floor point sees the light through all of them:
+    // whitted's shadow rays carry 0.8^N for N up to 8; a ninth sheet counts as opaque (the
+    // documented limit of kernels/bsdf.cl).
+    auto mean_with = [](int sheets) {
+        std::string shapes = R"({"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "floor"})";
+        for (int i = 0; i < sheets; ++i)
+            shapes += fmt::format(R"(, {{"type": "rectangle", "corner": [-5, {}, -5], "edge_u": [0, 0, 10], "edge_v": [10, 0, 0], "material": "clear"}})",
+                                  1.0 + 0.1 * i);
+        const Scene s = support::scene_from_json(R"({
+          "camera": {"position": [0, 0.8, 2], "look_at": [0, 0, 0], "fov": 30},
+          "film": {"width": 24, "height": 16},
+          "render": {"integrator": "whitted", "spp": 1},
+          "materials": {"floor": {"type": "lambert", "reflectance": 0.8},
+                        "clear": {"type": "mixed_transmission", "diffuse_transmittance": 0, "specular_transmittance": 0.8}},
+          "shapes": [)" + shapes + R"(],
+          "lights": [{"type": "point", "position": [0, 3, 0], "spectrum": 1}]})");
+        return support::image_mean_luminance(render(support::device(), s).xyz);
+    };
+    const double open = mean_with(0);
+    ASSERT_GT(open, 0.0);
+    for (int n : {1, 2, 5, 8}) EXPECT_NEAR(mean_with(n) / open, std::pow(0.8, n), 1e-4) << n << " sheets";
+    EXPECT_EQ(mean_with(9), 0.0);
 }
