@@ -29,22 +29,10 @@ inline lanes_t point_lights_direct(const SceneRefs* sc, const Scatter* bs, uint 
 #ifdef ST_HAS_POINT_LIGHT
     const bool both_sides = scatter_transmits(bs);
     for (uint i = 0; i < sc->frame->point_light_count; ++i) {
-        const real3 light = load_real3(sc->lights[i].position);
-        const real3 to_light = light - s->p;
-        const real dist2 = dot(to_light, to_light);
-        const real3 l = to_light * rsqrt(dist2);
-        const real ln = dot(l, s->n);
-        if (!(ln > 0) && !(both_sides && ln < 0)) continue;
-        if ((dot(l, s->nf) > 0) != (ln > 0)) continue; /* shading and geometric normals disagree */
-        const real3 origin = offset_ray_origin(s->p, ln > 0 ? s->nf : -s->nf);
-        const real3 from_origin = light - origin;
-        const real shadow_dist = length(from_origin);
-        Ray shadow = {origin, from_origin / shadow_dist};
-        ++*rays;
-        const lanes_t through = transmittance_along(sc, &shadow, shadow_dist, group);
-        if (!(max_lane(through) > 0)) continue;
-        out += spectrum_lanes(sc->spectra, sc->lanes, sc->lights[i].spectrum, group) * scatter_f(bs, wi, l, s->n) *
-               through * (fabs(ln) * spot_factor(sc->lights + i, l) / dist2);
+        real3 l;
+        real ln;
+        const lanes_t ii = point_light_arriving(sc, i, s->p, s->nf, s->n, both_sides, group, &l, &ln, rays);
+        if (max_lane(ii) > 0) out += ii * scatter_f(bs, wi, l, s->n) * fabs(ln);
     }
 #endif
     return out;

@@ -30,6 +30,33 @@ inline real spot_factor(__global const StPointLight* light, real3 l) {
     return cone_factor(-dot(l, axis), (real)light->direction[3], (real)light->cos_inner);
 }
 
+#ifdef ST_HAS_POINT_LIGHT
+/* What point light i delivers at p, per lane: I cone through / d^2, the irradiance at normal
+ * incidence (the Ii of eq. 11), or zero when it lies below the surface (unless both_sides: a
+ * surface that transmits), where the shading and geometric normals disagree, outside its cone,
+ * or in shadow. *l is the unit direction to it, *ln its cosine to n. Counts the shadow ray. */
+inline lanes_t point_light_arriving(const SceneRefs* sc, uint i, real3 p, real3 nf, real3 n, bool both_sides,
+                                    uint group, real3* l, real* ln, uint* rays) {
+    const real3 light = load_real3(sc->lights[i].position);
+    /* Shading uses the true point; only the shadow ray starts from the offset origin. */
+    const real3 to_light = light - p;
+    const real dist2 = dot(to_light, to_light);
+    *l = to_light * rsqrt(dist2);
+    *ln = dot(*l, n);
+    if (!(*ln > 0) && !(both_sides && *ln < 0)) return (lanes_t)(0);
+    if ((dot(*l, nf) > 0) != (*ln > 0)) return (lanes_t)(0);
+    const real cone = spot_factor(sc->lights + i, *l);
+    if (!(cone > 0)) return (lanes_t)(0);
+    const real3 origin = offset_ray_origin(p, *ln > 0 ? nf : -nf);
+    const real3 from_origin = light - origin;
+    const real shadow_dist = length(from_origin);
+    Ray shadow = {origin, from_origin / shadow_dist};
+    ++*rays;
+    const lanes_t through = transmittance_along(sc, &shadow, shadow_dist, group);
+    return spectrum_lanes(sc->spectra, sc->lanes, sc->lights[i].spectrum, group) * through * (cone / dist2);
+}
+#endif
+
 /* Radiance leaving point p towards the viewer (v towards the viewer; nf the geometric and n the
  * shading normal, both on the viewer's side): the ambient term plus every unshadowed point light,
  * on either side of a surface that transmits. Counts the shadow rays it traces. */
@@ -63,24 +90,10 @@ inline lanes_t shade_local(const SceneRefs* sc, __global const StMaterial* mat, 
 #ifdef ST_HAS_POINT_LIGHT
     const bool both_sides = !phong && scatter_transmits(&bs);
     for (uint i = 0; i < frame->point_light_count; ++i) {
-        const real3 light = load_real3(sc->lights[i].position);
-        /* Shading uses the true point; only the shadow ray starts from the offset origin. */
-        const real3 to_light = light - p;
-        const real dist2 = dot(to_light, to_light);
-        const real3 l = to_light * rsqrt(dist2);
-        const real ln = dot(l, n);
-        if (!(ln > 0) && !(both_sides && ln < 0)) continue;
-        if ((dot(l, nf) > 0) != (ln > 0)) continue; /* shading and geometric normals disagree */
-        const real3 origin = offset_ray_origin(p, ln > 0 ? nf : -nf);
-        const real3 to_light_from_origin = light - origin;
-        const real shadow_dist = length(to_light_from_origin);
-        Ray shadow = {origin, to_light_from_origin / shadow_dist};
-        ++*rays;
-        const lanes_t through = transmittance_along(sc, &shadow, shadow_dist, group);
-        if (!(max_lane(through) > 0)) continue;
-        const real cone = spot_factor(sc->lights + i, l);
-        if (cone <= 0) continue;
-        const lanes_t ii = spectrum_lanes(sc->spectra, sc->lanes, sc->lights[i].spectrum, group) * through * (cone / dist2);
+        real3 l;
+        real ln;
+        const lanes_t ii = point_light_arriving(sc, i, p, nf, n, both_sides, group, &l, &ln, rays);
+        if (!(max_lane(ii) > 0)) continue;
 #ifdef ST_HAS_PHONG
         if (phong) {
             out += phong_direct(ii, kd, (real)mat->ks, (real)mat->exponent, l, n, v);

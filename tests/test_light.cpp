@@ -331,14 +331,8 @@ TEST(Light, PathAndLightAgreeWithAnAreaLightAndNoSpecularChains) {
       "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "floor"},
                  {"type": "sphere", "center": [0.3, 0.35, 0], "radius": 0.35, "material": "ball"},
                  {"type": "rectangle", "corner": [-0.6, 1.6, -0.4], "edge_u": [0.5, 0, 0], "edge_v": [0, 0, 0.5], "material": "lamp"}]})");
-    auto over_seeds = [&](Integrator integrator) {
-        Scene s = base;
-        s.render.integrator = integrator;
-        const auto st = support::over_seeds(s);
-        return std::pair{st.mean, st.standard_error};
-    };
-    const auto [path, se_path] = over_seeds(Integrator::Path);
-    const auto [light, se_light] = over_seeds(Integrator::Light);
-    EXPECT_GT(light, 0.0);
-    EXPECT_LT(std::abs(path - light), 4 * std::hypot(se_path, se_light) + 1e-3 * path) << path << " vs " << light;
+    const auto path = support::over_seeds(base, Integrator::Path);
+    const auto light = support::over_seeds(base, Integrator::Light);
+    EXPECT_GT(light.mean, 0.0);
+    EXPECT_TRUE(support::same_mean(path, light)) << "path vs light";
 }

@@ -22,16 +22,6 @@ std::string fill(std::string base, const std::vector<std::pair<std::string, std:
     return base;
 }
 
-struct MeanAndError {
-    double mean, standard_error;
-};
-
-MeanAndError over_seeds(Scene s, Integrator integrator) {
-    s.render.integrator = integrator;
-    const auto st = support::over_seeds(s);
-    return {st.mean, st.standard_error};
-}
-
 }  // namespace
 
 TEST(Scattering, WhittedAndPathAgreeOnDirectLightThroughASheetAndOffARetroreflector) {
@@ -89,11 +79,10 @@ TEST(Scattering, PathAndLightAgreeWithTransmittingSheetsAndARetroreflector) {
                  {"type": "rectangle", "corner": [0.1, 1, -0.6], "edge_u": [0, 0, 1], "edge_v": [1, 0, 0], "material": "mixed"},
                  {"type": "sphere", "center": [0, 0.3, 0.5], "radius": 0.3, "material": "retro"},
                  {"type": "rectangle", "corner": [-0.8, 1.6, -0.3], "edge_u": [1.6, 0, 0], "edge_v": [0, 0, 0.6], "material": "lamp"}]})");
-    const auto path = over_seeds(base, Integrator::Path);
-    const auto light = over_seeds(base, Integrator::Light);
+    const auto path = support::over_seeds(base, Integrator::Path);
+    const auto light = support::over_seeds(base, Integrator::Light);
     EXPECT_GT(light.mean, 0.0);
-    EXPECT_LT(std::abs(path.mean - light.mean), 4 * std::hypot(path.standard_error, light.standard_error) + 1e-3 * path.mean)
-        << path.mean << " +- " << path.standard_error << " vs " << light.mean << " +- " << light.standard_error;
+    EXPECT_TRUE(support::same_mean(path, light)) << "path vs light";
 }
 
 TEST(Scattering, StraightPassesAreCrossedByShadowRaysAndCameraLinksAlike) {
@@ -115,14 +104,12 @@ TEST(Scattering, StraightPassesAreCrossedByShadowRaysAndCameraLinksAlike) {
                  {"type": "rectangle", "corner": [-0.2, 1.5, -0.8], "edge_u": [1.0, 0, 0], "edge_v": [0, 0, 1.0], "material": "lamp"}],
       "lights": [{"type": "point", "position": [-0.3, 1.6, -0.2], "spectrum": {"illuminant": "D65"}, "scale": 0.5}]})";
     const Scene s = support::scene_from_json(fill(base, {{"PASS", "0.5"}}));
-    const auto path = over_seeds(s, Integrator::Path);
-    const auto light = over_seeds(s, Integrator::Light);
-    const auto hybrid = over_seeds(s, Integrator::Hybrid);
+    const auto path = support::over_seeds(s, Integrator::Path);
+    const auto light = support::over_seeds(s, Integrator::Light);
+    const auto hybrid = support::over_seeds(s, Integrator::Hybrid);
     for (const auto& [name, other] : {std::pair{"light", light}, std::pair{"hybrid", hybrid}})
-        EXPECT_LT(std::abs(path.mean - other.mean), 4 * std::hypot(path.standard_error, other.standard_error) + 1e-3 * path.mean)
-            << "path " << path.mean << " +- " << path.standard_error << " vs " << name << " " << other.mean << " +- "
-            << other.standard_error;
-    const auto opaque_pass = over_seeds(support::scene_from_json(fill(base, {{"PASS", "0"}})), Integrator::Path);
+        EXPECT_TRUE(support::same_mean(path, other)) << "path vs " << name;
+    const auto opaque_pass = support::over_seeds(support::scene_from_json(fill(base, {{"PASS", "0"}})), Integrator::Path);
     EXPECT_GT(path.mean, opaque_pass.mean + 10 * std::hypot(path.standard_error, opaque_pass.standard_error));
     // With a mirror on the floor the hybrid light tracer has a share (the point light's L S D E,
     // which the path tracer cannot find): a straight pass before the mirror or before a diffuse
@@ -132,11 +119,9 @@ TEST(Scattering, StraightPassesAreCrossedByShadowRaysAndCameraLinksAlike) {
                         R"("shapes": [{"type": "rectangle", "corner": [-0.9, 0.02, -0.9], "edge_u": [0.6, 0, 0], "edge_v": [0, 0.3, 0.4], "material": "mirror"}, )");
     with_mirror.replace(with_mirror.find(R"("materials": {)"), 14, R"("materials": {"mirror": {"type": "mirror", "reflectance": 0.9}, )");
     const Scene m = support::scene_from_json(with_mirror);
-    const auto light_m = over_seeds(m, Integrator::Light);
-    const auto hybrid_m = over_seeds(m, Integrator::Hybrid);
-    EXPECT_LT(std::abs(light_m.mean - hybrid_m.mean), 4 * std::hypot(light_m.standard_error, hybrid_m.standard_error) + 1e-3 * light_m.mean)
-        << "with a mirror: light " << light_m.mean << " +- " << light_m.standard_error << " vs hybrid " << hybrid_m.mean << " +- "
-        << hybrid_m.standard_error;
+    const auto light_m = support::over_seeds(m, Integrator::Light);
+    const auto hybrid_m = support::over_seeds(m, Integrator::Hybrid);
+    EXPECT_TRUE(support::same_mean(light_m, hybrid_m)) << "with a mirror: light vs hybrid";
 }
 
 TEST(Scattering, PathAndLightAgreeUnderAFrostedCeiling) {
@@ -158,10 +143,9 @@ TEST(Scattering, PathAndLightAgreeUnderAFrostedCeiling) {
     for (const char* lamp : {R"({"type": "rectangle", "corner": [-0.8, 1.6, -0.3], "edge_u": [1.6, 0, 0], "edge_v": [0, 0, 0.6], "material": "lamp"})",
                              R"({"type": "sphere", "center": [0, 1.6, 0], "radius": 0.3, "material": "lamp"})"}) {
         const Scene s = support::scene_from_json(fill(base, {{"LAMP", lamp}}));
-        const auto path = over_seeds(s, Integrator::Path);
-        const auto light = over_seeds(s, Integrator::Light);
-        EXPECT_LT(std::abs(path.mean - light.mean), 4 * std::hypot(path.standard_error, light.standard_error) + 1e-3 * path.mean)
-            << lamp << ": " << path.mean << " +- " << path.standard_error << " vs " << light.mean << " +- " << light.standard_error;
+        const auto path = support::over_seeds(s, Integrator::Path);
+        const auto light = support::over_seeds(s, Integrator::Light);
+        EXPECT_TRUE(support::same_mean(path, light)) << lamp << ": path vs light";
     }
 }
 

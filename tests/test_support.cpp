@@ -53,6 +53,18 @@ SeedStatistics over_seeds(Scene scene, int seeds) {
     return s;
 }
 
+SeedStatistics over_seeds(Scene scene, Integrator integrator) {
+    scene.render.integrator = integrator;
+    return over_seeds(std::move(scene));
+}
+
+::testing::AssertionResult same_mean(const SeedStatistics& a, const SeedStatistics& b) {
+    const double tolerance = 4 * std::hypot(a.standard_error, b.standard_error) + 1e-3 * a.mean;
+    auto result = std::abs(a.mean - b.mean) < tolerance ? ::testing::AssertionSuccess() : ::testing::AssertionFailure();
+    return result << a.mean << " +- " << a.standard_error << " vs " << b.mean << " +- " << b.standard_error
+                  << " (tolerance " << tolerance << ")";
+}
+
 std::string temp_folder(const std::string& name) {
     const auto dir = std::filesystem::path(SPECTRACE_TEST_TMP_DIR) / name;
     std::filesystem::remove_all(dir);

@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "device/device_session.h"
 #include "scene/scene.h"
 
@@ -32,6 +34,12 @@ struct SeedStatistics {
     double mean = 0, standard_error = 0, relative_error = 0;
 };
 SeedStatistics over_seeds(Scene scene, int seeds = 8);
+// The same, rendered by `integrator`.
+SeedStatistics over_seeds(Scene scene, Integrator integrator);
+
+// Two unbiased estimates of one image agree: their means differ by less than four standard errors
+// (combined), plus 0.1 % of the first for float rounding. The failure message gives both.
+::testing::AssertionResult same_mean(const SeedStatistics& a, const SeedStatistics& b);
 
 // A fresh empty folder under the build tree for one test's files.
 std::string temp_folder(const std::string& name);

@@ -56,8 +56,7 @@ std::vector<float> light_selection_cdf(const Scene& scene, const PackedScene& pa
 }
 
 // Whether a camera path can find any light: a point light (by next-event estimation), an emitting
-// surface or the background. Beams are the light tracer's alone, so a hybrid render of a scene
-// lit only by beams leaves its path part out: it would add exactly zero.
+// surface or the background. Beams are the light tracer's alone.
 bool camera_paths_find_light(const Scene& scene) {
     if (!scene.point_lights.empty() || (scene.background && !scene.background->is_zero())) return true;
     for (const auto& shape : scene.shapes) {
@@ -141,9 +140,10 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
     std::vector<Integrator> kinds{features.integrator};
     if (features.integrator == Integrator::Hybrid) {
         // Each part only where it owns some light; a scene lit by nothing keeps the path part.
+        const bool light_part = light_tracer_owns_light(scene);
         kinds.clear();
-        if (camera_paths_find_light(scene) || !light_tracer_owns_light(scene)) kinds.push_back(Integrator::Path);
-        if (light_tracer_owns_light(scene)) kinds.push_back(Integrator::Light);
+        if (camera_paths_find_light(scene) || !light_part) kinds.push_back(Integrator::Path);
+        if (light_part) kinds.push_back(Integrator::Light);
     }
     stats.build_options.clear();
     for (Integrator kind : kinds) {
