@@ -48,6 +48,17 @@ typedef int lmask_t;
 
 #define ST_PI REAL(3.14159265358979323846)
 
+/* Integer lanes (indices per ray of a packet, kernels/packet.cl). Masks from comparisons of
+ * lanes_t are lmask_t (long16 in the fp64 build), those of int16 are int16: these convert. */
+typedef int16 lint_t;
+#ifdef ST_FP64
+#define ST_LMASK(m) convert_long16(m)
+#define ST_IMASK(m) convert_int16(m)
+#else
+#define ST_LMASK(m) (m)
+#define ST_IMASK(m) (m)
+#endif
+
 inline real3 load_real3(__global const float* p) { return (real3)(p[0], p[1], p[2]); }
 inline real3 load_real3c(__constant const float* p) { return (real3)(p[0], p[1], p[2]); }
 
@@ -120,17 +131,21 @@ inline real cone_factor(real c, real cos_outer, real cos_inner) {
 
 /* ---- hashing: counter-based, so every value depends only on (pixel, sample, dimension, seed) ---- */
 
-/* "lowbias32" integer hash (Chris Wellons, hash-prospector). */
-inline uint hash_u32(uint x) {
-    x ^= x >> 16;
-    x *= 0x7feb352du;
-    x ^= x >> 15;
-    x *= 0x846ca68bu;
-    x ^= x >> 16;
-    return x;
-}
+/* "lowbias32" integer hash (Chris Wellons, hash-prospector), and a combination of two values;
+ * written once for uint and for uint16 (one hash per lane of a packet, kernels/packet.cl). */
+#define ST_LOWBIAS32(x) \
+    x ^= x >> 16;       \
+    x *= 0x7feb352du;   \
+    x ^= x >> 15;       \
+    x *= 0x846ca68bu;   \
+    x ^= x >> 16;       \
+    return x
+#define ST_HASH_COMBINE(hash, a, b) return hash(a ^ (b + 0x9e3779b9u + (a << 6) + (a >> 2)))
 
-inline uint hash_combine(uint a, uint b) { return hash_u32(a ^ (b + 0x9e3779b9u + (a << 6) + (a >> 2))); }
+inline uint hash_u32(uint x) { ST_LOWBIAS32(x); }
+inline uint hash_combine(uint a, uint b) { ST_HASH_COMBINE(hash_u32, a, b); }
+inline uint16 hash_u32_lanes(uint16 x) { ST_LOWBIAS32(x); }
+inline uint16 hash_combine_lanes(uint16 a, uint16 b) { ST_HASH_COMBINE(hash_u32_lanes, a, b); }
 
 /* A uniform float in [0, 1) from 24 random bits. */
 inline real u32_to_unit(uint x) { return (real)(x >> 8) * REAL(5.9604644775390625e-8); }

@@ -24,6 +24,7 @@
 #include "transport.cl"
 #include "bsdf.cl"
 #include "lights.cl"
+#include "packet_diffuse.cl"
 
 /* Random dimensions 0 .. ST_EMISSION_DIMS - 1 of branch 0 choose the light, the point and the
  * direction of emission; the vertices use those above. */
@@ -89,6 +90,201 @@ inline void splat(__global long* splats, const CameraLink* link, lanes_t value, 
     }
     if (bad) counter->nonfinite += bad;
 }
+
+/* A particle at a scattering vertex: its connection to the camera (when it owns the light, see
+ * ST_HYBRID above), then the direction sampled by the scattering model. False: it ends. */
+inline bool particle_scatter(const SceneRefs* sc, Branch* b, const Surface* s, uint group, uint pattern, uint dim,
+                             __global long* splats, __global StCounters* counter, uint* rays) {
+    __constant const StFrame* frame = sc->frame;
+    if (b->diffuse_depth >= frame->max_diffuse_depth) return false;
+#ifdef ST_HYBRID
+    /* Hybrid: a particle whose first bend is diffuse is the path tracer's; passing straight
+     * through decides nothing (the particle goes on, still unowned). */
+    const bool owned = b->particle.via_specular;
+#else
+    const bool owned = true;
+#endif
+    const Scatter bs = material_scatter(sc, s->mat, s->p, s->nf, group);
+    const real3 wi = b->ray.direction;
+    /* Shading normals: particles arrive with the geometric cosine in their density, while the
+     * scattering integral wants the shading one (and leave with the geometric one, below): the
+     * adjoint BSDF correction of Veach (1997, sec. 5.3). Exactly 1 where the shading normal is the
+     * geometric one: only meshes have others. */
+#ifdef ST_HAS_MESH
+    const real cos_in = fabs(dot(wi, s->nf));
+    const real in_shading = cos_in > 0 ? fabs(dot(wi, s->n)) / cos_in : REAL(0.0);
+#else
+    const real in_shading = 1;
+#endif
+    if (owned) {
+        /* Towards the camera from the side it is on (either side of a sheet that transmits). */
+        real3 facing = s->nf;
+        if (scatter_transmits(&bs) && dot(load_real3c(frame->origin) - s->p, s->nf) < 0) facing = -s->nf;
+        const CameraLink link = connect_camera(sc, s->p, facing, group, rays);
+        if (link.visible) splat(splats, &link, b->weight * (in_shading * scatter_f(&bs, wi, link.wo, s->n)), counter);
+    }
+    real3 wo;
+    bool delta;
+    b->weight *= scatter_sample(&bs, wi, s->n, light_random(pattern, b->branch, dim + 2), light_random(pattern, b->branch, dim),
+                                light_random(pattern, b->branch, dim + 1), &wo, &delta);
+#ifdef ST_HAS_MESH
+    const real cos_out = fabs(dot(wo, s->n));
+    if (!delta) b->weight *= cos_out > 0 ? in_shading * (fabs(dot(wo, s->nf)) / cos_out) : REAL(0.0);
+#endif
+    if (!delta) ++b->particle.bends;
+    if (!owned && !delta) return false; /* first bend diffuse: the path tracer's share */
+    if (!leave_surface(b, s, wo)) return false;
+    if (!delta) ++b->diffuse_depth;
+    return true;
+}
+
+#ifdef ST_PACKETS
+/* connect_camera across the lanes in `in`, from each lane's point offset to `facing`. */
+typedef struct {
+    lmask_t visible;
+    lanes3 wo;
+    lanes_t factor;  /* times `through`, the sheets' transmittance on the way */
+    lint_t pixel;
+} PacketCameraLink;
+
+inline PacketCameraLink packet_connect_camera(const SceneRefs* sc, const PacketSurface* ps, const lanes3* facing,
+                                              lmask_t in, uint group, uint* rays) {
+    __constant const StFrame* frame = sc->frame;
+    PacketCameraLink link;
+    const lanes3 cam = lanes3_of(load_real3c(frame->origin));
+    const lanes3 w = sub3(cam, ps->p);
+    const lanes_t dist2 = dot3(w, w);
+    link.wo = scale3(w, REAL(1.0) / sqrt(dist2));
+    const lanes_t cos_x = dot3(*facing, link.wo);
+    const real3 h = load_real3c(frame->horizontal), v = load_real3c(frame->vertical), tl = load_real3c(frame->top_left);
+    const real3 forward = tl + REAL(0.5) * (h + v);
+    const lanes_t cos_c = -dot3r(link.wo, forward);
+    const lanes3 q = sub3(scale3(neg3(link.wo), REAL(1.0) / cos_c), lanes3_of(tl));
+    const lanes_t s = dot3r(q, h) / dot(h, h), t = dot3r(q, v) / dot(v, v);
+    link.visible = in & (cos_x > 0) & (cos_c > 0) & (s >= 0) & (s < 1) & (t >= 0) & (t < 1);
+    if (!any(link.visible)) return link;
+    lanes3 origin;
+    lanes_t dist;
+    const lanes3 dir = packet_segments(&ps->p, facing, &cam, &origin, &dist);
+    const lanes_t through = packet_transmittance(sc, &origin, &dir, dist, link.visible, group, rays);
+    link.visible &= through > 0;
+    const real pixel_area = length(h) * length(v) / (real)(frame->width * frame->height);
+    link.factor = through * (cos_x / (dist2 * cos_c * cos_c * cos_c * pixel_area));
+    const lint_t px = min(convert_int16(s * (real)frame->width), (lint_t)((int)frame->width - 1));
+    const lint_t py = min(convert_int16(t * (real)frame->height), (lint_t)((int)frame->height - 1));
+    link.pixel = py * (int)frame->width + px;
+    return link;
+}
+
+/* particle_scatter at a plain diffuse surface, across the lanes in `in`: each lane's camera
+ * connection and splat, then its cosine-sampled bounce. */
+inline void packet_particle_diffuse(const SceneRefs* sc, Packet* p, const PacketSurface* ps, MaterialRef mat, uint group,
+                                    uint pattern, uint16 streams, uint dim, lmask_t in, __global long* splats,
+                                    __global StCounters* counter, uint* rays) {
+    const lmask_t deep = in & ST_LMASK(p->diffuse_depth >= (int)sc->frame->max_diffuse_depth);
+    p->weight = select(p->weight, (lanes_t)(0), deep);
+    in &= ~deep;
+#ifdef ST_HYBRID
+    const lmask_t owned = in & ST_LMASK(p->via_specular != 0);
+#else
+    const lmask_t owned = in;
+#endif
+    const lanes_t rho = packet_diffuse_reflectance(sc, mat, ps, group);
+#ifdef ST_HAS_MESH
+    const lanes_t cos_in = fabs(dot3(p->d, ps->nf));
+    const lanes_t in_shading = select((lanes_t)(0), fabs(dot3(p->d, ps->n)) / cos_in, cos_in > 0);
+#else
+    const lanes_t in_shading = (lanes_t)(1);
+#endif
+    if (any(owned)) {
+        const PacketCameraLink link = packet_connect_camera(sc, ps, &ps->nf, owned, group, rays);
+        const lanes_t f = select((lanes_t)(0), rho / ST_PI, dot3(link.wo, ps->n) > 0);
+        const lanes_t c = p->weight * (in_shading * f) * (link.factor * ST_SPLAT_SCALE);
+        const size_t base = (size_t)group * ST_LANE_WIDTH;
+        uint bad = 0;
+        for (uint bits = lane_bits(link.visible); bits;) {
+            const uint l = next_lane(&bits);
+            const real x = lane_of(c, l);
+            volatile __global long* dst = (volatile __global long*)splats + (size_t)lint_of(link.pixel, l) * sc->lanes + base + l;
+            if (x > 0 && x < ST_SPLAT_MAX) atom_add(dst, (long)(x + REAL(0.5)));
+            else bad += !(x <= 0);
+        }
+        if (bad) counter->nonfinite += bad;
+    }
+    const lanes3 wo = packet_cosine_about(&ps->n, packet_random(pattern, streams, dim), packet_random(pattern, streams, dim + 1));
+    lanes_t w = p->weight * rho;
+#ifdef ST_HAS_MESH
+    const lanes_t cos_out = fabs(dot3(wo, ps->n));
+    w *= select((lanes_t)(0), in_shading * (fabs(dot3(wo, ps->nf)) / cos_out), cos_out > 0);
+#endif
+    p->weight = select(p->weight, w, in);
+    p->bends = select(p->bends, p->bends + 1, ST_IMASK(in));
+    p->weight = select(p->weight, (lanes_t)(0), in & ~owned); /* first bend diffuse: the path tracer's share */
+    packet_leave_surface(p, ps, &wo, owned);
+    p->diffuse_depth = select(p->diffuse_depth, p->diffuse_depth + 1, ST_IMASK(owned));
+}
+
+/* The lanes of a dispersive split, traced to their ends together (kernels/packet.cl): the same
+ * steps as a branch in render_light, across the lanes, with each lane's scattering vertices run
+ * by particle_scatter as a one-lane branch. */
+inline void light_packet(const SceneRefs* sc, Packet* p, uint group, uint pattern, real start_power, __global long* splats,
+                         __global StCounters* counter, uint* rays) {
+    for (uint dim = ST_EMISSION_DIMS; any(packet_live(p)); dim += 4) {
+        const uint16 streams = ST_PARTICLE_STREAM(p->branch);
+        PacketHit hit;
+        lmask_t escaped;
+        const PacketSurface ps = packet_next_surface(sc, p, group, &hit, &escaped, rays);
+        p->weight = select(p->weight, (lanes_t)(0), escaped);
+        if (p->depth >= sc->frame->max_depth) return;
+        lint_t todo;
+#ifdef ST_HAS_EMISSIVE
+        /* Emitters absorb: their lanes end before the roulette, as in render_light. */
+        todo = ST_IMASK(packet_live(p));
+        while (any(todo)) {
+            uint m;
+            const lint_t in = next_material_group(&todo, &ps, &m);
+            if (sc->materials[m].kind == ST_MATERIAL_EMISSIVE) p->weight = select(p->weight, (lanes_t)(0), ST_LMASK(in));
+        }
+#endif
+        packet_roulette(p, (lanes_t)(1), start_power, pattern, streams, dim + 3, packet_live(p));
+        ++p->depth;
+        todo = ST_IMASK(packet_live(p));
+        while (any(todo)) {
+            uint m;
+            const lint_t in = next_material_group(&todo, &ps, &m);
+            const lmask_t inl = ST_LMASK(in);
+            MaterialRef mat = sc->materials + m;
+            if (plain_diffuse(mat)) {
+                packet_particle_diffuse(sc, p, &ps, mat, group, pattern, streams, dim, inl, splats, counter, rays);
+                continue;
+            }
+            if (scatters(mat->kind)) {
+                for (uint bits = lane_bits(ST_LMASK(in)); bits;) {
+                    const uint l = next_lane(&bits);
+                    Branch b = packet_lane(p, l);
+                    const Surface s = packet_surface_lane(sc, &ps, l);
+                    const bool on = particle_scatter(sc, &b, &s, group, pattern, dim, splats, counter, rays);
+                    packet_store_lane(p, l, &b, on);
+                }
+                continue;
+            }
+            if (mat->kind != ST_MATERIAL_MIRROR && mat->kind != ST_MATERIAL_DIELECTRIC) {
+                p->weight = select(p->weight, (lanes_t)(0), inl); /* not rendered here (the host rejects it) */
+                continue;
+            }
+            /* The first bend decides hybrid ownership (render_light). */
+            p->via_specular = select(p->via_specular, (lint_t)(1), in & (p->bends == 0));
+            p->bends = select(p->bends, p->bends + 1, in);
+            if (mat->kind == ST_MATERIAL_MIRROR) {
+                packet_mirror(sc, p, &ps, mat, group, inl);
+                continue;
+            }
+            const PacketInterface it = packet_interface(sc, p, &ps, mat, group);
+            packet_choose_fresnel(p, &ps, &it, packet_random(pattern, streams, dim + 2), false, inl);
+        }
+    }
+}
+#endif
 
 __kernel void render_light(ST_RENDER_PARAMS) {
     const uint id = get_global_id(0);
@@ -183,47 +379,8 @@ __kernel void render_light(ST_RENDER_PARAMS) {
                 ++b.particle.bends;
             }
             if (scatters(mat->kind)) {
-                if (b.diffuse_depth >= frame->max_diffuse_depth) break;
-#ifdef ST_HYBRID
-                /* Hybrid: a particle whose first bend is diffuse is the path tracer's; passing
-                 * straight through decides nothing (the particle goes on, still unowned). */
-                const bool owned = b.particle.via_specular;
-#else
-                const bool owned = true;
-#endif
-                const Scatter bs = material_scatter(&sc, mat, s.p, s.nf, group);
-                const real3 wi = b.ray.direction;
-                /* Shading normals: particles arrive with the geometric cosine in their density,
-                 * while the scattering integral wants the shading one (and leave with the
-                 * geometric one, below): the adjoint BSDF correction of Veach (1997, sec. 5.3).
-                 * Exactly 1 where the shading normal is the geometric one: only meshes have others. */
-#ifdef ST_HAS_MESH
-                const real cos_in = fabs(dot(wi, s.nf));
-                const real in_shading = cos_in > 0 ? fabs(dot(wi, s.n)) / cos_in : REAL(0.0);
-#else
-                const real in_shading = 1;
-#endif
-                if (owned) {
-                    /* Towards the camera from the side it is on (either side of a sheet that transmits). */
-                    real3 facing = s.nf;
-                    if (scatter_transmits(&bs) && dot(load_real3c(frame->origin) - s.p, s.nf) < 0) facing = -s.nf;
-                    const CameraLink link = connect_camera(&sc, s.p, facing, group, &rays);
-                    if (link.visible) splat(splats, &link, b.weight * (in_shading * scatter_f(&bs, wi, link.wo, s.n)), counter);
-                }
-                real3 wo;
-                bool delta;
-                b.weight *= scatter_sample(&bs, wi, s.n, light_random(pattern, b.branch, dim + 2),
-                                           light_random(pattern, b.branch, dim),
-                                           light_random(pattern, b.branch, dim + 1), &wo, &delta);
-#ifdef ST_HAS_MESH
-                const real cos_out = fabs(dot(wo, s.n));
-                if (!delta) b.weight *= cos_out > 0 ? in_shading * (fabs(dot(wo, s.nf)) / cos_out) : REAL(0.0);
-#endif
-                if (!delta) ++b.particle.bends;
-                if (!owned && !delta) break; /* first bend diffuse: the path tracer's share */
-                if (!leave_surface(&b, &s, wo)) break;
-                if (!delta) ++b.diffuse_depth;
-                continue;
+                if (particle_scatter(&sc, &b, &s, group, pattern, dim, splats, counter, &rays)) continue;
+                break;
             }
 #ifdef ST_HAS_MIRROR
             if (mat->kind == ST_MATERIAL_MIRROR) {
@@ -234,9 +391,13 @@ __kernel void render_light(ST_RENDER_PARAMS) {
 #ifdef ST_HAS_DIELECTRIC
             if (mat->kind == ST_MATERIAL_DIELECTRIC) {
                 /* Power crosses without the eta^2 factor of radiance. */
+                Packet split;
                 if (cross_dielectric(stack, &top, &next_branch, &b, &sc, &s, group, pattern, ST_PARTICLE_STREAM(b.branch),
-                                     dim + 2, false, counter))
+                                     dim + 2, false, counter, &split) == ST_CROSSED)
                     continue;
+#ifdef ST_PACKETS
+                light_packet(&sc, &split, group, pattern, start_power, splats, counter, &rays);
+#endif
                 break;
             }
 #endif

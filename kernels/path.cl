@@ -82,6 +82,117 @@ inline lanes_t emitters_direct(const SceneRefs* sc, __global const StEmitter* em
     return scatter_f(bs, wi, l, s->n) * le * through * (fabs(cos_x) / light * power_heuristic(light, bsdf));
 }
 
+/* The light a camera branch finds by its own direction at surface s, added to *radiance: an
+ * emitter's (true: the path ends there) or a glowing Lambert surface's (found before any bounce
+ * limit: next-event estimation at the vertex before counted its share of the same paths). */
+inline bool path_found_emission(const SceneRefs* sc, __global const StEmitter* emitters, __global const uint* shape_emitter,
+                                const Branch* b, const Hit* hit, const Surface* s, uint group, lanes_t* radiance) {
+#ifdef ST_HAS_EMISSIVE
+    if (s->mat->kind == ST_MATERIAL_EMISSIVE) {
+        *radiance += b->weight * spectrum_lanes(sc->spectra, sc->lanes, emissive_radiance_row(s->mat), group) *
+                     (emission_mis_weight(sc, emitters, shape_emitter, hit, b) *
+                      emission_cone(s->mat, -dot(b->ray.direction, s->nf)));
+        return true;
+    }
+#endif
+#if defined(ST_HAS_LAMBERT) && defined(ST_HAS_EMISSIVE)
+    if (lambert_emits(s->mat))
+        *radiance += b->weight * spectrum_lanes(sc->spectra, sc->lanes, lambert_emission_row(s->mat), group) *
+                     emission_mis_weight(sc, emitters, shape_emitter, hit, b);
+#endif
+    return false;
+}
+
+/* A scattering vertex: next-event estimation to the point lights and one emitter, then the
+ * direction sampled by the scattering model. False: the path ends. */
+inline bool path_scatter(const SceneRefs* sc, __global const StEmitter* emitters, Branch* b, const Surface* s,
+                         const Hit* hit, uint group, uint pattern, uint stream, uint dim, lanes_t* radiance, uint* rays) {
+    if (b->diffuse_depth >= sc->frame->max_diffuse_depth) return false;
+    const Scatter bs = material_scatter(sc, s->mat, s->p, s->nf, group);
+    const real3 wi = b->ray.direction;
+    *radiance += b->weight * point_lights_direct(sc, &bs, group, s, wi, rays);
+    *radiance += b->weight * emitters_direct(sc, emitters, &bs, group, s, wi, pattern, stream, dim + 4, rays);
+    real3 wo;
+    bool delta;
+    b->weight *= scatter_sample(&bs, wi, s->n, stream_random(pattern, stream, dim + 2), stream_random(pattern, stream, dim),
+                                stream_random(pattern, stream, dim + 1), &wo, &delta);
+    if (!leave_surface(b, s, wo)) return false;
+    if (delta) {
+        b->cam.transmitted_distance += hit->t; /* straight through: the last vertex's density still holds */
+    } else {
+        ++b->diffuse_depth;
+        b->cam.last_pdf = scatter_pdf(&bs, wi, wo, s->n);
+        b->cam.transmitted_distance = 0;
+    }
+    return true;
+}
+
+#ifdef ST_PACKETS
+/* The lanes of a dispersive split, traced to their ends together (kernels/packet.cl): the same
+ * steps as a branch in render_path, across the lanes, with each lane's scattering vertices run
+ * by path_scatter as a one-lane branch. */
+inline void path_packet(const SceneRefs* sc, __global const StEmitter* emitters, __global const uint* shape_emitter,
+                        Packet* p, uint group, uint pattern, uint sample_index, lanes_t* radiance, uint* rays) {
+    for (uint dim = 0; any(packet_live(p)); dim += 8) {
+        const uint16 streams = ST_PATH_STREAM(sample_index, p->branch);
+        PacketHit hit;
+        lmask_t escaped;
+        const PacketSurface ps = packet_next_surface(sc, p, group, &hit, &escaped, rays);
+#ifdef ST_HAS_BACKGROUND
+        if (sc->frame->background_spectrum != ST_NO_SPECTRUM && any(escaped))
+            *radiance += select((lanes_t)(0), p->weight, escaped) *
+                         spectrum_lanes(sc->spectra, sc->lanes, sc->frame->background_spectrum, group);
+#endif
+        p->weight = select(p->weight, (lanes_t)(0), escaped);
+#ifdef ST_HAS_EMISSIVE
+        for (uint bits = lane_bits(packet_live(p)); bits;) {
+            const uint l = next_lane(&bits);
+            const Surface s = packet_surface_lane(sc, &ps, l);
+            if (s.mat->kind != ST_MATERIAL_EMISSIVE && !lambert_emits(s.mat)) continue;
+            const Branch b = packet_lane(p, l);
+            const Hit h = packet_hit_lane(&hit, l);
+            if (path_found_emission(sc, emitters, shape_emitter, &b, &h, &s, group, radiance)) set_lane(&p->weight, l, 0);
+        }
+#endif
+        if (p->depth >= sc->frame->max_depth) return;
+        packet_roulette(p, p->eta_scale, REAL(1.0), pattern, streams, dim + 3, packet_live(p));
+        ++p->depth;
+        lint_t todo = ST_IMASK(packet_live(p));
+        while (any(todo)) {
+            uint m;
+            const lint_t in = next_material_group(&todo, &ps, &m);
+            MaterialRef mat = sc->materials + m;
+            if (scatters(mat->kind)) {
+                for (uint bits = lane_bits(ST_LMASK(in)); bits;) {
+                    const uint l = next_lane(&bits);
+                    Branch b = packet_lane(p, l);
+                    const Surface s = packet_surface_lane(sc, &ps, l);
+                    const Hit h = packet_hit_lane(&hit, l);
+                    const bool on = path_scatter(sc, emitters, &b, &s, &h, group, pattern,
+                                                 ST_PATH_STREAM(sample_index, b.branch), dim, radiance, rays);
+                    packet_store_lane(p, l, &b, on);
+                }
+                continue;
+            }
+            const lmask_t inl = ST_LMASK(in);
+            p->last_pdf = select(p->last_pdf, (lanes_t)(0), inl);
+#ifdef ST_HAS_MIRROR
+            if (mat->kind == ST_MATERIAL_MIRROR) {
+                packet_mirror(sc, p, &ps, mat, group, inl);
+                continue;
+            }
+#endif
+            if (mat->kind == ST_MATERIAL_DIELECTRIC) {
+                const PacketInterface it = packet_interface(sc, p, &ps, mat, group);
+                packet_choose_fresnel(p, &ps, &it, packet_random(pattern, streams, dim + 2), true, inl);
+                continue;
+            }
+            p->weight = select(p->weight, (lanes_t)(0), inl); /* not rendered here (the host rejects it) */
+        }
+    }
+}
+#endif
+
 __kernel void render_path(ST_RENDER_PARAMS) {
     const WorkItem w = work_item(frame);
     if (!w.active) return;
@@ -93,7 +204,7 @@ __kernel void render_path(ST_RENDER_PARAMS) {
     const uint pattern = pixel_pattern(frame, w.pixel, sample_index);
 
     Branch stack[ST_BRANCH_STACK];
-    stack[0] = camera_branch(frame, w.pixel, sample_index, subpixel);
+    stack[0] = camera_branch(frame, w.pixel, group, sample_index, subpixel);
     int top = 1;
     uint next_branch = 1;
 
@@ -107,45 +218,14 @@ __kernel void render_path(ST_RENDER_PARAMS) {
             Surface s;
             if (!camera_next_surface(&sc, &b, group, &hit, &s, &rays, &radiance)) break;
             __global const StMaterial* mat = s.mat;
-#ifdef ST_HAS_EMISSIVE
-            if (mat->kind == ST_MATERIAL_EMISSIVE) {
-                radiance += b.weight * spectrum_lanes(spectra, lanes, emissive_radiance_row(mat), group) *
-                            (emission_mis_weight(&sc, emitters, shape_emitter, &hit, &b) *
-                             emission_cone(mat, -dot(b.ray.direction, s.nf)));
-                break;
-            }
-#endif
-#if defined(ST_HAS_LAMBERT) && defined(ST_HAS_EMISSIVE)
-            /* A glowing Lambert surface's own light, found before any bounce limit: next-event
-             * estimation at the vertex before counted its share of the same paths. */
-            if (lambert_emits(mat))
-                radiance += b.weight * spectrum_lanes(spectra, lanes, lambert_emission_row(mat), group) *
-                            emission_mis_weight(&sc, emitters, shape_emitter, &hit, &b);
-#endif
+            if (path_found_emission(&sc, emitters, shape_emitter, &b, &hit, &s, group, &radiance)) break;
             if (b.depth >= frame->max_depth) break;
             /* Russian roulette, on the throughput without the eta^2 radiance factor. */
             if (!survives_roulette(&b, b.cam.eta_scale, REAL(1.0), pattern, stream, dim + 3)) break;
             ++b.depth;
             if (scatters(mat->kind)) {
-                if (b.diffuse_depth >= frame->max_diffuse_depth) break;
-                const Scatter bs = material_scatter(&sc, mat, s.p, s.nf, group);
-                const real3 wi = b.ray.direction;
-                radiance += b.weight * point_lights_direct(&sc, &bs, group, &s, wi, &rays);
-                radiance += b.weight * emitters_direct(&sc, emitters, &bs, group, &s, wi, pattern, stream, dim + 4, &rays);
-                real3 wo;
-                bool delta;
-                b.weight *= scatter_sample(&bs, wi, s.n, stream_random(pattern, stream, dim + 2),
-                                           stream_random(pattern, stream, dim), stream_random(pattern, stream, dim + 1),
-                                           &wo, &delta);
-                if (!leave_surface(&b, &s, wo)) break;
-                if (!delta) ++b.diffuse_depth;
-                if (delta) {
-                    b.cam.transmitted_distance += hit.t; /* straight through: the last vertex's density still holds */
-                } else {
-                    b.cam.last_pdf = scatter_pdf(&bs, wi, wo, s.n);
-                    b.cam.transmitted_distance = 0;
-                }
-                continue;
+                if (path_scatter(&sc, emitters, &b, &s, &hit, group, pattern, stream, dim, &radiance, &rays)) continue;
+                break;
             }
 #ifdef ST_HAS_MIRROR
             if (mat->kind == ST_MATERIAL_MIRROR) {
@@ -157,8 +237,13 @@ __kernel void render_path(ST_RENDER_PARAMS) {
 #ifdef ST_HAS_DIELECTRIC
             if (mat->kind == ST_MATERIAL_DIELECTRIC) {
                 b.cam.last_pdf = 0;
-                if (cross_dielectric(stack, &top, &next_branch, &b, &sc, &s, group, pattern, stream, dim + 2, true, counter))
+                Packet split;
+                if (cross_dielectric(stack, &top, &next_branch, &b, &sc, &s, group, pattern, stream, dim + 2, true, counter,
+                                     &split) == ST_CROSSED)
                     continue;
+#ifdef ST_PACKETS
+                path_packet(&sc, emitters, shape_emitter, &split, group, pattern, sample_index, &radiance, &rays);
+#endif
                 break;
             }
 #endif

@@ -48,8 +48,8 @@ __kernel void probe_intersect(ST_RENDER_PARAMS, __global const float* origins, _
 __kernel void probe_fresnel(__global const float* cos_i, __global const float* eta, __global float* out) {
     const uint i = get_global_id(0);
     const lanes_t e = (lanes_t)((real)eta[i]);
-    const lanes_t r = fresnel_dielectric((real)cos_i[i], e);
-    const lanes_t c2 = cos_t_squared((real)cos_i[i], e);
+    const lanes_t r = fresnel_dielectric((lanes_t)((real)cos_i[i]), e);
+    const lanes_t c2 = cos_t_squared((lanes_t)((real)cos_i[i]), e);
     out[2 * i] = (float)r.s0;
     out[2 * i + 1] = (float)c2.s0;
 }

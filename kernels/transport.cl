@@ -62,8 +62,8 @@ inline Interface dielectric_interface(const SceneRefs* sc, const Surface* s, con
     const lanes_t n_out = spectrum_lanes(sc->spectra, sc->lanes, dielectric_index_outside_row(s->mat), group);
     it.eta = s->front ? n_out / n_in : n_in / n_out;
     it.cos_i = fmin(REAL(1.0), fmax(REAL(0.0), -dot(ray->direction, s->n)));
-    it.fr = fresnel_dielectric(it.cos_i, it.eta);
-    it.c2 = cos_t_squared(it.cos_i, it.eta);
+    it.fr = fresnel_dielectric((lanes_t)(it.cos_i), it.eta);
+    it.c2 = cos_t_squared((lanes_t)(it.cos_i), it.eta);
     it.r_dir = normalize(reflect_direction(ray->direction, s->n));
     return it;
 }
@@ -111,9 +111,20 @@ inline Branch start_branch(Ray ray, lanes_t weight) {
     return b;
 }
 
-/* The branch a camera sample starts with: every lane shares the camera ray at full weight. */
-inline Branch camera_branch(__constant const StFrame* frame, uint pixel, uint sample_index, float2 subpixel) {
-    return start_branch(camera_ray(frame, pixel, sample_index, subpixel), (lanes_t)(1));
+/* The lanes of lane group `group` that carry a wavelength: 1, and 0 for the padding lanes past
+ * StFrame.used_lanes, so that they never start a ray of their own after a split. */
+inline lanes_t used_lanes_weight(__constant const StFrame* frame, uint group) {
+#if ST_LANE_WIDTH == 16
+    const int16 lane = (int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15) + (int)(group * ST_LANE_WIDTH);
+    return select((lanes_t)(0), (lanes_t)(1), ST_LMASK(lane < (int)frame->used_lanes));
+#else
+    return group < frame->used_lanes ? REAL(1.0) : REAL(0.0);
+#endif
+}
+
+/* The branch a camera sample starts with: every used lane shares the camera ray at full weight. */
+inline Branch camera_branch(__constant const StFrame* frame, uint pixel, uint group, uint sample_index, float2 subpixel) {
+    return start_branch(camera_ray(frame, pixel, sample_index, subpixel), used_lanes_weight(frame, group));
 }
 
 /* A uniform number for dimension `dim` of random stream `stream` of a pattern (a pixel's or a
@@ -191,34 +202,12 @@ inline lanes_t transmitted(lanes_t w, const Interface* it, bool radiance) {
     return radiance ? t * it->eta * it->eta : t;
 }
 
-#ifdef ST_HAS_DISPERSION
-/* At a dispersive interface the lanes part: the reflected branch stays shared, and every lane's
- * refracted ray continues on a branch of its own (no hero wavelength). */
-inline void split_lanes(Branch* stack, int* top, uint* next_branch, const Branch* b, const Interface* it,
-                        const Surface* s, bool radiance, real min_weight, __global StCounters* c) {
-    c->splits += 1;
-    Branch refl = *b;
-    refl.weight = b->weight * it->fr;
-    refl.ray.origin = offset_ray_origin(s->p, s->nf);
-    refl.ray.direction = it->r_dir;
-    refl.branch = (*next_branch)++;
-    push_branch(stack, top, &refl, min_weight, c);
-    const lanes_t trans = transmitted(b->weight, it, radiance);
-    for (uint l = 0; l < ST_LANE_WIDTH; ++l) {
-        const real c2l = lane_of(it->c2, l);
-        if (c2l <= 0) continue;
-        const real e = lane_of(it->eta, l);
-        Branch t = *b;
-        t.weight = select((lanes_t)(0), trans, lane_mask(l));
-        if (radiance) t.cam.eta_scale = b->cam.eta_scale / (e * e);
-        t.ray.origin = offset_ray_origin(s->p, -s->nf);
-        t.ray.direction = refract_direction(b->ray.direction, s->n, it->cos_i, e, sqrt(c2l));
-        t.lane = (int)l;
-        t.branch = (*next_branch)++;
-        push_branch(stack, top, &t, min_weight, c);
-    }
-}
+/* Packets carry the lanes of a dispersive split (kernels/packet.cl); a one-lane build has nothing
+ * to split, and the hero baseline keeps one lane instead. */
+#if defined(ST_HAS_DISPERSION) && ST_LANE_WIDTH == 16 && !defined(ST_DISPERSION_HERO)
+#define ST_PACKETS
 #endif
+#include "packet.cl"
 
 /* A branch with one index (shared non-dispersive lanes, or a single lane) passes a dielectric:
  * reflection with probability F of its lane (always under total internal reflection), refraction
@@ -239,21 +228,38 @@ inline void choose_fresnel(Branch* b, const Interface* it, const Surface* s, rea
     }
 }
 
-/* A sampled path (camera or particle) at a dielectric: at a dispersive interface a shared branch
- * splits its lanes (false: this branch ends, its lanes go on as branches on the stack); otherwise
- * Fresnel chooses reflection or refraction with dimension `dim` of stream `stream`. */
-inline bool cross_dielectric(Branch* stack, int* top, uint* next_branch, Branch* b, const SceneRefs* sc,
-                             const Surface* s, uint group, uint pattern, uint stream, uint dim, bool radiance,
-                             __global StCounters* c) {
+/* How a branch left a dielectric: it goes on (reflected or refracted), or its lanes parted into
+ * the packet *split and the branch ends here (the caller traces the packet). */
+typedef enum { ST_CROSSED, ST_SPLIT } Crossing;
+
+/* A sampled path (camera or particle) at a dielectric. At a dispersive interface a shared
+ * branch's reflection goes on as a shared branch on the stack and its refracted lanes become a
+ * packet (hero baseline: one lane goes on alone); otherwise Fresnel chooses reflection or
+ * refraction with dimension `dim` of stream `stream`. */
+inline Crossing cross_dielectric(Branch* stack, int* top, uint* next_branch, Branch* b, const SceneRefs* sc,
+                                 const Surface* s, uint group, uint pattern, uint stream, uint dim, bool radiance,
+                                 __global StCounters* c, Packet* split) {
     const Interface it = dielectric_interface(sc, s, &b->ray, group);
-#ifdef ST_HAS_DISPERSION
+#ifdef ST_PACKETS
     if (b->lane < 0 && (s->mat->flags & ST_MATERIAL_DISPERSIVE)) {
-        split_lanes(stack, top, next_branch, b, &it, s, radiance, REAL(0.0), c);
-        return false;
+        Branch refl = *b;
+        refl.weight = b->weight * it.fr;
+        refl.ray.origin = offset_ray_origin(s->p, s->nf);
+        refl.ray.direction = it.r_dir;
+        refl.branch = (*next_branch)++;
+        push_branch(stack, top, &refl, REAL(0.0), c);
+        *split = split_to_packet(b, &it, s, radiance, REAL(0.0), next_branch, c);
+        return ST_SPLIT;
+    }
+#endif
+#ifdef ST_DISPERSION_HERO
+    if (b->lane < 0 && (s->mat->flags & ST_MATERIAL_DISPERSIVE)) {
+        c->splits += 1;
+        keep_hero_lane(b, &it, stream_random(pattern, stream ^ ST_HERO_STREAM, dim), c);
     }
 #endif
     choose_fresnel(b, &it, s, stream_random(pattern, stream, dim), radiance);
-    return true;
+    return ST_CROSSED;
 }
 
 #endif

@@ -8,11 +8,146 @@
  *
  * Lanes: while a path meets only non-dispersive interfaces, its 16 lanes share one ray. At a
  * dispersive interface the reflected branch stays shared (reflection does not depend on the
- * index), and every lane's refracted ray becomes a branch of its own that carries only that lane:
- * no lane is dropped for a "hero" wavelength. */
+ * index), and the lanes' refracted rays go on together as a packet (kernels/packet.cl), which
+ * makes a reflected packet of its own at every later dielectric: no lane is dropped for a "hero"
+ * wavelength. */
 #include "camera.cl"
 #include "shading.cl"
 #include "transport.cl"
+#include "packet_diffuse.cl"
+
+/* The light leaving a non-specular surface towards the viewer (shade_local), and whether the
+ * branch goes on straight through a mixed transmitter (weighted by its specular transmittance). */
+inline bool whitted_shade(const SceneRefs* sc, Branch* b, const Surface* s, uint group, real min_weight,
+                          lanes_t* radiance, uint* rays) {
+    *radiance += b->weight * shade_local(sc, s->mat, group, s->p, s->nf, s->n, -b->ray.direction, rays);
+#ifdef ST_HAS_SPECULAR_TRANSMISSION
+    if (has_specular_transmission(s->mat) && b->depth < sc->frame->max_depth) {
+        b->weight *= spectrum_lanes(sc->spectra, sc->lanes, sheet_specular_transmittance_row(s->mat), group);
+        b->ray.origin = offset_ray_origin(s->p, -s->nf);
+        ++b->depth;
+        return max_lane(b->weight) > min_weight;
+    }
+#endif
+    return false;
+}
+
+/* Emission seen directly: true, the branch ends there. */
+inline bool whitted_emission(const SceneRefs* sc, const Branch* b, const Surface* s, uint group, lanes_t* radiance) {
+#ifdef ST_HAS_EMISSIVE
+    if (s->mat->kind == ST_MATERIAL_EMISSIVE) {
+        *radiance += b->weight * spectrum_lanes(sc->spectra, sc->lanes, emissive_radiance_row(s->mat), group) *
+                     emission_cone(s->mat, -dot(b->ray.direction, s->nf));
+        return true;
+    }
+#endif
+    return false;
+}
+
+#ifdef ST_PACKETS
+#ifndef ST_PACKET_STACK
+#define ST_PACKET_STACK 8
+#endif
+/* The lanes of a dispersive split (kernels/packet.cl), with every reflected packet they make
+ * at later dielectrics, on a stack of their own. Non-specular surfaces are shaded per lane by
+ * whitted_shade as one-lane branches. */
+inline void whitted_packets(const SceneRefs* sc, const Packet* first, uint group, real min_weight, lanes_t* radiance,
+                            uint* rays, __global StCounters* c) {
+    Packet stack[ST_PACKET_STACK];
+    int top = 0;
+    stack[top++] = *first;
+    while (top > 0) {
+        Packet p = stack[--top];
+        while (any(packet_live(&p))) {
+            PacketHit hit;
+            lmask_t escaped;
+            const PacketSurface ps = packet_next_surface(sc, &p, group, &hit, &escaped, rays);
+#ifdef ST_HAS_BACKGROUND
+            if (sc->frame->background_spectrum != ST_NO_SPECTRUM && any(escaped))
+                *radiance += select((lanes_t)(0), p.weight, escaped) *
+                             spectrum_lanes(sc->spectra, sc->lanes, sc->frame->background_spectrum, group);
+#endif
+            p.weight = select(p.weight, (lanes_t)(0), escaped);
+            Packet refl = p;
+            refl.weight = (lanes_t)(0);
+            const bool deep = p.depth >= sc->frame->max_depth;
+            lint_t todo = ST_IMASK(packet_live(&p));
+            while (any(todo)) {
+                uint m;
+                const lint_t in = next_material_group(&todo, &ps, &m);
+                const lmask_t inl = ST_LMASK(in);
+                MaterialRef mat = sc->materials + m;
+#ifdef ST_HAS_MIRROR
+                if (mat->kind == ST_MATERIAL_MIRROR) {
+                    if (deep) p.weight = select(p.weight, (lanes_t)(0), inl);
+                    else packet_mirror(sc, &p, &ps, mat, group, inl);
+                    continue;
+                }
+#endif
+                if (mat->kind == ST_MATERIAL_DIELECTRIC) {
+                    if (deep) {
+                        p.weight = select(p.weight, (lanes_t)(0), inl);
+                        continue;
+                    }
+                    /* Both ways, weighted by Fresnel: the reflected lanes join this step's
+                     * reflected packet; under total internal reflection a lane is all reflected. */
+                    const PacketInterface it = packet_interface(sc, &p, &ps, mat, group);
+                    refl.weight = select(refl.weight, p.weight * it.fr, inl);
+                    refl.d = select3(refl.d, packet_reflected(&p, &ps), inl);
+                    refl.o = select3(refl.o, offset_origins(ps.p, ps.nf), inl);
+                    const lanes_t t = select((lanes_t)(0), packet_transmitted(p.weight, &it, true), it.c2 > 0);
+                    p.d = select3(p.d, packet_refracted(&p, &ps, &it), inl);
+                    p.o = select3(p.o, offset_origins(ps.p, neg3(ps.nf)), inl);
+                    p.weight = select(p.weight, t, inl);
+                    continue;
+                }
+#ifdef ST_HAS_EMISSIVE
+                if (mat->kind == ST_MATERIAL_EMISSIVE) {
+                    *radiance += packet_emitted(sc, &p, &ps, mat, group, inl);
+                    p.weight = select(p.weight, (lanes_t)(0), inl);
+                    continue;
+                }
+#endif
+                if (plain_diffuse(mat)) {
+                    /* shade_local (shading.cl) across lanes: emission, ambient and point lights */
+                    const lanes_t rho = packet_diffuse_reflectance(sc, mat, &ps, group);
+                    lanes_t out = (lanes_t)(0);
+#if defined(ST_HAS_LAMBERT) && defined(ST_HAS_EMISSIVE)
+                    if (lambert_emits(mat)) out = spectrum_lanes(sc->spectra, sc->lanes, lambert_emission_row(mat), group);
+#endif
+#ifdef ST_HAS_AMBIENT
+                    if (sc->frame->ambient_spectrum != ST_NO_SPECTRUM)
+                        out += spectrum_lanes(sc->spectra, sc->lanes, sc->frame->ambient_spectrum, group) * rho;
+#endif
+#ifdef ST_HAS_POINT_LIGHT
+                    out += packet_point_lights(sc, &ps, rho, group, inl, rays);
+#endif
+                    *radiance += select((lanes_t)(0), p.weight * out, inl);
+                    p.weight = select(p.weight, (lanes_t)(0), inl);
+                    continue;
+                }
+                for (uint bits = lane_bits(ST_LMASK(in)); bits;) {
+                    const uint l = next_lane(&bits);
+                    Branch b = packet_lane(&p, l);
+                    const Surface s = packet_surface_lane(sc, &ps, l);
+                    bool on = false;
+                    if (!whitted_emission(sc, &b, &s, group, radiance)) on = whitted_shade(sc, &b, &s, group, min_weight, radiance, rays);
+                    packet_store_lane(&p, l, &b, on);
+                }
+            }
+            /* Every lane still going took one interaction; branches below min_weight end. */
+            ++p.depth;
+            p.weight = select((lanes_t)(0), p.weight, p.weight > min_weight);
+            refl.depth = p.depth;
+            refl.weight = select((lanes_t)(0), refl.weight, refl.weight > min_weight);
+            if (any(packet_live(&refl))) {
+                if (top < ST_PACKET_STACK) stack[top++] = refl;
+                else c->dropped += 1;
+            }
+        }
+    }
+}
+#endif
 
 __kernel void render_whitted(ST_RENDER_PARAMS) {
     const WorkItem w = work_item(frame);
@@ -23,10 +158,9 @@ __kernel void render_whitted(ST_RENDER_PARAMS) {
 
     Branch stack[ST_BRANCH_STACK];
     int top = 0;
-    stack[top] = camera_branch(frame, w.pixel, sample_index, subpixel);
+    stack[top] = camera_branch(frame, w.pixel, group, sample_index, subpixel);
     ++top;
     const real min_weight = (real)frame->prune_throughput;
-    uint next_branch = 1;
 
     lanes_t radiance = (lanes_t)(0);
     uint rays = 0;
@@ -37,15 +171,7 @@ __kernel void render_whitted(ST_RENDER_PARAMS) {
             Surface s;
             if (!camera_next_surface(&sc, &b, group, &hit, &s, &rays, &radiance)) break;
             __global const StMaterial* mat = s.mat;
-            const real3 p = s.p, nf = s.nf, n = s.n;
-            const real3 v = -b.ray.direction;
-#ifdef ST_HAS_EMISSIVE
-            if (mat->kind == ST_MATERIAL_EMISSIVE) {
-                radiance += b.weight * spectrum_lanes(spectra, lanes, emissive_radiance_row(mat), group) *
-                            emission_cone(mat, -dot(b.ray.direction, nf));
-                break;
-            }
-#endif
+            if (whitted_emission(&sc, &b, &s, group, &radiance)) break;
 #ifdef ST_HAS_MIRROR
             if (mat->kind == ST_MATERIAL_MIRROR) {
                 if (b.depth >= frame->max_depth) break;
@@ -62,49 +188,40 @@ __kernel void render_whitted(ST_RENDER_PARAMS) {
                 /* Reflection: one shared ray, weighted per lane. */
                 Branch refl = b;
                 refl.weight = b.weight * it.fr;
-                refl.ray.origin = offset_ray_origin(p, nf);
+                refl.ray.origin = offset_ray_origin(s.p, s.nf);
                 refl.ray.direction = it.r_dir;
                 refl.depth = b.depth + 1;
-                /* Transmission: the radiance scales by (eta_i / eta_t)^2 (the camera side over the
-                 * light side). Under total internal reflection a lane transmits nothing. */
-                const real3 t_origin = offset_ray_origin(p, -nf);
+                push_branch(stack, &top, &refl, min_weight, counter);
 #ifdef ST_HAS_DISPERSION
-                const bool shared = b.lane >= 0 || !(mat->flags & ST_MATERIAL_DISPERSIVE);
-#else
-                const bool shared = true; /* no dispersive interface: lanes never diverge */
-#endif
-                if (shared) {
-                    /* One index for the whole branch: lane l's when it carries one lane. */
-                    const uint l = b.lane >= 0 ? (uint)b.lane : 0u;
-                    const real c2l = lane_of(it.c2, l);
-                    push_branch(stack, &top, &refl, min_weight, counter);
-                    if (c2l <= 0) break; /* total internal reflection: the reflected branch is all */
-                    b.weight = transmitted(b.weight, &it, true);
-                    b.ray.origin = t_origin;
-                    b.ray.direction = refract_direction(b.ray.direction, n, it.cos_i, lane_of(it.eta, l), sqrt(c2l));
+                if (b.lane < 0 && (mat->flags & ST_MATERIAL_DISPERSIVE)) {
+#if defined(ST_PACKETS)
+                    /* Dispersive: the lanes refract each in its own direction, as one packet. */
                     ++b.depth;
-                    if (!(max_lane(b.weight) > min_weight)) break;
-                    continue;
+                    uint next_branch = 0;
+                    const Packet split = split_to_packet(&b, &it, &s, true, min_weight, &next_branch, counter);
+                    if (any(packet_live(&split))) whitted_packets(&sc, &split, group, min_weight, &radiance, &rays, counter);
+                    break;
+#elif defined(ST_DISPERSION_HERO)
+                    counter->splits += 1;
+                    keep_hero_lane(&b, &it, stream_random(pixel_pattern(frame, w.pixel, sample_index), ST_HERO_STREAM, b.depth), counter);
+#endif
                 }
-#ifdef ST_HAS_DISPERSION
-                /* Dispersive: every lane refracts in its own direction, on a branch of its own. */
-                ++b.depth;
-                split_lanes(stack, &top, &next_branch, &b, &it, &s, true, min_weight, counter);
-                break;
 #endif
-            }
-#endif
-            radiance += b.weight * shade_local(&sc, mat, group, p, nf, n, v, &rays);
-#ifdef ST_HAS_SPECULAR_TRANSMISSION
-            /* A mixed transmitter also passes light straight through: follow that like a mirror. */
-            if (has_specular_transmission(mat) && b.depth < frame->max_depth) {
-                b.weight *= spectrum_lanes(spectra, lanes, sheet_specular_transmittance_row(mat), group);
-                b.ray.origin = offset_ray_origin(p, -nf);
+                /* Transmission: the radiance scales by (eta_i / eta_t)^2 (the camera side over the
+                 * light side). One index for the whole branch: lane l's when it carries one lane.
+                 * Under total internal reflection the reflected branch is all. */
+                const uint l = b.lane >= 0 ? (uint)b.lane : 0u;
+                const real c2l = lane_of(it.c2, l);
+                if (c2l <= 0) break;
+                b.weight = transmitted(b.weight, &it, true);
+                b.ray.origin = offset_ray_origin(s.p, -s.nf);
+                b.ray.direction = refract_direction(b.ray.direction, s.n, it.cos_i, lane_of(it.eta, l), sqrt(c2l));
                 ++b.depth;
                 if (!(max_lane(b.weight) > min_weight)) break;
                 continue;
             }
 #endif
+            if (whitted_shade(&sc, &b, &s, group, min_weight, &radiance, &rays)) continue;
             break;
         }
     }

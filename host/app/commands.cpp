@@ -77,6 +77,7 @@ void write_stats(const std::string& path, const RenderResult& r, const std::stri
     j["rays"] = s.rays;
     j["nonfinite"] = s.nonfinite;
     j["lane_splits"] = s.lane_splits;
+    j["split_rays"] = s.split_rays;
     j["dropped_branches"] = s.dropped_branches;
     j["skipped_triangles"] = s.skipped_triangles;
     j["relative_error"] = s.relative_error;
@@ -99,10 +100,15 @@ void print_warnings(const Scene& scene) {
 int run_render(const RenderCommand& cmd) {
     // Everything that can be wrong with the input is checked before the render starts, so a bad
     // input never costs a render and never touches an existing output.
-    Scene scene = load_scene(cmd.scene, LoadOptions{cmd.sandbox});
+    LoadOptions load;
+    load.sandbox = cmd.sandbox;
+    if (!cmd.integrator.empty()) load.integrator = integrator_named(cmd.integrator);
+    Scene scene = load_scene(cmd.scene, load);
     if (cmd.bins > 0) scene.spectral.bins = cmd.bins;
     if (cmd.width > 0) scene.film.width = cmd.width;
     if (cmd.height > 0) scene.film.height = cmd.height;
+    if (!cmd.dispersion.empty()) scene.render.dispersion = *dispersion_mode_named(cmd.dispersion);
+    if (cmd.seed >= 0) scene.render.seed = static_cast<std::uint32_t>(cmd.seed);
     const std::string output = cmd.output.empty() ? fs::path(cmd.scene).stem().string() + ".png" : cmd.output;
 
     const ColorPipeline color(cmd.ocio_config);
@@ -167,8 +173,9 @@ int run_render(const RenderCommand& cmd) {
     fmt::print("error         {} relative (estimated from two half-images) after {:.3f} s\n",
                format_error(s.relative_error), s.render_seconds);
     if (s.lane_splits > 0 || s.dropped_branches > 0)
-        fmt::print("dispersion    {} lane splits at dispersive interfaces, {} branches dropped (full stack)\n",
-                   s.lane_splits, s.dropped_branches);
+        fmt::print("dispersion    {} lane splits at dispersive interfaces ({:.2f} rays after each), {} branches dropped "
+                   "(full stack)\n",
+                   s.lane_splits, s.lane_splits ? double(s.split_rays) / double(s.lane_splits) : 0.0, s.dropped_branches);
     if (s.skipped_triangles > 0) fmt::print("meshes        {} zero-area triangles skipped\n", s.skipped_triangles);
     if (s.nonfinite > 0)
         fmt::print(stderr, "spectrace: warning: {} NaN/Inf lane values were produced and dropped: this is a bug\n",
@@ -191,7 +198,7 @@ int run_devices() {
 }
 
 int run_check(const std::string& path, bool generic, bool sandbox) {
-    const Scene scene = load_scene(path, LoadOptions{sandbox});
+    const Scene scene = load_scene(path, LoadOptions{sandbox, std::nullopt});
     PlanFlags flags;
     flags.generic = generic;
     const KernelPlan plan = plan_kernels(scene, flags);

@@ -1,6 +1,7 @@
 // The subcommands of the spectrace command line. Each returns the process exit code.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "color/color_pipeline.h"
@@ -21,6 +22,9 @@ struct RenderCommand {
     std::string kernel_cache;
     std::string stats_file;
     bool spectral = false;
+    std::string integrator;  // overrides the scene's
+    std::string dispersion;  // overrides the scene's: packets or hero
+    std::int64_t seed = -1;  // overrides the scene's when >= 0
     bool generic = false;
     bool fp64 = false;
     bool verbose = false;

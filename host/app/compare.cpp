@@ -68,11 +68,21 @@ Lab srgb_to_lab(const float* v) {
 
 }  // namespace
 
-ImageDifference compare_images(const std::string& path_a, const std::string& path_b, const ColorPipeline& color) {
+ImageDifference compare_images(const std::string& path_a, const std::string& path_b, const ColorPipeline& color,
+                               const std::string& mask_path) {
     const Loaded a = load(path_a, color), b = load(path_b, color);
-    if (a.width != b.width || a.height != b.height)
-        throw InputError(fmt::format("{}: expected an image of {}x{} pixels like {}, it has {}x{}", path_a, b.width, b.height,
-                                     path_b, a.width, a.height));
+    const auto same_size = [&](const Loaded& x, const std::string& path) {
+        if (x.width != b.width || x.height != b.height)
+            throw InputError(fmt::format("{}: expected an image of {}x{} pixels like {}, it has {}x{}", path, b.width,
+                                         b.height, path_b, x.width, x.height));
+    };
+    same_size(a, path_a);
+    std::vector<bool> counted(static_cast<std::size_t>(b.width) * static_cast<std::size_t>(b.height), true);
+    if (!mask_path.empty()) {
+        const Loaded m = load(mask_path, color);
+        same_size(m, mask_path);
+        for (std::size_t p = 0; p < counted.size(); ++p) counted[p] = m.rgb[3 * p] > 0;
+    }
     ImageDifference d;
     d.width = a.width;
     d.height = a.height;
@@ -87,11 +97,16 @@ ImageDifference compare_images(const std::string& path_a, const std::string& pat
         va = da;
         vb = db;
     }
-    const std::size_t n = va.size(), pixels = n / 3;
+    const std::size_t n = va.size();
+    const auto pixels = static_cast<std::size_t>(std::count(counted.begin(), counted.end(), true));
+    if (pixels == 0) throw InputError(fmt::format("{}: expected some pixels above 0 in the mask", mask_path));
+    d.pixels = pixels;
     double mean[3] = {0, 0, 0};
-    for (std::size_t i = 0; i < n; ++i) mean[i % 3] += vb[i] / static_cast<double>(pixels);
+    for (std::size_t i = 0; i < n; ++i)
+        if (counted[i / 3]) mean[i % 3] += vb[i] / static_cast<double>(pixels);
     double se = 0, rel = 0, de = 0;
     for (std::size_t i = 0; i < n; ++i) {
+        if (!counted[i / 3]) continue;
         const double diff = static_cast<double>(va[i]) - vb[i];
         const double floor = 0.1 * std::abs(mean[i % 3]);
         const double denom = static_cast<double>(vb[i]) * vb[i] + floor * floor;
@@ -99,24 +114,28 @@ ImageDifference compare_images(const std::string& path_a, const std::string& pat
         rel += denom > 0 ? diff * diff / denom : 0.0;
         d.max_abs = std::max(d.max_abs, std::abs(diff));
     }
-    for (std::size_t p = 0; p < pixels; ++p) de += delta_e2000(srgb_to_lab(&da[3 * p]), srgb_to_lab(&db[3 * p]));
-    d.rmse = std::sqrt(se / static_cast<double>(n));
-    d.relmse = rel / static_cast<double>(n);
+    for (std::size_t p = 0; p < counted.size(); ++p)
+        if (counted[p]) de += delta_e2000(srgb_to_lab(&da[3 * p]), srgb_to_lab(&db[3 * p]));
+    d.rmse = std::sqrt(se / static_cast<double>(3 * pixels));
+    d.relmse = rel / static_cast<double>(3 * pixels);
     d.mean_delta_e = de / static_cast<double>(pixels);
     return d;
 }
 
-int run_compare(const std::string& a, const std::string& b, bool json, const std::string& ocio_config) {
+int run_compare(const std::string& a, const std::string& b, bool json, const std::string& ocio_config,
+                const std::string& mask) {
     const ColorPipeline color(ocio_config);
-    const ImageDifference d = compare_images(a, b, color);
+    const ImageDifference d = compare_images(a, b, color, mask);
     if (json) {
         nlohmann::json j = {{"image", a}, {"reference", b}, {"width", d.width}, {"height", d.height}, {"space", d.space},
+                            {"pixels", d.pixels}, {"mask", mask},
                             {"rmse", d.rmse}, {"relmse", d.relmse}, {"relative_error", std::sqrt(d.relmse)},
                             {"max_abs", d.max_abs}, {"mean_delta_e2000", d.mean_delta_e}};
         fmt::print("{}\n", j.dump(2));
         return kExitOk;
     }
-    fmt::print("compared      {} against {} ({}x{}), in {}\n", a, b, d.width, d.height, d.space);
+    fmt::print("compared      {} against {} ({}x{}{}), in {}\n", a, b, d.width, d.height,
+               mask.empty() ? "" : fmt::format(", {} pixels of mask {}", d.pixels, mask), d.space);
     fmt::print("rmse          {:.6g}\n", d.rmse);
     fmt::print("relmse        {:.6g} (relative error {:.3g} %, the render's own estimator)\n", d.relmse,
                100 * std::sqrt(d.relmse));

@@ -14,15 +14,19 @@ struct ImageDifference {
     double relmse = 0;        // mean of (a - b)^2 / (b^2 + (0.1 mean_channel(b))^2): the render's estimator
     double max_abs = 0;       // largest |a - b|
     double mean_delta_e = 0;  // mean CIEDE2000 of the two as the sRGB display shows them
+    std::size_t pixels = 0;   // compared: all, or those of the mask
 };
 
 // Both images must have the same size and at least 3 channels (the first three are compared).
 // Scene-linear EXRs are compared in CIE XYZ (each from its own colour space, spectrace:colorSpace or
 // oiio:ColorSpace, else ACEScg); when either is a display image (PNG, JPEG, TIFF), both are
-// compared as display-encoded sRGB. Throws InputError for an unreadable or mismatched file.
-ImageDifference compare_images(const std::string& a, const std::string& b, const ColorPipeline& color);
+// compared as display-encoded sRGB. With a mask (an image of the same size), only the pixels
+// whose first channel is above 0 count. Throws InputError for an unreadable or mismatched file.
+ImageDifference compare_images(const std::string& a, const std::string& b, const ColorPipeline& color,
+                               const std::string& mask = "");
 
 // Prints the difference (a table, or JSON with `json`); exit 0, or 2 for bad input.
-int run_compare(const std::string& a, const std::string& b, bool json, const std::string& ocio_config);
+int run_compare(const std::string& a, const std::string& b, bool json, const std::string& ocio_config,
+                const std::string& mask = "");
 
 }  // namespace spectrace

@@ -54,18 +54,25 @@ int main(int argc, char** argv) {
     render->add_flag("--spectral", r.spectral, "with .exr: also write one channel per wavelength bin");
     render->add_option("--kernel-cache", r.kernel_cache, "kernel binary cache folder ('off' to disable)");
     render->add_option("--stats", r.stats_file, "write render statistics (JSON) to this file");
+    render->add_option("--integrator", r.integrator, "integrator (default: the scene's)")
+        ->check(CLI::IsMember({"whitted", "path", "light", "hybrid"}));
+    render->add_option("--dispersion", r.dispersion,
+                       "at dispersive interfaces: packets (every lane, default) or hero (one lane; a baseline)")
+        ->check(CLI::IsMember({"packets", "hero"}));
+    render->add_option("--seed", r.seed, "random seed (default: the scene's)")->check(CLI::Range(0, 2147483647));
     render->add_flag("--generic", r.generic, "build the kernel with every feature, not only the scene's");
     render->add_flag("--fp64", r.fp64, "build the kernel in double precision (reference checks)");
     render->add_flag("-v,--verbose", r.verbose, "print build options and progress");
     render->add_flag("--sandbox", r.sandbox, "refuse files (OBJ meshes) outside the scene's folder");
     render->add_flag("-q,--quiet", r.quiet, "no progress display");
 
-    std::string compare_a, compare_b, compare_ocio;
+    std::string compare_a, compare_b, compare_ocio, compare_mask;
     bool compare_json = false;
     CLI::App* compare = app.add_subcommand("compare", "how far image A is from image B (the reference)");
     compare->add_option("image", compare_a, "the image (.exr scene-linear, or a display image)")->required();
     compare->add_option("reference", compare_b, "the reference image, the same size")->required();
     compare->add_flag("--json", compare_json, "print the figures as JSON");
+    compare->add_option("--mask", compare_mask, "compare only the pixels where this image's first channel is above 0");
     compare->add_option("--ocio-config", compare_ocio, "OpenColorIO config (default: $OCIO, else spectrace's own)");
 
     CLI::App* devices = app.add_subcommand("devices", "list OpenCL platforms and devices; * marks usable ones");
@@ -98,7 +105,7 @@ int main(int argc, char** argv) {
             return run_render(r);
         }
         if (*devices) return run_devices();
-        if (*compare) return run_compare(compare_a, compare_b, compare_json, compare_ocio);
+        if (*compare) return run_compare(compare_a, compare_b, compare_json, compare_ocio, compare_mask);
         if (*check) return run_check(check_scene, check_generic, check_sandbox);
     } catch (const InputError& e) {
         fmt::print(stderr, "spectrace: error: {}\n", e.what());

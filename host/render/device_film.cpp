@@ -113,6 +113,7 @@ CounterTotals DeviceFilm::counters() {
         t.nonfinite += c.nonfinite;
         t.dropped += c.dropped;
         t.splits += c.splits;
+        t.split_rays += c.split_rays;
     }
     return t;
 }

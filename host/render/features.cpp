@@ -58,6 +58,7 @@ std::string Features::build_options() const {
     o += fmt::format(" -DST_LANE_GROUPS={} -DST_LANE_WIDTH={}", lane_groups, lane_width);
     if (fp64) o += " -DST_FP64";
     if (hybrid) o += " -DST_HYBRID";
+    if (hero && dispersion) o += " -DST_DISPERSION_HERO";
     for (const auto& flag : kFlags)
         if (this->*flag.member) o += std::string(" -D") + flag.define;
     return o;
@@ -68,6 +69,7 @@ std::vector<std::string> Features::names() const {
     for (const auto& flag : kFlags)
         if (this->*flag.member) out.emplace_back(flag.name);
     if (fp64) out.emplace_back("fp64");
+    if (hero && dispersion) out.emplace_back("dispersion hero");
     static const char* const kNames[] = {"integrator whitted", "integrator path", "integrator light", "integrator hybrid"};
     out.emplace_back(kNames[static_cast<int>(integrator)]);
     return out;

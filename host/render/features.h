@@ -25,6 +25,7 @@ struct Features {
     int lane_width = 16;   // lanes per group: 16 (float16), or 1 to measure what the lanes cost
     bool fp64 = false;
     bool hybrid = false;  // this kernel is one part of the hybrid integrator (a share of path space)
+    bool hero = false;    // with dispersion: the hero-wavelength baseline instead of packets
 
     // Every feature on: the generic kernel, for comparison (--generic).
     static Features generic(int lane_groups, bool fp64);

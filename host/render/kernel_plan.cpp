@@ -51,6 +51,7 @@ KernelPlan plan_kernels(const Scene& scene, const PlanFlags& flags) {
     plan.features.lane_width = flags.lane_width;
     plan.features.lane_groups = groups;
     plan.features.integrator = scene.render.integrator;  // generic means every feature, not another integrator
+    plan.features.hero = scene.render.dispersion == DispersionMode::Hero;
 
     std::vector<Integrator> kinds{plan.features.integrator};
     if (plan.features.integrator == Integrator::Hybrid) {

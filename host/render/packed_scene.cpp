@@ -154,7 +154,7 @@ StMaterial pack_material(const Material& m, const Scene& scene, PackedScene& p, 
 
 }  // namespace
 
-PackedScene pack_scene(const Scene& scene, int spp, int lane_groups) {
+PackedScene pack_scene(const Scene& scene, int spp, int lane_groups, int used_lanes) {
     PackedScene p;
     StFrame& f = p.frame;
     pack_camera(scene, f);
@@ -165,6 +165,7 @@ PackedScene pack_scene(const Scene& scene, int spp, int lane_groups) {
     f.seed = scene.render.seed;
     f.samples_planned = static_cast<st_u32>(spp);
     f.lane_groups = static_cast<st_u32>(lane_groups);
+    f.used_lanes = static_cast<st_u32>(used_lanes);
 
     // One index row and one attenuation row per medium that a dielectric uses.
     std::vector<st_u32> ior_row(scene.media.size(), ST_NO_SPECTRUM), att_row(scene.media.size(), ST_NO_SPECTRUM);

@@ -33,8 +33,9 @@ struct PackedScene {
     void tabulate_spectra(const WavelengthLanes& bins, const float* wavelengths, std::vector<float>& table) const;
 };
 
-// `spp` is the planned number of samples per pixel, `lane_groups` the groups of 16 wavelength lanes.
-PackedScene pack_scene(const Scene& scene, int spp, int lane_groups);
+// `spp` is the planned number of samples per pixel, `lane_groups` the groups of wavelength lanes,
+// `used_lanes` the lanes of them that carry a wavelength (the rest pad the last group).
+PackedScene pack_scene(const Scene& scene, int spp, int lane_groups, int used_lanes);
 
 // The light tracer's choice of lights, in proportion to their power over the traced bins (point
 // lights 4 pi I, beams pi r^2 E, area lights 2 pi A Le), as a CDF in the order kernels/light.cl

@@ -76,7 +76,7 @@ RenderResult render(DeviceSession& device, const Scene& scene, const KernelPlan&
 
     const std::vector<BuiltProgram> built = build_parts(device, plan, stats);
 
-    PackedScene packed = pack_scene(scene, stop.spp, bins.lane_groups());
+    PackedScene packed = pack_scene(scene, stop.spp, bins.lane_groups(), bins.used_lanes());
     // Light tracing: one particle per pixel per pass (the same work as a camera sample).
     packed.frame.light_paths = static_cast<st_u32>(static_cast<std::size_t>(scene.film.width) * scene.film.height);
     const std::size_t pixels = static_cast<std::size_t>(result.width) * static_cast<std::size_t>(result.height);
@@ -112,6 +112,7 @@ RenderResult render(DeviceSession& device, const Scene& scene, const KernelPlan&
     stats.nonfinite = counts.nonfinite;
     stats.dropped_branches = counts.dropped;
     stats.lane_splits = counts.splits;
+    stats.split_rays = counts.split_rays;
     stats.skipped_triangles = packed.skipped_triangles;
     film.resolve(passes.samples, result.spectral, result.xyz);
     return result;

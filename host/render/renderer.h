@@ -40,6 +40,7 @@ struct RenderStats {
     std::uint64_t nonfinite = 0;     // NaN or Inf lane values dropped (a bug when non-zero)
     std::uint64_t dropped_branches = 0;  // branches lost to a full branch stack
     std::uint64_t lane_splits = 0;   // dispersive interfaces where lanes went their own ways
+    std::uint64_t split_rays = 0;    // the single-wavelength rays they went on as (packet lanes, or hero lanes)
     int skipped_triangles = 0;       // zero-area triangles removed on load
     double relative_error = -1;      // estimated from the two halves, -1 if unknown
     std::string stop_reason;         // "samples", "time", "error"

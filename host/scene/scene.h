@@ -38,6 +38,11 @@ struct SpectralSettings {
 
 enum class Integrator { Whitted, Path, Light, Hybrid };
 
+// What a shared branch's lanes do at a dispersive interface: go on together as a packet of
+// single-wavelength rays (every lane kept), or, as the measured baseline, keep one lane chosen
+// uniformly, weighted by the lanes it stands for (hero wavelength, pbrt-v4's TerminateSecondary).
+enum class DispersionMode { Packets, Hero };
+
 struct RenderSettings {
     Integrator integrator = Integrator::Whitted;
     int spp = 16;
@@ -52,7 +57,12 @@ struct RenderSettings {
     double time_budget_s = 0;   // 0: no limit
     double target_error = 0;    // relative error to stop at; 0: none
     double min_branch_weight = 1e-4;  // whitted: dielectric branches fainter than this are not traced
+    DispersionMode dispersion = DispersionMode::Packets;
 };
+
+// The names of the scene keys' values ("whitted", "packets", ...); nullopt for an unknown name.
+std::optional<Integrator> integrator_named(const std::string& name);
+std::optional<DispersionMode> dispersion_mode_named(const std::string& name);
 
 // An optical medium: a refractive index relative to air and an optional attenuation.
 struct Medium {

@@ -64,14 +64,16 @@ void read_spectral(const JsonReader& r, SpectralSettings& s) {
 
 void read_render(const JsonReader& r, RenderSettings& s) {
     r.expect_object({"integrator", "spp", "max_depth", "max_diffuse_depth", "seed", "time_budget", "target_error",
-                     "min_branch_weight"});
+                     "min_branch_weight", "dispersion"});
     if (auto i = r.find("integrator")) {
-        const std::string name = i->string();
-        if (name == "whitted") s.integrator = Integrator::Whitted;
-        else if (name == "path") s.integrator = Integrator::Path;
-        else if (name == "light") s.integrator = Integrator::Light;
-        else if (name == "hybrid") s.integrator = Integrator::Hybrid;
-        else i->fail("\"whitted\", \"path\", \"light\" or \"hybrid\"");
+        const auto kind = integrator_named(i->string());
+        if (!kind) i->fail("\"whitted\", \"path\", \"light\" or \"hybrid\"");
+        s.integrator = *kind;
+    }
+    if (auto d = r.find("dispersion")) {
+        const auto mode = dispersion_mode_named(d->string());
+        if (!mode) d->fail("\"packets\" or \"hero\"");
+        s.dispersion = *mode;
     }
     s.spp = r.integer_or("spp", s.spp, 1, 1 << 20);
     s.max_depth = r.integer_or("max_depth", s.max_depth, 0, 1 << 20);
@@ -243,6 +245,7 @@ Scene parse_scene(const std::string& text, const std::string& source, const Load
     if (auto f = root.find("film")) read_film(*f, scene.film);
     if (auto s = root.find("spectral")) read_spectral(*s, scene.spectral);
     if (auto r = root.find("render")) read_render(*r, scene.render);
+    if (options.integrator) scene.render.integrator = *options.integrator;
     if (auto a = root.find("ambient")) scene.ambient = read_spectrum(*a, SpectrumRole::Emission);
     if (auto b = root.find("background")) scene.background = read_spectrum(*b, SpectrumRole::Emission);
     if (auto d = root.find("description")) d->string();
@@ -305,6 +308,20 @@ Scene parse_scene(const std::string& text, const std::string& source, const Load
 
 Scene load_scene(const std::string& path, const LoadOptions& options) {
     return parse_scene(read_input_file(path, "scene file", kMaxSceneBytes, path + ": /: "), path, options);
+}
+
+std::optional<Integrator> integrator_named(const std::string& name) {
+    if (name == "whitted") return Integrator::Whitted;
+    if (name == "path") return Integrator::Path;
+    if (name == "light") return Integrator::Light;
+    if (name == "hybrid") return Integrator::Hybrid;
+    return std::nullopt;
+}
+
+std::optional<DispersionMode> dispersion_mode_named(const std::string& name) {
+    if (name == "packets") return DispersionMode::Packets;
+    if (name == "hero") return DispersionMode::Hero;
+    return std::nullopt;
 }
 
 }  // namespace spectrace

@@ -2,6 +2,7 @@
 // whose message names the file, the JSON path and what was expected.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "scene/scene.h"
@@ -12,6 +13,9 @@ struct LoadOptions {
     // Files a scene names (OBJ meshes) must lie inside the scene file's folder, symbolic links
     // resolved: for scenes from elsewhere. Without it a scene may name any file the user can read.
     bool sandbox = false;
+    // Replaces /render/integrator (spectrace render --integrator), before the materials are
+    // checked against the integrator.
+    std::optional<Integrator> integrator;
 };
 
 Scene load_scene(const std::string& path, const LoadOptions& options = {});

@@ -185,8 +185,12 @@ typedef struct StFrame {
     st_u32 light_paths;              /* light tracing: particles per pass */
     st_u32 emitter_count;            /* surface emitters for next-event estimation */
     st_u32 max_diffuse_depth;        /* of them, scattering at non-specular surfaces */
+    st_u32 used_lanes;               /* lanes that carry a wavelength; the rest of the last group pads */
+    st_u32 pad0;
+    st_u32 pad1;
+    st_u32 pad2;
 } StFrame;
-ST_STATIC_ASSERT(sizeof(StFrame) == 144, "StFrame layout");
+ST_STATIC_ASSERT(sizeof(StFrame) == 160, "StFrame layout");
 
 /* Per-work-item counters, summed by the host after a render. */
 typedef struct StCounters {
@@ -194,8 +198,12 @@ typedef struct StCounters {
     st_u32 nonfinite;   /* lane values that were NaN or Inf (zeroed before accumulation; a bug) */
     st_u32 dropped;     /* branches not traced because the branch stack was full (biased; reported) */
     st_u32 splits;      /* dispersive interfaces where the lanes went their own ways */
+    st_u32 split_rays;  /* the rays those lanes went on as: one per lane that carries light and refracts */
+    st_u32 pad0;
+    st_u32 pad1;
+    st_u32 pad2;
 } StCounters;
-ST_STATIC_ASSERT(sizeof(StCounters) == 16, "StCounters layout");
+ST_STATIC_ASSERT(sizeof(StCounters) == 32, "StCounters layout");
 
 /* The arguments of every render kernel (render_whitted, render_path, render_light) and of the
  * probe kernels that look at a scene, in order, as X(OpenCL type, name). This one list makes the

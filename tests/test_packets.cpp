@@ -1,0 +1,190 @@
+// Dispersion packets (kernels/packet.cl): the lanes of a dispersive split travel as one packet of
+// single-wavelength rays. They must give the image of one ray per wavelength from the camera (the
+// 1-lane kernel, which never splits: every lane group is one lane), trace exactly the lanes that
+// carry light, and the hero baseline must estimate the same image with one lane per split.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "render/kernel_plan.h"
+#include "render/renderer.h"
+#include "scene/scene_loader.h"
+#include "test_support.h"
+
+using namespace spectrace;
+
+namespace {
+
+Scene shipped(const std::string& name, int width, int height, int spp) {
+    Scene s = load_scene(std::string(SPECTRACE_SOURCE_DIR "/scenes/") + name + ".json");
+    s.film.width = width;
+    s.film.height = height;
+    s.render.spp = spp;
+    s.render.time_budget_s = 0;
+    s.render.target_error = 0;
+    return s;
+}
+
+bool dispersive(const Scene& s) { return plan_kernels(s, {}).features.dispersion; }
+
+// XYZ summed over each of 3 x 3 blocks of the image: 27 numbers that move if light is lost,
+// added or put in the wrong place.
+constexpr int kBlocks = 3;
+std::vector<double> block_sums(const RenderResult& r) {
+    std::vector<double> out(kBlocks * kBlocks * 3, 0.0);
+    for (int y = 0; y < r.height; ++y)
+        for (int x = 0; x < r.width; ++x) {
+            const int b = (y * kBlocks / r.height) * kBlocks + x * kBlocks / r.width;
+            for (int c = 0; c < 3; ++c) out[static_cast<std::size_t>(b * 3 + c)] += r.xyz[static_cast<std::size_t>((y * r.width + x) * 3 + c)];
+        }
+    return out;
+}
+
+// Means and variances of the block sums over seeds 1..seeds.
+struct BlockStatistics {
+    std::vector<double> mean, variance_of_mean;
+};
+BlockStatistics over_seeds(Scene s, const RenderControls& c, int seeds) {
+    std::vector<std::vector<double>> runs;
+    for (int k = 1; k <= seeds; ++k) {
+        s.render.seed = static_cast<std::uint32_t>(k);
+        const RenderResult r = render(support::device(), s, c);
+        EXPECT_EQ(r.stats.nonfinite, 0u);
+        EXPECT_EQ(r.stats.dropped_branches, 0u);
+        runs.push_back(block_sums(r));
+    }
+    BlockStatistics st;
+    const std::size_t n = runs.front().size();
+    st.mean.assign(n, 0.0);
+    st.variance_of_mean.assign(n, 0.0);
+    for (const auto& r : runs)
+        for (std::size_t i = 0; i < n; ++i) st.mean[i] += r[i] / seeds;
+    for (const auto& r : runs)
+        for (std::size_t i = 0; i < n; ++i) st.variance_of_mean[i] += (r[i] - st.mean[i]) * (r[i] - st.mean[i]) / ((seeds - 1.0) * seeds);
+    return st;
+}
+
+// The mean of z^2 over the blocks that hold light, z the difference of the two estimates over
+// its standard error. With 8 seeds each z is t-distributed with 7 degrees of freedom on either
+// side: E[z^2] = 7/5, and the mean over 27 blocks has a standard deviation of about 0.54; 4.0 is
+// five of those above its expectation. A bias of a few per cent of a block (a lost lane is 1/16)
+// gives values in the hundreds.
+double mean_z2(const BlockStatistics& a, const BlockStatistics& b) {
+    double sum = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < a.mean.size(); ++i) {
+        const double var = a.variance_of_mean[i] + b.variance_of_mean[i];
+        // Float rounding between the kernels (1e-5 of the block) stands in for a noise-free block.
+        const double floor = 1e-5 * std::max(std::abs(a.mean[i]), std::abs(b.mean[i]));
+        if (std::max(std::abs(a.mean[i]), std::abs(b.mean[i])) == 0) continue;
+        const double d = a.mean[i] - b.mean[i];
+        sum += d * d / (var + floor * floor);
+        ++n;
+    }
+    return n ? sum / n : 0;
+}
+
+}  // namespace
+
+TEST(Packets, EveryDispersiveSceneGivesTheImageOfOneRayPerWavelength) {
+    // The 1-lane kernel traces each wavelength from the camera (or the light) on a ray of its
+    // own and never splits: the reference for what the packets must give. Whitted is
+    // deterministic: the images agree to float rounding (vector and scalar arithmetic round
+    // differently in the last bit, so a few silhouette pixels may flip). The others are compared
+    // block by block against the spread over seeds.
+    RenderControls one_lane;
+    one_lane.lane_width = 1;
+    int scenes = 0;
+    for (const auto& e : std::filesystem::directory_iterator(SPECTRACE_SOURCE_DIR "/scenes")) {
+        if (e.path().extension() != ".json") continue;
+        const std::string name = e.path().stem().string();
+        Scene s = shipped(name, 48, 27, 4);
+        if (!dispersive(s)) continue;
+        ++scenes;
+        if (s.render.integrator == Integrator::Whitted) {
+            const RenderResult a = render(support::device(), s), b = render(support::device(), s, one_lane);
+            EXPECT_GT(a.stats.split_rays, 0u) << name;
+            EXPECT_EQ(b.stats.lane_splits, 0u) << name;
+            double num = 0, den = 0;
+            for (std::size_t i = 0; i < a.xyz.size(); ++i) {
+                num += (a.xyz[i] - b.xyz[i]) * (a.xyz[i] - b.xyz[i]);
+                den += b.xyz[i] * b.xyz[i];
+            }
+            EXPECT_LT(num / den, 1e-6) << name << ": relative squared difference";
+            continue;
+        }
+        const double z2 = mean_z2(over_seeds(s, {}, 8), over_seeds(s, one_lane, 8));
+        EXPECT_LT(z2, 4.0) << name;
+        RecordProperty(name, fmt::format("{:.2f}", z2));
+    }
+    EXPECT_GE(scenes, 5);
+}
+
+TEST(Packets, HeroBaselineEstimatesTheSameImageWithOneLanePerSplit) {
+    // pbrt-v4's hero wavelength: one lane goes on per split, weighted by the lanes it stands
+    // for. The same expected image as the packets; one ray after each split.
+    for (const char* name : {"dispersion-spheres", "newton-prism"}) {
+        Scene s = shipped(name, 48, 27, 4);
+        Scene hero = s;
+        hero.render.dispersion = DispersionMode::Hero;
+        const RenderResult h = render(support::device(), hero);
+        ASSERT_GT(h.stats.lane_splits, 0u) << name;
+        EXPECT_EQ(h.stats.split_rays, h.stats.lane_splits) << name;
+        EXPECT_NE(plan_kernels(hero, {}).options().find("-DST_DISPERSION_HERO"), std::string::npos);
+        EXPECT_EQ(plan_kernels(s, {}).options().find("-DST_DISPERSION_HERO"), std::string::npos);
+        const double z2 = mean_z2(over_seeds(s, {}, 8), over_seeds(hero, {}, 8));
+        EXPECT_LT(z2, 4.0) << name;
+    }
+}
+
+TEST(Packets, OnlyLanesThatCarryLightStartARay) {
+    // A beam through a prism: every lane with power refracts at the first face (well below the
+    // critical angle), so the rays after a split are the lanes that carry light: 3 for three
+    // laser lines (13 lanes of the group pad), 16 for a white beam of 16 bins, and 40 over 3
+    // splits for 40 bins (the third group has 8 lanes and 8 of padding).
+    const auto beam = [](const std::string& spectrum, int bins, const std::string& integrator) {
+        return support::scene_from_json(fmt::format(R"({{
+          "camera": {{"position": [1.62, -0.18, 1.8], "look_at": [3.9, -1.2, 0], "fov": 18}},
+          "film": {{"width": 16, "height": 12}},
+          "spectral": {{"range": [400, 700], "bins": {}, "sampling": "centres"}},
+          "render": {{"integrator": "{}", "spp": 1, "max_depth": 8, "seed": 2}},
+          "materials": {{"glass": {{"type": "dielectric", "ior": {{"catalogue": "N-SF11"}}}},
+                         "screen": {{"type": "lambert", "reflectance": 0.8}}}},
+          "shapes": [{{"type": "prism", "apex": 60, "side": 1, "length": 1, "material": "glass"}},
+                     {{"type": "rectangle", "corner": [3.49, -2.11, -1], "edge_u": [0.816, 1.826, 0], "edge_v": [0, 0, 2],
+                       "material": "screen"}}],
+          "lights": [{{"type": "beam", "center": [-2.99, -0.79, 0], "direction": [0.913, 0.408, 0], "radius": 0.02,
+                       "spectrum": {}}}]}})",
+                                                    bins, integrator, spectrum));
+    };
+    struct Case {
+        std::string spectrum;
+        int bins;
+        double rays_per_split;
+    };
+    const std::string lines = R"({"lines": [[450, 1], [532, 1], [650, 1]]})";
+    for (const Case& c : {Case{lines, 16, 3.0}, Case{R"({"illuminant": "D65"})", 16, 16.0},
+                          Case{R"({"illuminant": "D65"})", 40, 40.0 / 3.0}}) {
+        for (const char* integrator : {"light", "hybrid"}) {
+            const RenderResult r = render(support::device(), beam(c.spectrum, c.bins, integrator));
+            ASSERT_GT(r.stats.lane_splits, 0u) << c.spectrum << " " << integrator;
+            EXPECT_DOUBLE_EQ(double(r.stats.split_rays) / double(r.stats.lane_splits), c.rays_per_split)
+                << c.spectrum << ", " << c.bins << " bins, " << integrator;
+            EXPECT_EQ(r.stats.nonfinite, 0u);
+        }
+    }
+}
+
+TEST(Packets, NoShippedSceneDropsABranch) {
+    // The branch stack holds shared branches only (a split's lanes are one packet), and
+    // whitted's packet stack its reflected packets: neither may overflow on a shipped scene.
+    for (const auto& e : std::filesystem::directory_iterator(SPECTRACE_SOURCE_DIR "/scenes")) {
+        if (e.path().extension() != ".json") continue;
+        const RenderResult r = render(support::device(), shipped(e.path().stem().string(), 64, 36, 2));
+        EXPECT_EQ(r.stats.dropped_branches, 0u) << e.path();
+        EXPECT_EQ(r.stats.nonfinite, 0u) << e.path();
+    }
+}
