@@ -64,9 +64,7 @@ inline lanes_t packet_transmittance(const SceneRefs* sc, const lanes3* o, const 
     return through;
 #else
     *rays += popcount_lanes(live);
-    const PacketHit h = packet_intersect(sc, o, d, live, t_max);
-    const lmask_t clear = live & ST_LMASK((h.shape < 0) & (h.triangle < 0));
-    return select((lanes_t)(0), (lanes_t)(1), clear);
+    return select((lanes_t)(0), (lanes_t)(1), live & ~packet_occluded(sc, o, d, live, t_max));
 #endif
 }
 

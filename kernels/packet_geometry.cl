@@ -132,17 +132,17 @@ inline lanes_t packet_convex(__global const StShape* s, __global const StPlane* 
         const lmask_t enter = (dn < 0) & (t > t_in), leave = (dn > 0) & (t < t_out);
         t_in = select(t_in, t, enter);
         f_in = select(f_in, (lint_t)(i), ST_IMASK(enter));
-        n_in = select3(n_in, lanes3_of(n), enter);
+        if (normal) n_in = select3(n_in, lanes3_of(n), enter);
         t_out = select(t_out, t, leave);
         f_out = select(f_out, (lint_t)(i), ST_IMASK(leave));
-        n_out = select3(n_out, lanes3_of(n), leave);
+        if (normal) n_out = select3(n_out, lanes3_of(n), leave);
         miss |= t_in > t_out;
         if (all(miss)) return (lanes_t)(-1);
     }
     const lmask_t in_hit = (t_in > 0) & (t_in < t_max);
     const lmask_t out_hit = (t_out > 0) & (t_out < t_max) & (t_in <= 0);
-    *face = select(select((lint_t)(-1), f_out, ST_IMASK(out_hit)), f_in, ST_IMASK(in_hit));
-    *normal = select3(n_out, n_in, in_hit);
+    if (face) *face = select(select((lint_t)(-1), f_out, ST_IMASK(out_hit)), f_in, ST_IMASK(in_hit));
+    if (normal) *normal = select3(n_out, n_in, in_hit);
     const lanes_t t = select(select((lanes_t)(-1), t_out, out_hit), t_in, in_hit);
     return select(t, (lanes_t)(-1), miss);
 }
@@ -255,6 +255,38 @@ inline void packet_mesh(const SceneRefs* sc, const lanes3* o, const lanes3* d, l
 }
 #endif
 
+/* The distance to shape s along every lane's ray, if closer than t_max (else -1); a convex shape
+ * also gives the face and its normal where asked (face, normal not null). */
+inline lanes_t packet_shape(const SceneRefs* sc, __global const StShape* s, const lanes3* o, const lanes3* d, lanes_t t_max,
+                            lint_t* face, lanes3* normal) {
+    switch (s->kind) {
+#ifdef ST_HAS_SPHERE
+    case ST_SHAPE_SPHERE:
+        return packet_sphere(o, d, load_real3(s->a), (real)s->a[3], t_max);
+#endif
+#ifdef ST_HAS_PLANE
+    case ST_SHAPE_PLANE:
+        return packet_plane(o, d, load_real3(s->a), load_real3(s->n), t_max);
+#endif
+#ifdef ST_HAS_RECTANGLE
+    case ST_SHAPE_RECTANGLE: {
+        const real3 corner = load_real3(s->a);
+        const lanes_t t = packet_plane(o, d, corner, load_real3(s->n), t_max);
+        const lanes3 w = sub3(add3(*o, scale3(*d, t)), lanes3_of(corner));
+        const lanes_t a = dot3r(w, load_real3(s->u)) * (real)s->u[3];
+        const lanes_t b = dot3r(w, load_real3(s->v)) * (real)s->v[3];
+        return select((lanes_t)(-1), t, (t > 0) & (a >= 0) & (a <= 1) & (b >= 0) & (b <= 1));
+    }
+#endif
+#ifdef ST_HAS_CONVEX
+    case ST_SHAPE_CONVEX:
+        return packet_convex(s, sc->planes, o, d, t_max, face, normal);
+#endif
+    default:
+        return (lanes_t)(-1);
+    }
+}
+
 /* The nearest surface closer than t_max of every live lane's ray (intersect_scene, geometry.cl,
  * across lanes). */
 inline PacketHit packet_intersect(const SceneRefs* sc, const lanes3* o, const lanes3* d, lmask_t live, lanes_t t_max) {
@@ -271,39 +303,9 @@ inline PacketHit packet_intersect(const SceneRefs* sc, const lanes3* o, const la
     hit.centre = hit.normal;
     for (uint i = 0; i < sc->frame->shape_count; ++i) {
         __global const StShape* s = sc->shapes + i;
-        lanes_t t = (lanes_t)(-1);
         lint_t face = (lint_t)(-1);
         lanes3 normal = lanes3_of(load_real3(s->n));
-        switch (s->kind) {
-#ifdef ST_HAS_SPHERE
-        case ST_SHAPE_SPHERE:
-            t = packet_sphere(o, d, load_real3(s->a), (real)s->a[3], hit.t);
-            break;
-#endif
-#ifdef ST_HAS_PLANE
-        case ST_SHAPE_PLANE:
-            t = packet_plane(o, d, load_real3(s->a), load_real3(s->n), hit.t);
-            break;
-#endif
-#ifdef ST_HAS_RECTANGLE
-        case ST_SHAPE_RECTANGLE: {
-            const real3 corner = load_real3(s->a);
-            t = packet_plane(o, d, corner, load_real3(s->n), hit.t);
-            const lanes3 w = sub3(add3(*o, scale3(*d, t)), lanes3_of(corner));
-            const lanes_t a = dot3r(w, load_real3(s->u)) * (real)s->u[3];
-            const lanes_t b = dot3r(w, load_real3(s->v)) * (real)s->v[3];
-            t = select((lanes_t)(-1), t, (t > 0) & (a >= 0) & (a <= 1) & (b >= 0) & (b <= 1));
-            break;
-        }
-#endif
-#ifdef ST_HAS_CONVEX
-        case ST_SHAPE_CONVEX:
-            t = packet_convex(s, sc->planes, o, d, hit.t, &face, &normal);
-            break;
-#endif
-        default:
-            break;
-        }
+        const lanes_t t = packet_shape(sc, s, o, d, hit.t, &face, &normal);
         const lmask_t nearer = live & (t > 0);
         if (!any(nearer)) continue;
         const lint_t nearer_i = ST_IMASK(nearer);
@@ -320,6 +322,25 @@ inline PacketHit packet_intersect(const SceneRefs* sc, const lanes3* o, const la
     packet_mesh(sc, o, d, live, &hit);
 #endif
     return hit;
+}
+
+/* The live lanes whose ray meets something closer than t_max (occluded, geometry.cl, across
+ * lanes): a shadow ray's test, done when every live lane is blocked. */
+inline lmask_t packet_occluded(const SceneRefs* sc, const lanes3* o, const lanes3* d, lmask_t live, lanes_t t_max) {
+    lmask_t blocked = ~live;
+    for (uint i = 0; i < sc->frame->shape_count && !all(blocked); ++i)
+        blocked |= packet_shape(sc, sc->shapes + i, o, d, t_max, 0, 0) > 0;
+#ifdef ST_HAS_MESH
+    if (!all(blocked)) {
+        PacketHit hit;
+        hit.t = t_max;
+        hit.shape = hit.triangle = (lint_t)(-1);
+        hit.u = hit.v = (lanes_t)(0);
+        packet_mesh(sc, o, d, ~blocked, &hit);
+        blocked |= ST_LMASK(hit.triangle >= 0);
+    }
+#endif
+    return live & blocked;
 }
 
 /* Lane l of a packet hit as the scalar Hit of geometry.cl. */
