@@ -318,8 +318,22 @@ inline PacketHit packet_intersect(const SceneRefs* sc, const lanes3* o, const la
         if (sphere) hit.centre = select3(hit.centre, lanes3_of(load_real3(s->a)), nearer);
         else hit.normal = select3(hit.normal, normal, nearer);
     }
-#ifdef ST_HAS_MESH
+#if defined(ST_HAS_MESH) && !defined(ST_PACKET_BVH_PER_RAY)
     packet_mesh(sc, o, d, live, &hit);
+#elif defined(ST_HAS_MESH)
+    /* The alternative measured against packet traversal (docs/performance.md): each live lane
+     * walks the BVH alone with the scalar code. Build with -DST_PACKET_BVH_PER_RAY to compare. */
+    for (uint bits = lane_bits(live); bits;) {
+        const uint l = next_lane(&bits);
+        const Ray ray = {lane3_of(*o, l), lane3_of(*d, l)};
+        Hit h = {lane_of(hit.t, l), -1, -1, -1, 0, 0};
+        if (!intersect_mesh(sc, &ray, &h)) continue;
+        set_lane(&hit.t, l, h.t);
+        set_lint(&hit.triangle, l, h.triangle);
+        set_lint(&hit.shape, l, -1);
+        set_lane(&hit.u, l, h.u);
+        set_lane(&hit.v, l, h.v);
+    }
 #endif
     return hit;
 }
