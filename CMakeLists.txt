@@ -73,8 +73,7 @@ add_library(spectrace_core STATIC
   host/render/packed_scene.cpp
   host/render/pass_loop.cpp
   host/render/renderer.cpp
-  host/render/subpixel_schedule.cpp
-  host/render/wavelength_schedule.cpp
+  host/render/progressive_sequence.cpp
   host/color/color_pipeline.cpp
   host/color/delta_e.cpp
   host/io/image_output.cpp

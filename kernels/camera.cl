@@ -22,13 +22,14 @@ inline WorkItem work_item(__constant const StFrame* frame) {
     return w;
 }
 
-/* The per-pixel, per-half random pattern; the two halves of the samples are independent. */
+/* The per-pixel, per-batch random pattern; the batches of the samples are independent. */
 inline uint pixel_pattern(__constant const StFrame* frame, uint pixel, uint sample_index) {
-    return hash_combine(hash_combine(hash_u32(pixel), frame->seed), sample_index & 1u);
+    return hash_combine(hash_combine(hash_u32(pixel), frame->seed), sample_index % ST_BATCHES);
 }
 
-/* The camera ray of a sample: the pass's multi-jittered sub-pixel position (shared by all pixels,
- * see host/render/subpixel_schedule.h) plus this pixel's random toroidal shift for this half. */
+/* The camera ray of a sample: the pass's sub-pixel position (shared by all pixels, stratified at
+ * every prefix of its batch: host/render/progressive_sequence.h) plus this pixel's random
+ * toroidal shift for that batch. */
 inline Ray camera_ray(__constant const StFrame* frame, uint pixel, uint sample_index, float2 subpixel) {
     const uint px = pixel % frame->width, py = pixel / frame->width;
     const uint pattern = pixel_pattern(frame, pixel, sample_index);
@@ -44,13 +45,59 @@ inline Ray camera_ray(__constant const StFrame* frame, uint pixel, uint sample_i
     return ray;
 }
 
-/* Adds a sample's radiance to its pixel; NaN or Inf must never reach the image: each bad lane is
- * counted (a bug to report) and dropped. */
-inline void accumulate(const WorkItem* w, lanes_t radiance, uint rays, __global float* accum,
+/* The sum of the lanes. */
+inline float sum_lanes(lanes_t v) {
+#if ST_LANE_WIDTH == 16
+    const real8 a = v.lo + v.hi;
+    const real4 b = a.lo + a.hi;
+    const real2 c = b.lo + b.hi;
+    return (float)(c.x + c.y);
+#else
+    return (float)v;
+#endif
+}
+
+/* Adds v to *p, also when other work-items add to it at the same time (OpenCL 1.2 has no float
+ * atomics: a compare-and-swap loop on the bits). */
+inline void atomic_add_float(volatile __global float* p, float v) {
+    union {
+        uint u;
+        float f;
+    } old, sum;
+    do {
+        old.f = *p;
+        sum.f = old.f + v;
+    } while (atomic_cmpxchg((volatile __global uint*)p, old.u, sum.u) != old.u);
+}
+
+/* Adds a sample's XYZ (its lanes of this lane group, weighted by xyz_rows) to its pixel in the
+ * sample's batch. The lane groups of a pixel add to the same three floats, so with more than one
+ * group the additions are atomic. */
+inline void add_to_batch(__constant const StFrame* frame, uint pixel, uint group, uint lanes, uint sample_index,
+                         lanes_t radiance, __global float* batches, __global const float* xyz_rows) {
+    float xyz[3];
+    for (uint c = 0; c < 3; ++c)
+        xyz[c] = sum_lanes(radiance * convert_lanes(ST_LOAD_LANES(xyz_rows + (size_t)c * lanes + (size_t)group * ST_LANE_WIDTH)));
+    __global float* dst = batches + ((size_t)(sample_index % ST_BATCHES) * frame->width * frame->height + pixel) * 3;
+    for (uint c = 0; c < 3; ++c) {
+        if (xyz[c] == 0) continue;
+#if ST_LANE_GROUPS == 1
+        dst[c] += xyz[c];
+#else
+        atomic_add_float(dst + c, xyz[c]);
+#endif
+    }
+}
+
+/* Adds a sample's radiance to its pixel (and its XYZ to its batch); NaN or Inf must never reach
+ * the image: each bad lane is counted (a bug to report) and dropped. */
+inline void accumulate(__constant const StFrame* frame, const WorkItem* w, uint sample_index, lanes_t radiance, uint rays,
+                       __global float* accum, __global float* batches, __global const float* xyz_rows,
                        __global StCounters* counter) {
     const uint nonfinite = drop_nonfinite(&radiance);
     __global float* dst = accum + (size_t)w->pixel * w->lanes + (size_t)w->group * ST_LANE_WIDTH;
     ST_STORE_LANES(ST_LOAD_LANES(dst) + ST_FLOAT_LANES(radiance), dst);
+    add_to_batch(frame, w->pixel, w->group, w->lanes, sample_index, radiance, batches, xyz_rows);
     counter->rays += rays;
     counter->nonfinite += nonfinite;
 }

@@ -407,6 +407,21 @@ __kernel void render_light(ST_RENDER_PARAMS) {
     counter->rays += rays;
 }
 
+/* Adds one pass's splats, as XYZ per pixel, to the pass's batch (before splats_to_accumulator
+ * clears them): one work-item per pixel, so no two write the same batch entry. */
+__kernel void splats_to_batch(__global const long* splats, __global float* batches, __global const float* xyz_rows,
+                              const uint pixels, const uint lanes, const float scale, const uint batch_index) {
+    const uint pixel = get_global_id(0);
+    if (pixel >= pixels) return;
+    __global float* batch = batches + (size_t)batch_index * pixels * 3;
+    float3 xyz = (float3)(0);
+    for (uint l = 0; l < lanes; ++l) {
+        const float v = (float)splats[(size_t)pixel * lanes + l] * scale;
+        xyz += v * (float3)(xyz_rows[l], xyz_rows[lanes + l], xyz_rows[2 * lanes + l]);
+    }
+    vstore3(vload3(pixel, batch) + xyz, pixel, batch);
+}
+
 /* Moves one pass's splats into a half-image accumulator (times `scale`: 1 / (ST_SPLAT_SCALE times
  * the particles of the pass)) and clears them for the next pass. */
 __kernel void splats_to_accumulator(__global long* splats, __global float* accum, const uint count, const float scale) {
@@ -416,4 +431,3 @@ __kernel void splats_to_accumulator(__global long* splats, __global float* accum
     splats[i] = 0;
 }
 
-#include "resolve.cl"

@@ -250,7 +250,6 @@ __kernel void render_path(ST_RENDER_PARAMS) {
             break; /* a material this integrator does not render (the host rejects them) */
         }
     }
-    accumulate(&w, radiance, rays, accum, counter);
+    accumulate(frame, &w, sample_index, radiance, rays, accum, batches, xyz_rows, counter);
 }
 
-#include "resolve.cl"

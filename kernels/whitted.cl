@@ -226,7 +226,6 @@ __kernel void render_whitted(ST_RENDER_PARAMS) {
         }
     }
 
-    accumulate(&w, radiance, rays, accum, counter);
+    accumulate(frame, &w, sample_index, radiance, rays, accum, batches, xyz_rows, counter);
 }
 
-#include "resolve.cl"

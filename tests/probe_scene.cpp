@@ -1,6 +1,6 @@
 #include "probe_scene.h"
 
-#include "render/wavelength_schedule.h"
+#include "render/progressive_sequence.h"
 
 namespace spectrace::support {
 
@@ -17,7 +17,7 @@ cl::Kernel ProbeScene::kernel(const char* name) { return cl::Kernel(program_, na
 
 int ProbeScene::bind_scene(cl::Kernel& k) {
     scene_->bind(k);
-    for (cl_uint arg : {ST_ARG_accum, ST_ARG_splats, ST_ARG_counters}) k.setArg(arg, placeholder_);
+    for (cl_uint arg : {ST_ARG_accum, ST_ARG_splats, ST_ARG_counters, ST_ARG_batches, ST_ARG_xyz_rows}) k.setArg(arg, placeholder_);
     k.setArg(ST_ARG_sample_index, static_cast<cl_uint>(0));
     k.setArg(ST_ARG_subpixel, cl_float2{{0.5f, 0.5f}});
     return ST_RENDER_ARG_COUNT;
@@ -36,7 +36,7 @@ std::vector<float> ProbeScene::run(cl::Kernel& k, std::size_t global, const cl::
 }
 
 std::vector<float> centre_wavelengths(double min_nm, double max_nm) {
-    return wavelength_schedule(WavelengthLanes(min_nm, max_nm, 16), 1, 1, false);
+    return sample_wavelengths(WavelengthLanes(min_nm, max_nm, 16), 0, 1, false);
 }
 
 }  // namespace spectrace::support

@@ -5,7 +5,7 @@
 #include <functional>
 
 #include "render/wavelength_lanes.h"
-#include "render/wavelength_schedule.h"
+#include "render/progressive_sequence.h"
 #include "spectral/cie.h"
 #include "spectral/cie_tables.h"
 
@@ -96,27 +96,28 @@ TEST(Bins, WeightsAreBinIntegralsAndSumToTheRange) {
     }
 }
 
-TEST(Bins, EachHalfOfTheScheduleIsALatinHypercubeInsideEachBin) {
+TEST(Bins, EveryPowerOfTwoPrefixOfABatchIsStratifiedInsideEachBin) {
+    // Sample s belongs to batch s % kBatches as its (s / kBatches)-th: within each batch the
+    // first 2^k wavelengths of every bin take each of the bin's 2^k strata exactly once, at every
+    // k, so a render stopped at any power of two keeps every bin stratified.
     const WavelengthLanes bins(400, 700, 5);
-    for (int spp : {32, 7}) {
-        const auto s = wavelength_schedule(bins, spp, 9, true);
-        for (int half = 0; half < 2; ++half) {
-            const int count = (spp + 1 - half) / 2;
+    for (int batch = 0; batch < kBatches; ++batch)
+        for (int count : {1, 2, 4, 8, 16, 32}) {
             for (int b = 0; b < 5; ++b) {
-                std::vector<int> strata(count, 0);
-                for (int i = half; i < spp; i += 2) {
-                    const double nm = s[static_cast<std::size_t>(i * bins.lanes() + b)];
-                    const double u = (nm - 400 - b * bins.width()) / bins.width();
+                std::vector<int> strata(static_cast<std::size_t>(count), 0);
+                for (int i = 0; i < count; ++i) {
+                    const auto s = sample_wavelengths(bins, static_cast<std::uint32_t>(i * kBatches + batch), 9, true);
+                    const double u = (s[static_cast<std::size_t>(b)] - 400 - b * bins.width()) / bins.width();
                     ASSERT_GE(u, 0.0);
                     ASSERT_LT(u, 1.0);
                     strata[static_cast<std::size_t>(u * count)]++;
                 }
-                for (int k : strata) EXPECT_EQ(k, 1) << spp;  // every stratum used exactly once
+                for (int k : strata) EXPECT_EQ(k, 1) << count;
             }
         }
-    }
-    const auto centres = wavelength_schedule(bins, 4, 9, false);
+    const auto centres = sample_wavelengths(bins, 3, 9, false);
     EXPECT_FLOAT_EQ(centres[2], static_cast<float>(bins.centre(2)));
+    EXPECT_NE(sample_wavelengths(bins, 3, 9, true), sample_wavelengths(bins, 3, 10, true));
 }
 
 TEST(Bins, ImportanceSamplingKeepsEveryBinUnbiasedAndFindsANarrowPeak) {
@@ -128,10 +129,9 @@ TEST(Bins, ImportanceSamplingKeepsEveryBinUnbiasedAndFindsANarrowPeak) {
     double exact = 0;
     for (int i = 0; i < 200000; ++i) exact += peak(540 + (i + 0.5) * 20.0 / 200000) / 200000;
     auto estimate = [&](const WavelengthLanes& bins, std::uint32_t seed, int spp) {
-        const auto s = wavelength_schedule(bins, static_cast<std::uint32_t>(spp), seed, true);
         double sum = 0;
         for (int i = 0; i < spp; ++i) {
-            const double nm = s[static_cast<std::size_t>(i * bins.lanes() + 1)];
+            const double nm = sample_wavelengths(bins, static_cast<std::uint32_t>(i), seed, true)[1];
             EXPECT_GE(nm, 540.0);
             EXPECT_LT(nm, 560.0);
             sum += peak(nm) * bins.lane_weight(1, nm);

@@ -1,40 +1,41 @@
-// Sample patterns: sub-pixel multi-jitter per half.
+// Sample patterns: progressive, stratified at every prefix of each batch.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <set>
 
-#include "render/subpixel_schedule.h"
+#include "render/progressive_sequence.h"
 
 using namespace spectrace;
 
-TEST(SubpixelSchedule, EachHalfIsMultiJittered) {
-    for (std::uint32_t spp : {32u, 18u, 14u, 2u}) {
-        const auto s = subpixel_schedule(spp, 5);
-        ASSERT_EQ(s.size(), 2u * spp);
-        for (std::uint32_t half = 0; half < 2; ++half) {
-            const std::uint32_t n = (spp + 1 - half) / 2;
-            const std::uint32_t m = static_cast<std::uint32_t>(std::sqrt(double(n))), k = (n + m - 1) / m;
-            std::set<std::uint32_t> cells, fine_x, fine_y;
-            for (std::uint32_t i = half; i < spp; i += 2) {
-                const double x = s[2 * i], y = s[2 * i + 1];
-                ASSERT_GE(x, 0.0);
-                ASSERT_LT(x, 1.0);
-                ASSERT_GE(y, 0.0);
-                ASSERT_LT(y, 1.0);
-                cells.insert(static_cast<std::uint32_t>(y * k) * m + static_cast<std::uint32_t>(x * m));
-                fine_x.insert(static_cast<std::uint32_t>(x * m * k));
-                fine_y.insert(static_cast<std::uint32_t>(y * m * k));
+TEST(ProgressiveSequence, EveryPowerOfTwoPrefixOfABatchIsANet) {
+    // The first 2^k sub-pixel positions of each batch form a (0, k, 2)-net: one point in every
+    // elementary interval of area 2^-k (for every split of k into 2^a x 2^b), at every k.
+    for (int batch = 0; batch < kBatches; ++batch)
+        for (int k = 0; k <= 8; ++k) {
+            const int n = 1 << k;
+            std::vector<std::array<float, 2>> p;
+            for (int i = 0; i < n; ++i) p.push_back(subpixel_position(static_cast<std::uint32_t>(i * kBatches + batch), 5));
+            for (int a = 0; a <= k; ++a) {
+                std::set<std::pair<int, int>> cells;
+                for (const auto& q : p) {
+                    ASSERT_GE(q[0], 0.f);
+                    ASSERT_LT(q[0], 1.f);
+                    ASSERT_GE(q[1], 0.f);
+                    ASSERT_LT(q[1], 1.f);
+                    cells.insert({static_cast<int>(q[0] * (1 << a)), static_cast<int>(q[1] * (1 << (k - a)))});
+                }
+                EXPECT_EQ(cells.size(), static_cast<std::size_t>(n)) << "batch " << batch << ", 2^" << k << " points, 2^" << a;
             }
-            // No two samples of a half share a coarse cell or a fine 1-D stratum.
-            EXPECT_EQ(cells.size(), n) << spp;
-            EXPECT_EQ(fine_x.size(), n) << spp;
-            EXPECT_EQ(fine_y.size(), n) << spp;
         }
-    }
 }
 
-TEST(SubpixelSchedule, IsDeterministicAndSeedDependent) {
-    EXPECT_EQ(subpixel_schedule(16, 3), subpixel_schedule(16, 3));
-    EXPECT_NE(subpixel_schedule(16, 3), subpixel_schedule(16, 4));
+TEST(ProgressiveSequence, BatchesAndSeedsAreIndependentScrambles) {
+    EXPECT_EQ(subpixel_position(16, 3), subpixel_position(16, 3));
+    EXPECT_NE(subpixel_position(16, 3), subpixel_position(16, 4));
+    EXPECT_NE(subpixel_position(0, 3), subpixel_position(1, 3));  // batch 0 and batch 1, first points
+    // Each point is uniform on its own: the mean of the first point over many seeds is 1/2.
+    double sum = 0;
+    for (std::uint32_t seed = 0; seed < 4000; ++seed) sum += subpixel_position(0, seed)[0];
+    EXPECT_NEAR(sum / 4000, 0.5, 4 * std::sqrt(1.0 / 12 / 4000));
 }

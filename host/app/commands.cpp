@@ -53,8 +53,9 @@ std::string progress_line(const StopRules& stop, double t, int spp, double err) 
     const double left = seconds_left(stop, t, spp, err);
     const double done = t + left > 0 ? t / (t + left) : 1.0;
     const int filled = static_cast<int>(std::lround(20 * std::clamp(done, 0.0, 1.0)));
-    return fmt::format("[{}{}] {} spp  {:.1f} s  error {}  ~{:.1f} s left", std::string(filled, '#'),
-                       std::string(20 - filled, '.'), spp, t, format_error(err), left);
+    const std::string remaining = left < 1e7 ? fmt::format("~{:.1f} s left", left) : "time left unknown";
+    return fmt::format("[{}{}] {} spp  {:.1f} s  error {}  {}", std::string(filled, '#'), std::string(20 - filled, '.'),
+                       spp, t, format_error(err), remaining);
 }
 
 void write_stats(const std::string& path, const RenderResult& r, const std::string& scene, const std::string& output) {
@@ -81,10 +82,15 @@ void write_stats(const std::string& path, const RenderResult& r, const std::stri
     j["dropped_branches"] = s.dropped_branches;
     j["skipped_triangles"] = s.skipped_triangles;
     j["relative_error"] = s.relative_error;
+    j["error_p95"] = s.error_p95;
+    j["error_lit_fraction"] = s.lit_fraction;
+    j["error_definition"] = "sqrt(mean over lit pixels of mean over X, Y, Z of Var / (f^2 + floor^2)), "
+                            "Var from 8 independent batches, f the 3x3 neighbourhood mean (scene-linear XYZ)";
     j["stop_reason"] = s.stop_reason;
     j["interrupted"] = s.stop_reason == "interrupted";
     for (const auto& p : s.error_curve)
-        j["error_curve"].push_back({{"seconds", p.seconds}, {"samples", p.samples}, {"relative_error", p.relative_error}});
+        j["error_curve"].push_back(
+            {{"seconds", p.seconds}, {"samples", p.samples}, {"relative_error", p.relative_error}, {"p95", p.p95}});
     write_file_atomically(path, j.dump(2) + "\n");
 }
 
@@ -170,8 +176,10 @@ int run_render(const RenderCommand& cmd) {
                result.bins.lines().empty() ? "" : fmt::format(", {} line lanes", result.bins.lines().size()), s.stop_reason);
     fmt::print("speed         {}samples/s, {}rays/s, {}wavelength-samples/s\n", human_rate(pixels * s.samples / t),
                human_rate(static_cast<double>(s.rays) / t), human_rate(pixels * s.samples * traced / t));
-    fmt::print("error         {} relative (estimated from two half-images) after {:.3f} s\n",
-               format_error(s.relative_error), s.render_seconds);
+    fmt::print("error         {} relative over the lit pixels ({:.0f} % of them), 95th percentile {} "
+               "(estimated from {} batches) after {:.3f} s\n",
+               format_error(s.relative_error), 100 * s.lit_fraction, format_error(s.error_p95), ST_BATCHES,
+               s.render_seconds);
     if (s.lane_splits > 0 || s.dropped_branches > 0)
         fmt::print("dispersion    {} lane splits at dispersive interfaces ({:.2f} rays after each), {} branches dropped "
                    "(full stack)\n",

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "color/delta_e.h"
+#include "render/error_estimate.h"
 #include "io/image_output.h"
 #include "util/errors.h"
 
@@ -116,6 +117,11 @@ ImageDifference compare_images(const std::string& path_a, const std::string& pat
     }
     for (std::size_t p = 0; p < counted.size(); ++p)
         if (counted[p]) de += delta_e2000(srgb_to_lab(&da[3 * p]), srgb_to_lab(&db[3 * p]));
+    if (a.scene_linear && b.scene_linear && mask_path.empty()) {
+        const ErrorEstimate e = error_against(va, vb, a.width, a.height);
+        d.error = e.relative;
+        d.error_p95 = e.p95;
+    }
     d.rmse = std::sqrt(se / static_cast<double>(3 * pixels));
     d.relmse = rel / static_cast<double>(3 * pixels);
     d.mean_delta_e = de / static_cast<double>(pixels);
@@ -128,7 +134,7 @@ int run_compare(const std::string& a, const std::string& b, bool json, const std
     const ImageDifference d = compare_images(a, b, color, mask);
     if (json) {
         nlohmann::json j = {{"image", a}, {"reference", b}, {"width", d.width}, {"height", d.height}, {"space", d.space},
-                            {"pixels", d.pixels}, {"mask", mask},
+                            {"pixels", d.pixels}, {"mask", mask}, {"error", d.error}, {"error_p95", d.error_p95},
                             {"rmse", d.rmse}, {"relmse", d.relmse}, {"relative_error", std::sqrt(d.relmse)},
                             {"max_abs", d.max_abs}, {"mean_delta_e2000", d.mean_delta_e}};
         fmt::print("{}\n", j.dump(2));
@@ -137,8 +143,10 @@ int run_compare(const std::string& a, const std::string& b, bool json, const std
     fmt::print("compared      {} against {} ({}x{}{}), in {}\n", a, b, d.width, d.height,
                mask.empty() ? "" : fmt::format(", {} pixels of mask {}", d.pixels, mask), d.space);
     fmt::print("rmse          {:.6g}\n", d.rmse);
-    fmt::print("relmse        {:.6g} (relative error {:.3g} %, the render's own estimator)\n", d.relmse,
-               100 * std::sqrt(d.relmse));
+    fmt::print("relmse        {:.6g} (relative error {:.3g} %)\n", d.relmse, 100 * std::sqrt(d.relmse));
+    if (d.error >= 0)
+        fmt::print("error         {:.3g} % over the lit pixels, 95th percentile {:.3g} % (what a render prints as its error)\n",
+                   100 * d.error, 100 * d.error_p95);
     fmt::print("max           {:.6g}\n", d.max_abs);
     fmt::print("mean dE2000   {:.4g} (as the sRGB display shows them)\n", d.mean_delta_e);
     return kExitOk;

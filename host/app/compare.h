@@ -11,7 +11,9 @@ struct ImageDifference {
     int width = 0, height = 0;
     std::string space;        // where RMSE, relMSE and the maximum are measured
     double rmse = 0;          // sqrt(mean over pixels and channels of (a - b)^2)
-    double relmse = 0;        // mean of (a - b)^2 / (b^2 + (0.1 mean_channel(b))^2): the render's estimator
+    double relmse = 0;        // mean of (a - b)^2 / (b^2 + (0.1 mean_channel(b))^2)
+    double error = -1;        // the render's error figure, measured (render/error_estimate.h): scene-linear, no mask
+    double error_p95 = -1;
     double max_abs = 0;       // largest |a - b|
     double mean_delta_e = 0;  // mean CIEDE2000 of the two as the sRGB display shows them
     std::size_t pixels = 0;   // compared: all, or those of the mask

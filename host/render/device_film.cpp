@@ -6,33 +6,33 @@
 namespace spectrace {
 
 DeviceFilm::DeviceFilm(DeviceSession& device, const WavelengthLanes& bins, std::size_t pixels, std::size_t work_items,
-           const cl::Program& program, const cl::Program* light_program, std::uint32_t light_paths)
+           const cl::Program* light_program, std::uint32_t light_paths)
     : queue_(device.queue()), bins_(bins), pixels_(pixels),
       accum_floats_(pixels * static_cast<std::size_t>(bins.lanes())), work_items_(work_items),
       splats_on_(light_program != nullptr) {
     const cl::Context& ctx = device.context();
     half_a_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, accum_floats_ * sizeof(float));
     half_b_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, accum_floats_ * sizeof(float));
+    batches_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, ST_BATCHES * pixels * 3 * sizeof(float));
     counters_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, work_items_ * sizeof(StCounters));
     // Only light tracing splats; the other kernels get a one-element placeholder.
     splats_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, splats_on_ ? accum_floats_ * sizeof(cl_long) : sizeof(cl_long));
     const auto lane_weights = bins.lane_xyz_weights();
-    std::vector<float> weights;
-    for (const auto& w : lane_weights) weights.insert(weights.end(), w.begin(), w.end());
-    xyz_weights_ = input_buffer(ctx, weights);
-    xyz_halves_ = cl::Buffer(ctx, CL_MEM_WRITE_ONLY, pixels * 6 * sizeof(float));
-
-    reduce_ = cl::Kernel(program, "halves_to_xyz");
-    reduce_.setArg(0, half_a_);
-    reduce_.setArg(1, half_b_);
-    reduce_.setArg(2, xyz_weights_);
-    reduce_.setArg(4, static_cast<cl_uint>(bins.lanes()));
-    reduce_.setArg(5, xyz_halves_);
+    std::vector<float> rows(3 * lane_weights.size());
+    for (std::size_t l = 0; l < lane_weights.size(); ++l)
+        for (std::size_t c = 0; c < 3; ++c) rows[c * lane_weights.size() + l] = lane_weights[l][c];
+    xyz_rows_ = input_buffer(ctx, rows);
     if (splats_on_) {
+        const float scale = static_cast<float>(1.0 / (ST_SPLAT_SCALE * static_cast<double>(light_paths)));
         move_splats_ = cl::Kernel(*light_program, "splats_to_accumulator");
         move_splats_.setArg(0, splats_);
-        move_splats_.setArg(2, static_cast<cl_uint>(accum_floats_));
-        move_splats_.setArg(3, static_cast<float>(1.0 / (ST_SPLAT_SCALE * static_cast<double>(light_paths))));
+        move_splats_.setArg(3, scale);
+        splats_to_batch_ = cl::Kernel(*light_program, "splats_to_batch");
+        splats_to_batch_.setArg(0, splats_);
+        splats_to_batch_.setArg(1, batches_);
+        splats_to_batch_.setArg(2, xyz_rows_);
+        splats_to_batch_.setArg(4, static_cast<cl_uint>(bins.lanes()));
+        splats_to_batch_.setArg(5, scale);
     }
 }
 
@@ -40,63 +40,49 @@ void DeviceFilm::bind(cl::Kernel& kernel, int sample) const {
     kernel.setArg(ST_ARG_accum, sample % 2 == 0 ? half_a_ : half_b_);
     kernel.setArg(ST_ARG_splats, splats_);
     kernel.setArg(ST_ARG_counters, counters_);
+    kernel.setArg(ST_ARG_batches, batches_);
+    kernel.setArg(ST_ARG_xyz_rows, xyz_rows_);
 }
 
-void DeviceFilm::move_splats(int sample) {
+void DeviceFilm::launch_splat_moves(std::size_t pixels, int sample) {
+    splats_to_batch_.setArg(3, static_cast<cl_uint>(pixels));
+    splats_to_batch_.setArg(6, static_cast<cl_uint>(sample % ST_BATCHES));
+    queue_.enqueueNDRangeKernel(splats_to_batch_, cl::NullRange, cl::NDRange(padded_global_size(pixels_)),
+                                cl::NDRange(kLocalSize));
     move_splats_.setArg(1, sample % 2 == 0 ? half_a_ : half_b_);
+    move_splats_.setArg(2, static_cast<cl_uint>(pixels * static_cast<std::size_t>(bins_.lanes())));
     queue_.enqueueNDRangeKernel(move_splats_, cl::NullRange, cl::NDRange(padded_global_size(accum_floats_)),
                                 cl::NDRange(kLocalSize));
+}
+
+void DeviceFilm::move_splats(int sample) { launch_splat_moves(pixels_, sample); }
+
+void DeviceFilm::warm_up() {
+    if (splats_on_) launch_splat_moves(0, 0);
 }
 
 void DeviceFilm::clear() {
     if (splats_on_) queue_.enqueueFillBuffer(splats_, static_cast<cl_long>(0), 0, accum_floats_ * sizeof(cl_long));
     queue_.enqueueFillBuffer(half_a_, 0.f, 0, accum_floats_ * sizeof(float));
     queue_.enqueueFillBuffer(half_b_, 0.f, 0, accum_floats_ * sizeof(float));
+    queue_.enqueueFillBuffer(batches_, 0.f, 0, ST_BATCHES * pixels_ * 3 * sizeof(float));
     queue_.enqueueFillBuffer(counters_, static_cast<st_u32>(0), 0, work_items_ * sizeof(StCounters));
 }
 
-void DeviceFilm::run_reduce(std::size_t pixels) {
-    reduce_.setArg(3, static_cast<cl_uint>(pixels));
-    queue_.enqueueNDRangeKernel(reduce_, cl::NullRange, cl::NDRange(padded_global_size(pixels_)), cl::NDRange(kLocalSize));
-}
-
-void DeviceFilm::warm_up() { run_reduce(0); }
-
-void DeviceFilm::xyz_halves(std::vector<float>& a, std::vector<float>& b) {
-    run_reduce(pixels_);
-    halves_.resize(pixels_ * 6);
-    queue_.enqueueReadBuffer(xyz_halves_, CL_TRUE, 0, halves_.size() * sizeof(float), halves_.data());
-    a.resize(pixels_ * 3);
-    b.resize(pixels_ * 3);
-    const bool folded = !folded_xyz_.empty();
-    for (std::size_t p = 0; p < pixels_; ++p)
-        for (int k = 0; k < 3; ++k) {
-            a[p * 3 + k] = folded ? static_cast<float>(halves_[p * 6 + k] + folded_xyz_[p * 6 + k]) : halves_[p * 6 + k];
-            b[p * 3 + k] = folded ? static_cast<float>(halves_[p * 6 + 3 + k] + folded_xyz_[p * 6 + 3 + k]) : halves_[p * 6 + 3 + k];
-        }
+void DeviceFilm::read_batches(std::vector<float>& out) {
+    out.resize(ST_BATCHES * pixels_ * 3);
+    queue_.enqueueReadBuffer(batches_, CL_TRUE, 0, out.size() * sizeof(float), out.data());
 }
 
 void DeviceFilm::fold() {
     const std::size_t lanes = static_cast<std::size_t>(bins_.lanes());
     const std::size_t bytes = accum_floats_ * sizeof(float);
-    if (folded_a_.empty()) {
-        folded_a_.assign(accum_floats_, 0.0);
-        folded_b_.assign(accum_floats_, 0.0);
-        folded_xyz_.assign(pixels_ * 6, 0.0);
-    }
+    if (folded_.empty()) folded_.assign(accum_floats_, 0.0);
     const auto* a = static_cast<const float*>(queue_.enqueueMapBuffer(half_a_, CL_TRUE, CL_MAP_READ, 0, bytes));
     const auto* b = static_cast<const float*>(queue_.enqueueMapBuffer(half_b_, CL_TRUE, CL_MAP_READ, 0, bytes));
-    const auto lane_xyz = bins_.lane_xyz_weights();
-    for (std::size_t p = 0; p < pixels_; ++p)
-        for (std::size_t l = 0; l < lanes; ++l) {
-            const std::size_t i = p * lanes + l;
-            folded_a_[i] += a[i];
-            folded_b_[i] += b[i];
-            for (int k = 0; k < 3; ++k) {
-                folded_xyz_[p * 6 + k] += double(a[i]) * lane_xyz[l][k];
-                folded_xyz_[p * 6 + 3 + k] += double(b[i]) * lane_xyz[l][k];
-            }
-        }
+    for (std::size_t i = 0; i < pixels_ * lanes; ++i) {
+        folded_[i] += double(a[i]) + double(b[i]);
+    }
     queue_.enqueueUnmapMemObject(half_a_, const_cast<float*>(a));
     queue_.enqueueUnmapMemObject(half_b_, const_cast<float*>(b));
     queue_.enqueueFillBuffer(half_a_, 0.f, 0, bytes);
@@ -130,12 +116,12 @@ void DeviceFilm::resolve(int samples, std::vector<float>& spectral, std::vector<
     xyz.assign(pixels_ * 3, 0.f);
     const float inv = 1.0f / static_cast<float>(samples);
     const auto lane_xyz = bins_.lane_xyz_weights();
-    const bool folded = !folded_a_.empty();
+    const bool folded = !folded_.empty();
     for (std::size_t p = 0; p < pixels_; ++p) {
         double sum[3] = {0, 0, 0};
         for (int l = 0; l < bins_.used_lanes(); ++l) {
             const std::size_t i = p * lanes + static_cast<std::size_t>(l);
-            const float v = folded ? static_cast<float>((folded_a_[i] + folded_b_[i] + a[i] + b[i]) / samples) : (a[i] + b[i]) * inv;
+            const float v = folded ? static_cast<float>((folded_[i] + a[i] + b[i]) / samples) : (a[i] + b[i]) * inv;
             // A line's integrated radiance spread over its bin: the bin's mean radiance.
             const float bin_value = bins_.is_line_lane(l) ? v / static_cast<float>(bins_.width()) : v;
             spectral[p * nb + static_cast<std::size_t>(bins_.lane_bin(l))] += bin_value;

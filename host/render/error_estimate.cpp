@@ -1,30 +1,117 @@
 #include "render/error_estimate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
+#include "shared/layout.h"
+
 namespace spectrace {
 
-double relative_error_from_halves(const std::vector<float>& a_sum, const std::vector<float>& b_sum, int n_a, int n_b) {
-    if (n_a < 1 || n_b < 1 || a_sum.empty()) return -1;
-    // For independent halves with per-sample variance s^2: E[(a - b)^2] = s^2 (1/n_a + 1/n_b), and the
-    // full mean has variance s^2 / (n_a + n_b). eps keeps near-black pixels from dominating: a pixel
-    // counts relative to at least a tenth of the image's mean in that channel.
-    const std::size_t n = a_sum.size();
+namespace {
+
+// The 3 x 3 neighbourhood mean of each pixel and channel (fewer neighbours at the edges).
+std::vector<double> neighbourhood_mean(const std::vector<double>& v, int width, int height) {
+    std::vector<double> out(v.size(), 0.0);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            double sum[3] = {0, 0, 0};
+            int n = 0;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int u = x + dx, w = y + dy;
+                    if (u < 0 || w < 0 || u >= width || w >= height) continue;
+                    for (int c = 0; c < 3; ++c) sum[c] += v[(static_cast<std::size_t>(w) * width + u) * 3 + c];
+                    ++n;
+                }
+            for (int c = 0; c < 3; ++c) out[(static_cast<std::size_t>(y) * width + x) * 3 + c] = sum[c] / n;
+        }
+    return out;
+}
+
+double percentile(std::vector<double> v, double q) {
+    if (v.empty()) return 0;
+    const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+    return v[k];
+}
+
+// The figure from per-pixel variances of the mean and the image the denominators come from.
+ErrorEstimate summarise(const std::vector<double>& variance, const std::vector<double>& image, int width, int height) {
+    ErrorEstimate e;
+    const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    const std::vector<double> f = neighbourhood_mean(image, width, height);
+    std::vector<double> luminance(pixels);
+    for (std::size_t p = 0; p < pixels; ++p) luminance[p] = f[p * 3 + 1];
+    double image_mean = 0;
+    for (double y : luminance) image_mean += y / static_cast<double>(pixels);
+    const double threshold = 0.01 * image_mean;
+    std::vector<bool> lit(pixels);
     double mean[3] = {0, 0, 0};
-    for (std::size_t i = 0; i < n; ++i) mean[i % 3] += (a_sum[i] + b_sum[i]) / (n_a + n_b);
-    for (double& m : mean) m /= static_cast<double>(n / 3);
-    double sum = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double a = a_sum[i] / n_a, b = b_sum[i] / n_b;
-        const double full = (a_sum[i] + b_sum[i]) / (n_a + n_b);
-        const double s2 = (a - b) * (a - b) / (1.0 / n_a + 1.0 / n_b);
-        const double var = s2 / (n_a + n_b);
-        const double floor = 0.1 * std::abs(mean[i % 3]);
-        const double denom = full * full + floor * floor;
-        sum += denom > 0 ? var / denom : 0.0;
+    std::size_t count = 0;
+    for (std::size_t p = 0; p < pixels; ++p) {
+        lit[p] = threshold > 0 && luminance[p] > threshold;
+        if (!lit[p]) continue;
+        ++count;
+        for (int c = 0; c < 3; ++c) mean[c] += std::abs(f[p * 3 + c]);
     }
-    return std::sqrt(sum / static_cast<double>(n));
+    e.lit_fraction = pixels ? static_cast<double>(count) / static_cast<double>(pixels) : 0.0;
+    if (count == 0) {  // a black image: nothing to be wrong about
+        e.relative = e.p95 = 0;
+        return e;
+    }
+    std::vector<double> r;
+    r.reserve(count);
+    for (std::size_t p = 0; p < pixels; ++p) {
+        if (!lit[p]) continue;
+        double sum = 0;
+        for (int c = 0; c < 3; ++c) {
+            const double floor = 0.1 * mean[c] / static_cast<double>(count);
+            const double denom = f[p * 3 + c] * f[p * 3 + c] + floor * floor;
+            sum += denom > 0 ? variance[p * 3 + c] / denom : 0.0;
+        }
+        r.push_back(sum / 3);
+    }
+    double total = 0;
+    for (double x : r) total += x;
+    e.relative = std::sqrt(total / static_cast<double>(r.size()));
+    e.p95 = std::sqrt(percentile(r, 0.95));
+    return e;
+}
+
+}  // namespace
+
+ErrorEstimate estimate_error(const std::vector<float>& batches, int samples, int width, int height) {
+    const int used = std::min(samples, ST_BATCHES);
+    if (used < 2 || batches.empty()) return {};
+    const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    int count[ST_BATCHES];
+    for (int b = 0; b < ST_BATCHES; ++b) count[b] = (samples - b + ST_BATCHES - 1) / ST_BATCHES;
+    std::vector<double> mean(pixels * 3), variance(pixels * 3);
+    for (std::size_t i = 0; i < pixels * 3; ++i) {
+        double total = 0;
+        for (int b = 0; b < used; ++b) total += batches[static_cast<std::size_t>(b) * pixels * 3 + i];
+        const double m = total / samples;
+        // The per-sample variance from the batch means, each weighted by its count, over the
+        // batches' degrees of freedom; the variance of the mean of all samples is that over n.
+        double ss = 0;
+        for (int b = 0; b < used; ++b) {
+            const double d = batches[static_cast<std::size_t>(b) * pixels * 3 + i] / count[b] - m;
+            ss += count[b] * d * d;
+        }
+        mean[i] = m;
+        variance[i] = ss / (used - 1) / samples;
+    }
+    return summarise(variance, mean, width, height);
+}
+
+ErrorEstimate error_against(const std::vector<float>& xyz, const std::vector<float>& reference, int width, int height) {
+    std::vector<double> variance(xyz.size()), image(reference.begin(), reference.end());
+    for (std::size_t i = 0; i < xyz.size(); ++i) {
+        const double d = static_cast<double>(xyz[i]) - reference[i];
+        variance[i] = d * d;
+    }
+    return summarise(variance, image, width, height);
 }
 
 }  // namespace spectrace

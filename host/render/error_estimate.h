@@ -1,13 +1,36 @@
-// The render's estimate of its own error, from the two independent half-images.
+// The render's estimate of its own error, and the same figure measured against a reference, by
+// one definition. Both are in scene-linear CIE XYZ, the render's own quantity: a display image
+// depends on the view, its tone curve and clipping, and would hide errors in bright or saturated
+// pixels.
+//
+//   per pixel p:  r_p = mean over X, Y, Z of  Var_c(p) / (f_c(p)^2 + floor_c^2)
+//   error         sqrt(mean of r_p over the lit pixels);   p95: sqrt of r_p's 95th percentile
+//
+// Var_c(p) is the variance of the pixel's mean: estimated from the ST_BATCHES independent batches
+// of its samples (each a stratified set of its own: render/progressive_sequence.h), 7 degrees of
+// freedom per pixel and channel; against a reference it is (value - reference)^2. The
+// denominator f_c(p) is the 3 x 3 neighbourhood mean of the image (of the reference when there is
+// one): it does not share the pixel's own noise, so a firefly counts for what it is rather than
+// for about 1. floor_c is a tenth of the mean of f_c over the lit pixels. A pixel is lit where
+// f_Y exceeds 1 % of the image's mean Y: black pixels do not thin the figure out, faint ones
+// that carry light (a dark room around a rainbow) count with their own noise.
 #pragma once
 
 #include <vector>
 
 namespace spectrace {
 
-// The relative error of the mean of two independent half estimates a (n_a samples) and b (n_b),
-// XYZ per pixel, as sqrt(mean over pixels and channels of Var / (value^2 + eps)); -1 while a half
-// is empty.
-double relative_error_from_halves(const std::vector<float>& a_sum, const std::vector<float>& b_sum, int n_a, int n_b);
+struct ErrorEstimate {
+    double relative = -1;      // -1 while fewer than two batches have samples
+    double p95 = -1;
+    double lit_fraction = 0;   // of the pixels
+};
+
+// From the batches' XYZ sums (ST_BATCHES blocks of 3 floats per pixel, pixel-major within a block)
+// after `samples` samples (sample s in batch s % ST_BATCHES).
+ErrorEstimate estimate_error(const std::vector<float>& batches, int samples, int width, int height);
+
+// The same figure for an image (XYZ means, 3 floats per pixel) against a reference image.
+ErrorEstimate error_against(const std::vector<float>& xyz, const std::vector<float>& reference, int width, int height);
 
 }  // namespace spectrace

@@ -22,16 +22,18 @@ MemoryEstimate estimate_memory(const Scene& scene, const KernelPlan& plan, int s
     for (const Shape& s : scene.shapes) triangles += static_cast<double>(s.mesh.triangles.size());
     const double geometry = static_cast<double>(scene.shapes.size()) * sizeof(StShape) +
                             triangles * (sizeof(StTriangle) + 12 * sizeof(float) + sizeof(StBvhNode));
-    m.device_bytes = 2 * half + splats + counters + pixels * 6 * sizeof(float) + geometry;
-    m.largest_buffer = std::max({half, splats, counters, geometry});
-    // Host: the wavelength and sub-pixel schedules, the XYZ read-backs, the resolved spectral and
-    // XYZ images, and the file's pixels with their encoded copy (spectral EXR: 3 + bins channels).
-    const double schedule = static_cast<double>(spp) * (lanes + 2) * sizeof(float);
+    const double batches = ST_BATCHES * pixels * 3 * sizeof(float);
+    m.device_bytes = 2 * half + splats + counters + batches + geometry;
+    m.largest_buffer = std::max({half, splats, counters, batches, geometry});
+    // Host: the batches' read-back and the estimator's per-pixel doubles, the resolved spectral
+    // and XYZ images, and the file's pixels with their encoded copy (spectral EXR: 3 + bins
+    // channels). Nothing grows with the sample count: positions are made per pass.
+    const double estimator = batches + pixels * 3 * 4 * sizeof(double);
     const double resolved = pixels * (bins + 3) * sizeof(float);
     const double file = 2 * pixels * (3 + bins) * sizeof(float);
-    m.host_bytes = schedule + pixels * 12 * sizeof(float) + resolved + file;
+    m.host_bytes = estimator + resolved + file;
     // Past kFoldSamplesPerHalf samples per half the halves are folded into double on the host.
-    if (spp > 2 * kFoldSamplesPerHalf) m.host_bytes += 2 * half * 2 + pixels * 6 * sizeof(double);
+    if (spp > 2 * kFoldSamplesPerHalf) m.host_bytes += 2 * half;
     return m;
 }
 

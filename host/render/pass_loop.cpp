@@ -3,8 +3,7 @@
 
 #include "render/error_estimate.h"
 #include "render/interrupt.h"
-#include "render/subpixel_schedule.h"
-#include "render/wavelength_schedule.h"
+#include "render/progressive_sequence.h"
 #include "util/clock.h"
 
 namespace spectrace {
@@ -18,15 +17,11 @@ bool is_checkpoint(int samples) { return samples >= 2 && (samples & (samples - 1
 PassOutcome run_passes(PassInputs& in, const StopRules& stop, const ProgressFn& progress) {
     cl::CommandQueue& queue = in.device.queue();
     const int spp = stop.spp;
-    const std::size_t lanes = static_cast<std::size_t>(in.bins.lanes());
-    const std::vector<float> schedule = wavelength_schedule(in.bins, static_cast<std::uint32_t>(spp), in.seed, in.jitter);
-    const std::vector<float> subpixel = subpixel_schedule(static_cast<std::uint32_t>(spp), in.seed);
-    std::vector<float> table, xyz_a, xyz_b;
-    auto estimate_error = [&](int samples) {
-        const int n_a = (samples + 1) / 2, n_b = samples / 2;
-        if (n_b < 1) return -1.0;
-        in.film.xyz_halves(xyz_a, xyz_b);
-        return relative_error_from_halves(xyz_a, xyz_b, n_a, n_b);
+    std::vector<float> table, batches;
+    auto estimate = [&](int samples) {
+        in.film.read_batches(batches);
+        return estimate_error(batches, samples, static_cast<int>(in.packed.frame.width),
+                              static_cast<int>(in.packed.frame.height));
     };
 
     PassOutcome out;
@@ -36,9 +31,11 @@ PassOutcome run_passes(PassInputs& in, const StopRules& stop, const ProgressFn& 
     int samples = 0;
     bool met_before = false;  // the target was met at the previous checkpoint
     while (samples < spp) {
-        in.packed.tabulate_spectra(in.bins, schedule.data() + static_cast<std::size_t>(samples) * lanes, table);
+        const auto sample = static_cast<std::uint32_t>(samples);
+        in.packed.tabulate_spectra(in.bins, sample_wavelengths(in.bins, sample, in.seed, in.jitter).data(), table);
         in.scene.upload_spectra(queue, table);
-        const cl_float2 sub{{subpixel[2 * static_cast<std::size_t>(samples)], subpixel[2 * static_cast<std::size_t>(samples) + 1]}};
+        const std::array<float, 2> position = subpixel_position(sample, in.seed);
+        const cl_float2 sub{{position[0], position[1]}};
         for (PassKernel& k : in.kernels) {
             in.film.bind(k.kernel, samples);
             k.kernel.setArg(ST_ARG_sample_index, static_cast<cl_uint>(samples));
@@ -53,8 +50,9 @@ PassOutcome run_passes(PassInputs& in, const StopRules& stop, const ProgressFn& 
         const bool timed_out = stop.time_budget_s > 0 && elapsed >= stop.time_budget_s;
         if (is_checkpoint(samples) || seconds_since(last_checkpoint) >= 1.0 || timed_out || samples == spp) {
             last_checkpoint = Clock::now();
-            const double err = estimate_error(samples);
-            out.error_curve.push_back({seconds_since(start), samples, err});
+            const ErrorEstimate e = estimate(samples);
+            const double err = e.relative;
+            out.error_curve.push_back({seconds_since(start), samples, err, e.p95, e.lit_fraction});
             if (progress) progress(seconds_since(start), samples, err);
             const bool met = stop.target_error > 0 && err >= 0 && err <= stop.target_error &&
                              samples >= StopRules::kMinSamplesForTarget;

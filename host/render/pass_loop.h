@@ -23,12 +23,15 @@ struct StopRules {
     double time_budget_s = 0;  // 0: none
     double target_error = 0;   // 0: none
     static constexpr int kMinSamplesForTarget = 8;
+    static constexpr int kNoSampleCap = 1 << 30;
 };
 
 struct ErrorPoint {
     double seconds = 0;
     int samples = 0;
-    double relative_error = -1;  // -1 while one half is still empty
+    double relative_error = -1;  // over the lit pixels (render/error_estimate.h); -1 before 2 samples
+    double p95 = -1;             // the 95th percentile of the per-pixel error
+    double lit_fraction = 0;
 };
 
 // Called at each checkpoint with (seconds, samples, estimated relative error or -1).

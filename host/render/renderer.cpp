@@ -54,6 +54,9 @@ StopRules stop_rules(const Scene& scene, const RenderControls& controls) {
     r.spp = controls.spp > 0 ? controls.spp : scene.render.spp;
     r.time_budget_s = controls.time_budget_s >= 0 ? controls.time_budget_s : scene.render.time_budget_s;
     r.target_error = controls.target_error >= 0 ? controls.target_error : scene.render.target_error;
+    // A time budget or a target error asked for without a sample count: the render runs until
+    // one of them stops it (sample positions are made per pass, so nothing grows with the count).
+    if (controls.spp <= 0 && (controls.time_budget_s > 0 || controls.target_error > 0)) r.spp = StopRules::kNoSampleCap;
     return r;
 }
 
@@ -91,7 +94,7 @@ RenderResult render(DeviceSession& device, const Scene& scene, const KernelPlan&
         dscene.bind(kernels.back().kernel);
         if (plan.parts[i].splats()) light_program = &built[i].program;
     }
-    DeviceFilm film(device, bins, pixels, global, built.front().program, light_program, packed.frame.light_paths);
+    DeviceFilm film(device, bins, pixels, global, light_program, packed.frame.light_paths);
 
     const auto warm = Clock::now();
     warm_up(device, kernels, global, dscene, packed, film);
@@ -106,6 +109,8 @@ RenderResult render(DeviceSession& device, const Scene& scene, const KernelPlan&
     stats.stop_reason = passes.stop_reason;
     stats.error_curve = passes.error_curve;
     stats.relative_error = stats.error_curve.empty() ? -1 : stats.error_curve.back().relative_error;
+    stats.error_p95 = stats.error_curve.empty() ? -1 : stats.error_curve.back().p95;
+    stats.lit_fraction = stats.error_curve.empty() ? 0 : stats.error_curve.back().lit_fraction;
 
     const CounterTotals counts = film.counters();
     stats.rays = counts.rays;

@@ -42,7 +42,9 @@ struct RenderStats {
     std::uint64_t lane_splits = 0;   // dispersive interfaces where lanes went their own ways
     std::uint64_t split_rays = 0;    // the single-wavelength rays they went on as (packet lanes, or hero lanes)
     int skipped_triangles = 0;       // zero-area triangles removed on load
-    double relative_error = -1;      // estimated from the two halves, -1 if unknown
+    double relative_error = -1;      // estimated over the lit pixels (render/error_estimate.h), -1 if unknown
+    double error_p95 = -1;           // the 95th percentile of the per-pixel error
+    double lit_fraction = 0;         // of the pixels, that the error is measured over
     std::string stop_reason;         // "samples", "time", "error"
     std::vector<ErrorPoint> error_curve;
 };

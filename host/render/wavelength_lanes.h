@@ -1,7 +1,7 @@
 // The wavelength lanes of a render: the spectral domain [min_nm, max_nm] cut into equal bins, the
 // bins that are traced, the emission lines that get lanes of their own, and how the lanes fill
 // the kernels' lane groups. Each bin is a stratum: a sample takes one wavelength per bin
-// (jittered inside it, or its centre; wavelength_schedule.h), so every bin's estimate is the mean
+// (jittered inside it, or its centre; progressive_sequence.h), so every bin's estimate is the mean
 // spectral radiance over the bin (W m^-2 sr^-1 nm^-1).
 //
 // Only active bins are traced: a bin where no emitter has power, or where the colour-matching

@@ -19,6 +19,11 @@ typedef std::int32_t st_i32;
 /* Wavelength lanes travel in groups of 16 (one float16 per group). */
 #define ST_LANES_PER_GROUP 16
 
+/* Samples are dealt round-robin to this many independent batches (sample s to batch s % 8), each
+ * with XYZ sums per pixel, for the error estimate (host/render/error_estimate.h). Even batches
+ * make half A of the spectral accumulators, odd ones half B. */
+#define ST_BATCHES 8
+
 /* Shape kinds. Triangles are not shapes: they live in their own buffer under a BVH. */
 #define ST_SHAPE_SPHERE 0u
 #define ST_SHAPE_PLANE 1u
@@ -228,7 +233,9 @@ ST_STATIC_ASSERT(sizeof(StCounters) == 32, "StCounters layout");
     X(__global const StEmitter*, emitters) SEP                                           \
     X(__global const uint*, shape_emitter) SEP   /* per shape: emitter index + 1, or 0 */ \
     X(__global const StBeamLight*, beams) SEP                                            \
-    X(__global const float*, light_cdf)          /* light tracing: lights chosen by power */
+    X(__global const float*, light_cdf) SEP      /* light tracing: lights chosen by power */ \
+    X(__global float*, batches) SEP              /* XYZ sums per batch and pixel (ST_BATCHES) */ \
+    X(__global const float*, xyz_rows)           /* the lanes' XYZ weights: rows X, Y, Z of lanes floats */
 #define ST_COMMA ,
 #define ST_ARG_INDEX(type, name) ST_ARG_##name
 #ifdef __OPENCL_VERSION__

@@ -1,0 +1,108 @@
+// The render's error estimate against the error it actually has (render/error_estimate.h: one
+// definition for both). Three kinds of scene, 16 seeds each, against a long reference render made
+// here: the estimate must be calibrated on average, and a render stopped by --target-error must
+// keep its word.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "render/error_estimate.h"
+#include "render/renderer.h"
+#include "scene/scene_loader.h"
+#include "test_support.h"
+
+using namespace spectrace;
+
+namespace {
+
+struct Case {
+    const char* scene;
+    int width, height, spp, reference_spp;
+};
+
+Scene scene_for(const Case& c, int spp, std::uint32_t seed) {
+    Scene s = load_scene(std::string(SPECTRACE_SOURCE_DIR "/scenes/") + c.scene + ".json");
+    s.film.width = c.width;
+    s.film.height = c.height;
+    s.render.spp = spp;
+    s.render.seed = seed;
+    s.render.time_budget_s = 0;
+    s.render.target_error = 0;
+    return s;
+}
+
+double true_error(const RenderResult& r, const RenderResult& reference) {
+    return error_against(r.xyz, reference.xyz, r.width, r.height).relative;
+}
+
+// whitted (deterministic but for its sample positions), path with next-event estimation and
+// MIS, and hybrid's light tracer with rare stray light.
+const Case kCases[] = {{"phong-spheres", 64, 40, 16, 512}, {"cornell-spectral", 40, 40, 32, 1024},
+                       {"laser-prism", 96, 54, 16, 512}};
+constexpr int kSeeds = 16;
+
+}  // namespace
+
+TEST(ErrorEstimate, IsCalibratedOnThreeKindsOfScene) {
+    // The true error is measured against a reference with 32 times the samples (its own noise
+    // adds under 2 % to the measured error). The mean over 16 seeds of estimated over true
+    // must lie in [0.8, 1.25].
+    for (const Case& c : kCases) {
+        const RenderResult reference = render(support::device(), scene_for(c, c.reference_spp, 1000));
+        double ratio = 0, estimated = 0, measured = 0;
+        for (int seed = 1; seed <= kSeeds; ++seed) {
+            const RenderResult r = render(support::device(), scene_for(c, c.spp, static_cast<std::uint32_t>(seed)));
+            ASSERT_GT(r.stats.relative_error, 0.0) << c.scene;
+            const double t = true_error(r, reference);
+            ratio += r.stats.relative_error / t / kSeeds;
+            estimated += r.stats.relative_error / kSeeds;
+            measured += t / kSeeds;
+        }
+        RecordProperty(c.scene, fmt::format("ratio {:.3f} estimated {:.4f} true {:.4f}", ratio, estimated, measured));
+        EXPECT_GE(ratio, 0.8) << c.scene << ": estimated " << estimated << ", true " << measured;
+        EXPECT_LE(ratio, 1.25) << c.scene << ": estimated " << estimated << ", true " << measured;
+    }
+}
+
+TEST(ErrorEstimate, TargetErrorKeepsItsWord) {
+    // The target is 70 % of the error a render reaches at the case's sample count, so the stop
+    // rule must take it further; at the stop the true error must be within 1.25 times the target
+    // for at least 90 % of the seeds.
+    for (const Case& c : kCases) {
+        const RenderResult reference = render(support::device(), scene_for(c, c.reference_spp, 1000));
+        const double target = 0.7 * render(support::device(), scene_for(c, c.spp, 99)).stats.relative_error;
+        int kept = 0;
+        for (int seed = 1; seed <= kSeeds; ++seed) {
+            RenderControls controls;
+            controls.target_error = target;
+            controls.spp = 64 * c.spp;  // a cap far beyond the need, so the target stops it
+            const RenderResult r = render(support::device(), scene_for(c, c.spp, static_cast<std::uint32_t>(seed)), controls);
+            EXPECT_EQ(r.stats.stop_reason, "error") << c.scene << " seed " << seed;
+            kept += true_error(r, reference) <= 1.25 * target;
+        }
+        RecordProperty(c.scene, fmt::format("{} of {} within 1.25 x {:.4f}", kept, kSeeds, target));
+        EXPECT_GE(kept, (9 * kSeeds + 9) / 10) << c.scene << ": target " << target;
+    }
+}
+
+TEST(ErrorEstimate, AgreesWithItsDefinitionOnAKnownNoise) {
+    // Batches that differ by a known amount: 8 batches of one sample each, value 1 +- 0.1 in every
+    // pixel and channel (alternating), so the per-sample variance is 0.01 * 8/7 and the mean's is
+    // that over 8; the image is flat (its neighbourhood mean is 1), every pixel lit.
+    const int w = 6, h = 4, pixels = w * h;
+    std::vector<float> batches(static_cast<std::size_t>(ST_BATCHES * pixels * 3));
+    for (int b = 0; b < ST_BATCHES; ++b)
+        for (int i = 0; i < pixels * 3; ++i) batches[static_cast<std::size_t>(b * pixels * 3 + i)] = b % 2 ? 1.1f : 0.9f;
+    const ErrorEstimate e = estimate_error(batches, ST_BATCHES, w, h);
+    const double expect = std::sqrt(0.01 * 8.0 / 7.0 / 8.0 / (1.0 + 0.01));  // floor: a tenth of the mean
+    EXPECT_NEAR(e.relative, expect, 1e-6);
+    EXPECT_NEAR(e.p95, expect, 1e-6);
+    EXPECT_DOUBLE_EQ(e.lit_fraction, 1.0);
+    // A black image has nothing to be wrong about; fewer than two samples, no estimate.
+    std::fill(batches.begin(), batches.end(), 0.f);
+    EXPECT_EQ(estimate_error(batches, ST_BATCHES, w, h).relative, 0.0);
+    EXPECT_LT(estimate_error(batches, 1, w, h).relative, 0.0);
+}
