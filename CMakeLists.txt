@@ -81,11 +81,14 @@ add_library(spectrace_core STATIC
   host/util/temporary_file.cpp
   host/app/commands.cpp
   host/app/compare.cpp
+  host/app/convergence.cpp
   host/app/image_export.cpp
   ${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp
   ${CMAKE_BINARY_DIR}/generated/embedded_color.cpp)
 target_include_directories(spectrace_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR}/kernels)
 target_compile_definitions(spectrace_core PUBLIC SPECTRACE_VERSION="${PROJECT_VERSION}")
+# spectrace convergence calls tools/plot_convergence.py from the source tree.
+set_source_files_properties(host/app/convergence.cpp PROPERTIES COMPILE_DEFINITIONS SPECTRACE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_compile_options(spectrace_core PRIVATE -Wall -Wextra)
 target_link_libraries(spectrace_core PUBLIC OpenCL::OpenCL OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
                       nlohmann_json::nlohmann_json fmt::fmt tinyobjloader::tinyobjloader)

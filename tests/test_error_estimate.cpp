@@ -6,10 +6,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 
 #include <fmt/format.h>
 
 #include "render/error_estimate.h"
+#include "render/kernel_plan.h"
+#include "render/memory_estimate.h"
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
 #include "test_support.h"
@@ -105,4 +108,54 @@ TEST(ErrorEstimate, AgreesWithItsDefinitionOnAKnownNoise) {
     std::fill(batches.begin(), batches.end(), 0.f);
     EXPECT_EQ(estimate_error(batches, ST_BATCHES, w, h).relative, 0.0);
     EXPECT_LT(estimate_error(batches, 1, w, h).relative, 0.0);
+}
+
+TEST(ErrorEstimate, ATimeBudgetWithoutASampleCountIsKeptToFivePercent) {
+    // --time without --spp: no sample cap, and the render stops within half a pass of the budget
+    // (passes of this small image are milliseconds, so well inside 5 %).
+    Scene s = scene_for(kCases[0], 16, 1);
+    RenderControls timed;
+    timed.time_budget_s = 1.0;
+    EXPECT_EQ(stop_rules(s, timed).spp, StopRules::kNoSampleCap);
+    const RenderResult r = render(support::device(), s, timed);
+    EXPECT_EQ(r.stats.stop_reason, "time");
+    EXPECT_GT(r.stats.samples, s.render.spp);  // the scene's 16 spp is no cap here
+    EXPECT_NEAR(r.stats.render_seconds, 1.0, 0.05);
+    // With a sample count the count still caps it.
+    timed.spp = 16;
+    EXPECT_EQ(stop_rules(s, timed).spp, 16);
+}
+
+TEST(ErrorEstimate, AnUncappedRenderNeedsNoMoreMemoryThanSixteenSamples) {
+    // Sample positions are made pass by pass: nothing grows with the sample count, so a 1080p,
+    // 64-bin render under a time budget is estimated (and allocates) as one of 16 spp.
+    Scene s = scene_for(kCases[0], 16, 1);
+    s.film.width = 1920;
+    s.film.height = 1080;
+    s.spectral.bins = 64;
+    const KernelPlan plan = plan_kernels(s, {});
+    const MemoryEstimate capped = estimate_memory(s, plan, 16), uncapped = estimate_memory(s, plan, StopRules::kNoSampleCap);
+    EXPECT_EQ(uncapped.host_bytes, capped.host_bytes);
+    EXPECT_EQ(uncapped.device_bytes, capped.device_bytes);
+}
+
+TEST(ErrorEstimate, ConvergenceWritesEstimatedAndTrueErrorsAtDoublingCounts) {
+    const std::string dir = support::temp_folder("convergence");
+    const auto r = support::run_spectrace(std::string("convergence ") + SPECTRACE_SOURCE_DIR +
+                                          "/scenes/phong-spheres.json --width 32 --height 20 --spp 8 --csv " + dir + "/c.csv");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream in(dir + "/c.csv");
+    std::string line;
+    std::vector<std::string> rows;
+    while (std::getline(in, line))
+        if (!line.empty() && line[0] != '#') rows.push_back(line);
+    ASSERT_EQ(rows.size(), 5u);  // the header and 1, 2, 4, 8 spp
+    EXPECT_EQ(rows[0], "seconds,samples,estimated_error,true_error,estimated_p95,true_p95");
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+        const auto samples = rows[i].substr(rows[i].find(',') + 1);
+        EXPECT_EQ(std::stoi(samples), 1 << (i - 1));
+    }
+    // 1 spp has no estimate (one batch), the others have both.
+    EXPECT_NE(rows[1].find(",1,,"), std::string::npos) << rows[1];
+    EXPECT_EQ(rows[4].find(",,"), std::string::npos) << rows[4];
 }

@@ -69,6 +69,14 @@ Lab srgb_to_lab(const float* v) {
 
 }  // namespace
 
+std::vector<float> read_xyz_image(const std::string& path, const ColorPipeline& color, int& width, int& height) {
+    const Loaded l = load(path, color);
+    if (!l.scene_linear) throw InputError(fmt::format("{}: expected a scene-linear EXR (spectrace render -o X.exr)", path));
+    width = l.width;
+    height = l.height;
+    return color.colorspace_to_xyz(l.rgb, l.colorspace);
+}
+
 ImageDifference compare_images(const std::string& path_a, const std::string& path_b, const ColorPipeline& color,
                                const std::string& mask_path) {
     const Loaded a = load(path_a, color), b = load(path_b, color);

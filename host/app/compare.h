@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "color/color_pipeline.h"
 
@@ -26,6 +27,10 @@ struct ImageDifference {
 // whose first channel is above 0 count. Throws InputError for an unreadable or mismatched file.
 ImageDifference compare_images(const std::string& a, const std::string& b, const ColorPipeline& color,
                                const std::string& mask = "");
+
+// A scene-linear EXR's pixels in CIE XYZ (from the colour space in its header), 3 floats per
+// pixel; throws InputError for a display image or an unreadable file.
+std::vector<float> read_xyz_image(const std::string& path, const ColorPipeline& color, int& width, int& height);
 
 // Prints the difference (a table, or JSON with `json`); exit 0, or 2 for bad input.
 int run_compare(const std::string& a, const std::string& b, bool json, const std::string& ocio_config,

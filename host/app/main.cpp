@@ -7,6 +7,7 @@
 
 #include "app/commands.h"
 #include "app/compare.h"
+#include "app/convergence.h"
 #include "render/interrupt.h"
 #include "util/errors.h"
 
@@ -66,6 +67,19 @@ int main(int argc, char** argv) {
     render->add_flag("--sandbox", r.sandbox, "refuse files (OBJ meshes) outside the scene's folder");
     render->add_flag("-q,--quiet", r.quiet, "no progress display");
 
+    ConvergenceCommand conv;
+    CLI::App* convergence = app.add_subcommand("convergence", "error against run time at doubling sample counts: CSV and plot");
+    convergence->add_option("scene", conv.scene, "scene file (JSON)")->required();
+    convergence->add_option("--reference", conv.reference, "reference EXR of the same size (default: render one at 16x --spp)");
+    convergence->add_option("--spp", conv.max_spp, "the largest sample count (default: the scene's)")->check(CLI::Range(1, 1 << 20));
+    convergence->add_option("--seeds", conv.seeds, "renders per sample count, averaged")->check(CLI::Range(1, 1000));
+    convergence->add_option("--width", conv.width, "image width in pixels")->check(CLI::Range(1, 16384));
+    convergence->add_option("--height", conv.height, "image height in pixels")->check(CLI::Range(1, 16384));
+    convergence->add_option("--csv", conv.csv, "the CSV to write")->capture_default_str();
+    convergence->add_option("--plot", conv.plot, "the PNG plot (default: the CSV's name with .png)");
+    convergence->add_option("--device", conv.device, "OpenCL device");
+    convergence->add_option("--kernel-cache", conv.kernel_cache, "kernel binary cache folder ('off' to disable)");
+
     std::string compare_a, compare_b, compare_ocio, compare_mask;
     bool compare_json = false;
     CLI::App* compare = app.add_subcommand("compare", "how far image A is from image B (the reference)");
@@ -105,6 +119,7 @@ int main(int argc, char** argv) {
             return run_render(r);
         }
         if (*devices) return run_devices();
+        if (*convergence) return run_convergence(conv);
         if (*compare) return run_compare(compare_a, compare_b, compare_json, compare_ocio, compare_mask);
         if (*check) return run_check(check_scene, check_generic, check_sandbox);
     } catch (const InputError& e) {

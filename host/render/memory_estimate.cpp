@@ -32,8 +32,9 @@ MemoryEstimate estimate_memory(const Scene& scene, const KernelPlan& plan, int s
     const double resolved = pixels * (bins + 3) * sizeof(float);
     const double file = 2 * pixels * (3 + bins) * sizeof(float);
     m.host_bytes = estimator + resolved + file;
-    // Past kFoldSamplesPerHalf samples per half the halves are folded into double on the host.
-    if (spp > 2 * kFoldSamplesPerHalf) m.host_bytes += 2 * half;
+    // Past kFoldSamplesPerHalf samples per half the halves are folded into double on the host. A
+    // render without a sample cap (a time or error budget) allocates that only if it gets there.
+    if (spp > 2 * kFoldSamplesPerHalf && spp != StopRules::kNoSampleCap) m.host_bytes += 2 * half;
     return m;
 }
 

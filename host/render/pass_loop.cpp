@@ -47,7 +47,9 @@ PassOutcome run_passes(PassInputs& in, const StopRules& stop, const ProgressFn& 
         ++samples;
         if (in.fold_samples_per_half > 0 && samples % (2 * in.fold_samples_per_half) == 0) in.film.fold();
         const double elapsed = seconds_since(start);
-        const bool timed_out = stop.time_budget_s > 0 && elapsed >= stop.time_budget_s;
+        // The budget is kept to half a pass either way: the render stops when the next pass (as
+        // long as the mean so far) would end more than half a pass past it.
+        const bool timed_out = stop.time_budget_s > 0 && elapsed + 0.5 * elapsed / samples > stop.time_budget_s;
         if (is_checkpoint(samples) || seconds_since(last_checkpoint) >= 1.0 || timed_out || samples == spp) {
             last_checkpoint = Clock::now();
             const ErrorEstimate e = estimate(samples);
