@@ -85,7 +85,7 @@ void write_stats(const std::string& path, const RenderResult& r, const std::stri
     j["error_p95"] = s.error_p95;
     j["error_lit_fraction"] = s.lit_fraction;
     j["error_definition"] = "sqrt(mean over lit pixels of mean over X, Y, Z of Var / (f^2 + floor^2)), "
-                            "Var from 8 independent batches, f the 3x3 neighbourhood mean (scene-linear XYZ)";
+                            "Var from 8 independent batches, f the mean of the 8 neighbours (scene-linear XYZ)";
     j["stop_reason"] = s.stop_reason;
     j["interrupted"] = s.stop_reason == "interrupted";
     for (const auto& p : s.error_curve)

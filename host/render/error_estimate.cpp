@@ -10,7 +10,8 @@ namespace spectrace {
 
 namespace {
 
-// The 3 x 3 neighbourhood mean of each pixel and channel (fewer neighbours at the edges).
+// The mean of each pixel's 8 neighbours (fewer at the edges), per channel: the pixel itself is
+// left out, so that its own noise (a firefly) is not in its denominator.
 std::vector<double> neighbourhood_mean(const std::vector<double>& v, int width, int height) {
     std::vector<double> out(v.size(), 0.0);
     for (int y = 0; y < height; ++y)
@@ -20,7 +21,7 @@ std::vector<double> neighbourhood_mean(const std::vector<double>& v, int width, 
             for (int dy = -1; dy <= 1; ++dy)
                 for (int dx = -1; dx <= 1; ++dx) {
                     const int u = x + dx, w = y + dy;
-                    if (u < 0 || w < 0 || u >= width || w >= height) continue;
+                    if ((dx == 0 && dy == 0 && width * height > 1) || u < 0 || w < 0 || u >= width || w >= height) continue;
                     for (int c = 0; c < 3; ++c) sum[c] += v[(static_cast<std::size_t>(w) * width + u) * 3 + c];
                     ++n;
                 }

@@ -9,9 +9,9 @@
 // Var_c(p) is the variance of the pixel's mean: estimated from the ST_BATCHES independent batches
 // of its samples (each a stratified set of its own: render/progressive_sequence.h), 7 degrees of
 // freedom per pixel and channel; against a reference it is (value - reference)^2. The
-// denominator f_c(p) is the 3 x 3 neighbourhood mean of the image (of the reference when there is
-// one): it does not share the pixel's own noise, so a firefly counts for what it is rather than
-// for about 1. floor_c is a tenth of the mean of f_c over the lit pixels. A pixel is lit where
+// denominator f_c(p) is the mean of the pixel's 8 neighbours in the image (in the reference when
+// there is one): it does not share the pixel's own noise, so a firefly counts for what it is
+// rather than for about 1. floor_c is a tenth of the mean of f_c over the lit pixels. A pixel is lit where
 // f_Y exceeds 1 % of the image's mean Y: black pixels do not thin the figure out, faint ones
 // that carry light (a dark room around a rainbow) count with their own noise.
 #pragma once
