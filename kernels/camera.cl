@@ -7,18 +7,19 @@
 
 typedef struct {
     uint pixel, group, lanes;
-    bool active; /* false for the padding work-items past the last pixel */
+    bool active; /* false for the padding work-items past the last pixel, and for pixels that
+                    adaptive sampling has stopped */
 } WorkItem;
 
 /* Work-item id = pixel * lane_groups + group, so no two work-items write the same memory. */
-inline WorkItem work_item(__constant const StFrame* frame) {
+inline WorkItem work_item(__constant const StFrame* frame, __global const uchar* sampling) {
     WorkItem w;
     const uint id = get_global_id(0);
     const uint groups = ST_LANE_GROUPS; /* a compile-time constant: the divisions below become cheap */
     w.pixel = id / groups;
     w.group = id % groups;
     w.lanes = groups * ST_LANE_WIDTH;
-    w.active = w.pixel < frame->width * frame->height;
+    w.active = w.pixel < frame->width * frame->height && sampling[w.pixel] != 0;
     return w;
 }
 

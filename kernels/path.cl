@@ -194,7 +194,7 @@ inline void path_packet(const SceneRefs* sc, __global const StEmitter* emitters,
 #endif
 
 __kernel void render_path(ST_RENDER_PARAMS) {
-    const WorkItem w = work_item(frame);
+    const WorkItem w = work_item(frame, sampling);
     if (!w.active) return;
     const uint group = w.group, lanes = w.lanes;
     const SceneRefs sc = ST_SCENE_REFS(lanes);

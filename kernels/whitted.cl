@@ -150,7 +150,7 @@ inline void whitted_packets(const SceneRefs* sc, const Packet* first, uint group
 #endif
 
 __kernel void render_whitted(ST_RENDER_PARAMS) {
-    const WorkItem w = work_item(frame);
+    const WorkItem w = work_item(frame, sampling);
     if (!w.active) return;
     const uint group = w.group, lanes = w.lanes;
     const SceneRefs sc = ST_SCENE_REFS(lanes);

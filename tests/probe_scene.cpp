@@ -17,7 +17,7 @@ cl::Kernel ProbeScene::kernel(const char* name) { return cl::Kernel(program_, na
 
 int ProbeScene::bind_scene(cl::Kernel& k) {
     scene_->bind(k);
-    for (cl_uint arg : {ST_ARG_accum, ST_ARG_splats, ST_ARG_counters, ST_ARG_batches, ST_ARG_xyz_rows}) k.setArg(arg, placeholder_);
+    for (cl_uint arg : {ST_ARG_accum, ST_ARG_splats, ST_ARG_counters, ST_ARG_batches, ST_ARG_xyz_rows, ST_ARG_sampling}) k.setArg(arg, placeholder_);
     k.setArg(ST_ARG_sample_index, static_cast<cl_uint>(0));
     k.setArg(ST_ARG_subpixel, cl_float2{{0.5f, 0.5f}});
     return ST_RENDER_ARG_COUNT;

@@ -159,3 +159,49 @@ TEST(ErrorEstimate, ConvergenceWritesEstimatedAndTrueErrorsAtDoublingCounts) {
     EXPECT_NE(rows[1].find(",1,,"), std::string::npos) << rows[1];
     EXPECT_EQ(rows[4].find(",,"), std::string::npos) << rows[4];
 }
+
+TEST(ErrorEstimate, AdaptiveSamplingStopsConvergedPixelsAndKeepsItsWord) {
+    // With a target, pixels whose own error and their neighbours' meet it stop taking samples
+    // (whitted, path): fewer samples on average, each pixel divided by its own count, and the
+    // target still kept against the reference. A light tracer's splats land anywhere: no pixel
+    // of a light or hybrid render with a light part ever stops.
+    for (const Case& c : {kCases[0], kCases[1]}) {
+        const RenderResult reference = render(support::device(), scene_for(c, c.reference_spp, 1000));
+        const double target = 0.7 * render(support::device(), scene_for(c, c.spp, 99)).stats.relative_error;
+        RenderControls controls;
+        controls.target_error = target;
+        controls.spp = 64 * c.spp;
+        const RenderResult r = render(support::device(), scene_for(c, c.spp, 5), controls);
+        EXPECT_EQ(r.stats.stop_reason, "error") << c.scene;
+        EXPECT_LT(r.stats.mean_samples, r.stats.samples) << c.scene;
+        EXPECT_LE(true_error(r, reference), 1.25 * target) << c.scene;
+    }
+    RenderControls controls;
+    controls.target_error = 0.05;
+    controls.spp = 64;
+    const RenderResult light = render(support::device(), scene_for(kCases[2], 16, 5), controls);
+    EXPECT_EQ(light.stats.mean_samples, light.stats.samples);
+}
+
+TEST(ErrorEstimate, ATimeBudgetCutsLongPassesIntoSlices) {
+    // Passes longer than 2 % of the budget go in slices of about 1 % of it, and the budget is
+    // checked after each: the render ends within 5 % of it even when one pass is a large share;
+    // a pass cut short leaves its first pixels one sample ahead, each divided by its own count,
+    // so the image keeps its estimated error against a reference.
+    Scene s = scene_for(kCases[1], 16, 3);
+    s.film.width = s.film.height = 160;
+    const RenderResult reference = render(support::device(), [&] {
+        Scene r = s;
+        r.render.spp = 128;
+        r.render.seed = 1000;
+        return r;
+    }());
+    RenderControls timed;
+    timed.time_budget_s = 0.6;
+    const RenderResult r = render(support::device(), s, timed);
+    EXPECT_EQ(r.stats.stop_reason, "time");
+    EXPECT_NEAR(r.stats.render_seconds, 0.6, 0.03);
+    EXPECT_GE(r.stats.mean_samples, r.stats.samples);
+    EXPECT_LT(r.stats.mean_samples, r.stats.samples + 1);
+    EXPECT_LT(true_error(r, reference), 1.3 * r.stats.relative_error);
+}

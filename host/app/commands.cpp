@@ -75,6 +75,7 @@ void write_stats(const std::string& path, const RenderResult& r, const std::stri
     j["bins_traced"] = r.bins.active().size();
     j["line_lanes"] = r.bins.lines().size();
     j["samples_per_pixel"] = s.samples;
+    j["mean_samples_per_pixel"] = s.mean_samples;
     j["rays"] = s.rays;
     j["nonfinite"] = s.nonfinite;
     j["lane_splits"] = s.lane_splits;
@@ -138,6 +139,7 @@ int run_render(const RenderCommand& cmd) {
     controls.target_error = cmd.target_error;
     controls.generic = cmd.generic;
     controls.fp64 = cmd.fp64;
+    controls.adaptive = !cmd.no_adaptive;
     const KernelPlan plan = plan_kernels(scene, controls.plan_flags());
     check_memory(scene, estimate_memory(scene, plan, stop_rules(scene, controls).spp), offered);
     const StopRules stop = stop_rules(scene, controls);
@@ -171,8 +173,10 @@ int run_render(const RenderCommand& cmd) {
     fmt::print("device        {}\n", s.device);
     fmt::print("kernel build  {:.3f} s ({})\n", s.build_seconds, s.kernel_from_cache ? "cached binary" : "compiled");
     const double traced = static_cast<double>(result.bins.used_lanes());
-    fmt::print("render        {:.3f} s: {}x{}, {} spp, {} bins ({} traced{}) (stopped on {})\n", s.render_seconds,
-               result.width, result.height, s.samples, result.bins.count(), result.bins.active().size(),
+    const std::string adaptive =
+        s.mean_samples < s.samples ? fmt::format(" (adaptive: {:.1f} on average)", s.mean_samples) : "";
+    fmt::print("render        {:.3f} s: {}x{}, {} spp{}, {} bins ({} traced{}) (stopped on {})\n", s.render_seconds,
+               result.width, result.height, s.samples, adaptive, result.bins.count(), result.bins.active().size(),
                result.bins.lines().empty() ? "" : fmt::format(", {} line lanes", result.bins.lines().size()), s.stop_reason);
     fmt::print("speed         {}samples/s, {}rays/s, {}wavelength-samples/s\n", human_rate(pixels * s.samples / t),
                human_rate(static_cast<double>(s.rays) / t), human_rate(pixels * s.samples * traced / t));

@@ -27,6 +27,7 @@ struct RenderCommand {
     std::int64_t seed = -1;  // overrides the scene's when >= 0
     bool generic = false;
     bool fp64 = false;
+    bool no_adaptive = false;  // with a target error, keep sampling every pixel
     bool verbose = false;
     bool sandbox = false;  // files the scene names must lie in its folder
     bool quiet = false;    // no progress display

@@ -61,6 +61,8 @@ int main(int argc, char** argv) {
                        "at dispersive interfaces: packets (every lane, default) or hero (one lane; a baseline)")
         ->check(CLI::IsMember({"packets", "hero"}));
     render->add_option("--seed", r.seed, "random seed (default: the scene's)")->check(CLI::Range(0, 2147483647));
+    render->add_flag("--no-adaptive", r.no_adaptive,
+                     "with --target-error, keep sampling every pixel (else converged pixels stop)");
     render->add_flag("--generic", r.generic, "build the kernel with every feature, not only the scene's");
     render->add_flag("--fp64", r.fp64, "build the kernel in double precision (reference checks)");
     render->add_flag("-v,--verbose", r.verbose, "print build options and progress");

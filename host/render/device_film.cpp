@@ -1,5 +1,7 @@
 #include "render/device_film.h"
 
+#include <algorithm>
+
 #include "render/device_scene.h"
 #include "shared/layout.h"
 
@@ -22,6 +24,7 @@ DeviceFilm::DeviceFilm(DeviceSession& device, const WavelengthLanes& bins, std::
     for (std::size_t l = 0; l < lane_weights.size(); ++l)
         for (std::size_t c = 0; c < 3; ++c) rows[c * lane_weights.size() + l] = lane_weights[l][c];
     xyz_rows_ = input_buffer(ctx, rows);
+    set_sampling(std::vector<std::uint8_t>(pixels, 1));
     if (splats_on_) {
         const float scale = static_cast<float>(1.0 / (ST_SPLAT_SCALE * static_cast<double>(light_paths)));
         move_splats_ = cl::Kernel(*light_program, "splats_to_accumulator");
@@ -42,6 +45,14 @@ void DeviceFilm::bind(cl::Kernel& kernel, int sample) const {
     kernel.setArg(ST_ARG_counters, counters_);
     kernel.setArg(ST_ARG_batches, batches_);
     kernel.setArg(ST_ARG_xyz_rows, xyz_rows_);
+    kernel.setArg(ST_ARG_sampling, sampling_);
+}
+
+void DeviceFilm::set_sampling(const std::vector<std::uint8_t>& sampling) {
+    if (!sampling_()) {
+        sampling_ = cl::Buffer(queue_.getInfo<CL_QUEUE_CONTEXT>(), CL_MEM_READ_ONLY, std::max<std::size_t>(1, pixels_));
+    }
+    if (!sampling.empty()) queue_.enqueueWriteBuffer(sampling_, CL_TRUE, 0, sampling.size(), sampling.data());
 }
 
 void DeviceFilm::launch_splat_moves(std::size_t pixels, int sample) {
@@ -104,7 +115,7 @@ CounterTotals DeviceFilm::counters() {
     return t;
 }
 
-void DeviceFilm::resolve(int samples, std::vector<float>& spectral, std::vector<float>& xyz) {
+void DeviceFilm::resolve(int samples, const std::vector<int>& counts, std::vector<float>& spectral, std::vector<float>& xyz) {
     // Map rather than copy the halves: on a CPU device that is free, and a 1080p, 64-bin render
     // would otherwise hold two more 0.5 GB copies.
     const std::size_t lanes = static_cast<std::size_t>(bins_.lanes());
@@ -114,14 +125,15 @@ void DeviceFilm::resolve(int samples, std::vector<float>& spectral, std::vector<
     const auto* b = static_cast<const float*>(queue_.enqueueMapBuffer(half_b_, CL_TRUE, CL_MAP_READ, 0, bytes));
     spectral.assign(pixels_ * nb, 0.f);  // bins left out stay zero
     xyz.assign(pixels_ * 3, 0.f);
-    const float inv = 1.0f / static_cast<float>(samples);
     const auto lane_xyz = bins_.lane_xyz_weights();
     const bool folded = !folded_.empty();
     for (std::size_t p = 0; p < pixels_; ++p) {
+        const int n = counts.empty() ? samples : counts[p];
+        const float inv = 1.0f / static_cast<float>(n);
         double sum[3] = {0, 0, 0};
         for (int l = 0; l < bins_.used_lanes(); ++l) {
             const std::size_t i = p * lanes + static_cast<std::size_t>(l);
-            const float v = folded ? static_cast<float>((folded_[i] + a[i] + b[i]) / samples) : (a[i] + b[i]) * inv;
+            const float v = folded ? static_cast<float>((folded_[i] + a[i] + b[i]) / n) : (a[i] + b[i]) * inv;
             // A line's integrated radiance spread over its bin: the bin's mean radiance.
             const float bin_value = bins_.is_line_lane(l) ? v / static_cast<float>(bins_.width()) : v;
             spectral[p * nb + static_cast<std::size_t>(bins_.lane_bin(l))] += bin_value;

@@ -36,14 +36,17 @@ public:
     void warm_up();
     // The batches' XYZ sums: ST_BATCHES blocks of 3 floats per pixel.
     void read_batches(std::vector<float>& out);
+    // Which pixels the camera kernels sample (adaptive sampling): 1 byte per pixel, all 1 at first.
+    void set_sampling(const std::vector<std::uint8_t>& sampling);
     // Moves the device's float sums into double sums on the host and zeroes them: a float running
     // sum stops taking small contributions once it holds about 2^19 of them (a contribution below
     // 2^-24 of the sum rounds away), so long renders fold every few thousand samples.
     void fold();
     CounterTotals counters();
     // The mean spectral radiance per bin (`bins.count()` per pixel; bins left out are zero; a
-    // line's light spread over its bin) and XYZ (3 per pixel) after `samples` samples.
-    void resolve(int samples, std::vector<float>& spectral, std::vector<float>& xyz);
+    // line's light spread over its bin) and XYZ (3 per pixel) after `samples` samples, or after
+    // each pixel's own count where adaptive sampling stopped some (`counts`, one per pixel).
+    void resolve(int samples, const std::vector<int>& counts, std::vector<float>& spectral, std::vector<float>& xyz);
 
 private:
     void launch_splat_moves(std::size_t pixels, int sample);
@@ -52,7 +55,7 @@ private:
     const WavelengthLanes& bins_;
     std::size_t pixels_, accum_floats_, work_items_;
     bool splats_on_;
-    cl::Buffer half_a_, half_b_, splats_, counters_, batches_, xyz_rows_;
+    cl::Buffer half_a_, half_b_, splats_, counters_, batches_, xyz_rows_, sampling_;
     cl::Kernel move_splats_, splats_to_batch_;
     std::vector<double> folded_;  // both halves' sums per lane, empty until the first fold
 };

@@ -38,7 +38,8 @@ double percentile(std::vector<double> v, double q) {
 }
 
 // The figure from per-pixel variances of the mean and the image the denominators come from.
-ErrorEstimate summarise(const std::vector<double>& variance, const std::vector<double>& image, int width, int height) {
+ErrorEstimate summarise(const std::vector<double>& variance, const std::vector<double>& image, int width, int height,
+                        std::vector<double>* per_pixel = nullptr) {
     ErrorEstimate e;
     const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
     const std::vector<double> f = neighbourhood_mean(image, width, height);
@@ -59,19 +60,22 @@ ErrorEstimate summarise(const std::vector<double>& variance, const std::vector<d
     e.lit_fraction = pixels ? static_cast<double>(count) / static_cast<double>(pixels) : 0.0;
     if (count == 0) {  // a black image: nothing to be wrong about
         e.relative = e.p95 = 0;
+        if (per_pixel) per_pixel->assign(pixels, 0.0);
         return e;
     }
     std::vector<double> r;
     r.reserve(count);
+    if (per_pixel) per_pixel->assign(pixels, 0.0);
     for (std::size_t p = 0; p < pixels; ++p) {
-        if (!lit[p]) continue;
+        if (!lit[p] && !per_pixel) continue;
         double sum = 0;
         for (int c = 0; c < 3; ++c) {
             const double floor = 0.1 * mean[c] / static_cast<double>(count);
             const double denom = f[p * 3 + c] * f[p * 3 + c] + floor * floor;
             sum += denom > 0 ? variance[p * 3 + c] / denom : 0.0;
         }
-        r.push_back(sum / 3);
+        if (per_pixel) (*per_pixel)[p] = std::sqrt(sum / 3);
+        if (lit[p]) r.push_back(sum / 3);
     }
     double total = 0;
     for (double x : r) total += x;
@@ -82,28 +86,33 @@ ErrorEstimate summarise(const std::vector<double>& variance, const std::vector<d
 
 }  // namespace
 
-ErrorEstimate estimate_error(const std::vector<float>& batches, int samples, int width, int height) {
-    const int used = std::min(samples, ST_BATCHES);
-    if (used < 2 || batches.empty()) return {};
+ErrorEstimate estimate_error(const std::vector<float>& batches, int samples, int width, int height,
+                             const std::vector<int>& counts, std::vector<double>* per_pixel) {
+    if (std::min(samples, ST_BATCHES) < 2 || batches.empty()) return {};
     const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-    int count[ST_BATCHES];
-    for (int b = 0; b < ST_BATCHES; ++b) count[b] = (samples - b + ST_BATCHES - 1) / ST_BATCHES;
     std::vector<double> mean(pixels * 3), variance(pixels * 3);
-    for (std::size_t i = 0; i < pixels * 3; ++i) {
-        double total = 0;
-        for (int b = 0; b < used; ++b) total += batches[static_cast<std::size_t>(b) * pixels * 3 + i];
-        const double m = total / samples;
-        // The per-sample variance from the batch means, each weighted by its count, over the
-        // batches' degrees of freedom; the variance of the mean of all samples is that over n.
-        double ss = 0;
-        for (int b = 0; b < used; ++b) {
-            const double d = batches[static_cast<std::size_t>(b) * pixels * 3 + i] / count[b] - m;
-            ss += count[b] * d * d;
+    for (std::size_t p = 0; p < pixels; ++p) {
+        const int n = counts.empty() ? samples : counts[p];
+        const int used = std::min(n, ST_BATCHES);
+        int count[ST_BATCHES];
+        for (int b = 0; b < ST_BATCHES; ++b) count[b] = (n - b + ST_BATCHES - 1) / ST_BATCHES;
+        for (std::size_t c = 0; c < 3; ++c) {
+            const std::size_t i = p * 3 + c;
+            double total = 0;
+            for (int b = 0; b < used; ++b) total += batches[static_cast<std::size_t>(b) * pixels * 3 + i];
+            const double m = total / n;
+            // The per-sample variance from the batch means, each weighted by its count, over the
+            // batches' degrees of freedom; the variance of the mean of all n samples is that over n.
+            double ss = 0;
+            for (int b = 0; b < used; ++b) {
+                const double d = batches[static_cast<std::size_t>(b) * pixels * 3 + i] / count[b] - m;
+                ss += count[b] * d * d;
+            }
+            mean[i] = m;
+            variance[i] = used > 1 ? ss / (used - 1) / n : 0.0;
         }
-        mean[i] = m;
-        variance[i] = ss / (used - 1) / samples;
     }
-    return summarise(variance, mean, width, height);
+    return summarise(variance, mean, width, height, per_pixel);
 }
 
 ErrorEstimate error_against(const std::vector<float>& xyz, const std::vector<float>& reference, int width, int height) {

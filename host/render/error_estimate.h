@@ -27,8 +27,11 @@ struct ErrorEstimate {
 };
 
 // From the batches' XYZ sums (ST_BATCHES blocks of 3 floats per pixel, pixel-major within a block)
-// after `samples` samples (sample s in batch s % ST_BATCHES).
-ErrorEstimate estimate_error(const std::vector<float>& batches, int samples, int width, int height);
+// after `samples` samples (sample s in batch s % ST_BATCHES), or after each pixel's own count
+// (`counts`, multiples of ST_BATCHES where they differ: adaptive sampling). With `per_pixel`, also
+// every pixel's own relative error sqrt(r_p), lit or not (adaptive sampling's test).
+ErrorEstimate estimate_error(const std::vector<float>& batches, int samples, int width, int height,
+                             const std::vector<int>& counts = {}, std::vector<double>* per_pixel = nullptr);
 
 // The same figure for an image (XYZ means, 3 floats per pixel) against a reference image.
 ErrorEstimate error_against(const std::vector<float>& xyz, const std::vector<float>& reference, int width, int height);

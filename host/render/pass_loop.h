@@ -40,6 +40,8 @@ using ProgressFn = std::function<void(double, int, double)>;
 struct PassOutcome {
     double seconds = 0;
     int samples = 0;
+    std::vector<int> counts;  // per pixel, where adaptive sampling stopped some (else empty)
+    double mean_samples = 0;  // per pixel, over the image
     std::string stop_reason;  // "samples", "time", "error", "interrupted"
     std::vector<ErrorPoint> error_curve;
 };
@@ -65,7 +67,13 @@ struct PassInputs {
     std::uint32_t seed = 1;
     bool jitter = true;  // wavelengths jittered in their bins (else bin centres)
     int fold_samples_per_half = kFoldSamplesPerHalf;  // DeviceFilm::fold after this many samples per half
+    // With a target error and camera kernels only: a pixel whose own error and its neighbours'
+    // are at most the target stops taking samples (from kMinSamplesForAdaptive samples on, at
+    // multiples of ST_BATCHES so that its batches keep equal counts).
+    bool adaptive = false;
 };
+
+constexpr int kMinSamplesForAdaptive = 16;
 
 PassOutcome run_passes(PassInputs& in, const StopRules& stop, const ProgressFn& progress);
 

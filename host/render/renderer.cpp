@@ -103,6 +103,9 @@ RenderResult render(DeviceSession& device, const Scene& scene, const KernelPlan&
 
     PassInputs in{device, kernels, global, dscene, packed, bins, film, scene.render.seed, scene.spectral.jitter,
                   controls.fold_samples_per_half};
+    // Adaptive sampling needs per-pixel sample counts: only where no kernel splats (a light
+    // tracer's particles land in any pixel).
+    in.adaptive = controls.adaptive && light_program == nullptr;
     const PassOutcome passes = run_passes(in, stop, controls.progress);
     stats.render_seconds = passes.seconds;
     stats.samples = passes.samples;
@@ -119,7 +122,8 @@ RenderResult render(DeviceSession& device, const Scene& scene, const KernelPlan&
     stats.lane_splits = counts.splits;
     stats.split_rays = counts.split_rays;
     stats.skipped_triangles = packed.skipped_triangles;
-    film.resolve(passes.samples, result.spectral, result.xyz);
+    stats.mean_samples = passes.mean_samples;
+    film.resolve(passes.samples, passes.counts, result.spectral, result.xyz);
     return result;
 }
 

@@ -24,6 +24,7 @@ struct RenderControls {
     int lane_width = 16;         // 16 (float16 lanes) or 1 (scalar: what the benchmarks compare with)
     ProgressFn progress;         // called at each checkpoint
     int fold_samples_per_half = kFoldSamplesPerHalf;  // tests fold more often
+    bool adaptive = true;        // with a target error, converged pixels stop (camera kernels only)
 
     PlanFlags plan_flags() const { return {generic, fp64, lane_width}; }
 };
@@ -35,7 +36,8 @@ struct RenderStats {
     double build_seconds = 0;
     bool kernel_from_cache = false;
     double render_seconds = 0;
-    int samples = 0;                 // per pixel
+    int samples = 0;                 // per pixel (the most any pixel took)
+    double mean_samples = 0;         // per pixel over the image (fewer where adaptive sampling stopped pixels)
     std::uint64_t rays = 0;          // camera, shadow and reflection rays
     std::uint64_t nonfinite = 0;     // NaN or Inf lane values dropped (a bug when non-zero)
     std::uint64_t dropped_branches = 0;  // branches lost to a full branch stack

@@ -235,7 +235,8 @@ ST_STATIC_ASSERT(sizeof(StCounters) == 32, "StCounters layout");
     X(__global const StBeamLight*, beams) SEP                                            \
     X(__global const float*, light_cdf) SEP      /* light tracing: lights chosen by power */ \
     X(__global float*, batches) SEP              /* XYZ sums per batch and pixel (ST_BATCHES) */ \
-    X(__global const float*, xyz_rows)           /* the lanes' XYZ weights: rows X, Y, Z of lanes floats */
+    X(__global const float*, xyz_rows) SEP       /* the lanes' XYZ weights: rows X, Y, Z of lanes floats */ \
+    X(__global const uchar*, sampling)           /* per pixel: 1 while it takes samples (adaptive sampling) */
 #define ST_COMMA ,
 #define ST_ARG_INDEX(type, name) ST_ARG_##name
 #ifdef __OPENCL_VERSION__
