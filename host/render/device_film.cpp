@@ -83,12 +83,20 @@ void DeviceFilm::clear() {
 void DeviceFilm::read_batches(std::vector<float>& out) {
     out.resize(ST_BATCHES * pixels_ * 3);
     queue_.enqueueReadBuffer(batches_, CL_TRUE, 0, out.size() * sizeof(float), out.data());
+    if (!folded_batches_.empty())
+        for (std::size_t i = 0; i < out.size(); ++i) out[i] = static_cast<float>(folded_batches_[i] + out[i]);
 }
 
 void DeviceFilm::fold() {
     const std::size_t lanes = static_cast<std::size_t>(bins_.lanes());
     const std::size_t bytes = accum_floats_ * sizeof(float);
     if (folded_.empty()) folded_.assign(accum_floats_, 0.0);
+    // The batches too: their float sums would stall the same way.
+    std::vector<float> batches(ST_BATCHES * pixels_ * 3);
+    queue_.enqueueReadBuffer(batches_, CL_TRUE, 0, batches.size() * sizeof(float), batches.data());
+    if (folded_batches_.empty()) folded_batches_.assign(batches.size(), 0.0);
+    for (std::size_t i = 0; i < batches.size(); ++i) folded_batches_[i] += batches[i];
+    queue_.enqueueFillBuffer(batches_, 0.f, 0, batches.size() * sizeof(float));
     const auto* a = static_cast<const float*>(queue_.enqueueMapBuffer(half_a_, CL_TRUE, CL_MAP_READ, 0, bytes));
     const auto* b = static_cast<const float*>(queue_.enqueueMapBuffer(half_b_, CL_TRUE, CL_MAP_READ, 0, bytes));
     for (std::size_t i = 0; i < pixels_ * lanes; ++i) {

@@ -38,7 +38,8 @@ public:
     void read_batches(std::vector<float>& out);
     // Which pixels the camera kernels sample (adaptive sampling): 1 byte per pixel, all 1 at first.
     void set_sampling(const std::vector<std::uint8_t>& sampling);
-    // Moves the device's float sums into double sums on the host and zeroes them: a float running
+    // Moves the device's float sums (halves and batches) into double sums on the host and zeroes
+    // them: a float running
     // sum stops taking small contributions once it holds about 2^19 of them (a contribution below
     // 2^-24 of the sum rounds away), so long renders fold every few thousand samples.
     void fold();
@@ -57,7 +58,8 @@ private:
     bool splats_on_;
     cl::Buffer half_a_, half_b_, splats_, counters_, batches_, xyz_rows_, sampling_;
     cl::Kernel move_splats_, splats_to_batch_;
-    std::vector<double> folded_;  // both halves' sums per lane, empty until the first fold
+    std::vector<double> folded_;          // both halves' sums per lane, empty until the first fold
+    std::vector<double> folded_batches_;  // the batches' XYZ sums, likewise
 };
 
 }  // namespace spectrace

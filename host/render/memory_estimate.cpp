@@ -34,7 +34,7 @@ MemoryEstimate estimate_memory(const Scene& scene, const KernelPlan& plan, int s
     m.host_bytes = estimator + resolved + file;
     // Past kFoldSamplesPerHalf samples per half the halves are folded into double on the host. A
     // render without a sample cap (a time or error budget) allocates that only if it gets there.
-    if (spp > 2 * kFoldSamplesPerHalf && spp != StopRules::kNoSampleCap) m.host_bytes += 2 * half;
+    if (spp > 2 * kFoldSamplesPerHalf && spp != StopRules::kNoSampleCap) m.host_bytes += 2 * half + 2 * batches;
     return m;
 }
 
