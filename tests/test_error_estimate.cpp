@@ -189,7 +189,7 @@ TEST(ErrorEstimate, ATimeBudgetCutsLongPassesIntoSlices) {
     // a pass cut short leaves its first pixels one sample ahead, each divided by its own count,
     // so the image keeps its estimated error against a reference.
     Scene s = scene_for(kCases[1], 16, 3);
-    s.film.width = s.film.height = 160;
+    s.film.width = s.film.height = 128;
     const RenderResult reference = render(support::device(), [&] {
         Scene r = s;
         r.render.spp = 128;
@@ -197,10 +197,11 @@ TEST(ErrorEstimate, ATimeBudgetCutsLongPassesIntoSlices) {
         return r;
     }());
     RenderControls timed;
-    timed.time_budget_s = 0.6;
+    timed.time_budget_s = 1.0;
     const RenderResult r = render(support::device(), s, timed);
     EXPECT_EQ(r.stats.stop_reason, "time");
-    EXPECT_NEAR(r.stats.render_seconds, 0.6, 0.03);
+    EXPECT_NEAR(r.stats.render_seconds, 1.0, 0.05);
+    ASSERT_GE(r.stats.samples, 2) << "the machine is too slow for this test's budget";
     EXPECT_GE(r.stats.mean_samples, r.stats.samples);
     EXPECT_LT(r.stats.mean_samples, r.stats.samples + 1);
     EXPECT_LT(true_error(r, reference), 1.3 * r.stats.relative_error);

@@ -37,16 +37,20 @@ PassOutcome run_passes(PassInputs& in, const StopRules& stop, const ProgressFn& 
             counts[p] = samples_here ? samples + (p < partial_pixels ? 1 : 0) : frozen[p];
         }
     };
-    // Launches of bounded length (camera kernels under a time budget): once a pass is known to
-    // take more than 2 % of the budget, the next ones go in slices of about 1 % of it, whole
-    // pixels each, and the budget is checked after every slice. A slice cut short leaves some
+    // Launches of bounded length (camera kernels under a time budget): passes that take more
+    // than 2 % of the budget go in slices of about 1 % of it, whole pixels each, and the budget
+    // is checked after every slice. A slice cut short leaves some
     // pixels with one sample more: each pixel is divided by its own count. A light tracer's
     // pass stays whole (its particles splat anywhere).
     bool camera_only = true;
     for (const PassKernel& k : in.kernels) camera_only = camera_only && !k.splats;
     const std::size_t groups = static_cast<std::size_t>(in.bins.lane_groups());
     const std::size_t slice_unit = kLocalSize * groups;  // whole pixels, whole work-groups
+    // The first pass goes in 16 slices (its length is not known yet), later ones whole or in
+    // slices of about 1 % of the budget, as the first one's length says.
     std::size_t slice = in.global_size;
+    if (camera_only && stop.time_budget_s > 0)
+        slice = std::max(slice_unit, (in.global_size / 16 + slice_unit - 1) / slice_unit * slice_unit);
     const bool adaptive = in.adaptive && stop.target_error > 0;
     auto estimate = [&](int samples) {
         in.film.read_batches(batches);
@@ -126,10 +130,14 @@ PassOutcome run_passes(PassInputs& in, const StopRules& stop, const ProgressFn& 
             if (progress) progress(seconds_since(start), samples, e.relative);
             break;
         }
-        if (camera_only && stop.time_budget_s > 0 && slice == in.global_size &&
-            seconds_since(pass_start) > 0.02 * stop.time_budget_s) {
-            const double slices = std::ceil(seconds_since(pass_start) / (0.01 * stop.time_budget_s));
-            slice = std::max(slice_unit, (static_cast<std::size_t>(in.global_size / slices) + slice_unit - 1) / slice_unit * slice_unit);
+        if (camera_only && stop.time_budget_s > 0 && samples == 0) {
+            const double pass = seconds_since(pass_start);
+            if (pass > 0.02 * stop.time_budget_s) {
+                const double slices = std::ceil(pass / (0.01 * stop.time_budget_s));
+                slice = std::max(slice_unit, (static_cast<std::size_t>(in.global_size / slices) + slice_unit - 1) / slice_unit * slice_unit);
+            } else {
+                slice = in.global_size;
+            }
         }
         ++samples;
         if (in.fold_samples_per_half > 0 && samples % (2 * in.fold_samples_per_half) == 0) in.film.fold();

@@ -28,7 +28,8 @@ std::vector<BuiltProgram> build_parts(DeviceSession& device, const KernelPlan& p
 
 // One launch of each kernel at its real global size before the clock starts: PoCL compiles
 // work-group functions on first launch (specialised by grid size), which is build time, not
-// render time. The kernels get a frame of zero pixels and particles: every work-item returns.
+// render time (also for launches at an offset). The kernels get a frame of zero pixels and
+// particles: every work-item returns.
 void warm_up(DeviceSession& device, std::vector<PassKernel>& kernels, std::size_t global, const DeviceScene& scene,
              const PackedScene& packed, DeviceFilm& film) {
     StFrame empty = packed.frame;
@@ -41,6 +42,10 @@ void warm_up(DeviceSession& device, std::vector<PassKernel>& kernels, std::size_
         k.kernel.setArg(ST_ARG_sample_index, static_cast<cl_uint>(0));
         k.kernel.setArg(ST_ARG_subpixel, cl_float2{{0.5f, 0.5f}});
         device.queue().enqueueNDRangeKernel(k.kernel, cl::NullRange, cl::NDRange(global), cl::NDRange(kLocalSize));
+        // And once at a non-zero offset: a time budget launches long passes in slices
+        // (pass_loop.cpp), and PoCL compiles a variant for offset launches.
+        if (global > kLocalSize)
+            device.queue().enqueueNDRangeKernel(k.kernel, cl::NDRange(kLocalSize), cl::NDRange(kLocalSize), cl::NDRange(kLocalSize));
     }
     film.warm_up();
     device.queue().finish();
