@@ -199,3 +199,58 @@ TEST(Cli, ProgressIsPlainLinesOffATerminalAndQuietSilencesIt) {
     EXPECT_EQ(q.exit_code, 0) << q.output;
     EXPECT_EQ(q.output.find("progress      ["), std::string::npos) << q.output;
 }
+
+TEST(Cli, AnXyzExrDeclaresTheEqualEnergyWhiteOfOpenExrsConvention) {
+    // OpenEXR's chromaticities for XYZ data: primaries X, Y, Z and white (1/3, 1/3); a D65 white
+    // there would move the white of a reader that honours the header by 0.021 in xy.
+    const std::string dir = support::temp_folder("cli_xyz");
+    const auto r = support::run_spectrace("render '" + kScene + "' -o '" + dir + "/xyz.exr' --working-space CIE-XYZ-D65" + kSmall);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    auto in = OIIO::ImageInput::open(dir + "/xyz.exr");
+    ASSERT_TRUE(in);
+    const OIIO::ParamValue* chroma = in->spec().find_attribute("chromaticities");
+    ASSERT_TRUE(chroma);
+    const float* c = static_cast<const float*>(chroma->data());
+    EXPECT_FLOAT_EQ(c[0], 1.f);
+    EXPECT_FLOAT_EQ(c[3], 1.f);
+    EXPECT_FLOAT_EQ(c[6], 1.f / 3.f);
+    EXPECT_FLOAT_EQ(c[7], 1.f / 3.f);
+}
+
+TEST(Cli, OcioErrorsNameTheirSourceAndComeBeforeTheRender) {
+    // $OCIO naming a missing file: the message says it came from $OCIO.
+    const std::string dir = support::temp_folder("cli_ocio");
+    const auto env = support::run_spectrace("render '" + kScene + "' -o '" + dir + "/a.png'" + kSmall,
+                                            "OCIO='" + dir + "/missing.ocio'");
+    EXPECT_EQ(env.exit_code, 2) << env.output;
+    EXPECT_NE(env.output.find("$OCIO (" + dir + "/missing.ocio)"), std::string::npos) << env.output;
+    // A view whose transform needs a LUT that is not there fails before the render (no render
+    // line, no image), naming the config, the view and the file, for PNG and EXR outputs alike.
+    {
+        // The shipped config with one more display whose view needs a LUT file that is missing.
+        std::ifstream shipped(SPECTRACE_SOURCE_DIR "/host/color/spectrace.ocio");
+        std::string text((std::istreambuf_iterator<char>(shipped)), std::istreambuf_iterator<char>());
+        const std::string srgb = "  sRGB - Display:\n";
+        ASSERT_NE(text.find(srgb), std::string::npos);
+        text.insert(text.find(srgb) + srgb.size(), "    - !<View> {name: Needs a LUT, colorspace: LUT space}\n");
+        const std::string active = "active_views: [";
+        if (text.find(active) != std::string::npos) text.insert(text.find(active) + active.size(), "Needs a LUT, ");
+        const std::string empty_search = "search_path: \"\"";  // a file transform needs a search path
+        if (text.find(empty_search) != std::string::npos) text.replace(text.find(empty_search), empty_search.size(), "search_path: .");
+        text += "  - !<ColorSpace>\n    name: LUT space\n    from_scene_reference: !<FileTransform> {src: missing-lut.cube, "
+                "interpolation: linear}\n";
+        std::ofstream(dir + "/lut.ocio") << text;
+    }
+    const auto png = support::run_spectrace("render '" + kScene + "' -o '" + dir + "/b.png' --display 'sRGB - Display' --view 'Needs a LUT' "
+                                            "--ocio-config '" + dir + "/lut.ocio'" + kSmall);
+    EXPECT_EQ(png.exit_code, 2) << png.output;
+    EXPECT_NE(png.output.find("view \"Needs a LUT\""), std::string::npos) << png.output;
+    EXPECT_NE(png.output.find("missing-lut.cube"), std::string::npos) << png.output;
+    EXPECT_EQ(png.output.find("render  "), std::string::npos) << png.output;
+    EXPECT_FALSE(fs::exists(dir + "/b.png"));
+    const auto exr = support::run_spectrace("render '" + kScene + "' -o '" + dir + "/b.exr' --working-space 'LUT space' "
+                                            "--ocio-config '" + dir + "/lut.ocio'" + kSmall);
+    EXPECT_EQ(exr.exit_code, 2) << exr.output;
+    EXPECT_NE(exr.output.find("colour space \"LUT space\""), std::string::npos) << exr.output;
+    EXPECT_FALSE(fs::exists(dir + "/b.exr"));
+}

@@ -20,7 +20,9 @@ const std::map<std::string, std::vector<float>>& known_chromaticities() {
         {"ACEScg", {0.713f, 0.293f, 0.165f, 0.830f, 0.128f, 0.044f, 0.32168f, 0.33767f}},
         {"ACES2065-1", {0.7347f, 0.2653f, 0.0f, 1.0f, 0.0001f, -0.077f, 0.32168f, 0.33767f}},
         {"Linear Rec.709 (sRGB)", {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f}},
-        {"CIE-XYZ-D65", {1.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.3127f, 0.3290f}},
+        // OpenEXR's convention for XYZ data: the primaries are X, Y, Z and the white is the
+        // equal-energy point (1/3, 1/3), whatever the data's adapted white.
+        {"CIE-XYZ-D65", {1.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 1.0f / 3.0f, 1.0f / 3.0f}},
     };
     return table;
 }
@@ -38,10 +40,12 @@ void validate_export(const std::string& path, const ColorPipeline& color, const 
     if (!is_supported_image_path(path))
         throw InputError(fmt::format("{}: expected an image file name ending in {}", path, supported_image_extensions()));
     check_writable_output(path);
+    // Every processor the output needs is built now (an unknown name, a missing LUT), not after
+    // the render.
     if (is_scene_linear_path(path)) {
-        color.xyz_to_colorspace({}, settings.working_space);  // throws for an unknown colour space
+        color.xyz_to_colorspace({}, settings.working_space);
     } else {
-        color.resolve(settings.display);
+        color.xyz_to_display({}, settings.display);
         if (settings.spectral) throw InputError(fmt::format("{}: --spectral needs an .exr output", path));
     }
 }

@@ -29,8 +29,8 @@ ColorPipeline::ColorPipeline(const std::string& config_path) {
             config_ = OCIO::Config::CreateFromFile(config_path.c_str());
             origin_ = config_path;
         } else if (env && *env) {
+            origin_ = fmt::format("$OCIO ({})", env);  // named before loading, so a failure says where it came from
             config_ = OCIO::Config::CreateFromEnv();
-            origin_ = fmt::format("$OCIO ({})", env);
         } else {
             std::istringstream text(embedded_config_text());
             config_ = OCIO::Config::CreateFromStream(text);
@@ -58,8 +58,9 @@ std::vector<float> ColorPipeline::xyz_to_aces(const std::vector<float>& xyz) con
 }
 
 void ColorPipeline::apply(OCIO::ConstProcessorRcPtr processor, std::vector<float>& rgb) const {
-    if (rgb.empty()) return;
+    // Built even for no pixels: checking an output before the render builds what it will need.
     const auto cpu = processor->getOptimizedCPUProcessor(OCIO::OPTIMIZATION_DEFAULT);
+    if (rgb.empty()) return;
     OCIO::PackedImageDesc desc(rgb.data(), static_cast<long>(rgb.size() / 3), 1, 3);
     cpu->apply(desc);
 }
@@ -71,7 +72,11 @@ std::vector<float> ColorPipeline::xyz_to_colorspace(const std::vector<float>& xy
                                          return config_->getColorSpaceNameByIndex(i);
                                      })));
     std::vector<float> out = xyz_to_aces(xyz);
-    apply(config_->getProcessor(interchange_.c_str(), colorspace.c_str()), out);
+    try {
+        apply(config_->getProcessor(interchange_.c_str(), colorspace.c_str()), out);
+    } catch (const OCIO::Exception& e) {
+        throw InputError(fmt::format("OpenColorIO config {}: colour space \"{}\": {}", origin_, colorspace, e.what()));
+    }
     return out;
 }
 
@@ -119,7 +124,12 @@ std::vector<float> ColorPipeline::xyz_to_display(const std::vector<float>& xyz, 
         pipeline->setLooksOverride(c.look == "none" ? "" : c.look.c_str());
     }
     std::vector<float> out = xyz_to_aces(xyz);
-    apply(pipeline->getProcessor(config_, config_->getCurrentContext()), out);
+    try {
+        apply(pipeline->getProcessor(config_, config_->getCurrentContext()), out);
+    } catch (const OCIO::Exception& e) {
+        throw InputError(fmt::format("OpenColorIO config {}: view \"{}\" of display \"{}\"{}: {}", origin_, c.view, c.display,
+                                     c.look.empty() ? "" : fmt::format(" with look \"{}\"", c.look), e.what()));
+    }
     for (float& v : out) v = std::isfinite(v) ? std::min(1.0f, std::max(0.0f, v)) : 0.0f;
     return out;
 }
