@@ -254,3 +254,38 @@ TEST(Cli, OcioErrorsNameTheirSourceAndComeBeforeTheRender) {
     EXPECT_NE(exr.output.find("colour space \"LUT space\""), std::string::npos) << exr.output;
     EXPECT_FALSE(fs::exists(dir + "/b.exr"));
 }
+
+TEST(Cli, ExposureScalesThePreviewNotTheSpectralChannels) {
+    // In the spectral EXR layout exposure belongs to the preview: the spectral channels keep the
+    // absolute radiance their units declare, the RGB preview is scaled, and EV says by how much.
+    const std::string dir = support::temp_folder("cli_exposure");
+    for (const char* ev : {"0", "2"}) {
+        const auto r = support::run_spectrace("render '" + kScene + "' -o '" + dir + "/e" + ev + ".exr' --spectral --exposure " +
+                                              ev + kSmall);
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+    }
+    auto read = [&](const std::string& name, float* ev) {
+        auto in = OIIO::ImageInput::open(dir + "/" + name);
+        EXPECT_TRUE(in);
+        *ev = in->spec().get_float_attribute("EV", -99.f);
+        std::vector<float> px(static_cast<std::size_t>(in->spec().width) * in->spec().height * in->spec().nchannels);
+        in->read_image(0, 0, 0, in->spec().nchannels, OIIO::TypeDesc::FLOAT, px.data());
+        return std::make_pair(px, in->spec().nchannels);
+    };
+    float ev0 = 0, ev2 = 0;
+    const auto [a, n] = read("e0.exr", &ev0);
+    const auto [b, m] = read("e2.exr", &ev2);
+    EXPECT_EQ(ev0, 0.f);
+    EXPECT_EQ(ev2, 2.f);
+    ASSERT_EQ(a.size(), b.size());
+    double preview_a = 0, preview_b = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        if (static_cast<int>(i % static_cast<std::size_t>(n)) < 3) {
+            preview_a += a[i];
+            preview_b += b[i];
+        } else {
+            EXPECT_EQ(a[i], b[i]) << "spectral value " << i;
+        }
+    }
+    EXPECT_NEAR(preview_b / preview_a, 4.0, 1e-4);
+}

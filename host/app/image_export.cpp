@@ -72,7 +72,9 @@ std::size_t export_image(const std::string& path, const RenderResult& result, co
         if (!settings.spectral) {
             image.pixels = std::move(rgb);
         } else {
-            // RGB for viewers plus one channel per bin, radiance in W m^-2 sr^-1 nm^-1.
+            // RGB for viewers plus one channel per bin, radiance in W m^-2 sr^-1 nm^-1. The
+            // exposure is the preview's alone: the spectral channels keep the absolute radiance
+            // their units declare, and the EV attribute says what the RGB preview was scaled by.
             const int nb = result.bins.count();
             for (int b = 0; b < nb; ++b) image.channels.push_back(spectral_channel(result.bins.centre(b)));
             const std::size_t nch = image.channels.size(), pixels = rgb.size() / 3;
@@ -80,10 +82,11 @@ std::size_t export_image(const std::string& path, const RenderResult& result, co
             for (std::size_t p = 0; p < pixels; ++p) {
                 for (int k = 0; k < 3; ++k) image.pixels[p * nch + k] = rgb[p * 3 + k];
                 for (int b = 0; b < nb; ++b)
-                    image.pixels[p * nch + 3 + b] = gain * result.spectral[p * nb + b];
+                    image.pixels[p * nch + 3 + b] = result.spectral[p * nb + b];
             }
             image.string_attributes.emplace_back("spectralLayoutVersion", "1.0");
             image.string_attributes.emplace_back("emissiveUnits", "W.m^-2.sr^-1");
+            image.float_attributes.emplace_back("EV", static_cast<float>(settings.exposure_ev));
         }
         image.storage = ImageToWrite::Storage::Float;
     } else {

@@ -59,6 +59,7 @@ void write_image(const std::string& path, const ImageToWrite& image) {
     spec.channelnames = image.channels;
     spec.alpha_channel = -1;
     for (const auto& [k, v] : image.string_attributes) spec.attribute(k, v);
+    for (const auto& [k, v] : image.float_attributes) spec.attribute(k, v);
     if (image.chromaticities.size() == 8)
         spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), image.chromaticities.data());
     // Encoded in memory first: OpenImageIO's writers do not all report a failed write (a PNG on a

@@ -14,6 +14,7 @@ struct ImageToWrite {
     std::vector<float> pixels;          // channels.size() floats per pixel, rows top to bottom
     enum class Storage { Float, Half, UInt8, UInt16 } storage = Storage::Float;
     std::vector<std::pair<std::string, std::string>> string_attributes;
+    std::vector<std::pair<std::string, float>> float_attributes;
     std::vector<float> chromaticities;  // 8 floats (R, G, B, white xy) or empty
 };
 
