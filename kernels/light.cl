@@ -79,15 +79,21 @@ inline CameraLink connect_camera(const SceneRefs* sc, real3 p, real3 nf, uint gr
  * large for the fixed point never reaches the image: it is counted (a bug to report), as the
  * camera integrators count theirs (camera.cl). */
 #define ST_SPLAT_MAX REAL(9.0e18) /* below 2^63 */
+/* Adds x (already times ST_SPLAT_SCALE) to one fixed-point entry; returns 1 for a value that
+ * must not reach the image. */
+inline uint add_splat(volatile __global long* dst, real x) {
+    if (x > 0 && x < ST_SPLAT_MAX) {
+        atom_add(dst, (long)(x + REAL(0.5)));
+        return 0;
+    }
+    return !(x <= 0);
+}
+
 inline void splat(__global long* splats, const CameraLink* link, lanes_t value, __global StCounters* counter) {
     const lanes_t c = value * link->through * (link->factor * ST_SPLAT_SCALE);
     volatile __global long* dst = (volatile __global long*)splats + link->index;
     uint bad = 0;
-    for (uint l = 0; l < ST_LANE_WIDTH; ++l) {
-        const real x = lane_of(c, l);
-        if (x > 0 && x < ST_SPLAT_MAX) atom_add(dst + l, (long)(x + REAL(0.5)));
-        else bad += !(x <= 0);
-    }
+    for (uint l = 0; l < ST_LANE_WIDTH; ++l) bad += add_splat(dst + l, lane_of(c, l));
     if (bad) counter->nonfinite += bad;
 }
 
@@ -204,10 +210,8 @@ inline void packet_particle_diffuse(const SceneRefs* sc, Packet* p, const Packet
         uint bad = 0;
         for (uint bits = lane_bits(link.visible); bits;) {
             const uint l = next_lane(&bits);
-            const real x = lane_of(c, l);
-            volatile __global long* dst = (volatile __global long*)splats + (size_t)lint_of(link.pixel, l) * sc->lanes + base + l;
-            if (x > 0 && x < ST_SPLAT_MAX) atom_add(dst, (long)(x + REAL(0.5)));
-            else bad += !(x <= 0);
+            bad += add_splat((volatile __global long*)splats + (size_t)lint_of(link.pixel, l) * sc->lanes + base + l,
+                             lane_of(c, l));
         }
         if (bad) counter->nonfinite += bad;
     }

@@ -27,13 +27,8 @@ struct Case {
 };
 
 Scene scene_for(const Case& c, int spp, std::uint32_t seed) {
-    Scene s = load_scene(std::string(SPECTRACE_SOURCE_DIR "/scenes/") + c.scene + ".json");
-    s.film.width = c.width;
-    s.film.height = c.height;
-    s.render.spp = spp;
+    Scene s = support::shipped_scene(c.scene, c.width, c.height, spp);
     s.render.seed = seed;
-    s.render.time_budget_s = 0;
-    s.render.target_error = 0;
     return s;
 }
 

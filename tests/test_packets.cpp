@@ -18,16 +18,6 @@ using namespace spectrace;
 
 namespace {
 
-Scene shipped(const std::string& name, int width, int height, int spp) {
-    Scene s = load_scene(std::string(SPECTRACE_SOURCE_DIR "/scenes/") + name + ".json");
-    s.film.width = width;
-    s.film.height = height;
-    s.render.spp = spp;
-    s.render.time_budget_s = 0;
-    s.render.target_error = 0;
-    return s;
-}
-
 bool dispersive(const Scene& s) { return plan_kernels(s, {}).features.dispersion; }
 
 // XYZ summed over each of 3 x 3 blocks of the image: 27 numbers that move if light is lost,
@@ -101,7 +91,7 @@ TEST(Packets, EveryDispersiveSceneGivesTheImageOfOneRayPerWavelength) {
     for (const auto& e : std::filesystem::directory_iterator(SPECTRACE_SOURCE_DIR "/scenes")) {
         if (e.path().extension() != ".json") continue;
         const std::string name = e.path().stem().string();
-        Scene s = shipped(name, 48, 27, 4);
+        Scene s = support::shipped_scene(name, 48, 27, 4);
         if (!dispersive(s)) continue;
         ++scenes;
         if (s.render.integrator == Integrator::Whitted) {
@@ -127,7 +117,7 @@ TEST(Packets, HeroBaselineEstimatesTheSameImageWithOneLanePerSplit) {
     // pbrt-v4's hero wavelength: one lane goes on per split, weighted by the lanes it stands
     // for. The same expected image as the packets; one ray after each split.
     for (const char* name : {"dispersion-spheres", "newton-prism"}) {
-        Scene s = shipped(name, 48, 27, 4);
+        Scene s = support::shipped_scene(name, 48, 27, 4);
         Scene hero = s;
         hero.render.dispersion = DispersionMode::Hero;
         const RenderResult h = render(support::device(), hero);
@@ -183,7 +173,7 @@ TEST(Packets, NoShippedSceneDropsABranch) {
     // whitted's packet stack its reflected packets: neither may overflow on a shipped scene.
     for (const auto& e : std::filesystem::directory_iterator(SPECTRACE_SOURCE_DIR "/scenes")) {
         if (e.path().extension() != ".json") continue;
-        const RenderResult r = render(support::device(), shipped(e.path().stem().string(), 64, 36, 2));
+        const RenderResult r = render(support::device(), support::shipped_scene(e.path().stem().string(), 64, 36, 2));
         EXPECT_EQ(r.stats.dropped_branches, 0u) << e.path();
         EXPECT_EQ(r.stats.nonfinite, 0u) << e.path();
     }

@@ -19,6 +19,16 @@ DeviceSession& device() {
 
 Scene scene_from_json(const std::string& json) { return parse_scene(json, "<test>"); }
 
+Scene shipped_scene(const std::string& name, int width, int height, int spp) {
+    Scene s = load_scene(std::string(SPECTRACE_SOURCE_DIR "/scenes/") + name + ".json");
+    s.film.width = width;
+    s.film.height = height;
+    s.render.spp = spp;
+    s.render.time_budget_s = 0;
+    s.render.target_error = 0;
+    return s;
+}
+
 CommandResult run_spectrace(const std::string& args, const std::string& env) {
     const std::string cmd = env + (env.empty() ? "" : " ") + "'" SPECTRACE_BINARY "' " + args + " 2>&1";
     CommandResult r;

@@ -17,6 +17,10 @@ DeviceSession& device();
 
 Scene scene_from_json(const std::string& json);
 
+// A shipped scene (scenes/NAME.json) at the given size and sample count, with no time budget or
+// target error of its own.
+Scene shipped_scene(const std::string& name, int width, int height, int spp);
+
 struct CommandResult {
     int exit_code = -1;
     std::string output;  // stdout and stderr together

@@ -24,7 +24,8 @@ DeviceFilm::DeviceFilm(DeviceSession& device, const WavelengthLanes& bins, std::
     for (std::size_t l = 0; l < lane_weights.size(); ++l)
         for (std::size_t c = 0; c < 3; ++c) rows[c * lane_weights.size() + l] = lane_weights[l][c];
     xyz_rows_ = input_buffer(ctx, rows);
-    set_sampling(std::vector<std::uint8_t>(pixels, 1));
+    const std::vector<std::uint8_t> every_pixel(std::max<std::size_t>(1, pixels), 1);
+    sampling_ = input_buffer(ctx, every_pixel);
     if (splats_on_) {
         const float scale = static_cast<float>(1.0 / (ST_SPLAT_SCALE * static_cast<double>(light_paths)));
         move_splats_ = cl::Kernel(*light_program, "splats_to_accumulator");
@@ -49,10 +50,7 @@ void DeviceFilm::bind(cl::Kernel& kernel, int sample) const {
 }
 
 void DeviceFilm::set_sampling(const std::vector<std::uint8_t>& sampling) {
-    if (!sampling_()) {
-        sampling_ = cl::Buffer(queue_.getInfo<CL_QUEUE_CONTEXT>(), CL_MEM_READ_ONLY, std::max<std::size_t>(1, pixels_));
-    }
-    if (!sampling.empty()) queue_.enqueueWriteBuffer(sampling_, CL_TRUE, 0, sampling.size(), sampling.data());
+    queue_.enqueueWriteBuffer(sampling_, CL_TRUE, 0, sampling.size(), sampling.data());
 }
 
 void DeviceFilm::launch_splat_moves(std::size_t pixels, int sample) {

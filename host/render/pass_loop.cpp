@@ -17,6 +17,13 @@ bool is_checkpoint(int samples) { return samples >= 2 && (samples & (samples - 1
 
 }  // namespace
 
+bool launches_in_slices(const std::vector<PassKernel>& kernels, const StopRules& stop) {
+    if (!(stop.time_budget_s > 0)) return false;
+    for (const PassKernel& k : kernels)
+        if (k.splats) return false;  // a light tracer's pass stays whole: its particles splat anywhere
+    return true;
+}
+
 PassOutcome run_passes(PassInputs& in, const StopRules& stop, const ProgressFn& progress) {
     cl::CommandQueue& queue = in.device.queue();
     const int spp = stop.spp;
@@ -40,17 +47,18 @@ PassOutcome run_passes(PassInputs& in, const StopRules& stop, const ProgressFn& 
     // Launches of bounded length (camera kernels under a time budget): passes that take more
     // than 2 % of the budget go in slices of about 1 % of it, whole pixels each, and the budget
     // is checked after every slice. A slice cut short leaves some
-    // pixels with one sample more: each pixel is divided by its own count. A light tracer's
-    // pass stays whole (its particles splat anywhere).
-    bool camera_only = true;
-    for (const PassKernel& k : in.kernels) camera_only = camera_only && !k.splats;
+    // pixels with one sample more: each pixel is divided by its own count.
+    const bool sliced_passes = launches_in_slices(in.kernels, stop);
     const std::size_t groups = static_cast<std::size_t>(in.bins.lane_groups());
     const std::size_t slice_unit = kLocalSize * groups;  // whole pixels, whole work-groups
     // The first pass goes in 16 slices (its length is not known yet), later ones whole or in
     // slices of about 1 % of the budget, as the first one's length says.
-    std::size_t slice = in.global_size;
-    if (camera_only && stop.time_budget_s > 0)
-        slice = std::max(slice_unit, (in.global_size / 16 + slice_unit - 1) / slice_unit * slice_unit);
+    // About global / n work-items, rounded up to whole units.
+    auto slice_of = [&](double n) {
+        const auto items = static_cast<std::size_t>(static_cast<double>(in.global_size) / n);
+        return std::max(slice_unit, (items + slice_unit - 1) / slice_unit * slice_unit);
+    };
+    std::size_t slice = sliced_passes ? slice_of(16) : in.global_size;
     const bool adaptive = in.adaptive && stop.target_error > 0;
     auto estimate = [&](int samples) {
         in.film.read_batches(batches);
@@ -130,11 +138,10 @@ PassOutcome run_passes(PassInputs& in, const StopRules& stop, const ProgressFn& 
             if (progress) progress(seconds_since(start), samples, e.relative);
             break;
         }
-        if (camera_only && stop.time_budget_s > 0 && samples == 0) {
+        if (sliced_passes && samples == 0) {
             const double pass = seconds_since(pass_start);
             if (pass > 0.02 * stop.time_budget_s) {
-                const double slices = std::ceil(pass / (0.01 * stop.time_budget_s));
-                slice = std::max(slice_unit, (static_cast<std::size_t>(in.global_size / slices) + slice_unit - 1) / slice_unit * slice_unit);
+                slice = slice_of(std::ceil(pass / (0.01 * stop.time_budget_s)));
             } else {
                 slice = in.global_size;
             }

@@ -75,6 +75,10 @@ struct PassInputs {
 
 constexpr int kMinSamplesForAdaptive = 16;
 
+// Whether the passes go in slices at offsets (camera kernels under a time budget): the warm-up
+// then launches at an offset too, since PoCL compiles a variant for it.
+bool launches_in_slices(const std::vector<PassKernel>& kernels, const StopRules& stop);
+
 PassOutcome run_passes(PassInputs& in, const StopRules& stop, const ProgressFn& progress);
 
 }  // namespace spectrace

@@ -28,10 +28,10 @@ std::vector<BuiltProgram> build_parts(DeviceSession& device, const KernelPlan& p
 
 // One launch of each kernel at its real global size before the clock starts: PoCL compiles
 // work-group functions on first launch (specialised by grid size), which is build time, not
-// render time (also for launches at an offset). The kernels get a frame of zero pixels and
+// render time (and for launches at an offset, where the passes use them). The kernels get a frame of zero pixels and
 // particles: every work-item returns.
 void warm_up(DeviceSession& device, std::vector<PassKernel>& kernels, std::size_t global, const DeviceScene& scene,
-             const PackedScene& packed, DeviceFilm& film) {
+             const PackedScene& packed, DeviceFilm& film, bool at_offset) {
     StFrame empty = packed.frame;
     empty.width = 0;
     empty.light_paths = 0;
@@ -42,9 +42,9 @@ void warm_up(DeviceSession& device, std::vector<PassKernel>& kernels, std::size_
         k.kernel.setArg(ST_ARG_sample_index, static_cast<cl_uint>(0));
         k.kernel.setArg(ST_ARG_subpixel, cl_float2{{0.5f, 0.5f}});
         device.queue().enqueueNDRangeKernel(k.kernel, cl::NullRange, cl::NDRange(global), cl::NDRange(kLocalSize));
-        // And once at a non-zero offset: a time budget launches long passes in slices
-        // (pass_loop.cpp), and PoCL compiles a variant for offset launches.
-        if (global > kLocalSize)
+        // And once at a non-zero offset where the passes will go in slices (pass_loop.cpp):
+        // PoCL compiles a variant for offset launches.
+        if (at_offset && global > kLocalSize)
             device.queue().enqueueNDRangeKernel(k.kernel, cl::NDRange(kLocalSize), cl::NDRange(kLocalSize), cl::NDRange(kLocalSize));
     }
     film.warm_up();
@@ -102,7 +102,7 @@ RenderResult render(DeviceSession& device, const Scene& scene, const KernelPlan&
     DeviceFilm film(device, bins, pixels, global, light_program, packed.frame.light_paths);
 
     const auto warm = Clock::now();
-    warm_up(device, kernels, global, dscene, packed, film);
+    warm_up(device, kernels, global, dscene, packed, film, launches_in_slices(kernels, stop));
     stats.build_seconds += seconds_since(warm);
     film.clear();
 
