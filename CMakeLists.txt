@@ -20,6 +20,8 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LCMS2 REQUIRED IMPORTED_TARGET lcms2)  # Little CMS: display ICC profiles
 
 # Kernel sources and the OCIO config are embedded in the binary (cmake/EmbedFiles.cmake).
 file(GLOB_RECURSE SPECTRACE_KERNEL_FILES RELATIVE ${CMAKE_SOURCE_DIR}/kernels
@@ -63,6 +65,7 @@ add_library(spectrace_core STATIC
   host/device/device_session.cpp
   host/device/kernel_sources.cpp
   host/device/program_cache.cpp
+  host/render/aov_pass.cpp
   host/render/features.cpp
   host/render/device_scene.cpp
   host/render/error_estimate.cpp
@@ -76,9 +79,11 @@ add_library(spectrace_core STATIC
   host/render/progressive_sequence.cpp
   host/color/color_pipeline.cpp
   host/color/delta_e.cpp
+  host/color/display_profile.cpp
   host/io/image_output.cpp
   host/util/input_file.cpp
   host/util/temporary_file.cpp
+  host/app/colors.cpp
   host/app/commands.cpp
   host/app/compare.cpp
   host/app/convergence.cpp
@@ -91,7 +96,7 @@ target_compile_definitions(spectrace_core PUBLIC SPECTRACE_VERSION="${PROJECT_VE
 set_source_files_properties(host/app/convergence.cpp PROPERTIES COMPILE_DEFINITIONS SPECTRACE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_compile_options(spectrace_core PRIVATE -Wall -Wextra)
 target_link_libraries(spectrace_core PUBLIC OpenCL::OpenCL OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
-                      nlohmann_json::nlohmann_json fmt::fmt tinyobjloader::tinyobjloader)
+                      nlohmann_json::nlohmann_json fmt::fmt tinyobjloader::tinyobjloader PkgConfig::LCMS2)
 
 add_executable(spectrace host/app/main.cpp)
 target_link_libraries(spectrace PRIVATE spectrace_core CLI11::CLI11)

@@ -435,3 +435,6 @@ __kernel void splats_to_accumulator(__global long* splats, __global float* accum
     splats[i] = 0;
 }
 
+
+/* The auxiliary images (--aov) come from the same program, built with the same features. */
+#include "aov.cl"

@@ -253,3 +253,6 @@ __kernel void render_path(ST_RENDER_PARAMS) {
     accumulate(frame, &w, sample_index, radiance, rays, accum, batches, xyz_rows, counter);
 }
 
+
+/* The auxiliary images (--aov) come from the same program, built with the same features. */
+#include "aov.cl"

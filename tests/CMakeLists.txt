@@ -26,7 +26,8 @@ add_executable(spectrace_tests
   test_scene_errors.cpp
   test_stability.cpp
   test_packets.cpp
-  test_error_estimate.cpp)
+  test_error_estimate.cpp
+  test_outputs.cpp)
 target_link_libraries(spectrace_tests PRIVATE spectrace_core GTest::gtest GTest::gtest_main)
 add_dependencies(spectrace_tests spectrace)
 target_compile_definitions(spectrace_tests PRIVATE

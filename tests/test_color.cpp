@@ -2,6 +2,7 @@
 // CIE XYZ from the bin-integrated CMFs, then OpenColorIO through the shipped config.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include <fmt/format.h>
@@ -51,6 +52,47 @@ TEST(Color, D65IsTheD65WhitePoint) {
     EXPECT_NEAR(xy[1], 0.32902, 1e-4);
 }
 
+TEST(Color, SixteenBinsGiveTheExactColourOfD65) {
+    // The colour image weights each lane by the CMFs at its own wavelength, so 16 bins of 29 nm
+    // estimate the integral of D65 times the CMFs without bias. Exact: that integral on a 0.01 nm
+    // grid (both tables are piecewise linear). Bin means times bin-integrated CMFs (the
+    // spectral channels' reading) miss it by about 3.6e-4 in xy.
+    std::array<double, 3> exact{0, 0, 0}, box{0, 0, 0};
+    for (double nm = 360.005; nm < 830; nm += 0.01) {
+        const auto c = cie::cmf_at(nm);
+        for (int k = 0; k < 3; ++k) exact[k] += cie::d65_at(nm) * c[k];
+    }
+    const double w = 470.0 / 16;
+    for (int b = 0; b < 16; ++b) {
+        double mean = 0;
+        for (double nm = 360 + b * w + 0.005; nm < 360 + (b + 1) * w; nm += 0.01) mean += cie::d65_at(nm) * 0.01 / w;
+        const auto c = cie::cmf_integral(360 + b * w, 360 + (b + 1) * w);
+        for (int k = 0; k < 3; ++k) box[k] += mean * c[k];
+    }
+    const auto exact_xy = cie::chromaticity(exact), box_xy = cie::chromaticity(box);
+    // Eight independent renders (seeds) of 1024 jittered samples: their spread gives the tolerance.
+    std::vector<std::array<double, 2>> xy;
+    for (int seed = 1; seed <= 8; ++seed) {
+        const Scene scene = support::scene_from_json(fmt::format(R"({{
+          "camera": {{"position": [0, 0, 0], "look_at": [0, 0, -1]}},
+          "film": {{"width": 2, "height": 2}},
+          "spectral": {{"range": [360, 830], "bins": 16}},
+          "render": {{"spp": 1024, "seed": {}}},
+          "background": {{"illuminant": "D65"}},
+          "materials": {{}}, "shapes": []}})", seed));
+        const RenderResult r = render(support::device(), scene);
+        xy.push_back(cie::chromaticity({r.xyz[0], r.xyz[1], r.xyz[2]}));
+    }
+    for (int k = 0; k < 2; ++k) {
+        double mean = 0, var = 0;
+        for (const auto& v : xy) mean += v[k] / 8;
+        for (const auto& v : xy) var += (v[k] - mean) * (v[k] - mean) / 7;
+        const double tolerance = 4 * std::sqrt(var / 8) + 1e-6;  // 4 standard errors (+ float rounding)
+        EXPECT_NEAR(mean, exact_xy[k], tolerance) << k;
+        EXPECT_GT(std::abs(box_xy[k] - exact_xy[k]), 5 * tolerance) << k << ": the test could not see the bias";
+    }
+}
+
 TEST(Color, WhiteLambertUnderD65IsNeutralInRec709ThroughTheShippedConfig) {
     const Scene scene = support::scene_from_json(R"({
       "camera": {"position": [0, 1, 2], "look_at": [0, 0, 0]},
@@ -77,35 +119,51 @@ TEST(Color, EmbeddedConfigIsTheShippedFile) {
     EXPECT_EQ(file, ColorPipeline::embedded_config_text());
 }
 
-TEST(Color, DefaultViewCompressesSpectralColoursInsteadOfClipping) {
+namespace {
+
+// Monochromatic light at nm with luminance Y (the XYZ of the CMFs there, scaled): outside every
+// RGB gamut.
+std::vector<float> line_xyz(double nm, double luminance) {
+    const auto c = cie::cmf_at(nm);
+    return {float(c[0] / c[1] * luminance), float(luminance), float(c[2] / c[1] * luminance)};
+}
+
+}  // namespace
+
+TEST(Color, DefaultViewMapsSpectralLinesIntoEachDisplaysGamutWithoutClipping) {
     const ColorPipeline color;  // $OCIO is unset in the tests: the embedded config
-    // Monochromatic 460 nm and 520 nm light (XYZ of the CMFs there): outside every RGB gamut.
-    std::vector<float> xyz;
-    for (double nm : {460.0, 520.0, 600.0}) {
-        const auto c = cie::cmf_at(nm);
-        const double s = 0.3 / c[1];
-        for (int k = 0; k < 3; ++k) xyz.push_back(static_cast<float>(c[k] * s * 0.3));
+    for (const char* display : {"sRGB - Display", "Rec.1886 Rec.709 - Display", "Display P3 - Display"}) {
+        EXPECT_EQ(color.resolve({display, "", ""}).view, "ACES 1.0 - SDR Video (display gamut)");
+        // A brightness ramp from 1 % to 100 % of a diffuse white's luminance: no channel reaches 0
+        // or the maximum, and the hue stays (blue, green and red dominant).
+        for (double nm : {470.0, 520.0, 620.0})
+            for (double y = 0.01; y <= 1.0001; y *= 1.2) {
+                const auto v = color.xyz_to_display_unclipped(line_xyz(nm, y), {display, "", ""});
+                for (float c : v) {
+                    EXPECT_GT(c, 0.f) << display << " " << nm << " nm, Y " << y;
+                    EXPECT_LT(c, 1.f) << display << " " << nm << " nm, Y " << y;
+                }
+                const int dominant = nm < 500 ? 2 : nm < 600 ? 1 : 0;
+                for (int k = 0; k < 3; ++k)
+                    if (k != dominant) EXPECT_GT(v[dominant], v[k]) << display << " " << nm << " nm, Y " << y;
+            }
     }
-    // In linear ACEScg the spectral colours have negative components...
-    const auto cg = color.xyz_to_colorspace(xyz, "ACEScg");
-    bool negative = false;
-    for (float v : cg) negative |= v < 0;
-    EXPECT_TRUE(negative);
-    // ...the default view (with the ACES 1.3 gamut compression look) maps them into the display's
-    // range with every channel distinct from the hard-clipped result of the view without the look.
-    const auto with = color.xyz_to_display(xyz, {});
-    const auto without = color.xyz_to_display(xyz, {"", "", "none"});
-    double diff = 0;
-    for (std::size_t i = 0; i < with.size(); ++i) {
-        EXPECT_GE(with[i], 0.f);
-        EXPECT_LE(with[i], 1.f);
-        diff = std::max(diff, std::abs(double(with[i]) - without[i]));
-    }
-    EXPECT_GT(diff, 0.01);
-    // Gamut compression keeps hue: the 460 nm colour stays blue-dominant, 520 nm green-dominant.
-    EXPECT_GT(with[2], with[1]);
-    EXPECT_GT(with[4], with[3]);
-    EXPECT_GT(with[4], with[5]);
+}
+
+TEST(Color, AcesGamutCompressionLookStillClipsSpectralColoursOnSrgb) {
+    // What the README says of the ACES view: its compression maps into ACEScg, not into sRGB, so a
+    // 520 nm line keeps a channel below 0 there (clipped flat in the image).
+    const ColorPipeline color;
+    const auto v = color.xyz_to_display_unclipped(line_xyz(520, 0.3), {"sRGB - Display", "ACES 1.0 - SDR Video", ""});
+    EXPECT_LT(std::min({v[0], v[1], v[2]}), 0.f);
+    const auto mapped = color.xyz_to_display_unclipped(line_xyz(520, 0.3), {"sRGB - Display", "", ""});
+    EXPECT_GT(std::min({mapped[0], mapped[1], mapped[2]}), 0.f);
+    // Neutral colours are left alone: the compression moves only what is away from the grey axis.
+    const auto grey = cie::linear_rec709_to_xyz({0.18, 0.18, 0.18});
+    const std::vector<float> g{float(grey[0]), float(grey[1]), float(grey[2])};
+    const auto a = color.xyz_to_display_unclipped(g, {"sRGB - Display", "", ""});
+    const auto b = color.xyz_to_display_unclipped(g, {"sRGB - Display", "ACES 1.0 - SDR Video (no gamut compression)", ""});
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(a[k], b[k], 1e-4);
 }
 
 TEST(Color, UnknownNamesAreInputErrorsThatListWhatExists) {
@@ -120,7 +178,7 @@ TEST(Color, UnknownNamesAreInputErrorsThatListWhatExists) {
     EXPECT_THROW(color.resolve({"", "", "Nope"}), InputError);
     EXPECT_THROW(color.xyz_to_colorspace({0, 0, 0}, "Nope"), InputError);
     for (const char* display : {"sRGB - Display", "Rec.1886 Rec.709 - Display", "Display P3 - Display"})
-        for (const char* view : {"ACES 1.0 - SDR Video", "Un-tone-mapped"}) EXPECT_NO_THROW(color.resolve({display, view, ""}));
+        for (const char* view : {"ACES 1.0 - SDR Video (display gamut)", "ACES 1.0 - SDR Video", "Un-tone-mapped"}) EXPECT_NO_THROW(color.resolve({display, view, ""}));
 }
 
 TEST(Color, UnTonemappedSrgbOfMidGreyIsTheSrgbCurve) {

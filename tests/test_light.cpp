@@ -231,13 +231,13 @@ TEST(Light, LaserLinesGetTheirOwnLanesAndLandWhereSnellsLawPutsThem) {
     EXPECT_EQ(r.stats.nonfinite, 0u);
     ASSERT_EQ(r.bins.lines(), (std::vector<double>{450, 532, 650}));
     EXPECT_TRUE(r.bins.active().empty());  // no continuous emitter: no bin is traced
-    const std::size_t nb = static_cast<std::size_t>(r.bins.count());
-    for (double nm : r.bins.lines()) {
-        const std::size_t b = static_cast<std::size_t>((nm - s.spectral.min_nm) / r.bins.width());
+    const std::size_t nl = r.bins.lines().size();
+    for (std::size_t l = 0; l < nl; ++l) {
+        const double nm = r.bins.lines()[l];
         double sx = 0, sy = 0, w = 0;
         for (int y = 0; y < r.height; ++y)
             for (int x = 0; x < r.width; ++x) {
-                const double v = r.spectral[(static_cast<std::size_t>(y) * r.width + x) * nb + b];
+                const double v = r.lines[(static_cast<std::size_t>(y) * r.width + x) * nl + l];
                 sx += v * (x + 0.5);
                 sy += v * (y + 0.5);
                 w += v;

@@ -203,7 +203,8 @@ TEST(Stability, ALaserLineOnABinEdgeLandsInOneBinWithItsExactColour) {
     const std::size_t bins = 12;
     int lit_bins = 0;
     for (std::size_t b = 0; b < bins; ++b) lit_bins += r.spectral[b] > 0;  // pixel 0
-    EXPECT_EQ(lit_bins, 1);
+    EXPECT_EQ(lit_bins, 0);  // the line is not spread over a bin: it has a value of its own
+    EXPECT_GT(r.lines[0], 0.f);
     // x/y of the pixel: the chromaticity of 425 nm from the CIE 1931 1 nm table.
     const auto cmf = cie::cmf_at(425);
     const double X = r.xyz[0], Y = r.xyz[1], Z = r.xyz[2], sum = cmf[0] + cmf[1] + cmf[2];

@@ -46,6 +46,9 @@ MeanAndError pixel_mean(const RenderResult& r) {
     std::vector<double> v(pixels, 0.0);
     for (std::size_t p = 0; p < pixels; ++p) {
         for (std::size_t b = 0; b < bins; ++b) v[p] += r.spectral[p * bins + b];
+        // A line counts as its radiance spread over its bin.
+        const std::size_t nl = r.bins.lines().size();
+        for (std::size_t l = 0; l < nl; ++l) v[p] += r.lines[p * nl + l] / r.bins.width();
         v[p] /= double(bins);
     }
     double m = 0, s2 = 0;

@@ -124,6 +124,8 @@ int run_render(const RenderCommand& cmd) {
     exp.display = cmd.display;
     exp.exposure_ev = scene.film.exposure_ev + (cmd.exposure_set ? cmd.exposure : 0.0);
     exp.spectral = cmd.spectral;
+    exp.scene_file = cmd.scene;
+    exp.aov = cmd.aov;
     validate_export(output, color, exp);
     if (!cmd.stats_file.empty()) check_writable_output(cmd.stats_file);
     print_warnings(scene);
@@ -140,6 +142,7 @@ int run_render(const RenderCommand& cmd) {
     controls.generic = cmd.generic;
     controls.fp64 = cmd.fp64;
     controls.adaptive = !cmd.no_adaptive;
+    controls.aov = cmd.aov;
     const KernelPlan plan = plan_kernels(scene, controls.plan_flags());
     check_memory(scene, estimate_memory(scene, plan, stop_rules(scene, controls).spp), offered);
     const StopRules stop = stop_rules(scene, controls);

@@ -22,6 +22,7 @@ struct RenderCommand {
     std::string kernel_cache;
     std::string stats_file;
     bool spectral = false;
+    bool aov = false;  // .exr: albedo, normal and depth layers
     std::string integrator;  // overrides the scene's
     std::string dispersion;  // overrides the scene's: packets or hero
     std::int64_t seed = -1;  // overrides the scene's when >= 0

@@ -6,7 +6,10 @@
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
+#include "color/display_profile.h"
 #include "io/image_output.h"
+#include "shared/layout.h"
+#include "spectral/cie.h"
 #include "util/errors.h"
 #include "util/temporary_file.h"
 
@@ -34,7 +37,62 @@ std::string spectral_channel(double nm) {
     return "S0." + s + "nm";
 }
 
+// A channel's passband in the layout's spectrum attribute form ("400nm:1;425nm:1;"): sensitivity
+// 1 over [lower, upper], 0 outside.
+std::string passband(double lower, double upper) { return fmt::format("{:.6f}nm:1;{:.6f}nm:1;", lower, upper); }
+
 }  // namespace
+
+std::vector<SpectralChannel> spectral_channels(const WavelengthLanes& bins) {
+    std::vector<SpectralChannel> out;
+    for (int b = 0; b < bins.count(); ++b)
+        out.push_back({spectral_channel(bins.centre(b)), bins.lower(b), bins.lower(b) + bins.width(), false});
+    for (double nm : bins.lines()) {
+        SpectralChannel c{spectral_channel(nm), nm - 0.5 * kLinePassbandNm, nm + 0.5 * kLinePassbandNm, true};
+        // A line exactly on a bin centre keeps its own channel under a name a millionth of a nm above.
+        for (const auto& o : out)
+            if (o.name == c.name) c.name = spectral_channel(nm + 1e-6);
+        out.push_back(c);
+    }
+    return out;
+}
+
+namespace {
+
+// The spectral channels' values at pixel p (as spectral_channels orders them).
+void spectral_values(const RenderResult& result, std::size_t p, float* out) {
+    const std::size_t nb = static_cast<std::size_t>(result.bins.count()), nl = result.bins.lines().size();
+    for (std::size_t b = 0; b < nb; ++b) out[b] = result.spectral[p * nb + b];
+    for (std::size_t l = 0; l < nl; ++l) out[nb + l] = static_cast<float>(result.lines[p * nl + l] / kLinePassbandNm);
+}
+
+// The albedo XYZ of the auxiliary images, 3 per pixel.
+std::vector<float> aov_albedo(const RenderResult& result) {
+    const std::size_t pixels = result.aov.size() / ST_AOV_FLOATS;
+    std::vector<float> xyz(pixels * 3);
+    for (std::size_t p = 0; p < pixels; ++p)
+        for (int k = 0; k < 3; ++k) xyz[p * 3 + k] = result.aov[p * ST_AOV_FLOATS + k];
+    return xyz;
+}
+
+// Appends the layers albedo.R/G/B (in the working space), N.X/Y/Z and Z (the names denoisers and
+// compositors look for) to an image whose channels are filled in already.
+void add_aov_layers(ImageToWrite& image, const RenderResult& result, const std::vector<float>& albedo) {
+    const std::size_t old = image.channels.size(), pixels = albedo.size() / 3;
+    for (const char* c : {"albedo.R", "albedo.G", "albedo.B", "N.X", "N.Y", "N.Z", "Z"}) image.channels.push_back(c);
+    const std::size_t nch = image.channels.size();
+    std::vector<float> out(pixels * nch);
+    for (std::size_t p = 0; p < pixels; ++p) {
+        std::copy_n(&image.pixels[p * old], old, &out[p * nch]);
+        for (int k = 0; k < 3; ++k) out[p * nch + old + k] = albedo[p * 3 + k];
+        for (int k = 0; k < 4; ++k) out[p * nch + old + 3 + k] = result.aov[p * ST_AOV_FLOATS + 3 + k];
+    }
+    image.pixels = std::move(out);
+}
+
+}  // namespace
+
+double luminance_of_unit_y() { return 683.0 * cie::y_integral_full(); }
 
 void validate_export(const std::string& path, const ColorPipeline& color, const ExportSettings& settings) {
     if (!is_supported_image_path(path))
@@ -47,6 +105,7 @@ void validate_export(const std::string& path, const ColorPipeline& color, const 
     } else {
         color.xyz_to_display({}, settings.display);
         if (settings.spectral) throw InputError(fmt::format("{}: --spectral needs an .exr output", path));
+        if (settings.aov) throw InputError(fmt::format("{}: --aov needs an .exr output", path));
     }
 }
 
@@ -59,7 +118,20 @@ std::size_t export_image(const std::string& path, const RenderResult& result, co
     ImageToWrite image;
     image.width = result.width;
     image.height = result.height;
+    // What a pipeline needs to know of the render, in every format that keeps attributes.
+    const RenderStats& stats = result.stats;
     image.string_attributes.emplace_back("Software", "spectrace " SPECTRACE_VERSION);
+    if (!settings.scene_file.empty()) image.string_attributes.emplace_back("spectrace:scene", settings.scene_file);
+    image.int_attributes.emplace_back("spectrace:samples", stats.samples);
+    image.float_attributes.emplace_back("spectrace:meanSamples", static_cast<float>(stats.mean_samples));
+    image.float_attributes.emplace_back("spectrace:renderSeconds", static_cast<float>(stats.render_seconds));
+    if (stats.relative_error >= 0) {
+        image.float_attributes.emplace_back("spectrace:relativeError", static_cast<float>(stats.relative_error));
+        image.float_attributes.emplace_back("spectrace:errorP95", static_cast<float>(stats.error_p95));
+    }
+    if (!stats.stop_reason.empty()) image.string_attributes.emplace_back("spectrace:stopReason", stats.stop_reason);
+    image.int_attributes.emplace_back("spectrace:bins", result.bins.count());
+    image.float_attributes.emplace_back("spectrace:exposureEV", static_cast<float>(settings.exposure_ev));
     if (settings.interrupted)
         image.string_attributes.emplace_back("spectrace:interrupted", fmt::format("true: {} samples per pixel", result.stats.samples));
     if (is_scene_linear_path(path)) {
@@ -68,6 +140,9 @@ std::size_t export_image(const std::string& path, const RenderResult& result, co
         image.string_attributes.emplace_back("spectrace:colorSpace", settings.working_space);
         if (auto it = known_chromaticities().find(settings.working_space); it != known_chromaticities().end())
             image.chromaticities = it->second;
+        // OpenEXR's photometric scale: the luminance of RGB (1, 1, 1), whose Y is 1 in every
+        // working space (each keeps Y), over the exposure the pixels carry.
+        image.float_attributes.emplace_back("whiteLuminance", static_cast<float>(luminance_of_unit_y() / gain));
         image.channels = {"R", "G", "B"};
         if (!settings.spectral) {
             image.pixels = std::move(rgb);
@@ -75,27 +150,43 @@ std::size_t export_image(const std::string& path, const RenderResult& result, co
             // RGB for viewers plus one channel per bin, radiance in W m^-2 sr^-1 nm^-1. The
             // exposure is the preview's alone: the spectral channels keep the absolute radiance
             // their units declare, and the EV attribute says what the RGB preview was scaled by.
-            const int nb = result.bins.count();
-            for (int b = 0; b < nb; ++b) image.channels.push_back(spectral_channel(result.bins.centre(b)));
+            // Each channel declares its passband (an attribute named as the channel, the layout's
+            // per-channel sensitivity): a bin's mean over the bin, a line's radiance over
+            // kLinePassbandNm, so value times the passband's CMF integral, summed, is the XYZ.
+            const std::vector<SpectralChannel> spectral = spectral_channels(result.bins);
+            std::string lines;
+            for (const auto& c : spectral) {
+                image.channels.push_back(c.name);
+                image.string_attributes.emplace_back(c.name, passband(c.lower_nm, c.upper_nm));
+                if (c.line) lines += (lines.empty() ? "" : ";") + c.name;
+            }
             const std::size_t nch = image.channels.size(), pixels = rgb.size() / 3;
             image.pixels.resize(pixels * nch);
             for (std::size_t p = 0; p < pixels; ++p) {
                 for (int k = 0; k < 3; ++k) image.pixels[p * nch + k] = rgb[p * 3 + k];
-                for (int b = 0; b < nb; ++b)
-                    image.pixels[p * nch + 3 + b] = result.spectral[p * nb + b];
+                spectral_values(result, p, &image.pixels[p * nch + 3]);
             }
             image.string_attributes.emplace_back("spectralLayoutVersion", "1.0");
             image.string_attributes.emplace_back("emissiveUnits", "W.m^-2.sr^-1");
+            if (!lines.empty()) image.string_attributes.emplace_back("spectrace:lineChannels", lines);
             image.float_attributes.emplace_back("EV", static_cast<float>(settings.exposure_ev));
         }
+        if (settings.aov) add_aov_layers(image, result, color.xyz_to_colorspace(aov_albedo(result), settings.working_space));
         image.storage = ImageToWrite::Storage::Float;
     } else {
         const DisplayChoice choice = color.resolve(settings.display);
         image.pixels = color.xyz_to_display(xyz, choice);
         image.channels = {"R", "G", "B"};
         image.storage = display_storage_for(path);
-        image.string_attributes.emplace_back("oiio:ColorSpace", choice.display);
+        image.string_attributes.emplace_back("spectrace:display", choice.display);
         image.string_attributes.emplace_back("spectrace:view", choice.view);
+        // Viewers are told the display: PNG's sRGB chunk for sRGB (OpenImageIO writes it, with
+        // gAMA and cHRM, for the colour space "sRGB"), else the display's ICC profile. (Only for
+        // PNG: OpenImageIO 2.4's TIFF writer given "sRGB" writes a directory readers reject.)
+        const auto profile = display_profile(choice.display);
+        const bool srgb_chunk = profile && profile->is_srgb && is_png_path(path);
+        image.string_attributes.emplace_back("oiio:ColorSpace", srgb_chunk ? "sRGB" : choice.display);
+        if (profile && !srgb_chunk) image.icc_profile = profile->icc;
     }
     // Nothing non-finite reaches a file: an exposure or light strong enough to overflow float in
     // the colour conversion would otherwise write Inf or NaN.

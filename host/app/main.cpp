@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "app/colors.h"
 #include "app/commands.h"
 #include "app/compare.h"
 #include "app/convergence.h"
@@ -52,7 +53,8 @@ int main(int argc, char** argv) {
     render->add_option("--view", r.display.view, "OCIO view (default: the display's)");
     render->add_option("--look", r.display.look, "OCIO look, replacing the view's ('none' for none)");
     render->add_option("--working-space", r.working_space, "colour space of .exr pixels")->capture_default_str();
-    render->add_flag("--spectral", r.spectral, "with .exr: also write one channel per wavelength bin");
+    render->add_flag("--spectral", r.spectral, "with .exr: also write one channel per wavelength bin and per line");
+    render->add_flag("--aov", r.aov, "with .exr: also write albedo, shading normal (N) and depth (Z) layers");
     render->add_option("--kernel-cache", r.kernel_cache, "kernel binary cache folder ('off' to disable)");
     render->add_option("--stats", r.stats_file, "write render statistics (JSON) to this file");
     render->add_option("--integrator", r.integrator, "integrator (default: the scene's)")
@@ -91,6 +93,10 @@ int main(int argc, char** argv) {
     compare->add_option("--mask", compare_mask, "compare only the pixels where this image's first channel is above 0");
     compare->add_option("--ocio-config", compare_ocio, "OpenColorIO config (default: $OCIO, else spectrace's own)");
 
+    std::string colors_ocio;
+    CLI::App* colors = app.add_subcommand("colors", "list the colour spaces, displays, views and looks of an OpenColorIO config");
+    colors->add_option("--ocio-config", colors_ocio, "OpenColorIO config (default: $OCIO, else spectrace's own)");
+
     CLI::App* devices = app.add_subcommand("devices", "list OpenCL platforms and devices; * marks usable ones");
 
     std::string check_scene;
@@ -121,6 +127,7 @@ int main(int argc, char** argv) {
             return run_render(r);
         }
         if (*devices) return run_devices();
+        if (*colors) return run_colors(colors_ocio);
         if (*convergence) return run_convergence(conv);
         if (*compare) return run_compare(compare_a, compare_b, compare_json, compare_ocio, compare_mask);
         if (*check) return run_check(check_scene, check_generic, check_sandbox);

@@ -112,6 +112,12 @@ DisplayChoice ColorPipeline::resolve(const DisplayChoice& c) const {
 }
 
 std::vector<float> ColorPipeline::xyz_to_display(const std::vector<float>& xyz, const DisplayChoice& choice) const {
+    std::vector<float> out = xyz_to_display_unclipped(xyz, choice);
+    for (float& v : out) v = std::isfinite(v) ? std::min(1.0f, std::max(0.0f, v)) : 0.0f;
+    return out;
+}
+
+std::vector<float> ColorPipeline::xyz_to_display_unclipped(const std::vector<float>& xyz, const DisplayChoice& choice) const {
     const DisplayChoice c = resolve(choice);
     auto dvt = OCIO::DisplayViewTransform::Create();
     dvt->setSrc(interchange_.c_str());
@@ -130,7 +136,6 @@ std::vector<float> ColorPipeline::xyz_to_display(const std::vector<float>& xyz, 
         throw InputError(fmt::format("OpenColorIO config {}: view \"{}\" of display \"{}\"{}: {}", origin_, c.view, c.display,
                                      c.look.empty() ? "" : fmt::format(" with look \"{}\"", c.look), e.what()));
     }
-    for (float& v : out) v = std::isfinite(v) ? std::min(1.0f, std::max(0.0f, v)) : 0.0f;
     return out;
 }
 

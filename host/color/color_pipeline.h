@@ -34,6 +34,8 @@ public:
 
     // Scene-linear XYZ to display-encoded values in [0, 1] through display, view and look.
     std::vector<float> xyz_to_display(const std::vector<float>& xyz, const DisplayChoice& choice) const;
+    // The same before the clip to [0, 1] (non-finite values kept): what a view leaves out of range.
+    std::vector<float> xyz_to_display_unclipped(const std::vector<float>& xyz, const DisplayChoice& choice) const;
 
     // The choice with defaults filled in; throws InputError naming what exists if a name is unknown.
     DisplayChoice resolve(const DisplayChoice& choice) const;

@@ -44,6 +44,8 @@ std::string supported_image_extensions() { return ".exr, .png, .jpg, .jpeg, .tif
 
 bool is_scene_linear_path(const std::string& path) { return extension_of(path) == ".exr"; }
 
+bool is_png_path(const std::string& path) { return extension_of(path) == ".png"; }
+
 ImageToWrite::Storage display_storage_for(const std::string& path) {
     const std::string ext = extension_of(path);
     return (ext == ".tif" || ext == ".tiff") ? ImageToWrite::Storage::UInt16 : ImageToWrite::Storage::UInt8;
@@ -60,6 +62,10 @@ void write_image(const std::string& path, const ImageToWrite& image) {
     spec.alpha_channel = -1;
     for (const auto& [k, v] : image.string_attributes) spec.attribute(k, v);
     for (const auto& [k, v] : image.float_attributes) spec.attribute(k, v);
+    for (const auto& [k, v] : image.int_attributes) spec.attribute(k, v);
+    if (!image.icc_profile.empty())
+        spec.attribute("ICCProfile", OIIO::TypeDesc(OIIO::TypeDesc::UINT8, static_cast<int>(image.icc_profile.size())),
+                       image.icc_profile.data());
     if (image.chromaticities.size() == 8)
         spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), image.chromaticities.data());
     // Encoded in memory first: OpenImageIO's writers do not all report a failed write (a PNG on a

@@ -15,7 +15,9 @@ struct ImageToWrite {
     enum class Storage { Float, Half, UInt8, UInt16 } storage = Storage::Float;
     std::vector<std::pair<std::string, std::string>> string_attributes;
     std::vector<std::pair<std::string, float>> float_attributes;
+    std::vector<std::pair<std::string, int>> int_attributes;
     std::vector<float> chromaticities;  // 8 floats (R, G, B, white xy) or empty
+    std::vector<unsigned char> icc_profile;  // written as the format's ICC profile (PNG iCCP, JPEG APP2, TIFF tag)
 };
 
 // The formats spectrace writes (and tests): .exr, .png, .jpg/.jpeg, .tif/.tiff, any case.
@@ -24,6 +26,8 @@ std::string supported_image_extensions();  // for messages
 
 // True for formats that hold scene-linear float pixels (.exr); display formats otherwise.
 bool is_scene_linear_path(const std::string& path);
+
+bool is_png_path(const std::string& path);
 
 // The pixel storage a display format gets: 16 bits for TIFF, 8 bits otherwise.
 ImageToWrite::Storage display_storage_for(const std::string& path);

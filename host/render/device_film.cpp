@@ -7,6 +7,18 @@
 
 namespace spectrace {
 
+namespace {
+
+// The kernels' layout of lane weights: rows X, Y, Z of one float per lane.
+std::vector<float> xyz_rows(const std::vector<std::array<float, 3>>& weights) {
+    std::vector<float> rows(3 * weights.size());
+    for (std::size_t l = 0; l < weights.size(); ++l)
+        for (std::size_t c = 0; c < 3; ++c) rows[c * weights.size() + l] = weights[l][c];
+    return rows;
+}
+
+}  // namespace
+
 DeviceFilm::DeviceFilm(DeviceSession& device, const WavelengthLanes& bins, std::size_t pixels, std::size_t work_items,
            const cl::Program* light_program, std::uint32_t light_paths)
     : queue_(device.queue()), bins_(bins), pixels_(pixels),
@@ -19,11 +31,7 @@ DeviceFilm::DeviceFilm(DeviceSession& device, const WavelengthLanes& bins, std::
     counters_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, work_items_ * sizeof(StCounters));
     // Only light tracing splats; the other kernels get a one-element placeholder.
     splats_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, splats_on_ ? accum_floats_ * sizeof(cl_long) : sizeof(cl_long));
-    const auto lane_weights = bins.lane_xyz_weights();
-    std::vector<float> rows(3 * lane_weights.size());
-    for (std::size_t l = 0; l < lane_weights.size(); ++l)
-        for (std::size_t c = 0; c < 3; ++c) rows[c * lane_weights.size() + l] = lane_weights[l][c];
-    xyz_rows_ = input_buffer(ctx, rows);
+    xyz_rows_ = input_buffer(ctx, xyz_rows(bins.lane_xyz_weights()));
     const std::vector<std::uint8_t> every_pixel(std::max<std::size_t>(1, pixels), 1);
     sampling_ = input_buffer(ctx, every_pixel);
     if (splats_on_) {
@@ -47,6 +55,11 @@ void DeviceFilm::bind(cl::Kernel& kernel, int sample) const {
     kernel.setArg(ST_ARG_batches, batches_);
     kernel.setArg(ST_ARG_xyz_rows, xyz_rows_);
     kernel.setArg(ST_ARG_sampling, sampling_);
+}
+
+void DeviceFilm::set_xyz_weights(const std::vector<std::array<float, 3>>& weights) {
+    const std::vector<float> rows = xyz_rows(weights);
+    queue_.enqueueWriteBuffer(xyz_rows_, CL_TRUE, 0, rows.size() * sizeof(float), rows.data());
 }
 
 void DeviceFilm::set_sampling(const std::vector<std::uint8_t>& sampling) {
@@ -121,7 +134,8 @@ CounterTotals DeviceFilm::counters() {
     return t;
 }
 
-void DeviceFilm::resolve(int samples, const std::vector<int>& counts, std::vector<float>& spectral, std::vector<float>& xyz) {
+void DeviceFilm::resolve(int samples, const std::vector<int>& counts, std::vector<float>& spectral, std::vector<float>& lines,
+                         std::vector<float>& xyz) {
     // Map rather than copy the halves: on a CPU device that is free, and a 1080p, 64-bin render
     // would otherwise hold two more 0.5 GB copies.
     const std::size_t lanes = static_cast<std::size_t>(bins_.lanes());
@@ -129,23 +143,27 @@ void DeviceFilm::resolve(int samples, const std::vector<int>& counts, std::vecto
     const std::size_t bytes = accum_floats_ * sizeof(float);
     const auto* a = static_cast<const float*>(queue_.enqueueMapBuffer(half_a_, CL_TRUE, CL_MAP_READ, 0, bytes));
     const auto* b = static_cast<const float*>(queue_.enqueueMapBuffer(half_b_, CL_TRUE, CL_MAP_READ, 0, bytes));
+    const std::size_t nl = bins_.lines().size(), first_line = bins_.active().size();
     spectral.assign(pixels_ * nb, 0.f);  // bins left out stay zero
+    lines.assign(pixels_ * nl, 0.f);
     xyz.assign(pixels_ * 3, 0.f);
-    const auto lane_xyz = bins_.lane_xyz_weights();
+    std::vector<float> batches;
+    read_batches(batches);
     const bool folded = !folded_.empty();
     for (std::size_t p = 0; p < pixels_; ++p) {
         const int n = counts.empty() ? samples : counts[p];
         const float inv = 1.0f / static_cast<float>(n);
-        double sum[3] = {0, 0, 0};
         for (int l = 0; l < bins_.used_lanes(); ++l) {
             const std::size_t i = p * lanes + static_cast<std::size_t>(l);
             const float v = folded ? static_cast<float>((folded_[i] + a[i] + b[i]) / n) : (a[i] + b[i]) * inv;
-            // A line's integrated radiance spread over its bin: the bin's mean radiance.
-            const float bin_value = bins_.is_line_lane(l) ? v / static_cast<float>(bins_.width()) : v;
-            spectral[p * nb + static_cast<std::size_t>(bins_.lane_bin(l))] += bin_value;
-            for (int k = 0; k < 3; ++k) sum[k] += double(v) * lane_xyz[static_cast<std::size_t>(l)][k];
+            if (bins_.is_line_lane(l)) lines[p * nl + static_cast<std::size_t>(l) - first_line] = v;
+            else spectral[p * nb + static_cast<std::size_t>(bins_.lane_bin(l))] = v;
         }
-        for (int k = 0; k < 3; ++k) xyz[p * 3 + k] = static_cast<float>(sum[k]);
+        for (int k = 0; k < 3; ++k) {
+            double sum = 0;
+            for (int batch = 0; batch < ST_BATCHES; ++batch) sum += batches[(static_cast<std::size_t>(batch) * pixels_ + p) * 3 + k];
+            xyz[p * 3 + k] = static_cast<float>(sum / n);
+        }
     }
     queue_.enqueueUnmapMemObject(half_a_, const_cast<float*>(a));
     queue_.enqueueUnmapMemObject(half_b_, const_cast<float*>(b));

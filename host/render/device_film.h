@@ -5,6 +5,7 @@
 // and per-work-item counters. It resolves the final image.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -36,6 +37,8 @@ public:
     void warm_up();
     // The batches' XYZ sums: ST_BATCHES blocks of 3 floats per pixel.
     void read_batches(std::vector<float>& out);
+    // The lanes' colour weights for the passes that follow (WavelengthLanes::sampled_xyz_weights).
+    void set_xyz_weights(const std::vector<std::array<float, 3>>& weights);
     // Which pixels the camera kernels sample (adaptive sampling): 1 byte per pixel, all 1 at first.
     void set_sampling(const std::vector<std::uint8_t>& sampling);
     // Moves the device's float sums (halves and batches) into double sums on the host and zeroes
@@ -44,10 +47,12 @@ public:
     // 2^-24 of the sum rounds away), so long renders fold every few thousand samples.
     void fold();
     CounterTotals counters();
-    // The mean spectral radiance per bin (`bins.count()` per pixel; bins left out are zero; a
-    // line's light spread over its bin) and XYZ (3 per pixel) after `samples` samples, or after
-    // each pixel's own count where adaptive sampling stopped some (`counts`, one per pixel).
-    void resolve(int samples, const std::vector<int>& counts, std::vector<float>& spectral, std::vector<float>& xyz);
+    // The mean spectral radiance per bin (`bins.count()` per pixel; bins left out are zero), each
+    // line's integrated radiance (`bins.lines().size()` per pixel) and XYZ (3 per pixel: the
+    // batches' sums, each sample weighted by its own wavelengths' CMFs) after `samples` samples,
+    // or after each pixel's own count where adaptive sampling stopped some (`counts`).
+    void resolve(int samples, const std::vector<int>& counts, std::vector<float>& spectral, std::vector<float>& lines,
+                 std::vector<float>& xyz);
 
 private:
     void launch_splat_moves(std::size_t pixels, int sample);

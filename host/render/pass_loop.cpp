@@ -104,8 +104,11 @@ PassOutcome run_passes(PassInputs& in, const StopRules& stop, const ProgressFn& 
     bool met_before = false;  // the target was met at the previous checkpoint
     while (samples < spp) {
         const auto sample = static_cast<std::uint32_t>(samples);
-        in.packed.tabulate_spectra(in.bins, sample_wavelengths(in.bins, sample, in.seed, in.jitter).data(), table);
+        const std::vector<float> wavelengths = sample_wavelengths(in.bins, sample, in.seed, in.jitter);
+        in.packed.tabulate_spectra(in.bins, wavelengths.data(), table);
         in.scene.upload_spectra(queue, table);
+        // Bin centres (no jitter) keep the bin-integrated CMFs: a midpoint rule for the spectrum alone.
+        if (in.jitter) in.film.set_xyz_weights(in.bins.sampled_xyz_weights(wavelengths));
         const std::array<float, 2> position = subpixel_position(sample, in.seed);
         const cl_float2 sub{{position[0], position[1]}};
         for (PassKernel& k : in.kernels) {

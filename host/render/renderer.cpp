@@ -1,8 +1,8 @@
 #include "render/renderer.h"
 
-
 #include <fmt/format.h>
 
+#include "render/aov_pass.h"
 #include "render/device_scene.h"
 #include "render/device_film.h"
 #include "render/packed_scene.h"
@@ -128,7 +128,10 @@ RenderResult render(DeviceSession& device, const Scene& scene, const KernelPlan&
     stats.split_rays = counts.split_rays;
     stats.skipped_triangles = packed.skipped_triangles;
     stats.mean_samples = passes.mean_samples;
-    film.resolve(passes.samples, passes.counts, result.spectral, result.xyz);
+    film.resolve(passes.samples, passes.counts, result.spectral, result.lines, result.xyz);
+    if (controls.aov)
+        result.aov = render_aovs(device, built.front().program, dscene, film, packed, bins, scene.render.seed,
+                                 scene.spectral.jitter, pixels);
     return result;
 }
 

@@ -25,6 +25,7 @@ struct RenderControls {
     ProgressFn progress;         // called at each checkpoint
     int fold_samples_per_half = kFoldSamplesPerHalf;  // tests fold more often
     bool adaptive = true;        // with a target error, converged pixels stop (camera kernels only)
+    bool aov = false;            // also the auxiliary images (render/aov_pass.h)
 
     PlanFlags plan_flags() const { return {generic, fp64, lane_width}; }
 };
@@ -51,14 +52,18 @@ struct RenderStats {
     std::vector<ErrorPoint> error_curve;
 };
 
-// The result: mean spectral radiance per bin (W m^-2 sr^-1 nm^-1; a line's light spread over its
-// bin), pixel-major, `bins` per pixel, and CIE XYZ (Y = 1 for an equal-energy radiance of 1), 3 per
-// pixel, computed from the lanes (exact for lines).
+// The result, pixel-major: the mean spectral radiance of the continuum per bin (W m^-2 sr^-1
+// nm^-1, `bins.count()` per pixel), each emission line's integrated radiance (W m^-2 sr^-1,
+// `bins.lines().size()` per pixel), and CIE XYZ (Y = 1 for an equal-energy radiance of 1, 3 per
+// pixel), each sample weighted by the CMFs at its own wavelengths (exact for lines, unbiased for
+// the continuum at any bin count).
 struct RenderResult {
     int width = 0, height = 0;
     WavelengthLanes bins{380, 780, 16};
     std::vector<float> spectral;
+    std::vector<float> lines;
     std::vector<float> xyz;
+    std::vector<float> aov;  // with RenderControls::aov: ST_AOV_FLOATS per pixel (render/aov_pass.h)
     RenderStats stats;
 };
 

@@ -52,6 +52,16 @@ std::vector<std::array<float, 3>> WavelengthLanes::lane_xyz_weights() const {
     return out;
 }
 
+std::vector<std::array<float, 3>> WavelengthLanes::sampled_xyz_weights(const std::vector<float>& nm) const {
+    std::vector<std::array<float, 3>> out = lane_xyz_weights();
+    const double k = width() / cie::y_integral_full();
+    for (std::size_t l = 0; l < active_.size() && l < nm.size(); ++l) {
+        const auto c = cie::cmf_at(nm[l]);
+        out[l] = {static_cast<float>(c[0] * k), static_cast<float>(c[1] * k), static_cast<float>(c[2] * k)};
+    }
+    return out;
+}
+
 double WavelengthLanes::warp(std::size_t lane, double u) const {
     if (cdf_.empty()) return u;
     const auto& c = cdf_[lane];

@@ -56,6 +56,13 @@ public:
     // The same per lane (`lanes()` entries), zero for padding lanes; a line lane's value is the
     // line's integrated radiance, so its weight is the CMFs at the line over the y-bar integral.
     std::vector<std::array<float, 3>> lane_xyz_weights() const;
+    // The colour weights of one sample whose lanes sit at wavelengths `nm` (lanes() values, as
+    // sample_wavelengths gives them): a bin lane's CMFs at its own wavelength times the bin width,
+    // over the y-bar integral. A lane's value already carries 1 / (width p), so the sample's XYZ
+    // estimates the integral of radiance times CMFs without bias at any bin count; the bin-mean
+    // weights above miss where spectrum and CMFs both vary inside a bin (blue 1.3 % low under
+    // D65 at 16 bins). Line lanes and padding as lane_xyz_weights().
+    std::vector<std::array<float, 3>> sampled_xyz_weights(const std::vector<float>& nm) const;
 
     // Importance sampling inside the bins: wavelengths are drawn with density p proportional to
     // 1/2 uniform + 1/2 density(nm) over each bin (piecewise constant on kSubBins pieces; the

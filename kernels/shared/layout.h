@@ -44,6 +44,11 @@ typedef std::int32_t st_i32;
 /* A spectrum is referred to by its row in the per-pass spectrum table; this row means "none". */
 #define ST_NO_SPECTRUM 0xffffffffu
 
+/* The auxiliary images (kernels/aov.cl): per pixel albedo XYZ, shading normal XYZ, depth; the
+ * depth where no surface is hit (finite: no Inf reaches a file; Blender's convention). */
+#define ST_AOV_FLOATS 7
+#define ST_AOV_NO_DEPTH 1e10f
+
 /* One shape. Unused fields are zero.
  *   sphere:    a = (centre, radius)
  *   plane:     a = (point on the plane, 0), n = (unit normal, 0)
