@@ -69,16 +69,22 @@ inline real emit_from_point_light(__global const StPointLight* pl, real u1, real
 #endif
 
 #ifdef ST_HAS_BEAM_LIGHT
-/* A particle leaving a beam: a point uniform over its disk; returns the disk's area pi r^2 (the
- * particle's power over E). */
+/* A particle leaving a beam: a point uniform over its cross-section (a disk, or a slit's
+ * rectangle); returns the cross-section's area (the particle's power over E). */
 inline real emit_from_beam(__global const StBeamLight* bl, real u1, real u2, Ray* ray) {
     const real3 dir = load_real3(bl->direction);
+    ray->direction = dir;
+    if (bl->center[3] == 0) {
+        const real3 along = load_real3(bl->slit), across = cross(dir, along);
+        const real hl = (real)bl->slit[3], hw = (real)bl->slit_half_width;
+        ray->origin = load_real3(bl->center) + (REAL(2.0) * u1 - REAL(1.0)) * hw * across + (REAL(2.0) * u2 - REAL(1.0)) * hl * along;
+        return REAL(4.0) * hw * hl;
+    }
     real3 t, b;
     onb(dir, &t, &b);
     const real r = (real)bl->center[3] * sqrt(u1);
     const real phi = REAL(2.0) * ST_PI * u2;
     ray->origin = load_real3(bl->center) + r * (cos(phi) * t + sin(phi) * b);
-    ray->direction = dir;
     return ST_PI * (real)bl->center[3] * (real)bl->center[3];
 }
 #endif

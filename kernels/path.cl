@@ -36,7 +36,18 @@ inline lanes_t point_lights_direct(const SceneRefs* sc, const Scatter* bs, uint 
 }
 
 /* The power heuristic (Veach 1995, beta = 2) for a sample of density a against b. */
-inline real power_heuristic(real a, real b) { return a * a / (a * a + b * b); }
+/* Computed from the ratio of the smaller density to the larger: squaring a density first
+ * overflows float for a grazing or distant emitter (a pdf beyond 1.8e19), and inf / inf is NaN. */
+inline real power_heuristic(real a, real b) {
+    if (!(a > 0)) return 0;
+    if (!(b > 0)) return 1;
+    if (a >= b) {
+        const real r = b / a;
+        return REAL(1.0) / (REAL(1.0) + r * r);
+    }
+    const real r = a / b;
+    return r * r / (REAL(1.0) + r * r);
+}
 
 /* The MIS weight of emission found by the path's own sampled direction: 1 after the camera or a
  * specular interaction, or when the emitter is not one next-event estimation samples. Straight

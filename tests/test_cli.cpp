@@ -289,3 +289,20 @@ TEST(Cli, ExposureScalesThePreviewNotTheSpectralChannels) {
     }
     EXPECT_NEAR(preview_b / preview_a, 4.0, 1e-4);
 }
+
+TEST(Cli, WarnsWhenTheIntegratorCannotSeeTheScenesLight) {
+    // Beams are collimated: no camera path of whitted or path reaches one.
+    const std::string dir = support::temp_folder("cli_unseen_light");
+    const auto black = support::run_spectrace("render '" SPECTRACE_SOURCE_DIR "/scenes/laser-prism.json' -o '" + dir +
+                                              "/a.png' --integrator path --width 16 --height 9 --spp 1");
+    EXPECT_EQ(black.exit_code, 0) << black.output;
+    EXPECT_NE(black.output.find("lit only by beams"), std::string::npos) << black.output;
+    EXPECT_NE(black.output.find("the image will be black; render with --integrator hybrid"), std::string::npos) << black.output;
+    const auto part = support::run_spectrace("render '" SPECTRACE_SOURCE_DIR "/scenes/newton-prism.json' -o '" + dir +
+                                             "/b.png' --integrator whitted --width 16 --height 9 --spp 1");
+    EXPECT_NE(part.output.find("their light is missing from the image"), std::string::npos) << part.output;
+    // The integrators that see every light say nothing.
+    const auto fine = support::run_spectrace("render '" SPECTRACE_SOURCE_DIR "/scenes/laser-prism.json' -o '" + dir +
+                                             "/c.png' --width 16 --height 9 --spp 1");
+    EXPECT_EQ(fine.output.find("warning"), std::string::npos) << fine.output;
+}

@@ -104,7 +104,8 @@ TEST(Fuzz, MutatedShippedScenesLoadOrAreRefusedWithFileAndPointer) {
             const auto t = Clock::now();
             try {
                 const RenderResult r = render(support::device(), *scene);
-                EXPECT_EQ(r.stats.nonfinite, 0u) << entry.path();
+                if (r.stats.nonfinite != 0) std::ofstream(dir + "/nonfinite.json", std::ios::binary) << text;
+                EXPECT_EQ(r.stats.nonfinite, 0u) << entry.path() << " (input kept in " << dir << "/nonfinite.json)";
                 for (float v : r.xyz) ASSERT_TRUE(std::isfinite(v)) << entry.path();
                 ++rendered;
             } catch (const InputError&) {

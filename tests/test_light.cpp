@@ -35,6 +35,20 @@ TEST(Light, AgreesWithWhittedOnDirectLight) {
     EXPECT_EQ(l.stats.nonfinite, 0u);
 }
 
+namespace {
+
+// newton-prism with the beam as its only light: its faint window (the last shape) left out.
+Scene newton_prism_beam_only() {
+    Scene s = load_scene(SPECTRACE_SOURCE_DIR "/scenes/newton-prism.json");
+    EXPECT_TRUE(s.materials[static_cast<std::size_t>(s.shapes.back().material)].emission());
+    s.shapes.pop_back();
+    s.render.time_budget_s = 0;
+    s.render.target_error = 0;
+    return s;
+}
+
+}  // namespace
+
 TEST(Light, IsDeterministicForItsSeed) {
     // Splats add in 64-bit fixed point, so the order of the atomic additions does not matter.
     Scene s = load_scene(SPECTRACE_SOURCE_DIR "/scenes/newton-prism.json");
@@ -47,10 +61,11 @@ TEST(Light, IsDeterministicForItsSeed) {
     EXPECT_GT(a.stats.lane_splits, 0u);
 }
 
-TEST(Light, NewtonPrismPutsEveryBinOnTheScreenRedHighest) {
+TEST(Light, NewtonPrismPutsEveryBinOnTheScreenVioletHighest) {
     // The rainbow: every traced bin reaches the screen, and the centroid of each bin's light
-    // moves monotonically up the image from violet to red (red is deviated least).
-    Scene s = load_scene(SPECTRACE_SOURCE_DIR "/scenes/newton-prism.json");
+    // moves monotonically down the image from violet to red (the prism bends the beam upwards;
+    // red is deviated least).
+    Scene s = newton_prism_beam_only();
     s.film.width = 120;
     s.film.height = 68;
     s.render.spp = 4;
@@ -67,7 +82,7 @@ TEST(Light, NewtonPrismPutsEveryBinOnTheScreenRedHighest) {
                 weight[b] += v;
             }
     for (std::size_t b = 0; b < bins; ++b) ASSERT_GT(weight[b], 0.0) << "bin " << b;
-    for (std::size_t b = 1; b < bins; ++b) EXPECT_LT(row[b] / weight[b], row[b - 1] / weight[b - 1]) << "bin " << b;
+    for (std::size_t b = 1; b < bins; ++b) EXPECT_GT(row[b] / weight[b], row[b - 1] / weight[b - 1]) << "bin " << b;
 }
 
 namespace {
@@ -91,10 +106,10 @@ Scene caustic_scene(Integrator integrator) {
 }  // namespace
 
 TEST(Hybrid, EqualsTheLightTracerWhereOnlyABeamShines) {
-    // In newton-prism every path starts at the beam. The path tracer finds none of it (it renders
-    // black), so hybrid leaves its path part out; its light part owns all of a beam's light, so
-    // hybrid gives the light tracer's image bit for bit.
-    Scene s = load_scene(SPECTRACE_SOURCE_DIR "/scenes/newton-prism.json");
+    // In newton-prism without its window every path starts at the beam. The path tracer finds
+    // none of it (it renders black), so hybrid leaves its path part out; its light part owns all
+    // of a beam's light, so hybrid gives the light tracer's image bit for bit.
+    Scene s = newton_prism_beam_only();
     s.film.width = 48;
     s.film.height = 27;
     s.render.spp = 2;
@@ -144,9 +159,9 @@ bool refract(Vec3 d, Vec3 n, double eta, Vec3* out) {
 // Where the beam's central ray meets the screen at wavelength nm: the ray crosses the prism's
 // left face and leaves by its right face (flat faces keep the beam parallel, so the spot is
 // centred on this point), computed in double from Snell's law and the catalogue index.
-Vec3 central_ray_on_screen(const Scene& s, double nm) {
+Vec3 central_ray_on_screen(const Scene& s, double nm, const std::string& glass_name) {
     const BeamLight& beam = s.beam_lights[0];
-    const auto glass = catalogue_glass("F2");
+    const auto glass = catalogue_glass(glass_name);
     const double n = glass->at(nm);
     const ConvexPolyhedron& prism = s.shapes[0].convex;
     auto plane_hit = [](Vec3 o, Vec3 d, const std::array<double, 4>& p) {
@@ -200,8 +215,11 @@ std::array<double, 2> project(const Scene& s, Vec3 x) {
 
 TEST(Light, NewtonPrismPeaksLandWhereSnellsLawPutsThem) {
     // Each bin's light on the screen is centred where the analytic ray through the prism lands:
-    // the centroid of the bin in the image within one pixel of its projection.
-    Scene s = load_scene(SPECTRACE_SOURCE_DIR "/scenes/newton-prism.json");
+    // the centroid of the bin in the image within one pixel of its projection. The slit is made
+    // a small square here: a long slit's spot on the tilted screen has its image centroid off its
+    // centre's projection (perspective), by about a pixel.
+    Scene s = newton_prism_beam_only();
+    s.beam_lights[0].slit_width = s.beam_lights[0].slit_length = 0.005;
     s.render.spp = 8;
     s.spectral.bins = 8;
     s.spectral.jitter = false;
@@ -217,7 +235,7 @@ TEST(Light, NewtonPrismPeaksLandWhereSnellsLawPutsThem) {
                 w += v;
             }
         ASSERT_GT(w, 0.0) << "bin " << b;
-        const auto expect = project(s, central_ray_on_screen(s, r.bins.centre(static_cast<int>(b))));
+        const auto expect = project(s, central_ray_on_screen(s, r.bins.centre(static_cast<int>(b)), "N-SF11"));
         if (getenv("SPECTRACE_NEWTON_DEBUG")) printf("bin %zu: centroid %.2f %.2f expected %.2f %.2f\n", b, sx / w, sy / w, expect[0], expect[1]);
         EXPECT_NEAR(sx / w, expect[0], 1.0) << "bin " << b << " at " << r.bins.centre(static_cast<int>(b)) << " nm";
         EXPECT_NEAR(sy / w, expect[1], 1.0) << "bin " << b << " at " << r.bins.centre(static_cast<int>(b)) << " nm";
@@ -243,7 +261,7 @@ TEST(Light, LaserLinesGetTheirOwnLanesAndLandWhereSnellsLawPutsThem) {
                 w += v;
             }
         ASSERT_GT(w, 0.0) << nm;
-        const auto expect = project(s, central_ray_on_screen(s, nm));
+        const auto expect = project(s, central_ray_on_screen(s, nm, "F2"));
         EXPECT_NEAR(sx / w, expect[0], 1.0) << nm << " nm";
         EXPECT_NEAR(sy / w, expect[1], 1.0) << nm << " nm";
     }

@@ -238,3 +238,20 @@ TEST(Stability, Float32AgreesWithFp64OnEveryDeterministicScene) {
         EXPECT_LT(d[d.size() / 2], 1e-3) << name;
     }
 }
+
+TEST(Stability, MisWeightsStayFiniteForDistantEmitters) {
+    // The camera inside a Lambert sphere of radius 4.3e9 with a small area light near it: next-
+    // event estimation from the far wall has an emitter density near 1e19, whose square overflows
+    // float (the power heuristic gave inf / inf = NaN: found by the fuzz test; fails before the fix).
+    const Scene s = support::scene_from_json(R"({
+      "camera": {"position": [0, 1, 3], "look_at": [0, 1, 0]},
+      "film": {"width": 16, "height": 12},
+      "render": {"integrator": "path", "spp": 4, "max_depth": 4},
+      "materials": {"w": {"type": "lambert", "reflectance": 0.5}, "lamp": {"type": "emissive", "radiance": 1}},
+      "shapes": [{"type": "sphere", "center": [-0.45, 0.4, -0.35], "radius": 4294967299, "material": "w"},
+                 {"type": "rectangle", "corner": [-0.3, 1.99, -0.3], "edge_u": [0.6, 0, 0], "edge_v": [0, 0, 0.6], "material": "lamp"}],
+      "lights": []})");
+    const RenderResult r = render(support::device(), s);
+    expect_clean(r, "a sphere of radius 4.3e9 around the camera");
+    EXPECT_GT(support::image_mean_luminance(r.xyz), 0.0);
+}

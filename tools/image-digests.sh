@@ -19,14 +19,16 @@ for scene in "$top"/scenes/*.json; do
     "$top/$build/spectrace" render "$scene" --spp "$spp" --width "$width" --height "$height" --spectral ${FLAGS:-} \
         --kernel-cache "$top/$build/kernel-cache" --stats "$out/$name.json" -o "$out/$name.exr" > /dev/null
     digest=$(python3 - "$out/$name.exr" <<'PY'
-# The EXR's bytes with its capDate (DateTime) value blanked: the only part that changes from run to run.
+# The EXR's bytes with the values that change from run to run blanked: capDate (DateTime) and the
+# render time.
 import hashlib, struct, sys
 data = bytearray(open(sys.argv[1], "rb").read())
-key = data.find(b"capDate\0string\0")
-if key >= 0:
-    at = key + len(b"capDate\0string\0")
-    size = struct.unpack_from("<i", data, at)[0]
-    data[at + 4:at + 4 + size] = b"0" * size
+for name in (b"capDate\0string\0", b"spectrace:renderSeconds\0float\0"):
+    key = data.find(name)
+    if key >= 0:
+        at = key + len(name)
+        size = struct.unpack_from("<i", data, at)[0]
+        data[at + 4:at + 4 + size] = b"0" * size
 print(hashlib.sha256(data).hexdigest()[:16])
 PY
 )

@@ -97,6 +97,8 @@ void write_stats(const std::string& path, const RenderResult& r, const std::stri
 
 void print_warnings(const Scene& scene) {
     for (const std::string& w : scene.warnings) fmt::print(stderr, "spectrace: warning: {}\n", w);
+    if (const std::string w = unseen_light_warning(scene); !w.empty())
+        fmt::print(stderr, "spectrace: warning: {}: {}\n", scene.source, w);
     if (!emits_in_range(scene))
         fmt::print(stderr, "spectrace: warning: {}: no light source emits between {} and {} nm: the image will be black\n",
                    scene.source, scene.spectral.min_nm, scene.spectral.max_nm);

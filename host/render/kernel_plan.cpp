@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
 namespace spectrace {
 
 std::string KernelPart::entry_file() const {
@@ -41,6 +43,23 @@ bool light_tracer_owns_light(const Scene& scene) {
         if (m.is<MirrorMaterial>() || m.is<DielectricMaterial>()) return true;
     }
     return false;
+}
+
+std::string unseen_light_warning(const Scene& scene) {
+    const Integrator i = scene.render.integrator;
+    if ((i == Integrator::Whitted || i == Integrator::Path) && !scene.beam_lights.empty()) {
+        const char* name = i == Integrator::Whitted ? "whitted" : "path";
+        return camera_paths_find_light(scene)
+                   ? fmt::format("the scene's beams are collimated: no camera path of the {} integrator can reach one, so their light is "
+                                 "missing from the image; render with --integrator hybrid (or light)", name)
+                   : fmt::format("the scene is lit only by beams, which are collimated: no camera path of the {} integrator can reach one, "
+                                 "so the image will be black; render with --integrator hybrid (or light)", name);
+    }
+    const bool sky = (scene.background && !scene.background->is_zero()) || (scene.ambient && !scene.ambient->is_zero());
+    if (i == Integrator::Light && sky)
+        return "the light integrator starts particles at lights and emitting surfaces only: the background and ambient "
+               "light are missing from the image; render with --integrator hybrid (or path)";
+    return "";
 }
 
 KernelPlan plan_kernels(const Scene& scene, const PlanFlags& flags) {

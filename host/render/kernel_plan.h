@@ -47,4 +47,10 @@ bool camera_paths_find_light(const Scene& scene);
 // point light's whose first bend is a mirror or a dielectric.
 bool light_tracer_owns_light(const Scene& scene);
 
+// What the scene's integrator cannot see of its light, as a warning that says why and which
+// integrator to use ("" when it sees all of it): beams under whitted or path (a delta in
+// direction: no camera path meets one), a background or ambient light under the light tracer
+// (it starts particles at lights and surfaces only).
+std::string unseen_light_warning(const Scene& scene);
+
 }  // namespace spectrace

@@ -268,6 +268,8 @@ PackedScene pack_scene(const Scene& scene, int spp, int lane_groups, int used_la
         StBeamLight d{};
         store(d.center, l.center, l.radius);
         store(d.direction, l.direction);
+        store(d.slit, l.slit_axis, 0.5 * l.slit_length);
+        d.slit_half_width = static_cast<float>(0.5 * l.slit_width);
         d.spectrum = add_spectrum(p, l.irradiance, true);
         p.beam_lights.push_back(d);
     }
@@ -292,7 +294,7 @@ std::vector<float> light_selection_cdf(const Scene& scene, const PackedScene& pa
     };
     for (const auto& l : scene.point_lights)
         power.push_back((l.cos_outer < -1 ? 4 * M_PI : 2 * M_PI * (1 - l.cos_outer)) * band(l.intensity));
-    for (const auto& l : scene.beam_lights) power.push_back(M_PI * l.radius * l.radius * band(l.irradiance));
+    for (const auto& l : scene.beam_lights) power.push_back(l.area() * band(l.irradiance));
     if (area_lights)  // both sides of every emitting rectangle and sphere: 2 pi A Le
         for (const auto& e : packed.emitters) power.push_back(2 * M_PI * e.area * band(packed.spectra[e.radiance]));
     double total = 0;

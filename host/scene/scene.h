@@ -170,7 +170,12 @@ struct PointLight {
 struct BeamLight {
     Vec3 center;
     Vec3 direction;  // unit
-    double radius = 0.01;
+    double radius = 0.01;  // a disk's; 0 for a slit
+    // A slit: a rectangular cross-section `slit_width` across and `slit_length` along
+    // `slit_axis` (unit, perpendicular to direction).
+    double slit_width = 0, slit_length = 0;
+    Vec3 slit_axis;
+    double area() const { return radius > 0 ? 3.14159265358979323846 * radius * radius : slit_width * slit_length; }
     Spectrum irradiance;  // W m^-2 nm^-1 across the beam (the scale folded in)
 };
 

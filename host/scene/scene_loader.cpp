@@ -203,11 +203,25 @@ Material read_material(const JsonReader& r, const std::string& name, Scene& scen
 }
 
 BeamLight read_beam(const JsonReader& r) {
-    r.expect_object({"type", "center", "direction", "radius", "spectrum", "scale"});
+    r.expect_object({"type", "center", "direction", "radius", "slit", "spectrum", "scale"});
     BeamLight b;
     b.center = r.at("center").vec3();
     b.direction = normalize(r.at("direction").direction());
-    b.radius = r.at("radius").number_in(0, kInf, true);
+    if (r.has("slit") == r.has("radius")) r.fail("either \"radius\" (a disk) or \"slit\" (a rectangle), not both or neither");
+    if (r.has("radius")) {
+        b.radius = r.at("radius").number_in(0, kInf, true);
+    } else {
+        const JsonReader s = r.at("slit");
+        s.expect_object({"width", "length", "along"});
+        b.radius = 0;
+        b.slit_width = s.at("width").number_in(0, kInf, true);
+        b.slit_length = s.at("length").number_in(0, kInf, true);
+        // The slit's length axis, made perpendicular to the beam.
+        const Vec3 along = s.at("along").direction();
+        const Vec3 across = along - b.direction * dot(along, b.direction);
+        if (length(across) < 1e-6 * length(along)) s.at("along").fail("a direction not parallel to the beam's");
+        b.slit_axis = normalize(across);
+    }
     const Spectrum s = read_spectrum(r.at("spectrum"), SpectrumRole::Emission);
     b.irradiance = Spectrum(s.kind(), s.scale() * r.number_or("scale", 1.0, 0, kInf));
     check_emission_range(r.at(r.has("scale") ? "scale" : "spectrum"), b.irradiance);

@@ -144,15 +144,19 @@ ST_STATIC_ASSERT(sizeof(StPointLight) == 48, "StPointLight layout");
 
 /* A collimated beam: a disk of radius center[3] about center, emitting along the unit direction
  * with irradiance E(lambda) = spectrum row (W m^-2 nm^-1, scale folded in) over its cross-section. */
+/* A collimated beam: center = (centre of its cross-section, disk radius, or 0 for a slit);
+ * direction = (unit direction, 0); slit = (unit axis of the slit's length, half-length), and
+ * slit_half_width across it (a rectangular cross-section; unused for a disk). */
 typedef struct StBeamLight {
     float center[4];
     float direction[4];
+    float slit[4];
+    float slit_half_width;
     st_u32 spectrum;
     st_u32 pad0;
     st_u32 pad1;
-    st_u32 pad2;
 } StBeamLight;
-ST_STATIC_ASSERT(sizeof(StBeamLight) == 48, "StBeamLight layout");
+ST_STATIC_ASSERT(sizeof(StBeamLight) == 64, "StBeamLight layout");
 
 /* A surface emitter that the path tracer samples for next-event estimation: a rectangle or a
  * sphere whose material emits (emissive, or lambert with emission). Sampled uniformly by area. */
