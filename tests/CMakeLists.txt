@@ -28,7 +28,8 @@ add_executable(spectrace_tests
   test_packets.cpp
   test_error_estimate.cpp
   test_outputs.cpp
-  test_rainbow.cpp)
+  test_rainbow.cpp
+  test_diamond.cpp)
 target_link_libraries(spectrace_tests PRIVATE spectrace_core GTest::gtest GTest::gtest_main)
 add_dependencies(spectrace_tests spectrace)
 target_compile_definitions(spectrace_tests PRIVATE
