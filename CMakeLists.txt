@@ -69,6 +69,7 @@ add_library(spectrace_core STATIC
   host/render/features.cpp
   host/render/device_scene.cpp
   host/render/error_estimate.cpp
+  host/render/film_sums.cpp
   host/render/device_film.cpp
   host/render/interrupt.cpp
   host/render/kernel_plan.cpp
@@ -88,6 +89,7 @@ add_library(spectrace_core STATIC
   host/app/compare.cpp
   host/app/convergence.cpp
   host/app/image_export.cpp
+  host/app/film_file.cpp
   ${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp
   ${CMAKE_BINARY_DIR}/generated/embedded_color.cpp)
 target_include_directories(spectrace_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR}/kernels)

@@ -12,8 +12,8 @@ packages=(
   libopenimageio-dev openimageio-tools libopencolorio-dev opencolorio-tools liblcms2-dev
   # C++ libraries
   libcli11-dev nlohmann-json3-dev libfmt-dev libtinyobjloader-dev
-  # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev
+  # tests and benchmarks (Slurm and munge: the split-render test on a loopback cluster)
+  libgtest-dev libgmock-dev libbenchmark-dev slurm-wlm munge
 )
 
 missing=()

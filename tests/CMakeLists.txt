@@ -29,7 +29,8 @@ add_executable(spectrace_tests
   test_error_estimate.cpp
   test_outputs.cpp
   test_rainbow.cpp
-  test_diamond.cpp)
+  test_diamond.cpp
+  test_distributed.cpp)
 target_link_libraries(spectrace_tests PRIVATE spectrace_core GTest::gtest GTest::gtest_main)
 add_dependencies(spectrace_tests spectrace)
 target_compile_definitions(spectrace_tests PRIVATE
@@ -41,6 +42,13 @@ target_compile_definitions(spectrace_tests PRIVATE
 # Kernel caches stay inside the build folder; $OCIO is cleared so the embedded config is tested.
 set(test_env "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;SPECTRACE_CACHE_DIR=${CMAKE_BINARY_DIR}/kernel-cache;OCIO=")
 gtest_discover_tests(spectrace_tests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
+
+# A one-node Slurm cluster on loopback runs a split render and its merge (skipped, exit 77,
+# without slurm-wlm and munge; cmake/install-deps.sh installs them).
+add_test(NAME slurm_loopback
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/loopback.sh $<TARGET_FILE:spectrace> ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/slurm-loopback)
+set_tests_properties(slurm_loopback PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 ENVIRONMENT "${test_env}")
 
 find_program(OCIOCHECK ociocheck REQUIRED)
 add_test(NAME ocio_config_validates

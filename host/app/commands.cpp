@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "app/film_file.h"
 #include "app/image_export.h"
 #include "device/devices.h"
 #include "render/interrupt.h"
@@ -19,6 +20,7 @@
 #include "scene/scene_loader.h"
 #include "shared/layout.h"
 #include "util/errors.h"
+#include "util/input_file.h"
 #include "util/temporary_file.h"
 
 namespace spectrace {
@@ -104,6 +106,24 @@ void print_warnings(const Scene& scene) {
                    scene.source, scene.spectral.min_nm, scene.spectral.max_nm);
 }
 
+// "K/N" -> {K, N} with 0 <= K < N; nullopt for "".
+std::optional<std::array<int, 2>> parse_shard(const std::string& text) {
+    if (text.empty()) return std::nullopt;
+    int k = -1, n = 0;
+    char slash = 0, extra = 0;
+    if (std::sscanf(text.c_str(), "%d %c %d %c", &k, &slash, &n, &extra) != 3 || slash != '/' || n < 1 || k < 0 || k >= n)
+        throw InputError(fmt::format("--shard {}: expected K/N with 0 <= K < N, e.g. 0/4", text));
+    return std::array<int, 2>{k, n};
+}
+
+// The options beside the scene file that change a render's image: what a film's digest covers.
+std::string image_options(const RenderCommand& cmd, const Scene& scene) {
+    return fmt::format("spectrace {}; bins {}; size {}x{}; integrator {}; dispersion {}; seed {}; generic {}; fp64 {}",
+                       SPECTRACE_VERSION, scene.spectral.bins, scene.film.width, scene.film.height,
+                       static_cast<int>(scene.render.integrator), static_cast<int>(scene.render.dispersion),
+                       scene.render.seed, cmd.generic, cmd.fp64);
+}
+
 }  // namespace
 
 int run_render(const RenderCommand& cmd) {
@@ -119,6 +139,9 @@ int run_render(const RenderCommand& cmd) {
     if (!cmd.dispersion.empty()) scene.render.dispersion = *dispersion_mode_named(cmd.dispersion);
     if (cmd.seed >= 0) scene.render.seed = static_cast<std::uint32_t>(cmd.seed);
     const std::string output = cmd.output.empty() ? fs::path(cmd.scene).stem().string() + ".png" : cmd.output;
+    const std::optional<std::array<int, 2>> shard = parse_shard(cmd.shard);
+    if (shard && fs::path(output).extension() != ".film")
+        throw InputError(fmt::format("{}: --shard writes a film file: expected a name ending in .film", output));
 
     const ColorPipeline color(cmd.ocio_config);
     ExportSettings exp;
@@ -128,7 +151,12 @@ int run_render(const RenderCommand& cmd) {
     exp.spectral = cmd.spectral;
     exp.scene_file = cmd.scene;
     exp.aov = cmd.aov;
-    validate_export(output, color, exp);
+    if (shard) {
+        check_writable_output(output);
+        if (cmd.spectral || cmd.aov) throw InputError("--spectral and --aov belong to the merge (spectrace merge), not to a shard");
+    } else {
+        validate_export(output, color, exp);
+    }
     if (!cmd.stats_file.empty()) check_writable_output(cmd.stats_file);
     print_warnings(scene);
 
@@ -145,6 +173,20 @@ int run_render(const RenderCommand& cmd) {
     controls.fp64 = cmd.fp64;
     controls.adaptive = !cmd.no_adaptive;
     controls.aov = cmd.aov;
+    std::array<std::uint32_t, 2> range{0, 0};
+    int planned = 0;
+    if (shard) {
+        planned = stop_rules(scene, controls).spp;
+        if (planned == StopRules::kNoSampleCap)
+            throw InputError("--shard splits a sample count: give --spp (or a scene spp) as well as --time or --target-error");
+        range = shard_range((*shard)[0], (*shard)[1], static_cast<std::uint32_t>(planned));
+        if (range[1] == 0) throw InputError(fmt::format("--shard {}: {} samples leave this shard none", cmd.shard, planned));
+        controls.spp = static_cast<int>(range[1]);
+        controls.first_sample = range[0];
+        controls.keep_sums = true;
+        if (controls.time_budget_s < 0 && scene.render.time_budget_s > 0) controls.time_budget_s = scene.render.time_budget_s;
+        controls.target_error = 0;  // a shard's estimate is of its part only: the merge judges the whole
+    }
     const KernelPlan plan = plan_kernels(scene, controls.plan_flags());
     check_memory(scene, estimate_memory(scene, plan, stop_rules(scene, controls).spp), offered);
     const StopRules stop = stop_rules(scene, controls);
@@ -167,7 +209,27 @@ int run_render(const RenderCommand& cmd) {
     if (terminal && !cmd.verbose && !cmd.quiet) fmt::print("\r{:<78}\r", "");
     const RenderStats& s = result.stats;
     exp.interrupted = s.stop_reason == "interrupted";
-    const std::size_t overflowed = export_image(output, result, color, exp);
+    std::size_t overflowed = 0;
+    if (shard) {
+        FilmFile film;
+        FilmHeader& h = film.header;
+        h.version = SPECTRACE_VERSION;
+        h.digest = render_digest(read_input_file(cmd.scene, "scene file", kMaxSceneBytes, cmd.scene), image_options(cmd, scene));
+        h.scene = cmd.scene;
+        h.min_nm = result.bins.min_nm();
+        h.max_nm = result.bins.max_nm();
+        h.bins = result.bins.count();
+        h.lane_width = result.bins.lane_width();
+        h.active = result.bins.active();
+        h.lines = result.bins.lines();
+        h.planned_samples = static_cast<std::uint32_t>(planned);
+        h.ranges = {{range[0], static_cast<std::uint32_t>(s.samples)}};
+        h.seconds = s.render_seconds;
+        film.sums = *result.sums;
+        write_film(output, film);
+    } else {
+        overflowed = export_image(output, result, color, exp);
+    }
     if (overflowed > 0)
         fmt::print(stderr, "spectrace: warning: {} pixel values overflowed float after the exposure of {} EV and the colour "
                    "conversion and were written as 0: lower the exposure or the lights\n", overflowed, exp.exposure_ev);
@@ -203,6 +265,55 @@ int run_render(const RenderCommand& cmd) {
                    "accumulated\n", s.samples);
         return 128 + interrupt_signal();  // 130 for Ctrl-C, 143 for SIGTERM
     }
+    return kExitOk;
+}
+
+int run_merge(const MergeCommand& cmd) {
+    const ColorPipeline color(cmd.ocio_config);
+    ExportSettings exp;
+    exp.working_space = cmd.working_space;
+    exp.display = cmd.display;
+    exp.exposure_ev = cmd.exposure;
+    exp.spectral = cmd.spectral;
+    const bool to_film = fs::path(cmd.output).extension() == ".film";
+    if (to_film) check_writable_output(cmd.output);
+    else validate_export(cmd.output, color, exp);
+    if (!cmd.stats_file.empty()) check_writable_output(cmd.stats_file);
+    // One film in memory besides the sum: each part is read, checked and added in turn.
+    FilmFile total = read_film(cmd.parts.front());
+    for (std::size_t i = 1; i < cmd.parts.size(); ++i) merge_film(total, read_film(cmd.parts[i]), cmd.parts[i]);
+    if (to_film) {
+        write_film(cmd.output, total);
+        fmt::print("wrote         {} ({} films, {} sample ranges)\n", cmd.output, cmd.parts.size(), total.header.ranges.size());
+        return kExitOk;
+    }
+    RenderResult result;
+    result.width = total.sums.width;
+    result.height = total.sums.height;
+    result.bins = total.lanes();
+    resolve_sums(result.bins, total.sums, result.spectral, result.lines, result.xyz);
+    RenderStats& s = result.stats;
+    s.render_seconds = total.header.seconds;
+    double sum = 0;
+    for (std::size_t p = 0; p < total.sums.pixels(); ++p) {
+        s.samples = std::max(s.samples, total.sums.samples(p));
+        sum += total.sums.samples(p);
+    }
+    s.mean_samples = sum / static_cast<double>(std::max<std::size_t>(1, total.sums.pixels()));
+    const ErrorEstimate e = estimate_error(total.sums);
+    s.relative_error = e.relative;
+    s.error_p95 = e.p95;
+    s.lit_fraction = e.lit_fraction;
+    s.stop_reason = "merged";
+    exp.scene_file = total.header.scene;
+    const std::size_t overflowed = export_image(cmd.output, result, color, exp);
+    if (overflowed > 0) fmt::print(stderr, "spectrace: warning: {} pixel values overflowed float and were written as 0\n", overflowed);
+    if (!cmd.stats_file.empty()) write_stats(cmd.stats_file, result, total.header.scene, cmd.output);
+    fmt::print("merged        {} films: {}x{}, {} samples per pixel, {:.3f} s of rendering\n", cmd.parts.size(), result.width,
+               result.height, s.samples, s.render_seconds);
+    fmt::print("error         {} relative over the lit pixels ({:.0f} % of them), 95th percentile {}\n",
+               format_error(s.relative_error), 100 * s.lit_fraction, format_error(s.error_p95));
+    fmt::print("wrote         {}\n", cmd.output);
     return kExitOk;
 }
 

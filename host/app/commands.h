@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "color/color_pipeline.h"
 
@@ -32,7 +33,21 @@ struct RenderCommand {
     bool verbose = false;
     bool sandbox = false;  // files the scene names must lie in its folder
     bool quiet = false;    // no progress display
+    std::string shard;     // "K/N": render the K-th of N sample ranges into a film file (app/film_file.h)
 };
+
+// `spectrace merge PARTS -o OUT`: the films of a split render added up, written as an image (as a
+// single render would write it) or as a film again.
+struct MergeCommand {
+    std::vector<std::string> parts;
+    std::string output;
+    std::string ocio_config, working_space = "ACEScg", stats_file;
+    DisplayChoice display;
+    double exposure = 0;
+    bool spectral = false;
+};
+
+int run_merge(const MergeCommand& cmd);
 
 int run_render(const RenderCommand& cmd);
 int run_devices();

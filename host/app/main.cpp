@@ -70,6 +70,20 @@ int main(int argc, char** argv) {
     render->add_flag("-v,--verbose", r.verbose, "print build options and progress");
     render->add_flag("--sandbox", r.sandbox, "refuse files (OBJ meshes) outside the scene's folder");
     render->add_flag("-q,--quiet", r.quiet, "no progress display");
+    render->add_option("--shard", r.shard, "K/N: render the K-th of N sample ranges into a .film file for 'spectrace merge'");
+
+    MergeCommand m;
+    CLI::App* merge = app.add_subcommand("merge", "add up the film files of a split render into an image (or a film)");
+    merge->add_option("parts", m.parts, "film files (.film) of the same render, disjoint sample ranges")->required();
+    merge->add_option("-o,--output", m.output, "output: an image (.exr, .png, .jpg, .tif) or a .film")->required();
+    merge->add_option("--ocio-config", m.ocio_config, "OpenColorIO config (default: $OCIO, else spectrace's own)");
+    merge->add_option("--display", m.display.display, "OCIO display for .png/.jpg/.tif");
+    merge->add_option("--view", m.display.view, "OCIO view");
+    merge->add_option("--look", m.display.look, "OCIO look ('none' for none)");
+    merge->add_option("--working-space", m.working_space, "colour space of .exr pixels")->capture_default_str();
+    merge->add_option("--exposure", m.exposure, "exposure in stops")->check(kFinite & CLI::Range(-64.0, 64.0));
+    merge->add_flag("--spectral", m.spectral, "with .exr: also write the spectral channels");
+    merge->add_option("--stats", m.stats_file, "write the merged render's statistics (JSON) to this file");
 
     ConvergenceCommand conv;
     CLI::App* convergence = app.add_subcommand("convergence", "error against run time at doubling sample counts: CSV and plot");
@@ -128,6 +142,7 @@ int main(int argc, char** argv) {
         }
         if (*devices) return run_devices();
         if (*colors) return run_colors(colors_ocio);
+        if (*merge) return run_merge(m);
         if (*convergence) return run_convergence(conv);
         if (*compare) return run_compare(compare_a, compare_b, compare_json, compare_ocio, compare_mask);
         if (*check) return run_check(check_scene, check_generic, check_sandbox);

@@ -91,6 +91,17 @@ void DeviceFilm::clear() {
     queue_.enqueueFillBuffer(counters_, static_cast<st_u32>(0), 0, work_items_ * sizeof(StCounters));
 }
 
+FilmSums DeviceFilm::take_sums() {
+    fold();
+    FilmSums s;
+    s.lanes = bins_.lanes();
+    s.lane_sums = std::move(folded_);
+    s.batch_sums = std::move(folded_batches_);
+    folded_.clear();
+    folded_batches_.clear();
+    return s;
+}
+
 void DeviceFilm::read_batches(std::vector<float>& out) {
     out.resize(ST_BATCHES * pixels_ * 3);
     queue_.enqueueReadBuffer(batches_, CL_TRUE, 0, out.size() * sizeof(float), out.data());
@@ -139,32 +150,26 @@ void DeviceFilm::resolve(int samples, const std::vector<int>& counts, std::vecto
     // Map rather than copy the halves: on a CPU device that is free, and a 1080p, 64-bin render
     // would otherwise hold two more 0.5 GB copies.
     const std::size_t lanes = static_cast<std::size_t>(bins_.lanes());
-    const std::size_t nb = static_cast<std::size_t>(bins_.count());
     const std::size_t bytes = accum_floats_ * sizeof(float);
     const auto* a = static_cast<const float*>(queue_.enqueueMapBuffer(half_a_, CL_TRUE, CL_MAP_READ, 0, bytes));
     const auto* b = static_cast<const float*>(queue_.enqueueMapBuffer(half_b_, CL_TRUE, CL_MAP_READ, 0, bytes));
-    const std::size_t nl = bins_.lines().size(), first_line = bins_.active().size();
-    spectral.assign(pixels_ * nb, 0.f);  // bins left out stay zero
-    lines.assign(pixels_ * nl, 0.f);
-    xyz.assign(pixels_ * 3, 0.f);
     std::vector<float> batches;
     read_batches(batches);
-    const bool folded = !folded_.empty();
-    for (std::size_t p = 0; p < pixels_; ++p) {
-        const int n = counts.empty() ? samples : counts[p];
-        const float inv = 1.0f / static_cast<float>(n);
-        for (int l = 0; l < bins_.used_lanes(); ++l) {
-            const std::size_t i = p * lanes + static_cast<std::size_t>(l);
-            const float v = folded ? static_cast<float>((folded_[i] + a[i] + b[i]) / n) : (a[i] + b[i]) * inv;
-            if (bins_.is_line_lane(l)) lines[p * nl + static_cast<std::size_t>(l) - first_line] = v;
-            else spectral[p * nb + static_cast<std::size_t>(bins_.lane_bin(l))] = v;
-        }
-        for (int k = 0; k < 3; ++k) {
+    resolve_images(
+        bins_, pixels_,
+        [&](std::size_t p, std::size_t l) {
+            const int n = counts.empty() ? samples : counts[p];
+            const std::size_t i = p * lanes + l;
+            return (a[i] + b[i]) * (1.0f / static_cast<float>(n));
+        },
+        [&](std::size_t p, int c) {
+            const int n = counts.empty() ? samples : counts[p];
             double sum = 0;
-            for (int batch = 0; batch < ST_BATCHES; ++batch) sum += batches[(static_cast<std::size_t>(batch) * pixels_ + p) * 3 + k];
-            xyz[p * 3 + k] = static_cast<float>(sum / n);
-        }
-    }
+            for (int batch = 0; batch < ST_BATCHES; ++batch)
+                sum += batches[(static_cast<std::size_t>(batch) * pixels_ + p) * 3 + static_cast<std::size_t>(c)];
+            return static_cast<float>(sum / n);
+        },
+        spectral, lines, xyz);
     queue_.enqueueUnmapMemObject(half_a_, const_cast<float*>(a));
     queue_.enqueueUnmapMemObject(half_b_, const_cast<float*>(b));
     queue_.finish();

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "device/device_session.h"
+#include "render/film_sums.h"
 #include "render/wavelength_lanes.h"
 
 namespace spectrace {
@@ -51,8 +52,13 @@ public:
     // line's integrated radiance (`bins.lines().size()` per pixel) and XYZ (3 per pixel: the
     // batches' sums, each sample weighted by its own wavelengths' CMFs) after `samples` samples,
     // or after each pixel's own count where adaptive sampling stopped some (`counts`).
+    // Only before any fold (a render that folded resolves from take_sums() by resolve_sums).
     void resolve(int samples, const std::vector<int>& counts, std::vector<float>& spectral, std::vector<float>& lines,
                  std::vector<float>& xyz);
+    bool folded() const { return !folded_.empty(); }
+    // Folds what is left and hands over the double sums (lane_sums, batch_sums and lanes of
+    // FilmSums; the caller sets the size and the counts). The film is empty afterwards.
+    FilmSums take_sums();
 
 private:
     void launch_splat_moves(std::size_t pixels, int sample);

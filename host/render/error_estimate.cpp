@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "render/film_sums.h"
 #include "shared/layout.h"
 
 namespace spectrace {
@@ -87,24 +88,40 @@ ErrorEstimate summarise(const std::vector<double>& variance, const std::vector<d
 }  // namespace
 
 ErrorEstimate estimate_error(const std::vector<float>& batches, int samples, int width, int height,
-                             const std::vector<int>& counts, std::vector<double>* per_pixel) {
+                             const std::vector<int>& counts, std::vector<double>* per_pixel, std::uint32_t first_sample) {
     if (std::min(samples, ST_BATCHES) < 2 || batches.empty()) return {};
+    return estimate_error(batches, width, height, [&](std::size_t p, int* count) {
+        const int n = counts.empty() ? samples : counts[p];
+        for (int b = 0; b < ST_BATCHES; ++b) count[b] = samples_in_batch(first_sample, n, b);
+    }, per_pixel);
+}
+
+ErrorEstimate estimate_error(const std::vector<float>& batches, int width, int height,
+                             const std::function<void(std::size_t, int*)>& batch_counts, std::vector<double>* per_pixel) {
+    if (batches.empty()) return {};
     const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
     std::vector<double> mean(pixels * 3), variance(pixels * 3);
+    int most_batches = 0;
     for (std::size_t p = 0; p < pixels; ++p) {
-        const int n = counts.empty() ? samples : counts[p];
-        const int used = std::min(n, ST_BATCHES);
         int count[ST_BATCHES];
-        for (int b = 0; b < ST_BATCHES; ++b) count[b] = (n - b + ST_BATCHES - 1) / ST_BATCHES;
+        batch_counts(p, count);
+        int n = 0, used = 0;
+        for (int b = 0; b < ST_BATCHES; ++b) {
+            n += count[b];
+            used += count[b] > 0;
+        }
+        most_batches = std::max(most_batches, used);
         for (std::size_t c = 0; c < 3; ++c) {
             const std::size_t i = p * 3 + c;
             double total = 0;
-            for (int b = 0; b < used; ++b) total += batches[static_cast<std::size_t>(b) * pixels * 3 + i];
-            const double m = total / n;
+            for (int b = 0; b < ST_BATCHES; ++b)
+                if (count[b] > 0) total += batches[static_cast<std::size_t>(b) * pixels * 3 + i];
+            const double m = n > 0 ? total / n : 0.0;
             // The per-sample variance from the batch means, each weighted by its count, over the
             // batches' degrees of freedom; the variance of the mean of all n samples is that over n.
             double ss = 0;
-            for (int b = 0; b < used; ++b) {
+            for (int b = 0; b < ST_BATCHES; ++b) {
+                if (count[b] == 0) continue;
                 const double d = batches[static_cast<std::size_t>(b) * pixels * 3 + i] / count[b] - m;
                 ss += count[b] * d * d;
             }
@@ -112,6 +129,7 @@ ErrorEstimate estimate_error(const std::vector<float>& batches, int samples, int
             variance[i] = used > 1 ? ss / (used - 1) / n : 0.0;
         }
     }
+    if (most_batches < 2) return {};
     return summarise(variance, mean, width, height, per_pixel);
 }
 

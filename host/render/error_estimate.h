@@ -16,6 +16,8 @@
 // that carry light (a dark room around a rainbow) count with their own noise.
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace spectrace {
@@ -27,11 +29,18 @@ struct ErrorEstimate {
 };
 
 // From the batches' XYZ sums (ST_BATCHES blocks of 3 floats per pixel, pixel-major within a block)
-// after `samples` samples (sample s in batch s % ST_BATCHES), or after each pixel's own count
+// after `samples` samples from `first_sample` on (sample s in batch s % ST_BATCHES), or after each pixel's own count
 // (`counts`, multiples of ST_BATCHES where they differ: adaptive sampling). With `per_pixel`, also
 // every pixel's own relative error sqrt(r_p), lit or not (adaptive sampling's test).
 ErrorEstimate estimate_error(const std::vector<float>& batches, int samples, int width, int height,
-                             const std::vector<int>& counts = {}, std::vector<double>* per_pixel = nullptr);
+                             const std::vector<int>& counts = {}, std::vector<double>* per_pixel = nullptr,
+                             std::uint32_t first_sample = 0);
+
+// The same with each pixel's count in each batch given: batch_counts(p, count) fills count[0 ..
+// ST_BATCHES - 1] (a shard that starts at any sample, or a merge of shards).
+ErrorEstimate estimate_error(const std::vector<float>& batches, int width, int height,
+                             const std::function<void(std::size_t, int*)>& batch_counts,
+                             std::vector<double>* per_pixel = nullptr);
 
 // The same figure for an image (XYZ means, 3 floats per pixel) against a reference image.
 ErrorEstimate error_against(const std::vector<float>& xyz, const std::vector<float>& reference, int width, int height);

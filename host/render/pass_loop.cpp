@@ -63,7 +63,7 @@ PassOutcome run_passes(PassInputs& in, const StopRules& stop, const ProgressFn& 
     auto estimate = [&](int samples) {
         in.film.read_batches(batches);
         current_counts(samples);
-        return estimate_error(batches, samples, width, height, counts, adaptive ? &per_pixel : nullptr);
+        return estimate_error(batches, samples, width, height, counts, adaptive ? &per_pixel : nullptr, in.first_sample);
     };
     // Stops every sampling pixel whose own error and its 8 neighbours' are at most the target;
     // true when no pixel samples any more.
@@ -103,7 +103,9 @@ PassOutcome run_passes(PassInputs& in, const StopRules& stop, const ProgressFn& 
     int samples = 0;
     bool met_before = false;  // the target was met at the previous checkpoint
     while (samples < spp) {
-        const auto sample = static_cast<std::uint32_t>(samples);
+        // The global sample index: what every random stream, position and wavelength hangs on.
+        const auto sample = in.first_sample + static_cast<std::uint32_t>(samples);
+        const int index = static_cast<int>(sample);
         const std::vector<float> wavelengths = sample_wavelengths(in.bins, sample, in.seed, in.jitter);
         in.packed.tabulate_spectra(in.bins, wavelengths.data(), table);
         in.scene.upload_spectra(queue, table);
@@ -112,8 +114,8 @@ PassOutcome run_passes(PassInputs& in, const StopRules& stop, const ProgressFn& 
         const std::array<float, 2> position = subpixel_position(sample, in.seed);
         const cl_float2 sub{{position[0], position[1]}};
         for (PassKernel& k : in.kernels) {
-            in.film.bind(k.kernel, samples);
-            k.kernel.setArg(ST_ARG_sample_index, static_cast<cl_uint>(samples));
+            in.film.bind(k.kernel, index);
+            k.kernel.setArg(ST_ARG_sample_index, static_cast<cl_uint>(sample));
             k.kernel.setArg(ST_ARG_subpixel, sub);
         }
         const auto pass_start = Clock::now();
@@ -122,7 +124,7 @@ PassOutcome run_passes(PassInputs& in, const StopRules& stop, const ProgressFn& 
             const std::size_t count = std::min(slice, in.global_size - first);
             for (PassKernel& k : in.kernels) {
                 queue.enqueueNDRangeKernel(k.kernel, cl::NDRange(first), cl::NDRange(count), cl::NDRange(kLocalSize));
-                if (k.splats) in.film.move_splats(samples);
+                if (k.splats) in.film.move_splats(index);
             }
             queue.finish();
             const bool last = first + count >= in.global_size;

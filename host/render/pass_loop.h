@@ -71,6 +71,9 @@ struct PassInputs {
     // are at most the target stops taking samples (from kMinSamplesForAdaptive samples on, at
     // multiples of ST_BATCHES so that its batches keep equal counts).
     bool adaptive = false;
+    // The render's samples are first_sample, first_sample + 1, ...: a shard of a split render
+    // (app/film_file.h) starts where the shards before it end.
+    std::uint32_t first_sample = 0;
 };
 
 constexpr int kMinSamplesForAdaptive = 16;

@@ -110,7 +110,8 @@ RenderResult render(DeviceSession& device, const Scene& scene, const KernelPlan&
                   controls.fold_samples_per_half};
     // Adaptive sampling needs per-pixel sample counts: only where no kernel splats (a light
     // tracer's particles land in any pixel).
-    in.adaptive = controls.adaptive && light_program == nullptr;
+    in.adaptive = controls.adaptive && light_program == nullptr && !controls.keep_sums;
+    in.first_sample = controls.first_sample;
     const PassOutcome passes = run_passes(in, stop, controls.progress);
     stats.render_seconds = passes.seconds;
     stats.samples = passes.samples;
@@ -128,7 +129,22 @@ RenderResult render(DeviceSession& device, const Scene& scene, const KernelPlan&
     stats.split_rays = counts.split_rays;
     stats.skipped_triangles = packed.skipped_triangles;
     stats.mean_samples = passes.mean_samples;
-    film.resolve(passes.samples, passes.counts, result.spectral, result.lines, result.xyz);
+    if (film.folded() || controls.keep_sums) {
+        // Long renders (their float sums folded into double) and shards resolve from the double
+        // sums, by the same arithmetic as a merge of shards.
+        FilmSums sums = film.take_sums();
+        sums.width = result.width;
+        sums.height = result.height;
+        sums.counts.resize(pixels * ST_BATCHES);
+        for (std::size_t p = 0; p < pixels; ++p)
+            for (int b = 0; b < ST_BATCHES; ++b)
+                sums.counts[p * ST_BATCHES + static_cast<std::size_t>(b)] =
+                    samples_in_batch(controls.first_sample, passes.counts.empty() ? passes.samples : passes.counts[p], b);
+        resolve_sums(bins, sums, result.spectral, result.lines, result.xyz);
+        if (controls.keep_sums) result.sums = std::make_shared<FilmSums>(std::move(sums));
+    } else {
+        film.resolve(passes.samples, passes.counts, result.spectral, result.lines, result.xyz);
+    }
     if (controls.aov)
         result.aov = render_aovs(device, built.front().program, dscene, film, packed, bins, scene.render.seed,
                                  scene.spectral.jitter, pixels);

@@ -4,6 +4,7 @@
 // halves then resolve into the spectral and XYZ images.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "render/kernel_plan.h"
 #include "render/pass_loop.h"
 #include "scene/scene.h"
+#include "render/film_sums.h"
 #include "render/wavelength_lanes.h"
 
 namespace spectrace {
@@ -26,6 +28,11 @@ struct RenderControls {
     int fold_samples_per_half = kFoldSamplesPerHalf;  // tests fold more often
     bool adaptive = true;        // with a target error, converged pixels stop (camera kernels only)
     bool aov = false;            // also the auxiliary images (render/aov_pass.h)
+    // A shard of a split render: its samples start here (render/pass_loop.h), adaptive sampling is
+    // off (a merge needs every pixel's samples to be the same set in every shard), and the
+    // result keeps its double sums (RenderResult::sums) for a film file.
+    std::uint32_t first_sample = 0;
+    bool keep_sums = false;
 
     PlanFlags plan_flags() const { return {generic, fp64, lane_width}; }
 };
@@ -64,6 +71,7 @@ struct RenderResult {
     std::vector<float> lines;
     std::vector<float> xyz;
     std::vector<float> aov;  // with RenderControls::aov: ST_AOV_FLOATS per pixel (render/aov_pass.h)
+    std::shared_ptr<FilmSums> sums;  // with RenderControls::keep_sums
     RenderStats stats;
 };
 

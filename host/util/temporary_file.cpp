@@ -48,21 +48,27 @@ void check_writable_output(const std::string& path) {
 }
 
 void write_file_atomically(const std::string& path, std::string_view bytes) {
+    write_file_atomically(path, std::vector<std::string_view>{bytes});
+}
+
+void write_file_atomically(const std::string& path, const std::vector<std::string_view>& pieces) {
     struct stat target{};
     if (::stat(path.c_str(), &target) == 0 && !S_ISREG(target.st_mode)) fail(path, "", "it exists and is not a regular file");
     const std::string tmp = temporary_sibling(path);
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd < 0) fail(path, "", errno_text("create"));
-    std::size_t done = 0;
-    while (done < bytes.size()) {
-        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) {
-            const std::string why = errno_text("write");
-            ::close(fd);
-            fail(path, tmp, why);
+    for (const std::string_view bytes : pieces) {
+        std::size_t done = 0;
+        while (done < bytes.size()) {
+            const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) {
+                const std::string why = errno_text("write");
+                ::close(fd);
+                fail(path, tmp, why);
+            }
+            done += static_cast<std::size_t>(n);
         }
-        done += static_cast<std::size_t>(n);
     }
     // Delayed allocation can report a full disk only here.
     if (::fsync(fd) != 0) {

@@ -6,6 +6,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace spectrace {
 
@@ -20,5 +21,7 @@ void check_writable_output(const std::string& path);
 
 // Writes `bytes` to `path` as above; throws std::runtime_error "PATH: cannot write (REASON)".
 void write_file_atomically(const std::string& path, std::string_view bytes);
+// The same for bytes in several pieces, written in order (no copy into one buffer).
+void write_file_atomically(const std::string& path, const std::vector<std::string_view>& pieces);
 
 }  // namespace spectrace

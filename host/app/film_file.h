@@ -1,0 +1,57 @@
+// Film files: a shard's accumulators (render/film_sums.h) at full precision, with what they
+// belong to, so that shards rendered anywhere merge exactly (`spectrace render --shard K/N -o
+// part.film`, `spectrace merge part-*.film -o image.exr`). A merged film merges again.
+//
+// Layout: the line "spectrace film 1", a line of JSON (the header below and the byte count of the
+// data), the data (lane sums and batch sums as little-endian doubles, then the per-pixel batch
+// counts as int32) and the line "end of film". Anything else is refused.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "render/film_sums.h"
+#include "render/wavelength_lanes.h"
+
+namespace spectrace {
+
+struct FilmHeader {
+    std::string version;  // spectrace's
+    std::string digest;   // SHA-1 of the scene file and every option that changes the image
+    std::string scene;    // the scene file, for messages
+    // The lanes: WavelengthLanes' range, bins, traced bins, lines and lane width.
+    double min_nm = 0, max_nm = 0;
+    int bins = 0, lane_width = 16;
+    std::vector<int> active;
+    std::vector<double> lines;
+    std::uint32_t planned_samples = 0;                    // of the whole split render
+    std::vector<std::array<std::uint32_t, 2>> ranges;     // [first sample, samples taken] of each shard in it
+    double seconds = 0;                                   // render time, summed over the shards
+};
+
+struct FilmFile {
+    FilmHeader header;
+    FilmSums sums;
+    WavelengthLanes lanes() const;
+};
+
+// The sample range of shard k of n of a render of `samples` samples: [first, first + count).
+// Contiguous, so each shard's samples in each batch are a contiguous run of that batch's
+// Owen-scrambled Sobol sequence: stratified whenever samples / n is a multiple of 8 times a power
+// of two (the run is then an aligned block, itself a net); unbiased for any split.
+std::array<std::uint32_t, 2> shard_range(int k, int n, std::uint32_t samples);
+
+// The digest of a render's inputs: the scene file's bytes and the options that change the image.
+std::string render_digest(const std::string& scene_bytes, const std::string& options);
+
+void write_film(const std::string& path, const FilmFile& film);  // atomically (util/temporary_file.h)
+// Throws InputError naming the file and what is wrong (not a film, truncated, inconsistent).
+FilmFile read_film(const std::string& path);
+// Adds `part` (read from part_path) to `into`. Throws InputError naming part_path and the field
+// when they do not belong together: another version, scene or options (digest), film size or
+// lanes, or a sample range that overlaps one already in `into`.
+void merge_film(FilmFile& into, const FilmFile& part, const std::string& part_path);
+
+}  // namespace spectrace

@@ -1,0 +1,56 @@
+#include "render/film_sums.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "shared/layout.h"
+
+namespace spectrace {
+
+int FilmSums::samples(std::size_t pixel) const {
+    int n = 0;
+    for (int b = 0; b < ST_BATCHES; ++b) n += counts[pixel * ST_BATCHES + static_cast<std::size_t>(b)];
+    return n;
+}
+
+int samples_in_batch(std::uint32_t first, int n, int b) {
+    // Samples s in [first, first + n) with s = b (mod ST_BATCHES): the count of such s below an
+    // end, minus the count below the start.
+    auto below = [b](std::uint64_t end) {
+        return end > static_cast<std::uint64_t>(b) ? (end - static_cast<std::uint64_t>(b) + ST_BATCHES - 1) / ST_BATCHES : 0;
+    };
+    return static_cast<int>(below(static_cast<std::uint64_t>(first) + static_cast<std::uint64_t>(n)) - below(first));
+}
+
+void add_sums(FilmSums& into, const FilmSums& part) {
+    if (into.lane_sums.size() != part.lane_sums.size() || into.batch_sums.size() != part.batch_sums.size() ||
+        into.counts.size() != part.counts.size())
+        throw std::logic_error("add_sums: films of different shapes");
+    for (std::size_t i = 0; i < into.lane_sums.size(); ++i) into.lane_sums[i] += part.lane_sums[i];
+    for (std::size_t i = 0; i < into.batch_sums.size(); ++i) into.batch_sums[i] += part.batch_sums[i];
+    for (std::size_t i = 0; i < into.counts.size(); ++i) into.counts[i] += part.counts[i];
+}
+
+void resolve_sums(const WavelengthLanes& bins, const FilmSums& sums, std::vector<float>& spectral,
+                  std::vector<float>& lines, std::vector<float>& xyz) {
+    const std::size_t pixels = sums.pixels(), lanes = static_cast<std::size_t>(sums.lanes);
+    std::vector<int> n(pixels);
+    for (std::size_t p = 0; p < pixels; ++p) n[p] = std::max(1, sums.samples(p));
+    resolve_images(
+        bins, pixels, [&](std::size_t p, std::size_t l) { return static_cast<float>(sums.lane_sums[p * lanes + l] / n[p]); },
+        [&](std::size_t p, int c) {
+            double sum = 0;
+            for (int b = 0; b < ST_BATCHES; ++b) sum += sums.batch_sums[(static_cast<std::size_t>(b) * pixels + p) * 3 + static_cast<std::size_t>(c)];
+            return static_cast<float>(sum / n[p]);
+        },
+        spectral, lines, xyz);
+}
+
+ErrorEstimate estimate_error(const FilmSums& sums) {
+    const std::vector<float> batches(sums.batch_sums.begin(), sums.batch_sums.end());
+    return estimate_error(batches, sums.width, sums.height, [&](std::size_t p, int* count) {
+        for (int b = 0; b < ST_BATCHES; ++b) count[b] = sums.counts[p * ST_BATCHES + static_cast<std::size_t>(b)];
+    });
+}
+
+}  // namespace spectrace
