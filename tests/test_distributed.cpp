@@ -106,6 +106,7 @@ TEST(Distributed, MergeCommandRefusesPartsThatDoNotBelongAndWritesNothing) {
     shard(scene, "1/2", "b.film");
     shard(SPECTRACE_SOURCE_DIR "/scenes/lambert-d65.json", "1/2", "other.film");
     shard(scene, "1/2", "seed.film", " --seed 9");
+    shard(SPECTRACE_SOURCE_DIR "/scenes/lambert-d65.json", "1/2", "other7.film", " --seed 7");  // phong-spheres' seed
     // The good merge, a tree merge (a film of a film) and its image.
     auto merge = [&](const std::string& parts, const std::string& out) {
         return support::run_spectrace("merge " + parts + " -o '" + dir + "/" + out + "'");
@@ -131,8 +132,9 @@ TEST(Distributed, MergeCommandRefusesPartsThatDoNotBelongAndWritesNothing) {
         t.replace(at, std::strlen("\"version\":\"" SPECTRACE_VERSION "\""), "\"version\":\"9.9.9\"");
         return t;
     }();
-    for (const Bad& b : {Bad{in("a.film") + " " + in("other.film"), "digest of the scene and options"},
-                         Bad{in("a.film") + " " + in("seed.film"), "digest of the scene and options"},
+    for (const Bad& b : {Bad{in("a.film") + " " + in("other.film"), "other.film: the seed is 1, but the films before it have 7: it does not belong"},
+                         Bad{in("a.film") + " " + in("other7.film"), "digest of the scene and options"},
+                         Bad{in("a.film") + " " + in("seed.film"), "the seed is 9"},
                          Bad{in("a.film") + " " + in("a.film"), "overlap"},
                          Bad{in("a.film") + " " + in("truncated.film"), "truncated"},
                          Bad{in("a.film") + " " + in("version.film"), "spectrace version is 9.9.9"}}) {

@@ -216,6 +216,7 @@ int run_render(const RenderCommand& cmd) {
         h.version = SPECTRACE_VERSION;
         h.digest = render_digest(read_input_file(cmd.scene, "scene file", kMaxSceneBytes, cmd.scene), image_options(cmd, scene));
         h.scene = cmd.scene;
+        h.seed = scene.render.seed;
         h.min_nm = result.bins.min_nm();
         h.max_nm = result.bins.max_nm();
         h.bins = result.bins.count();

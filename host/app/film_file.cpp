@@ -36,6 +36,7 @@ nlohmann::json header_json(const FilmHeader& h, const FilmSums& s) {
     j["version"] = h.version;
     j["digest"] = h.digest;
     j["scene"] = h.scene;
+    j["seed"] = h.seed;
     j["width"] = s.width;
     j["height"] = s.height;
     j["lanes"] = s.lanes;
@@ -95,6 +96,7 @@ FilmFile read_film(const std::string& path) {
         h.version = j.at("version");
         h.digest = j.at("digest");
         h.scene = j.at("scene");
+        h.seed = j.at("seed");
         f.sums.width = j.at("width");
         f.sums.height = j.at("height");
         f.sums.lanes = j.at("lanes");
@@ -138,6 +140,7 @@ void merge_film(FilmFile& into, const FilmFile& part, const std::string& part_pa
                                       part_path, field, got, expected));
     };
     if (b.version != a.version) throw refuse("the spectrace version", b.version, a.version);
+    if (b.seed != a.seed) throw refuse("the seed", std::to_string(b.seed), std::to_string(a.seed));
     if (b.digest != a.digest)
         throw refuse("the digest of the scene and options", b.digest + " (" + b.scene + ")", a.digest + " (" + a.scene + ")");
     if (part.sums.width != into.sums.width || part.sums.height != into.sums.height)

@@ -21,6 +21,7 @@ struct FilmHeader {
     std::string version;  // spectrace's
     std::string digest;   // SHA-1 of the scene file and every option that changes the image
     std::string scene;    // the scene file, for messages
+    std::uint32_t seed = 0;
     // The lanes: WavelengthLanes' range, bins, traced bins, lines and lane width.
     double min_nm = 0, max_nm = 0;
     int bins = 0, lane_width = 16;
