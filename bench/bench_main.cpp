@@ -38,13 +38,8 @@ DeviceSession& device() {
 }
 
 Scene scene_at(const std::string& name, int width, int height, int spp, int bins) {
-    Scene s = load_scene(std::string(SPECTRACE_SOURCE_DIR "/scenes/") + name + ".json");
-    s.film.width = width;
-    s.film.height = height;
-    s.render.spp = spp;
+    Scene s = with_fixed_sampling(load_scene(std::string(SPECTRACE_SOURCE_DIR "/scenes/") + name + ".json"), width, height, spp);
     s.spectral.bins = bins;
-    s.render.time_budget_s = 0;
-    s.render.target_error = 0;
     return s;
 }
 

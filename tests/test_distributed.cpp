@@ -6,13 +6,14 @@
 // same order as the merge. So the merge is bit-identical to it.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
 #include "app/film_file.h"
 #include "render/film_sums.h"
+#include "render/progressive_sequence.h"
 #include "shared/layout.h"
 #include "test_support.h"
 #include "util/errors.h"

@@ -20,13 +20,7 @@ DeviceSession& device() {
 Scene scene_from_json(const std::string& json) { return parse_scene(json, "<test>"); }
 
 Scene shipped_scene(const std::string& name, int width, int height, int spp) {
-    Scene s = load_scene(std::string(SPECTRACE_SOURCE_DIR "/scenes/") + name + ".json");
-    s.film.width = width;
-    s.film.height = height;
-    s.render.spp = spp;
-    s.render.time_budget_s = 0;
-    s.render.target_error = 0;
-    return s;
+    return with_fixed_sampling(load_scene(std::string(SPECTRACE_SOURCE_DIR "/scenes/") + name + ".json"), width, height, spp);
 }
 
 CommandResult run_spectrace(const std::string& args, const std::string& env) {

@@ -184,7 +184,6 @@ int run_render(const RenderCommand& cmd) {
         controls.spp = static_cast<int>(range[1]);
         controls.first_sample = range[0];
         controls.keep_sums = true;
-        if (controls.time_budget_s < 0 && scene.render.time_budget_s > 0) controls.time_budget_s = scene.render.time_budget_s;
         controls.target_error = 0;  // a shard's estimate is of its part only: the merge judges the whole
     }
     const KernelPlan plan = plan_kernels(scene, controls.plan_flags());
@@ -217,12 +216,7 @@ int run_render(const RenderCommand& cmd) {
         h.digest = render_digest(read_input_file(cmd.scene, "scene file", kMaxSceneBytes, cmd.scene), image_options(cmd, scene));
         h.scene = cmd.scene;
         h.seed = scene.render.seed;
-        h.min_nm = result.bins.min_nm();
-        h.max_nm = result.bins.max_nm();
-        h.bins = result.bins.count();
-        h.lane_width = result.bins.lane_width();
-        h.active = result.bins.active();
-        h.lines = result.bins.lines();
+        h.set_lanes(result.bins);
         h.planned_samples = static_cast<std::uint32_t>(planned);
         h.ranges = {{range[0], static_cast<std::uint32_t>(s.samples)}};
         h.seconds = s.render_seconds;

@@ -14,6 +14,10 @@
 
 namespace spectrace {
 
+// The header's JSON: FilmHeader's fields by name (nlohmann's macro; in spectrace's namespace, where the lookup finds it), and the film's size.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(FilmHeader, version, digest, scene, seed, min_nm, max_nm, bins, lane_width, active, lines,
+                                   planned_samples, ranges, seconds)
+
 namespace {
 
 constexpr const char* kMagic = "spectrace film 1\n";
@@ -31,32 +35,19 @@ void read_raw(std::istream& in, std::vector<T>& v, std::size_t count) {
     in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(count * sizeof(T)));
 }
 
-nlohmann::json header_json(const FilmHeader& h, const FilmSums& s) {
-    nlohmann::json j;
-    j["version"] = h.version;
-    j["digest"] = h.digest;
-    j["scene"] = h.scene;
-    j["seed"] = h.seed;
-    j["width"] = s.width;
-    j["height"] = s.height;
-    j["lanes"] = s.lanes;
-    j["min_nm"] = h.min_nm;
-    j["max_nm"] = h.max_nm;
-    j["bins"] = h.bins;
-    j["lane_width"] = h.lane_width;
-    j["active"] = h.active;
-    j["lines"] = h.lines;
-    j["planned_samples"] = h.planned_samples;
-    j["ranges"] = h.ranges;
-    j["seconds"] = h.seconds;
-    j["batches"] = ST_BATCHES;
-    return j;
-}
-
 }  // namespace
 
 WavelengthLanes FilmFile::lanes() const {
     return WavelengthLanes(header.min_nm, header.max_nm, header.bins, header.active, header.lane_width, header.lines);
+}
+
+void FilmHeader::set_lanes(const WavelengthLanes& l) {
+    min_nm = l.min_nm();
+    max_nm = l.max_nm();
+    bins = l.count();
+    lane_width = l.lane_width();
+    active = l.active();
+    lines = l.lines();
 }
 
 std::array<std::uint32_t, 2> shard_range(int k, int n, std::uint32_t samples) {
@@ -72,7 +63,11 @@ std::string render_digest(const std::string& scene_bytes, const std::string& opt
 
 void write_film(const std::string& path, const FilmFile& film) {
     const FilmSums& s = film.sums;
-    nlohmann::json j = header_json(film.header, s);
+    nlohmann::json j = film.header;
+    j["width"] = s.width;
+    j["height"] = s.height;
+    j["lanes"] = s.lanes;
+    j["batches"] = ST_BATCHES;
     j["data_bytes"] = (s.lane_sums.size() + s.batch_sums.size()) * sizeof(double) + s.counts.size() * sizeof(std::int32_t);
     const std::string head = kMagic + j.dump() + "\n";
     // Straight from the sums: a 1080p, 64-bin film is 1.5 GB, not to be copied once more.
@@ -92,23 +87,10 @@ FilmFile read_film(const std::string& path) {
     nlohmann::json j;
     try {
         j = nlohmann::json::parse(header);
-        FilmHeader& h = f.header;
-        h.version = j.at("version");
-        h.digest = j.at("digest");
-        h.scene = j.at("scene");
-        h.seed = j.at("seed");
+        f.header = j.get<FilmHeader>();
         f.sums.width = j.at("width");
         f.sums.height = j.at("height");
         f.sums.lanes = j.at("lanes");
-        h.min_nm = j.at("min_nm");
-        h.max_nm = j.at("max_nm");
-        h.bins = j.at("bins");
-        h.lane_width = j.at("lane_width");
-        h.active = j.at("active").get<std::vector<int>>();
-        h.lines = j.at("lines").get<std::vector<double>>();
-        h.planned_samples = j.at("planned_samples");
-        h.ranges = j.at("ranges").get<std::vector<std::array<std::uint32_t, 2>>>();
-        h.seconds = j.at("seconds");
         if (j.at("batches").get<int>() != ST_BATCHES)
             throw fail(fmt::format("header: batches is {}, expected {}", j.at("batches").get<int>(), ST_BATCHES));
     } catch (const nlohmann::json::exception& e) {

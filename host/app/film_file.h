@@ -30,6 +30,8 @@ struct FilmHeader {
     std::uint32_t planned_samples = 0;                    // of the whole split render
     std::vector<std::array<std::uint32_t, 2>> ranges;     // [first sample, samples taken] of each shard in it
     double seconds = 0;                                   // render time, summed over the shards
+
+    void set_lanes(const WavelengthLanes& lanes);  // the lane fields above
 };
 
 struct FilmFile {

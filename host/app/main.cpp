@@ -27,6 +27,15 @@ const CLI::Validator kFinite(
     },
     "FINITE");
 
+// The colour options of an image output: render's and merge's.
+void add_colour_options(CLI::App* app, std::string& ocio_config, spectrace::DisplayChoice& display, std::string& working_space) {
+    app->add_option("--ocio-config", ocio_config, "OpenColorIO config (default: $OCIO, else spectrace's own)");
+    app->add_option("--display", display.display, "OCIO display for .png/.jpg/.tif (default: the config's)");
+    app->add_option("--view", display.view, "OCIO view (default: the display's)");
+    app->add_option("--look", display.look, "OCIO look, replacing the view's ('none' for none)");
+    app->add_option("--working-space", working_space, "colour space of .exr pixels")->capture_default_str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -48,11 +57,7 @@ int main(int argc, char** argv) {
         ->check(kFinite & CLI::Range(0.0, 1.0));
     render->add_option("--exposure", r.exposure, "exposure in stops, added to the scene's")->check(kFinite & CLI::Range(-64.0, 64.0));
     render->add_option("--device", r.device, "OpenCL device: an index from 'spectrace devices' or a name substring");
-    render->add_option("--ocio-config", r.ocio_config, "OpenColorIO config (default: $OCIO, else spectrace's own)");
-    render->add_option("--display", r.display.display, "OCIO display for .png/.jpg/.tif (default: the config's)");
-    render->add_option("--view", r.display.view, "OCIO view (default: the display's)");
-    render->add_option("--look", r.display.look, "OCIO look, replacing the view's ('none' for none)");
-    render->add_option("--working-space", r.working_space, "colour space of .exr pixels")->capture_default_str();
+    add_colour_options(render, r.ocio_config, r.display, r.working_space);
     render->add_flag("--spectral", r.spectral, "with .exr: also write one channel per wavelength bin and per line");
     render->add_flag("--aov", r.aov, "with .exr: also write albedo, shading normal (N) and depth (Z) layers");
     render->add_option("--kernel-cache", r.kernel_cache, "kernel binary cache folder ('off' to disable)");
@@ -76,11 +81,7 @@ int main(int argc, char** argv) {
     CLI::App* merge = app.add_subcommand("merge", "add up the film files of a split render into an image (or a film)");
     merge->add_option("parts", m.parts, "film files (.film) of the same render, disjoint sample ranges")->required();
     merge->add_option("-o,--output", m.output, "output: an image (.exr, .png, .jpg, .tif) or a .film")->required();
-    merge->add_option("--ocio-config", m.ocio_config, "OpenColorIO config (default: $OCIO, else spectrace's own)");
-    merge->add_option("--display", m.display.display, "OCIO display for .png/.jpg/.tif");
-    merge->add_option("--view", m.display.view, "OCIO view");
-    merge->add_option("--look", m.display.look, "OCIO look ('none' for none)");
-    merge->add_option("--working-space", m.working_space, "colour space of .exr pixels")->capture_default_str();
+    add_colour_options(merge, m.ocio_config, m.display, m.working_space);
     merge->add_option("--exposure", m.exposure, "exposure in stops")->check(kFinite & CLI::Range(-64.0, 64.0));
     merge->add_flag("--spectral", m.spectral, "with .exr: also write the spectral channels");
     merge->add_option("--stats", m.stats_file, "write the merged render's statistics (JSON) to this file");

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstddef>
 
-#include "render/film_sums.h"
+#include "render/progressive_sequence.h"
 #include "shared/layout.h"
 
 namespace spectrace {

@@ -13,15 +13,6 @@ int FilmSums::samples(std::size_t pixel) const {
     return n;
 }
 
-int samples_in_batch(std::uint32_t first, int n, int b) {
-    // Samples s in [first, first + n) with s = b (mod ST_BATCHES): the count of such s below an
-    // end, minus the count below the start.
-    auto below = [b](std::uint64_t end) {
-        return end > static_cast<std::uint64_t>(b) ? (end - static_cast<std::uint64_t>(b) + ST_BATCHES - 1) / ST_BATCHES : 0;
-    };
-    return static_cast<int>(below(static_cast<std::uint64_t>(first) + static_cast<std::uint64_t>(n)) - below(first));
-}
-
 void add_sums(FilmSums& into, const FilmSums& part) {
     if (into.lane_sums.size() != part.lane_sums.size() || into.batch_sums.size() != part.batch_sums.size() ||
         into.counts.size() != part.counts.size())

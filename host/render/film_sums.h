@@ -22,9 +22,6 @@ struct FilmSums {
     int samples(std::size_t pixel) const;  // over its batches
 };
 
-// How many of the samples first, first + 1, ..., first + n - 1 fall in batch b (s % ST_BATCHES).
-int samples_in_batch(std::uint32_t first, int n, int b);
-
 // Adds `part` to `into` element by element (the shapes must agree: the caller checks).
 void add_sums(FilmSums& into, const FilmSums& part);
 

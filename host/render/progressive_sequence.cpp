@@ -68,6 +68,15 @@ std::array<float, 2> subpixel_position(std::uint32_t sample, std::uint32_t seed)
     return {static_cast<float>(std::min(p[0], 1.0 - 1e-7)), static_cast<float>(std::min(p[1], 1.0 - 1e-7))};
 }
 
+int samples_in_batch(std::uint32_t first, int n, int b) {
+    // Samples s in [first, first + n) with s = b (mod kBatches): the count of such s below an
+    // end, minus the count below the start.
+    auto below = [b](std::uint64_t end) {
+        return end > static_cast<std::uint64_t>(b) ? (end - static_cast<std::uint64_t>(b) + kBatches - 1) / kBatches : 0;
+    };
+    return static_cast<int>(below(static_cast<std::uint64_t>(first) + static_cast<std::uint64_t>(n)) - below(first));
+}
+
 std::vector<float> sample_wavelengths(const WavelengthLanes& lanes, std::uint32_t sample, std::uint32_t seed, bool jitter) {
     const std::vector<int>& active = lanes.active();
     const std::vector<double>& lines = lanes.lines();

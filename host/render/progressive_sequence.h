@@ -25,6 +25,9 @@ constexpr int kBatches = ST_BATCHES;
 double scrambled_sobol_1d(std::uint32_t index, std::uint32_t seed);
 std::array<double, 2> scrambled_sobol_2d(std::uint32_t index, std::uint32_t seed);
 
+// How many of the samples first, first + 1, ..., first + n - 1 fall in batch b (s % kBatches).
+int samples_in_batch(std::uint32_t first, int n, int b);
+
 // The sub-pixel position (x, y) in [0, 1)^2 of sample `sample`, shared by every pixel (each
 // pixel adds its own random toroidal shift per batch in the kernel, kernels/camera.cl).
 std::array<float, 2> subpixel_position(std::uint32_t sample, std::uint32_t seed);

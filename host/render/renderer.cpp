@@ -6,6 +6,7 @@
 #include "render/device_scene.h"
 #include "render/device_film.h"
 #include "render/packed_scene.h"
+#include "render/progressive_sequence.h"
 #include "util/clock.h"
 
 namespace spectrace {

@@ -320,6 +320,15 @@ Scene parse_scene(const std::string& text, const std::string& source, const Load
     return scene;
 }
 
+Scene with_fixed_sampling(Scene scene, int width, int height, int spp) {
+    scene.film.width = width;
+    scene.film.height = height;
+    scene.render.spp = spp;
+    scene.render.time_budget_s = 0;
+    scene.render.target_error = 0;
+    return scene;
+}
+
 Scene load_scene(const std::string& path, const LoadOptions& options) {
     return parse_scene(read_input_file(path, "scene file", kMaxSceneBytes, path + ": /: "), path, options);
 }

@@ -21,4 +21,8 @@ struct LoadOptions {
 Scene load_scene(const std::string& path, const LoadOptions& options = {});
 Scene parse_scene(const std::string& json_text, const std::string& source_name, const LoadOptions& options = {});
 
+// The scene at a fixed film size and sample count, with no time budget or target error of its
+// own: how the tests and benchmarks render the shipped scenes.
+Scene with_fixed_sampling(Scene scene, int width, int height, int spp);
+
 }  // namespace spectrace
