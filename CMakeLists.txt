@@ -51,6 +51,7 @@ add_library(spectrace_core STATIC
   host/scene/spectrum_reader.cpp
   host/scene/medium_reader.cpp
   host/scene/shape_reader.cpp
+  host/scene/shape_bounds.cpp
   host/geometry/bvh.cpp
   host/geometry/mesh.cpp
   host/geometry/transform.cpp

@@ -293,8 +293,16 @@ inline void light_packet(const SceneRefs* sc, Packet* p, uint group, uint patter
 __kernel void render_light(ST_RENDER_PARAMS) {
     const uint id = get_global_id(0);
     const uint groups = ST_LANE_GROUPS;
-    const uint particle = id / groups, group = id % groups;
-    if (particle >= frame->light_paths) return;
+    const uint slot = id / groups, group = id % groups;
+    /* light_paths particles over the width x height slots, spread evenly: devices hand out work
+     * items in contiguous runs, so particles packed into the first slots would leave all but one
+     * core idle. Slot s carries particle floor(s L / P) where that is a new one; every slot
+     * carries one when L = P. */
+    const uint slots = frame->width * frame->height;
+    if (slot >= slots) return;
+    const ulong scaled = (ulong)slot * frame->light_paths;
+    if (scaled % slots >= frame->light_paths) return;
+    const uint particle = (uint)(scaled / slots);
     const uint lanes = groups * ST_LANE_WIDTH;
     const SceneRefs sc = ST_SCENE_REFS(lanes);
     __global StCounters* counter = counters + id;

@@ -4,7 +4,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/mesh.h"
+#include "render/kernel_plan.h"
+#include "render/packed_scene.h"
 #include "render/renderer.h"
+#include "scene/shape_bounds.h"
 #include "scene/scene_loader.h"
 #include "spectral/ior.h"
 #include "util/errors.h"
@@ -37,13 +41,28 @@ TEST(Light, AgreesWithWhittedOnDirectLight) {
 
 namespace {
 
-// newton-prism with the beam as its only light: its faint window (the last shape) left out.
+// newton-prism with the beam as its only light: its window panes and the spot on the screen left
+// out.
 Scene newton_prism_beam_only() {
     Scene s = load_scene(SPECTRACE_SOURCE_DIR "/scenes/newton-prism.json");
-    EXPECT_TRUE(s.materials[static_cast<std::size_t>(s.shapes.back().material)].emission());
-    s.shapes.pop_back();
+    const auto emits = [&](const Shape& shape) { return s.materials[static_cast<std::size_t>(shape.material)].emission(); };
+    EXPECT_TRUE(std::any_of(s.shapes.begin(), s.shapes.end(), emits));
+    EXPECT_FALSE(emits(s.shapes[0]) || emits(s.shapes[1]));  // the prism and the screen stay first
+    s.shapes.erase(std::remove_if(s.shapes.begin(), s.shapes.end(), emits), s.shapes.end());
+    s.point_lights.clear();
+    s.render.light_paths_per_pixel = 1;
     s.render.time_budget_s = 0;
     s.render.target_error = 0;
+    return s;
+}
+
+// The same, small, under the given integrator.
+Scene newton_prism_beam_only(int width, int height, int spp, Integrator integrator) {
+    Scene s = newton_prism_beam_only();
+    s.film.width = width;
+    s.film.height = height;
+    s.render.spp = spp;
+    s.render.integrator = integrator;
     return s;
 }
 
@@ -65,10 +84,7 @@ TEST(Light, NewtonPrismPutsEveryBinOnTheScreenVioletHighest) {
     // The rainbow: every traced bin reaches the screen, and the centroid of each bin's light
     // moves monotonically down the image from violet to red (the prism bends the beam upwards;
     // red is deviated least).
-    Scene s = newton_prism_beam_only();
-    s.film.width = 120;
-    s.film.height = 68;
-    s.render.spp = 4;
+    Scene s = newton_prism_beam_only(120, 68, 4, Integrator::Hybrid);
     s.spectral.bins = 8;
     s.spectral.jitter = false;
     const RenderResult r = render(support::device(), s);
@@ -109,11 +125,7 @@ TEST(Hybrid, EqualsTheLightTracerWhereOnlyABeamShines) {
     // In newton-prism without its window every path starts at the beam. The path tracer finds
     // none of it (it renders black), so hybrid leaves its path part out; its light part owns all
     // of a beam's light, so hybrid gives the light tracer's image bit for bit.
-    Scene s = newton_prism_beam_only();
-    s.film.width = 48;
-    s.film.height = 27;
-    s.render.spp = 2;
-    s.render.integrator = Integrator::Path;
+    Scene s = newton_prism_beam_only(48, 27, 2, Integrator::Path);
     const RenderResult path = render(support::device(), s);
     EXPECT_TRUE(std::all_of(path.spectral.begin(), path.spectral.end(), [](float v) { return v == 0; }));
     s.render.integrator = Integrator::Light;
@@ -144,6 +156,124 @@ TEST(Hybrid, CountsEveryPathOnceAndFindsTheCaustic) {
     const double se = std::hypot(se_light, se_hybrid);
     EXPECT_LT(std::abs(hybrid - light), 4 * se + 1e-3 * light) << hybrid << " vs " << light << " se " << se;
     EXPECT_LT(path + 8 * std::hypot(se_path, se_hybrid), hybrid) << path << " vs " << hybrid;
+}
+
+TEST(LightOwnership, ASpotReachesOnlyWhatSomeRayInItsConeCanMeet) {
+    // A spot at the origin looking along +x with a 20 degree cone, against spheres at distance 5
+    // of radius 0.5 (5.74 degrees wide): in the cone while the sphere's edge is inside it.
+    PointLight spot;
+    spot.position = {0, 0, 0};
+    spot.direction = {1, 0, 0};
+    spot.cos_outer = std::cos(20 * M_PI / 180);
+    auto sphere_at = [](double degrees) {
+        Shape s;
+        s.kind = ShapeKind::Sphere;
+        s.centre = Vec3{std::cos(degrees * M_PI / 180), std::sin(degrees * M_PI / 180), 0} * 5.0;
+        s.radius = 0.5;
+        return s;
+    };
+    const double edge = 20 + std::asin(0.1) * 180 / M_PI;
+    EXPECT_TRUE(light_can_reach(spot, sphere_at(0)));
+    EXPECT_TRUE(light_can_reach(spot, sphere_at(edge - 0.01)));
+    EXPECT_FALSE(light_can_reach(spot, sphere_at(edge + 0.01)));
+    EXPECT_FALSE(light_can_reach(spot, sphere_at(90)));
+    EXPECT_FALSE(light_can_reach(spot, sphere_at(180)));
+    PointLight omni = spot;
+    omni.cos_outer = -2;
+    EXPECT_TRUE(light_can_reach(omni, sphere_at(180)));
+    Shape around = sphere_at(180);  // the light inside the shape's bound
+    around.radius = 6;
+    EXPECT_TRUE(light_can_reach(spot, around));
+    // A plane below the light (y = -1): a cone looking sideways reaches it (rays tilted down
+    // do), one looking straight up does not, one looking 100 degrees from down does (its edge
+    // dips below the horizon).
+    Shape floor;
+    floor.kind = ShapeKind::Plane;
+    floor.point = {0, -1, 0};
+    floor.normal = {0, 1, 0};
+    EXPECT_TRUE(light_can_reach(spot, floor));
+    PointLight up = spot;
+    up.direction = {0, 1, 0};
+    EXPECT_FALSE(light_can_reach(up, floor));
+    up.direction = normalize(Vec3{std::sin(100 * M_PI / 180), -std::cos(100 * M_PI / 180), 0});
+    EXPECT_TRUE(light_can_reach(up, floor));
+    floor.normal = {0, -1, 0};  // the plane's orientation does not matter
+    EXPECT_TRUE(light_can_reach(up, floor));
+    // A box (its mesh's vertices bound it): reached when in the cone.
+    Shape box;
+    box.kind = ShapeKind::Convex;
+    box.convex = transform_polyhedron(make_box({1, 1, 1}), Transform::translate({5, 0, 0}));
+    EXPECT_TRUE(light_can_reach(spot, box));
+    box.convex = transform_polyhedron(make_box({1, 1, 1}), Transform::translate({-5, 0, 0}));
+    EXPECT_FALSE(light_can_reach(spot, box));
+}
+
+namespace {
+
+// caustic_scene lit by a spot on the glass instead of the point light, plus a second spot that
+// lights the floor in view at a grazing angle and whose cone misses the sphere.
+Scene spot_caustic_scene(Integrator integrator) {
+    Scene s = caustic_scene(integrator);
+    PointLight& on_glass = s.point_lights[0];
+    on_glass.direction = normalize(Vec3{0, 0.6, 0} - on_glass.position);
+    on_glass.cos_outer = std::cos(15 * M_PI / 180);
+    on_glass.cos_inner = std::cos(10 * M_PI / 180);
+    PointLight grazing = on_glass;
+    grazing.position = {0, 0.05, 2};
+    grazing.direction = normalize(Vec3{0, 0, 0} - grazing.position);
+    grazing.cos_outer = std::cos(1.5 * M_PI / 180);
+    grazing.cos_inner = std::cos(1 * M_PI / 180);
+    grazing.intensity = Spectrum(grazing.intensity.kind(), grazing.intensity.scale() * 4);
+    s.point_lights.push_back(grazing);
+    return s;
+}
+
+}  // namespace
+
+TEST(Hybrid, LightPartChoosesOnlyLightsWhoseLightItCanOwn) {
+    Scene s = spot_caustic_scene(Integrator::Hybrid);
+    ASSERT_TRUE(light_part_owns_light_of(s, s.point_lights[0]));
+    ASSERT_FALSE(light_part_owns_light_of(s, s.point_lights[1]));
+    const KernelPlan plan = plan_kernels(s);
+    const PackedScene packed = pack_scene(s, 1, plan.bins.lane_groups(), plan.bins.used_lanes());
+    const std::vector<float> hybrid = light_selection_cdf(s, packed, plan.bins, true);
+    ASSERT_EQ(hybrid.size(), 2u);
+    EXPECT_EQ(hybrid[0], 1.0f);  // every particle from the spot on the glass
+    EXPECT_EQ(hybrid[1], 1.0f);  // none from the grazing one (the path tracer's alone)
+    const std::vector<float> light = light_selection_cdf(s, packed, plan.bins, false);
+    EXPECT_GT(light[0], 0.0f);
+    EXPECT_LT(light[0], 1.0f);  // the light integrator needs both
+    // With only the grazing spot, hybrid's light part would own nothing: the plan leaves it out.
+    s.point_lights.erase(s.point_lights.begin());
+    EXPECT_FALSE(light_tracer_owns_light(s));
+    const KernelPlan path_only = plan_kernels(s);
+    ASSERT_EQ(path_only.parts.size(), 1u);
+    EXPECT_EQ(path_only.parts[0].kernel_name(), "render_path");
+}
+
+TEST(Hybrid, SpotsLeftOutOfTheLightPartLoseNoLight) {
+    // The grazing spot's light reaches the camera only by the path tracer's next-event
+    // estimation in hybrid, and by particles in the light integrator; the caustic of the spot on
+    // the glass only by particles in both. Means over 8 seeds agree.
+    const auto light = support::over_seeds(spot_caustic_scene(Integrator::Light));
+    const auto hybrid = support::over_seeds(spot_caustic_scene(Integrator::Hybrid));
+    EXPECT_TRUE(support::same_mean(light, hybrid));
+    // The grazing spot adds light the check would miss if it were lost: well beyond the tolerance.
+    Scene without = spot_caustic_scene(Integrator::Light);
+    without.point_lights.pop_back();
+    const auto alone = support::over_seeds(without);
+    EXPECT_GT(light.mean - alone.mean, 8 * std::hypot(light.standard_error, alone.standard_error));
+}
+
+TEST(Hybrid, FewerLightPathsPerPassKeepTheMean) {
+    // light_paths below 1 traces fewer particles per pass, spread over the work items, and
+    // divides by their count: the same image in the mean, noisier per pass.
+    Scene s = newton_prism_beam_only(64, 36, 4, Integrator::Hybrid);
+    const auto full = support::over_seeds(s);
+    s.render.light_paths_per_pixel = 0.3;
+    const auto fewer = support::over_seeds(s);
+    EXPECT_TRUE(support::same_mean(full, fewer));
+    EXPECT_GT(fewer.relative_error, full.relative_error);
 }
 
 namespace {

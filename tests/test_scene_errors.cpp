@@ -61,6 +61,8 @@ std::vector<BadCase> bad_cases() {
         {"mixed_over_one", with(R"({"type": "phong", "kd": 0.5, "ks": 0.2, "exponent": 10})",
                                 R"({"type": "mixed_transmission", "diffuse_transmittance": 0.3, "specular_transmittance": 0.8})"),
          "/materials/m/specular_transmittance", "diffuse_transmittance + specular_transmittance <= 1"},
+        {"light_paths_zero", with(R"("spp": 1})", R"("spp": 1, "light_paths": 0})"), "/render/light_paths", "(0, 1]"},
+        {"light_paths_above_one", with(R"("spp": 1})", R"("spp": 1, "light_paths": 2})"), "/render/light_paths", "(0, 1]"},
         {"not_json", "{ this is not json", "/", "valid JSON"},
     };
 }

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "scene/shape_bounds.h"
+
 namespace spectrace {
 
 std::string KernelPart::entry_file() const {
@@ -35,14 +37,18 @@ bool camera_paths_find_light(const Scene& scene) {
     return false;
 }
 
-bool light_tracer_owns_light(const Scene& scene) {
-    if (!scene.beam_lights.empty()) return true;
-    if (scene.point_lights.empty()) return false;
+bool light_part_owns_light_of(const Scene& scene, const PointLight& light) {
     for (const auto& shape : scene.shapes) {
         const Material& m = scene.materials[static_cast<std::size_t>(shape.material)];
-        if (m.is<MirrorMaterial>() || m.is<DielectricMaterial>()) return true;
+        if ((m.is<MirrorMaterial>() || m.is<DielectricMaterial>()) && light_can_reach(light, shape)) return true;
     }
     return false;
+}
+
+bool light_tracer_owns_light(const Scene& scene) {
+    if (!scene.beam_lights.empty()) return true;
+    return std::any_of(scene.point_lights.begin(), scene.point_lights.end(),
+                       [&](const PointLight& l) { return light_part_owns_light_of(scene, l); });
 }
 
 std::string unseen_light_warning(const Scene& scene) {

@@ -46,6 +46,10 @@ bool camera_paths_find_light(const Scene& scene);
 // Whether the hybrid integrator's light tracer owns any light (kernels/light.cl): a beam's, or a
 // point light's whose first bend is a mirror or a dielectric.
 bool light_tracer_owns_light(const Scene& scene);
+// Whether it can own some of this point or spot light's: whether the light's cone reaches a
+// mirror or a dielectric at all (scene/shape_bounds.h). A spot that lights only diffuse surfaces
+// is the path tracer's alone.
+bool light_part_owns_light_of(const Scene& scene, const PointLight& light);
 
 // What the scene's integrator cannot see of its light, as a warning that says why and which
 // integrator to use ("" when it sees all of it): beams under whitted or path (a delta in

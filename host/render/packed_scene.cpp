@@ -4,6 +4,8 @@
 
 #include "geometry/bvh.h"
 #include "render/features.h"
+#include "render/kernel_plan.h"
+#include "scene/shape_bounds.h"
 
 namespace spectrace {
 
@@ -217,11 +219,8 @@ PackedScene pack_scene(const Scene& scene, int spp, int lane_groups, int used_la
                 p.planes.push_back(StPlane{{static_cast<float>(pl[0]), static_cast<float>(pl[1]), static_cast<float>(pl[2])},
                                            static_cast<float>(pl[3])});
             // Bounding sphere about the vertex centroid, padded for float rounding.
-            Vec3 c{0, 0, 0};
-            for (const Vec3& v : s.convex.mesh.positions) c = c + v * (1.0 / s.convex.mesh.positions.size());
-            double r = 0;
-            for (const Vec3& v : s.convex.mesh.positions) r = std::max(r, length(v - c));
-            store(d.a, c, r * (1 + 1e-5) + 1e-6 * length(c));
+            const BoundingSphere b = bounding_sphere(s.convex.mesh.positions);
+            store(d.a, b.centre, b.radius * (1 + 1e-5) + 1e-6 * length(b.centre));
             break;
         }
         case ShapeKind::Mesh:
@@ -284,7 +283,7 @@ PackedScene pack_scene(const Scene& scene, int spp, int lane_groups, int used_la
 }
 
 std::vector<float> light_selection_cdf(const Scene& scene, const PackedScene& packed, const WavelengthLanes& bins,
-                                       bool area_lights) {
+                                       bool hybrid) {
     std::vector<double> power;
     auto band = [&](const Spectrum& s) {
         double sum = 0;
@@ -293,9 +292,11 @@ std::vector<float> light_selection_cdf(const Scene& scene, const PackedScene& pa
         return sum;
     };
     for (const auto& l : scene.point_lights)
-        power.push_back((l.cos_outer < -1 ? 4 * M_PI : 2 * M_PI * (1 - l.cos_outer)) * band(l.intensity));
+        power.push_back(hybrid && !light_part_owns_light_of(scene, l)
+                            ? 0.0
+                            : (l.cos_outer < -1 ? 4 * M_PI : 2 * M_PI * (1 - l.cos_outer)) * band(l.intensity));
     for (const auto& l : scene.beam_lights) power.push_back(l.area() * band(l.irradiance));
-    if (area_lights)  // both sides of every emitting rectangle and sphere: 2 pi A Le
+    if (!hybrid)  // both sides of every emitting rectangle and sphere: 2 pi A Le
         for (const auto& e : packed.emitters) power.push_back(2 * M_PI * e.area * band(packed.spectra[e.radiance]));
     double total = 0;
     for (double p : power) total += p;

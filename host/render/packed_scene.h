@@ -38,10 +38,12 @@ struct PackedScene {
 PackedScene pack_scene(const Scene& scene, int spp, int lane_groups, int used_lanes);
 
 // The light tracer's choice of lights, in proportion to their power over the traced bins (point
-// lights 4 pi I, beams pi r^2 E, area lights 2 pi A Le), as a CDF in the order kernels/light.cl
-// expects: point lights, beams, then (`area_lights`; not in hybrid, where they are the path
-// tracer's) the emitting rectangles and spheres.
+// lights 4 pi I, spots 2 pi (1 - cos outer) I, beams their area times E, area lights 2 pi A Le),
+// as a CDF in the order kernels/light.cl expects: point lights, beams, then the emitting
+// rectangles and spheres. In `hybrid` the light part chooses only among the lights whose light it
+// owns: no area lights (the path tracer's), and no point light that cannot reach a mirror or
+// glass (light_part_owns_light_of): every particle from one would be thrown away.
 std::vector<float> light_selection_cdf(const Scene& scene, const PackedScene& packed, const WavelengthLanes& bins,
-                                       bool area_lights);
+                                       bool hybrid);
 
 }  // namespace spectrace

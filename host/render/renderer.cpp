@@ -1,5 +1,8 @@
 #include "render/renderer.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "render/aov_pass.h"
@@ -86,13 +89,16 @@ RenderResult render(DeviceSession& device, const Scene& scene, const KernelPlan&
     const std::vector<BuiltProgram> built = build_parts(device, plan, stats);
 
     PackedScene packed = pack_scene(scene, stop.spp, bins.lane_groups(), bins.used_lanes());
-    // Light tracing: one particle per pixel per pass (the same work as a camera sample).
-    packed.frame.light_paths = static_cast<st_u32>(static_cast<std::size_t>(scene.film.width) * scene.film.height);
     const std::size_t pixels = static_cast<std::size_t>(result.width) * static_cast<std::size_t>(result.height);
+    // Light tracing: by default one particle per pixel per pass (the same work as a camera
+    // sample); at most that, as one work item traces one particle.
+    packed.frame.light_paths = static_cast<st_u32>(
+        std::clamp<double>(std::llround(scene.render.light_paths_per_pixel * static_cast<double>(pixels)), 1.0,
+                           static_cast<double>(pixels)));
     const std::size_t global = padded_global_size(pixels * static_cast<std::size_t>(bins.lane_groups()));
 
     const DeviceScene dscene(device.context(), packed, bins.lanes(),
-                             light_selection_cdf(scene, packed, bins, plan.features.integrator == Integrator::Light));
+                             light_selection_cdf(scene, packed, bins, plan.features.integrator == Integrator::Hybrid));
     const cl::Program* light_program = nullptr;
     std::vector<PassKernel> kernels;
     for (std::size_t i = 0; i < plan.parts.size(); ++i) {

@@ -58,6 +58,10 @@ struct RenderSettings {
     double target_error = 0;    // relative error to stop at; 0: none
     double min_branch_weight = 1e-4;  // whitted: dielectric branches fainter than this are not traced
     DispersionMode dispersion = DispersionMode::Packets;
+    // The light tracer's particles per pass, per pixel of the film (light and hybrid). Below 1,
+    // hybrid spends less of each pass on its light part: worth it where that part's light covers a
+    // small share of the frame (a spectrum on a screen) and the path part carries the rest.
+    double light_paths_per_pixel = 1;
 };
 
 // The names of the scene keys' values ("whitted", "packets", ...); nullopt for an unknown name.

@@ -64,7 +64,7 @@ void read_spectral(const JsonReader& r, SpectralSettings& s) {
 
 void read_render(const JsonReader& r, RenderSettings& s) {
     r.expect_object({"integrator", "spp", "max_depth", "max_diffuse_depth", "seed", "time_budget", "target_error",
-                     "min_branch_weight", "dispersion"});
+                     "min_branch_weight", "dispersion", "light_paths"});
     if (auto i = r.find("integrator")) {
         const auto kind = integrator_named(i->string());
         if (!kind) i->fail("\"whitted\", \"path\", \"light\" or \"hybrid\"");
@@ -82,6 +82,7 @@ void read_render(const JsonReader& r, RenderSettings& s) {
     s.time_budget_s = r.number_or("time_budget", s.time_budget_s, 0, kInf);
     s.target_error = r.number_or("target_error", s.target_error, 0, 1);
     s.min_branch_weight = r.number_or("min_branch_weight", s.min_branch_weight, 0, 1);
+    if (auto l = r.find("light_paths")) s.light_paths_per_pixel = l->number_in(0, 1, true);
 }
 
 // The keys "angle" (outer half-angle) and "inner_angle" (where the falloff starts; default: angle,

@@ -1,0 +1,53 @@
+#include "scene/shape_bounds.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace spectrace {
+
+BoundingSphere bounding_sphere(const std::vector<Vec3>& points) {
+    BoundingSphere b;
+    b.centre = Vec3{0, 0, 0};
+    if (points.empty()) return b;
+    for (const Vec3& v : points) b.centre = b.centre + v * (1.0 / static_cast<double>(points.size()));
+    for (const Vec3& v : points) b.radius = std::max(b.radius, length(v - b.centre));
+    return b;
+}
+
+std::optional<BoundingSphere> bounding_sphere(const Shape& s) {
+    switch (s.kind) {
+    case ShapeKind::Sphere: return BoundingSphere{s.centre, s.radius};
+    case ShapeKind::Plane: return std::nullopt;
+    case ShapeKind::Rectangle:
+        return bounding_sphere({s.point, s.point + s.edge_u, s.point + s.edge_v, s.point + s.edge_u + s.edge_v});
+    case ShapeKind::Convex: return bounding_sphere(s.convex.mesh.positions);
+    case ShapeKind::Mesh: return bounding_sphere(s.mesh.positions);
+    }
+    return std::nullopt;
+}
+
+bool light_can_reach(const PointLight& light, const Shape& shape) {
+    if (light.cos_outer < -1) return true;  // a point light shines everywhere
+    const double cone = std::acos(std::clamp(light.cos_outer, -1.0, 1.0));
+    const Vec3 axis = normalize(light.direction);
+    // A small allowance keeps shapes exactly on the cone's edge (and float-rounded bounds) in.
+    constexpr double kSlack = 1e-6;
+    const auto sphere = bounding_sphere(shape);
+    if (!sphere) {
+        // A plane: the rays that reach it are those heading to its side away from the light, a
+        // hemisphere of directions about -n' (n' the normal on the light's side); the cone meets
+        // that hemisphere where its axis is within cone + 90 degrees of -n'.
+        const double side = dot(light.position - shape.point, shape.normal);
+        if (side == 0) return true;
+        const Vec3 towards = side > 0 ? -shape.normal : shape.normal;
+        return std::acos(std::clamp(dot(axis, towards), -1.0, 1.0)) < cone + M_PI / 2 + kSlack;
+    }
+    const Vec3 to_centre = sphere->centre - light.position;
+    const double distance = length(to_centre);
+    if (distance <= sphere->radius) return true;  // the light is inside the bound
+    const double off_axis = std::acos(std::clamp(dot(axis, to_centre) / distance, -1.0, 1.0));
+    const double half_width = std::asin(std::min(1.0, sphere->radius / distance));
+    return off_axis - half_width < cone + kSlack;
+}
+
+}  // namespace spectrace
