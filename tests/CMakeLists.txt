@@ -30,6 +30,7 @@ add_executable(spectrace_tests
   test_outputs.cpp
   test_rainbow.cpp
   test_diamond.cpp
+  test_caustic.cpp
   test_distributed.cpp)
 target_link_libraries(spectrace_tests PRIVATE spectrace_core GTest::gtest GTest::gtest_main)
 add_dependencies(spectrace_tests spectrace)
