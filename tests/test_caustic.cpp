@@ -20,16 +20,6 @@ namespace {
 constexpr double kApertureScale = 0.05, kHeight = 0.4;      // the scene's lens transform
 constexpr double kCurvature = 6.32, kEdge = 0.04;          // tools/make_lens.py (unit aperture)
 
-bool refract(Vec3 d, Vec3 n, double eta, Vec3* out, double* transmittance) {
-    const double ci = -dot(d, n), s2 = eta * eta * (1 - ci * ci);
-    if (s2 >= 1) return false;
-    const double ct = std::sqrt(1 - s2);
-    const double rs = (eta * ci - ct) / (eta * ci + ct), rp = (ci - eta * ct) / (ci + eta * ct);
-    *transmittance *= 1 - (rs * rs + rp * rp) / 2;
-    *out = normalize(d * eta + n * (eta * ci - ct));
-    return true;
-}
-
 // The far (exit) or near (entry) hit of a ray with a sphere; false on a miss.
 bool sphere_hit(Vec3 o, Vec3 d, Vec3 c, double r, bool far, Vec3* p) {
     const Vec3 oc = o - c;
@@ -66,9 +56,9 @@ Disc traced_disc(const PointLight& spot, double n) {
         double t = x * x * (3 - 2 * x);
         if (!sphere_hit(spot.position, d, top, rc, false, &p)) continue;
         if (std::hypot(p.x, p.z) > kApertureScale) continue;  // outside the aperture: the edge or nothing
-        if (!refract(d, normalize(p - top), 1 / n, &d2, &t)) continue;
+        if (!support::refract(d, normalize(p - top), 1 / n, &d2, &t)) continue;
         if (!sphere_hit(p, d2, bottom, rc, true, &q) || std::hypot(q.x, q.z) > kApertureScale) continue;
-        if (!refract(d2, -normalize(q - bottom), n, &d3, &t) || d3.y >= 0) continue;
+        if (!support::refract(d2, -normalize(q - bottom), n, &d3, &t) || d3.y >= 0) continue;
         const Vec3 h = q + d3 * (-q.y / d3.y);
         hits.push_back(h);
         w += t;
@@ -123,9 +113,10 @@ TEST(Caustic, EachWavelengthsDiscOnTheTableMatchesARayTraceThroughTheLens) {
                 if (v <= 0 || d.y >= 0) continue;
                 const Vec3 h = c.position + d * (-c.position.y / d.y);
                 if (std::hypot(h.x - expected.x, h.z - expected.z) > window) continue;
-                // The area of table a pixel covers grows as 1/cos and with distance squared: weight
-                // by it, so that the sum is the disc's power, not its image.
-                const double area = std::pow(length(h - c.position), 2) / (std::abs(d.y) / length(d));
+                // The table area a pixel covers: its solid angle (cos^3 of its angle off the
+                // axis: 1/|d|^3, f being unit) times distance squared over the incidence cosine.
+                // Weighted by it, the sums are the disc's power, not its image.
+                const double area = std::pow(length(h - c.position), 2) / std::pow(length(d), 3) / (std::abs(d.y) / length(d));
                 w += v * area;
                 sx += v * area * h.x;
                 sz += v * area * h.z;

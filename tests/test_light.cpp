@@ -122,7 +122,7 @@ Scene caustic_scene(Integrator integrator) {
 }  // namespace
 
 TEST(Hybrid, EqualsTheLightTracerWhereOnlyABeamShines) {
-    // In newton-prism without its window every path starts at the beam. The path tracer finds
+    // In newton-prism without its window and spot every path starts at the beam. The path tracer finds
     // none of it (it renders black), so hybrid leaves its path part out; its light part owns all
     // of a beam's light, so hybrid gives the light tracer's image bit for bit.
     Scene s = newton_prism_beam_only(48, 27, 2, Integrator::Path);
@@ -278,14 +278,6 @@ TEST(Hybrid, FewerLightPathsPerPassKeepTheMean) {
 
 namespace {
 
-// Snell's law for unit vectors: d arriving, n the unit normal against d, eta = n_i / n_t.
-bool refract(Vec3 d, Vec3 n, double eta, Vec3* out) {
-    const double ci = -dot(d, n), c2 = 1 - eta * eta * (1 - ci * ci);
-    if (c2 < 0) return false;
-    *out = normalize(d * eta + n * (eta * ci - std::sqrt(c2)));
-    return true;
-}
-
 // Where the beam's central ray meets the screen at wavelength nm: the ray crosses the prism's
 // left face and leaves by its right face (flat faces keep the beam parallel, so the spot is
 // centred on this point), computed in double from Snell's law and the catalogue index.
@@ -310,7 +302,7 @@ Vec3 central_ray_on_screen(const Scene& s, double nm, const std::string& glass_n
     }
     const auto& pin = prism.planes[static_cast<std::size_t>(f_in)];
     o = o + d * t_in;
-    EXPECT_TRUE(refract(d, Vec3{pin[0], pin[1], pin[2]}, 1 / n, &d));
+    EXPECT_TRUE(support::refract(d, Vec3{pin[0], pin[1], pin[2]}, 1 / n, &d));
     double t_exit = 1e30;
     for (const auto& p : prism.planes) {
         const double dn = p[0] * d.x + p[1] * d.y + p[2] * d.z;
@@ -323,7 +315,7 @@ Vec3 central_ray_on_screen(const Scene& s, double nm, const std::string& glass_n
         if (std::abs(p[0] * o.x + p[1] * o.y + p[2] * o.z - p[3]) < 1e-9) exit_face = i;
     }
     const auto& pout = prism.planes[static_cast<std::size_t>(exit_face)];
-    EXPECT_TRUE(refract(d, -Vec3{pout[0], pout[1], pout[2]}, n, &d));
+    EXPECT_TRUE(support::refract(d, -Vec3{pout[0], pout[1], pout[2]}, n, &d));
     (void)f_out;
     // The screen: the rectangle's plane.
     const Shape& screen = s.shapes[1];

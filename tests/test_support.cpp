@@ -92,4 +92,16 @@ std::string temp_folder(const std::string& name) {
     return dir.string();
 }
 
+bool refract(Vec3 d, Vec3 n, double eta, Vec3* out, double* transmittance) {
+    const double ci = -dot(d, n), c2 = 1 - eta * eta * (1 - ci * ci);
+    if (c2 < 0) return false;
+    const double ct = std::sqrt(c2);
+    if (transmittance) {
+        const double rs = (eta * ci - ct) / (eta * ci + ct), rp = (ci - eta * ct) / (ci + eta * ct);
+        *transmittance *= 1 - (rs * rs + rp * rp) / 2;
+    }
+    *out = normalize(d * eta + n * (eta * ci - ct));
+    return true;
+}
+
 }  // namespace spectrace::support

@@ -56,4 +56,9 @@ SeedStatistics over_seeds(Scene scene, Integrator integrator);
 // A fresh empty folder under the build tree for one test's files.
 std::string temp_folder(const std::string& name);
 
+// Snell's law for unit vectors, for the tests' analytic ray traces: d arriving, n the unit normal
+// against d, eta = n_i / n_t; false at total internal reflection. With `transmittance`, multiplies
+// it by the unpolarised Fresnel transmittance of the crossing.
+bool refract(Vec3 d, Vec3 n, double eta, Vec3* out, double* transmittance = nullptr);
+
 }  // namespace spectrace::support
