@@ -76,7 +76,10 @@ add_library(spectrace_core STATIC
   host/render/kernel_plan.cpp
   host/render/memory_estimate.cpp
   host/render/packed_scene.cpp
+  host/render/adaptive_mask.cpp
   host/render/pass_loop.cpp
+  host/render/pass_schedule.cpp
+  host/render/stop_rule.cpp
   host/render/renderer.cpp
   host/render/progressive_sequence.cpp
   host/color/color_pipeline.cpp
@@ -87,6 +90,9 @@ add_library(spectrace_core STATIC
   host/util/temporary_file.cpp
   host/app/colors.cpp
   host/app/commands.cpp
+  host/app/render_command.cpp
+  host/app/render_job.cpp
+  host/app/render_report.cpp
   host/app/compare.cpp
   host/app/convergence.cpp
   host/app/image_export.cpp

@@ -290,6 +290,62 @@ inline void light_packet(const SceneRefs* sc, Packet* p, uint group, uint patter
 }
 #endif
 
+/* A particle's start: a light chosen by power (light_cdf: point lights, beams, area lights), then a
+ * position and a direction on it (kernels/lights.cl). An area light first sends its own light
+ * straight to the camera (the emitter seen directly). *via_specular: hybrid's ownership (a beam's
+ * light is all the light tracer's). */
+inline Ray emit_particle(const SceneRefs* sc, __global const StBeamLight* beams, __global const StEmitter* emitters,
+                         __global const float* light_cdf, uint n_lights, uint pattern, uint group, lanes_t* power_out,
+                         bool* via_specular_out, __global long* splats, __global StCounters* counter, uint* rays) {
+    __constant const StFrame* frame = sc->frame;
+    const real u = light_random(pattern, 0, 0);
+    uint li = 0;
+    while (li + 1 < n_lights && u >= (real)light_cdf[li]) ++li;
+    const real pmf = (real)light_cdf[li] - (li > 0 ? (real)light_cdf[li - 1] : REAL(0.0));
+    Ray ray = {(real3)(0), (real3)(0, 0, 1)};
+    lanes_t power = (lanes_t)(0);
+    bool via_specular = false;
+#ifdef ST_HAS_POINT_LIGHT
+    if (li < frame->point_light_count) {
+        __global const StPointLight* pl = sc->lights + li;
+        const real per_i = emit_from_point_light(pl, light_random(pattern, 0, 1), light_random(pattern, 0, 2), &ray);
+        power = spectrum_lanes(sc->spectra, sc->lanes, pl->spectrum, group) * (per_i / pmf);
+    }
+#endif
+#ifdef ST_HAS_BEAM_LIGHT
+    if (li >= frame->point_light_count && li < frame->point_light_count + frame->beam_light_count) {
+        __global const StBeamLight* bl = beams + (li - frame->point_light_count);
+        const real area = emit_from_beam(bl, light_random(pattern, 0, 1), light_random(pattern, 0, 2), &ray);
+        via_specular = true; /* hybrid: the path tracer has no way to a beam, so all of it is ours */
+        power = spectrum_lanes(sc->spectra, sc->lanes, bl->spectrum, group) * (area / pmf);
+    }
+#endif
+#ifndef ST_HYBRID
+    if (li >= frame->point_light_count + frame->beam_light_count) {
+        /* An emitting rectangle or sphere: a point uniform by area; first its own light straight
+         * to the camera (the emitter seen directly), then a particle from a random side with a
+         * cosine-weighted direction about that side's normal: power Le pi A 2, times the cone. */
+        __global const StEmitter* e = emitters + (li - frame->point_light_count - frame->beam_light_count);
+        __global const StShape* shape = sc->shapes + e->shape;
+        __global const StMaterial* em = sc->materials + shape->material;
+        real3 y, ny;
+        emitter_point(shape, light_random(pattern, 0, 1), light_random(pattern, 0, 2), &y, &ny);
+        const lanes_t le = spectrum_lanes(sc->spectra, sc->lanes, e->radiance, group);
+        const real3 toward = dot(ny, load_real3c(frame->origin) - y) > 0 ? ny : -ny;
+        const CameraLink link = connect_camera(sc, y, toward, group, rays);
+        if (link.visible) splat(splats, &link, le * ((real)e->area * emission_cone(em, dot(link.wo, toward)) / pmf), counter);
+        if (light_random(pattern, 0, 3) < REAL(0.5)) ny = -ny;
+        ray.origin = offset_ray_origin(y, ny);
+        ray.direction = sample_cosine_about(ny, light_random(pattern, 0, 4), light_random(pattern, 0, 5));
+        const real cone = emission_cone(em, dot(ray.direction, ny));
+        power = le * (ST_PI * (real)e->area * REAL(2.0) * cone / pmf);
+    }
+#endif
+    *power_out = power;
+    *via_specular_out = via_specular;
+    return ray;
+}
+
 __kernel void render_light(ST_RENDER_PARAMS) {
     const uint id = get_global_id(0);
     const uint groups = ST_LANE_GROUPS;
@@ -317,51 +373,10 @@ __kernel void render_light(ST_RENDER_PARAMS) {
     if (n_lights == 0) return;
 
     uint rays = 0;
-    /* Emission: choose a light by power (light_cdf: point lights, beams, area lights), then a
-     * position and a direction on it (kernels/lights.cl). */
-    const real u = light_random(pattern, 0, 0);
-    uint li = 0;
-    while (li + 1 < n_lights && u >= (real)light_cdf[li]) ++li;
-    const real pmf = (real)light_cdf[li] - (li > 0 ? (real)light_cdf[li - 1] : REAL(0.0));
-    Ray ray = {(real3)(0), (real3)(0, 0, 1)};
-    lanes_t power = (lanes_t)(0);
-    bool via_specular = false;
-#ifdef ST_HAS_POINT_LIGHT
-    if (li < frame->point_light_count) {
-        __global const StPointLight* pl = lights + li;
-        const real per_i = emit_from_point_light(pl, light_random(pattern, 0, 1), light_random(pattern, 0, 2), &ray);
-        power = spectrum_lanes(spectra, lanes, pl->spectrum, group) * (per_i / pmf);
-    }
-#endif
-#ifdef ST_HAS_BEAM_LIGHT
-    if (li >= frame->point_light_count && li < frame->point_light_count + frame->beam_light_count) {
-        __global const StBeamLight* bl = beams + (li - frame->point_light_count);
-        const real area = emit_from_beam(bl, light_random(pattern, 0, 1), light_random(pattern, 0, 2), &ray);
-        via_specular = true; /* hybrid: the path tracer has no way to a beam, so all of it is ours */
-        power = spectrum_lanes(spectra, lanes, bl->spectrum, group) * (area / pmf);
-    }
-#endif
-#ifndef ST_HYBRID
-    if (li >= frame->point_light_count + frame->beam_light_count) {
-        /* An emitting rectangle or sphere: a point uniform by area; first its own light straight
-         * to the camera (the emitter seen directly), then a particle from a random side with a
-         * cosine-weighted direction about that side's normal: power Le pi A 2, times the cone. */
-        __global const StEmitter* e = emitters + (li - frame->point_light_count - frame->beam_light_count);
-        __global const StShape* shape = shapes + e->shape;
-        __global const StMaterial* em = materials + shape->material;
-        real3 y, ny;
-        emitter_point(shape, light_random(pattern, 0, 1), light_random(pattern, 0, 2), &y, &ny);
-        const lanes_t le = spectrum_lanes(spectra, lanes, e->radiance, group);
-        const real3 toward = dot(ny, load_real3c(frame->origin) - y) > 0 ? ny : -ny;
-        const CameraLink link = connect_camera(&sc, y, toward, group, &rays);
-        if (link.visible) splat(splats, &link, le * ((real)e->area * emission_cone(em, dot(link.wo, toward)) / pmf), counter);
-        if (light_random(pattern, 0, 3) < REAL(0.5)) ny = -ny;
-        ray.origin = offset_ray_origin(y, ny);
-        ray.direction = sample_cosine_about(ny, light_random(pattern, 0, 4), light_random(pattern, 0, 5));
-        const real cone = emission_cone(em, dot(ray.direction, ny));
-        power = le * (ST_PI * (real)e->area * REAL(2.0) * cone / pmf);
-    }
-#endif
+    lanes_t power;
+    bool via_specular;
+    const Ray ray = emit_particle(&sc, beams, emitters, light_cdf, n_lights, pattern, group, &power, &via_specular, splats,
+                                  counter, &rays);
     Branch first = start_branch(ray, power);
     first.particle.via_specular = via_specular;
     Branch stack[ST_BRANCH_STACK];

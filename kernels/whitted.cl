@@ -48,6 +48,52 @@ inline bool whitted_emission(const SceneRefs* sc, const Branch* b, const Surface
 #ifndef ST_PACKET_STACK
 #define ST_PACKET_STACK 8
 #endif
+/* A dielectric across the lanes in `in`, both ways, weighted by Fresnel: the reflected lanes join
+ * this step's reflected packet; under total internal reflection a lane is all reflected. */
+inline void whitted_packet_dielectric(const SceneRefs* sc, Packet* p, Packet* refl, const PacketSurface* ps, MaterialRef mat,
+                                      uint group, lmask_t inl) {
+    const PacketInterface it = packet_interface(sc, p, ps, mat, group);
+    refl->weight = select(refl->weight, p->weight * it.fr, inl);
+    refl->d = select3(refl->d, packet_reflected(p, ps), inl);
+    refl->o = select3(refl->o, offset_origins(ps->p, ps->nf), inl);
+    const lanes_t t = select((lanes_t)(0), packet_transmitted(p->weight, &it, true), it.c2 > 0);
+    p->d = select3(p->d, packet_refracted(p, ps, &it), inl);
+    p->o = select3(p->o, offset_origins(ps->p, neg3(ps->nf)), inl);
+    p->weight = select(p->weight, t, inl);
+}
+
+/* shade_local (shading.cl) across the lanes in `in` of a plain diffuse surface: emission, ambient
+ * and point lights, towards each lane's viewer per unit weight. */
+inline lanes_t whitted_packet_diffuse(const SceneRefs* sc, const PacketSurface* ps, MaterialRef mat, uint group, lmask_t inl,
+                                      uint* rays) {
+    const lanes_t rho = packet_diffuse_reflectance(sc, mat, ps, group);
+    lanes_t out = (lanes_t)(0);
+#if defined(ST_HAS_LAMBERT) && defined(ST_HAS_EMISSIVE)
+    if (lambert_emits(mat)) out = spectrum_lanes(sc->spectra, sc->lanes, lambert_emission_row(mat), group);
+#endif
+#ifdef ST_HAS_AMBIENT
+    if (sc->frame->ambient_spectrum != ST_NO_SPECTRUM)
+        out += spectrum_lanes(sc->spectra, sc->lanes, sc->frame->ambient_spectrum, group) * rho;
+#endif
+#ifdef ST_HAS_POINT_LIGHT
+    out += packet_point_lights(sc, ps, rho, group, inl, rays);
+#endif
+    return out;
+}
+
+/* Every other surface, per lane of `in`, as a one-lane branch: emission, or whitted_shade. */
+inline void whitted_packet_lanes(const SceneRefs* sc, Packet* p, const PacketSurface* ps, lint_t in, uint group,
+                                 real min_weight, lanes_t* radiance, uint* rays) {
+    for (uint bits = lane_bits(ST_LMASK(in)); bits;) {
+        const uint l = next_lane(&bits);
+        Branch b = packet_lane(p, l);
+        const Surface s = packet_surface_lane(sc, ps, l);
+        bool on = false;
+        if (!whitted_emission(sc, &b, &s, group, radiance)) on = whitted_shade(sc, &b, &s, group, min_weight, radiance, rays);
+        packet_store_lane(p, l, &b, on);
+    }
+}
+
 /* The lanes of a dispersive split (kernels/packet.cl), with every reflected packet they make
  * at later dielectrics, on a stack of their own. Non-specular surfaces are shaded per lane by
  * whitted_shade as one-lane branches. */
@@ -89,16 +135,7 @@ inline void whitted_packets(const SceneRefs* sc, const Packet* first, uint group
                         p.weight = select(p.weight, (lanes_t)(0), inl);
                         continue;
                     }
-                    /* Both ways, weighted by Fresnel: the reflected lanes join this step's
-                     * reflected packet; under total internal reflection a lane is all reflected. */
-                    const PacketInterface it = packet_interface(sc, &p, &ps, mat, group);
-                    refl.weight = select(refl.weight, p.weight * it.fr, inl);
-                    refl.d = select3(refl.d, packet_reflected(&p, &ps), inl);
-                    refl.o = select3(refl.o, offset_origins(ps.p, ps.nf), inl);
-                    const lanes_t t = select((lanes_t)(0), packet_transmitted(p.weight, &it, true), it.c2 > 0);
-                    p.d = select3(p.d, packet_refracted(&p, &ps, &it), inl);
-                    p.o = select3(p.o, offset_origins(ps.p, neg3(ps.nf)), inl);
-                    p.weight = select(p.weight, t, inl);
+                    whitted_packet_dielectric(sc, &p, &refl, &ps, mat, group, inl);
                     continue;
                 }
 #ifdef ST_HAS_EMISSIVE
@@ -109,31 +146,11 @@ inline void whitted_packets(const SceneRefs* sc, const Packet* first, uint group
                 }
 #endif
                 if (plain_diffuse(mat)) {
-                    /* shade_local (shading.cl) across lanes: emission, ambient and point lights */
-                    const lanes_t rho = packet_diffuse_reflectance(sc, mat, &ps, group);
-                    lanes_t out = (lanes_t)(0);
-#if defined(ST_HAS_LAMBERT) && defined(ST_HAS_EMISSIVE)
-                    if (lambert_emits(mat)) out = spectrum_lanes(sc->spectra, sc->lanes, lambert_emission_row(mat), group);
-#endif
-#ifdef ST_HAS_AMBIENT
-                    if (sc->frame->ambient_spectrum != ST_NO_SPECTRUM)
-                        out += spectrum_lanes(sc->spectra, sc->lanes, sc->frame->ambient_spectrum, group) * rho;
-#endif
-#ifdef ST_HAS_POINT_LIGHT
-                    out += packet_point_lights(sc, &ps, rho, group, inl, rays);
-#endif
-                    *radiance += select((lanes_t)(0), p.weight * out, inl);
+                    *radiance += select((lanes_t)(0), p.weight * whitted_packet_diffuse(sc, &ps, mat, group, inl, rays), inl);
                     p.weight = select(p.weight, (lanes_t)(0), inl);
                     continue;
                 }
-                for (uint bits = lane_bits(ST_LMASK(in)); bits;) {
-                    const uint l = next_lane(&bits);
-                    Branch b = packet_lane(&p, l);
-                    const Surface s = packet_surface_lane(sc, &ps, l);
-                    bool on = false;
-                    if (!whitted_emission(sc, &b, &s, group, radiance)) on = whitted_shade(sc, &b, &s, group, min_weight, radiance, rays);
-                    packet_store_lane(&p, l, &b, on);
-                }
+                whitted_packet_lanes(sc, &p, &ps, in, group, min_weight, radiance, rays);
             }
             /* Every lane still going took one interaction; branches below min_weight end. */
             ++p.depth;

@@ -78,7 +78,7 @@ TEST(ErrorEstimate, TargetErrorKeepsItsWord) {
             controls.target_error = target;
             controls.spp = 64 * c.spp;  // a cap far beyond the need, so the target stops it
             const RenderResult r = render(support::device(), scene_for(c, c.spp, static_cast<std::uint32_t>(seed)), controls);
-            EXPECT_EQ(r.stats.stop_reason, "error") << c.scene << " seed " << seed;
+            EXPECT_EQ(r.stats.stop_reason, StopReason::Error) << c.scene << " seed " << seed;
             kept += true_error(r, reference) <= 1.25 * target;
         }
         RecordProperty(c.scene, fmt::format("{} of {} within 1.25 x {:.4f}", kept, kSeeds, target));
@@ -113,7 +113,7 @@ TEST(ErrorEstimate, ATimeBudgetWithoutASampleCountIsKeptToFivePercent) {
     timed.time_budget_s = 1.0;
     EXPECT_EQ(stop_rules(s, timed).spp, StopRules::kNoSampleCap);
     const RenderResult r = render(support::device(), s, timed);
-    EXPECT_EQ(r.stats.stop_reason, "time");
+    EXPECT_EQ(r.stats.stop_reason, StopReason::Time);
     EXPECT_GT(r.stats.samples, s.render.spp);  // the scene's 16 spp is no cap here
     EXPECT_NEAR(r.stats.render_seconds, 1.0, 0.05);
     // With a sample count the count still caps it.
@@ -167,7 +167,7 @@ TEST(ErrorEstimate, AdaptiveSamplingStopsConvergedPixelsAndKeepsItsWord) {
         controls.target_error = target;
         controls.spp = 64 * c.spp;
         const RenderResult r = render(support::device(), scene_for(c, c.spp, 5), controls);
-        EXPECT_EQ(r.stats.stop_reason, "error") << c.scene;
+        EXPECT_EQ(r.stats.stop_reason, StopReason::Error) << c.scene;
         EXPECT_LT(r.stats.mean_samples, r.stats.samples) << c.scene;
         EXPECT_LE(true_error(r, reference), 1.25 * target) << c.scene;
     }
@@ -194,7 +194,7 @@ TEST(ErrorEstimate, ATimeBudgetCutsLongPassesIntoSlices) {
     RenderControls timed;
     timed.time_budget_s = 1.0;
     const RenderResult r = render(support::device(), s, timed);
-    EXPECT_EQ(r.stats.stop_reason, "time");
+    EXPECT_EQ(r.stats.stop_reason, StopReason::Time);
     EXPECT_NEAR(r.stats.render_seconds, 1.0, 0.05);
     ASSERT_GE(r.stats.samples, 2) << "the machine is too slow for this test's budget";
     EXPECT_GE(r.stats.mean_samples, r.stats.samples);

@@ -112,7 +112,7 @@ TEST(Render, StopsOnTimeBudgetAndOnTargetError) {
     RenderControls timed;
     timed.time_budget_s = 0.3;
     const RenderResult t = render(support::device(), s, timed);
-    EXPECT_EQ(t.stats.stop_reason, "time");
+    EXPECT_EQ(t.stats.stop_reason, StopReason::Time);
     EXPECT_LT(t.stats.samples, 1 << 20);
     EXPECT_LT(t.stats.render_seconds, 5.0);
 
@@ -123,7 +123,7 @@ TEST(Render, StopsOnTimeBudgetAndOnTargetError) {
         RenderControls targeted;
         targeted.target_error = target;
         const RenderResult e = render(support::device(), s, targeted);
-        EXPECT_EQ(e.stats.stop_reason, "error") << target;
+        EXPECT_EQ(e.stats.stop_reason, StopReason::Error) << target;
         const auto& curve = e.stats.error_curve;
         EXPECT_GE(curve.size(), 2u);
         auto met = [&](const ErrorPoint& p) {

@@ -109,16 +109,10 @@ void validate_export(const std::string& path, const ColorPipeline& color, const 
     }
 }
 
-std::size_t export_image(const std::string& path, const RenderResult& result, const ColorPipeline& color,
-                         const ExportSettings& settings) {
-    const float gain = static_cast<float>(std::exp2(settings.exposure_ev));
-    std::vector<float> xyz = result.xyz;
-    for (float& v : xyz) v *= gain;
+namespace {
 
-    ImageToWrite image;
-    image.width = result.width;
-    image.height = result.height;
-    // What a pipeline needs to know of the render, in every format that keeps attributes.
+// What a pipeline needs to know of the render, in every format that keeps attributes.
+void add_render_attributes(ImageToWrite& image, const RenderResult& result, const ExportSettings& settings) {
     const RenderStats& stats = result.stats;
     image.string_attributes.emplace_back("Software", "spectrace " SPECTRACE_VERSION);
     if (!settings.scene_file.empty()) image.string_attributes.emplace_back("spectrace:scene", settings.scene_file);
@@ -129,65 +123,91 @@ std::size_t export_image(const std::string& path, const RenderResult& result, co
         image.float_attributes.emplace_back("spectrace:relativeError", static_cast<float>(stats.relative_error));
         image.float_attributes.emplace_back("spectrace:errorP95", static_cast<float>(stats.error_p95));
     }
-    if (!stats.stop_reason.empty()) image.string_attributes.emplace_back("spectrace:stopReason", stats.stop_reason);
+    if (stats.stop_reason)
+        image.string_attributes.emplace_back("spectrace:stopReason", std::string(stop_reason_name(*stats.stop_reason)));
     image.int_attributes.emplace_back("spectrace:bins", result.bins.count());
     image.float_attributes.emplace_back("spectrace:exposureEV", static_cast<float>(settings.exposure_ev));
     if (settings.interrupted)
         image.string_attributes.emplace_back("spectrace:interrupted", fmt::format("true: {} samples per pixel", result.stats.samples));
-    if (is_scene_linear_path(path)) {
-        std::vector<float> rgb = color.xyz_to_colorspace(xyz, settings.working_space);
-        image.string_attributes.emplace_back("oiio:ColorSpace", settings.working_space);
-        image.string_attributes.emplace_back("spectrace:colorSpace", settings.working_space);
-        if (auto it = known_chromaticities().find(settings.working_space); it != known_chromaticities().end())
-            image.chromaticities = it->second;
-        // OpenEXR's photometric scale: the luminance of RGB (1, 1, 1), whose Y is 1 in every
-        // working space (each keeps Y), over the exposure the pixels carry.
-        image.float_attributes.emplace_back("whiteLuminance", static_cast<float>(luminance_of_unit_y() / gain));
-        image.channels = {"R", "G", "B"};
-        if (!settings.spectral) {
-            image.pixels = std::move(rgb);
-        } else {
-            // RGB for viewers plus one channel per bin, radiance in W m^-2 sr^-1 nm^-1. The
-            // exposure is the preview's alone: the spectral channels keep the absolute radiance
-            // their units declare, and the EV attribute says what the RGB preview was scaled by.
-            // Each channel declares its passband (an attribute named as the channel, the layout's
-            // per-channel sensitivity): a bin's mean over the bin, a line's radiance over
-            // kLinePassbandNm, so value times the passband's CMF integral, summed, is the XYZ.
-            const std::vector<SpectralChannel> spectral = spectral_channels(result.bins);
-            std::string lines;
-            for (const auto& c : spectral) {
-                image.channels.push_back(c.name);
-                image.string_attributes.emplace_back(c.name, passband(c.lower_nm, c.upper_nm));
-                if (c.line) lines += (lines.empty() ? "" : ";") + c.name;
-            }
-            const std::size_t nch = image.channels.size(), pixels = rgb.size() / 3;
-            image.pixels.resize(pixels * nch);
-            for (std::size_t p = 0; p < pixels; ++p) {
-                for (int k = 0; k < 3; ++k) image.pixels[p * nch + k] = rgb[p * 3 + k];
-                spectral_values(result, p, &image.pixels[p * nch + 3]);
-            }
-            image.string_attributes.emplace_back("spectralLayoutVersion", "1.0");
-            image.string_attributes.emplace_back("emissiveUnits", "W.m^-2.sr^-1");
-            if (!lines.empty()) image.string_attributes.emplace_back("spectrace:lineChannels", lines);
-            image.float_attributes.emplace_back("EV", static_cast<float>(settings.exposure_ev));
-        }
-        if (settings.aov) add_aov_layers(image, result, color.xyz_to_colorspace(aov_albedo(result), settings.working_space));
-        image.storage = ImageToWrite::Storage::Float;
-    } else {
-        const DisplayChoice choice = color.resolve(settings.display);
-        image.pixels = color.xyz_to_display(xyz, choice);
-        image.channels = {"R", "G", "B"};
-        image.storage = display_storage_for(path);
-        image.string_attributes.emplace_back("spectrace:display", choice.display);
-        image.string_attributes.emplace_back("spectrace:view", choice.view);
-        // Viewers are told the display: PNG's sRGB chunk for sRGB (OpenImageIO writes it, with
-        // gAMA and cHRM, for the colour space "sRGB"), else the display's ICC profile. (Only for
-        // PNG: OpenImageIO 2.4's TIFF writer given "sRGB" writes a directory readers reject.)
-        const auto profile = display_profile(choice.display);
-        const bool srgb_chunk = profile && profile->is_srgb && is_png_path(path);
-        image.string_attributes.emplace_back("oiio:ColorSpace", srgb_chunk ? "sRGB" : choice.display);
-        if (profile && !srgb_chunk) image.icc_profile = profile->icc;
+}
+
+// RGB for viewers plus one channel per bin, radiance in W m^-2 sr^-1 nm^-1. The exposure is the
+// preview's alone: the spectral channels keep the absolute radiance their units declare, and the
+// EV attribute says what the RGB preview was scaled by. Each channel declares its passband (an
+// attribute named as the channel, the layout's per-channel sensitivity): a bin's mean over the
+// bin, a line's radiance over kLinePassbandNm, so value times the passband's CMF integral,
+// summed, is the XYZ.
+void add_spectral_channels(ImageToWrite& image, const RenderResult& result, const std::vector<float>& rgb,
+                           const ExportSettings& settings) {
+    const std::vector<SpectralChannel> spectral = spectral_channels(result.bins);
+    std::string lines;
+    for (const auto& c : spectral) {
+        image.channels.push_back(c.name);
+        image.string_attributes.emplace_back(c.name, passband(c.lower_nm, c.upper_nm));
+        if (c.line) lines += (lines.empty() ? "" : ";") + c.name;
     }
+    const std::size_t nch = image.channels.size(), pixels = rgb.size() / 3;
+    image.pixels.resize(pixels * nch);
+    for (std::size_t p = 0; p < pixels; ++p) {
+        for (int k = 0; k < 3; ++k) image.pixels[p * nch + k] = rgb[p * 3 + k];
+        spectral_values(result, p, &image.pixels[p * nch + 3]);
+    }
+    image.string_attributes.emplace_back("spectralLayoutVersion", "1.0");
+    image.string_attributes.emplace_back("emissiveUnits", "W.m^-2.sr^-1");
+    if (!lines.empty()) image.string_attributes.emplace_back("spectrace:lineChannels", lines);
+    image.float_attributes.emplace_back("EV", static_cast<float>(settings.exposure_ev));
+}
+
+// Scene-linear pixels in the working space, with its chromaticities and photometric scale.
+void fill_scene_linear(ImageToWrite& image, const RenderResult& result, const ColorPipeline& color,
+                       const ExportSettings& settings, const std::vector<float>& xyz, float gain) {
+    std::vector<float> rgb = color.xyz_to_colorspace(xyz, settings.working_space);
+    image.string_attributes.emplace_back("oiio:ColorSpace", settings.working_space);
+    image.string_attributes.emplace_back("spectrace:colorSpace", settings.working_space);
+    if (auto it = known_chromaticities().find(settings.working_space); it != known_chromaticities().end())
+        image.chromaticities = it->second;
+    // OpenEXR's photometric scale: the luminance of RGB (1, 1, 1), whose Y is 1 in every
+    // working space (each keeps Y), over the exposure the pixels carry.
+    image.float_attributes.emplace_back("whiteLuminance", static_cast<float>(luminance_of_unit_y() / gain));
+    image.channels = {"R", "G", "B"};
+    if (!settings.spectral) image.pixels = std::move(rgb);
+    else add_spectral_channels(image, result, rgb, settings);
+    if (settings.aov) add_aov_layers(image, result, color.xyz_to_colorspace(aov_albedo(result), settings.working_space));
+    image.storage = ImageToWrite::Storage::Float;
+}
+
+// Display pixels through the display and view, tagged with the display.
+void fill_display(ImageToWrite& image, const std::string& path, const ColorPipeline& color, const ExportSettings& settings,
+                  const std::vector<float>& xyz) {
+    const DisplayChoice choice = color.resolve(settings.display);
+    image.pixels = color.xyz_to_display(xyz, choice);
+    image.channels = {"R", "G", "B"};
+    image.storage = display_storage_for(path);
+    image.string_attributes.emplace_back("spectrace:display", choice.display);
+    image.string_attributes.emplace_back("spectrace:view", choice.view);
+    // Viewers are told the display: PNG's sRGB chunk for sRGB (OpenImageIO writes it, with
+    // gAMA and cHRM, for the colour space "sRGB"), else the display's ICC profile. (Only for
+    // PNG: OpenImageIO 2.4's TIFF writer given "sRGB" writes a directory readers reject.)
+    const auto profile = display_profile(choice.display);
+    const bool srgb_chunk = profile && profile->is_srgb && is_png_path(path);
+    image.string_attributes.emplace_back("oiio:ColorSpace", srgb_chunk ? "sRGB" : choice.display);
+    if (profile && !srgb_chunk) image.icc_profile = profile->icc;
+}
+
+}  // namespace
+
+std::size_t export_image(const std::string& path, const RenderResult& result, const ColorPipeline& color,
+                         const ExportSettings& settings) {
+    const float gain = static_cast<float>(std::exp2(settings.exposure_ev));
+    std::vector<float> xyz = result.xyz;
+    for (float& v : xyz) v *= gain;
+
+    ImageToWrite image;
+    image.width = result.width;
+    image.height = result.height;
+    add_render_attributes(image, result, settings);
+    if (is_scene_linear_path(path)) fill_scene_linear(image, result, color, settings, xyz, gain);
+    else fill_display(image, path, color, settings, xyz);
     // Nothing non-finite reaches a file: an exposure or light strong enough to overflow float in
     // the colour conversion would otherwise write Inf or NaN.
     std::size_t nonfinite = 0;

@@ -12,6 +12,8 @@
 #include "render/interrupt.h"
 #include "util/errors.h"
 
+using namespace spectrace;
+
 namespace {
 
 // CLI11's range checks let NaN through (every comparison with it is false).
@@ -36,15 +38,7 @@ void add_colour_options(CLI::App* app, std::string& ocio_config, spectrace::Disp
     app->add_option("--working-space", working_space, "colour space of .exr pixels")->capture_default_str();
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-    using namespace spectrace;
-    CLI::App app{"spectrace " SPECTRACE_VERSION ": an OpenCL spectral renderer"};
-    app.set_version_flag("--version", "spectrace " SPECTRACE_VERSION);
-    app.require_subcommand(1);
-
-    RenderCommand r;
+CLI::App* add_render(CLI::App& app, RenderCommand& r) {
     CLI::App* render = app.add_subcommand("render", "render a JSON scene to an image");
     render->add_option("scene", r.scene, "scene file (JSON)")->required();
     render->add_option("-o,--output", r.output, "output image: .exr (scene-linear), .png, .jpg, .tif (display)");
@@ -76,8 +70,10 @@ int main(int argc, char** argv) {
     render->add_flag("--sandbox", r.sandbox, "refuse files (OBJ meshes) outside the scene's folder");
     render->add_flag("-q,--quiet", r.quiet, "no progress display");
     render->add_option("--shard", r.shard, "K/N: render the K-th of N sample ranges into a .film file for 'spectrace merge'");
+    return render;
+}
 
-    MergeCommand m;
+CLI::App* add_merge(CLI::App& app, MergeCommand& m) {
     CLI::App* merge = app.add_subcommand("merge", "add up the film files of a split render into an image (or a film)");
     merge->add_option("parts", m.parts, "film files (.film) of the same render, disjoint sample ranges")->required();
     merge->add_option("-o,--output", m.output, "output: an image (.exr, .png, .jpg, .tif) or a .film")->required();
@@ -85,8 +81,10 @@ int main(int argc, char** argv) {
     merge->add_option("--exposure", m.exposure, "exposure in stops")->check(kFinite & CLI::Range(-64.0, 64.0));
     merge->add_flag("--spectral", m.spectral, "with .exr: also write the spectral channels");
     merge->add_option("--stats", m.stats_file, "write the merged render's statistics (JSON) to this file");
+    return merge;
+}
 
-    ConvergenceCommand conv;
+CLI::App* add_convergence(CLI::App& app, ConvergenceCommand& conv) {
     CLI::App* convergence = app.add_subcommand("convergence", "error against run time at doubling sample counts: CSV and plot");
     convergence->add_option("scene", conv.scene, "scene file (JSON)")->required();
     convergence->add_option("--reference", conv.reference, "reference EXR of the same size (default: render one at 16x --spp)");
@@ -98,16 +96,40 @@ int main(int argc, char** argv) {
     convergence->add_option("--plot", conv.plot, "the PNG plot (default: the CSV's name with .png)");
     convergence->add_option("--device", conv.device, "OpenCL device");
     convergence->add_option("--kernel-cache", conv.kernel_cache, "kernel binary cache folder ('off' to disable)");
+    return convergence;
+}
 
-    std::string compare_a, compare_b, compare_ocio, compare_mask;
-    bool compare_json = false;
+// `spectrace compare`'s arguments.
+struct CompareArgs {
+    std::string image, reference, ocio, mask;
+    bool json = false;
+};
+
+CLI::App* add_compare(CLI::App& app, CompareArgs& c) {
     CLI::App* compare = app.add_subcommand("compare", "how far image A is from image B (the reference)");
-    compare->add_option("image", compare_a, "the image (.exr scene-linear, or a display image)")->required();
-    compare->add_option("reference", compare_b, "the reference image, the same size")->required();
-    compare->add_flag("--json", compare_json, "print the figures as JSON");
-    compare->add_option("--mask", compare_mask, "compare only the pixels where this image's first channel is above 0");
-    compare->add_option("--ocio-config", compare_ocio, "OpenColorIO config (default: $OCIO, else spectrace's own)");
+    compare->add_option("image", c.image, "the image (.exr scene-linear, or a display image)")->required();
+    compare->add_option("reference", c.reference, "the reference image, the same size")->required();
+    compare->add_flag("--json", c.json, "print the figures as JSON");
+    compare->add_option("--mask", c.mask, "compare only the pixels where this image's first channel is above 0");
+    compare->add_option("--ocio-config", c.ocio, "OpenColorIO config (default: $OCIO, else spectrace's own)");
+    return compare;
+}
 
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"spectrace " SPECTRACE_VERSION ": an OpenCL spectral renderer"};
+    app.set_version_flag("--version", "spectrace " SPECTRACE_VERSION);
+    app.require_subcommand(1);
+
+    RenderCommand r;
+    CLI::App* render = add_render(app, r);
+    MergeCommand m;
+    CLI::App* merge = add_merge(app, m);
+    ConvergenceCommand conv;
+    CLI::App* convergence = add_convergence(app, conv);
+    CompareArgs cmp;
+    CLI::App* compare = add_compare(app, cmp);
     std::string colors_ocio;
     CLI::App* colors = app.add_subcommand("colors", "list the colour spaces, displays, views and looks of an OpenColorIO config");
     colors->add_option("--ocio-config", colors_ocio, "OpenColorIO config (default: $OCIO, else spectrace's own)");
@@ -145,7 +167,7 @@ int main(int argc, char** argv) {
         if (*colors) return run_colors(colors_ocio);
         if (*merge) return run_merge(m);
         if (*convergence) return run_convergence(conv);
-        if (*compare) return run_compare(compare_a, compare_b, compare_json, compare_ocio, compare_mask);
+        if (*compare) return run_compare(cmp.image, cmp.reference, cmp.json, cmp.ocio, cmp.mask);
         if (*check) return run_check(check_scene, check_generic, check_sandbox);
     } catch (const InputError& e) {
         fmt::print(stderr, "spectrace: error: {}\n", e.what());

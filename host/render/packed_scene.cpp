@@ -1,6 +1,7 @@
 #include "render/packed_scene.h"
 
 #include <cmath>
+#include <optional>
 
 #include "geometry/bvh.h"
 #include "render/features.h"
@@ -154,6 +155,91 @@ StMaterial pack_material(const Material& m, const Scene& scene, PackedScene& p, 
     return d;
 }
 
+// One analytic shape in the kernel's layout (a convex shape's face planes go to p.planes);
+// nullopt for a mesh, whose triangles go under the BVH (pack_triangles).
+std::optional<StShape> pack_shape(const Shape& s, PackedScene& p) {
+    StShape d{};
+    d.material = static_cast<st_u32>(s.material);
+    switch (s.kind) {
+    case ShapeKind::Sphere:
+        d.kind = ST_SHAPE_SPHERE;
+        store(d.a, s.centre, s.radius);
+        break;
+    case ShapeKind::Plane:
+        d.kind = ST_SHAPE_PLANE;
+        store(d.a, s.point);
+        store(d.n, s.normal);
+        break;
+    case ShapeKind::Rectangle:
+        d.kind = ST_SHAPE_RECTANGLE;
+        store(d.a, s.point);
+        store(d.u, s.edge_u, 1.0 / dot(s.edge_u, s.edge_u));
+        store(d.v, s.edge_v, 1.0 / dot(s.edge_v, s.edge_v));
+        store(d.n, s.normal);
+        break;
+    case ShapeKind::Convex: {
+        d.kind = ST_SHAPE_CONVEX;
+        d.plane_first = static_cast<st_u32>(p.planes.size());
+        d.plane_count = static_cast<st_u32>(s.convex.planes.size());
+        for (const auto& pl : s.convex.planes)
+            p.planes.push_back(StPlane{{static_cast<float>(pl[0]), static_cast<float>(pl[1]), static_cast<float>(pl[2])},
+                                       static_cast<float>(pl[3])});
+        // Bounding sphere about the vertex centroid, padded for float rounding.
+        const BoundingSphere b = bounding_sphere(s.convex.mesh.positions);
+        store(d.a, b.centre, b.radius * (1 + 1e-5) + 1e-6 * length(b.centre));
+        break;
+    }
+    case ShapeKind::Mesh:
+        return std::nullopt;  // triangles go under the BVH (pack_triangles)
+    }
+    return d;
+}
+
+// Emitting rectangles and spheres, for the path tracer's next-event estimation.
+void pack_emitters(PackedScene& p) {
+    p.shape_emitter.assign(p.shapes.size(), 0);
+    for (std::size_t i = 0; i < p.shapes.size(); ++i) {
+        const StShape& s = p.shapes[i];
+        const StMaterial& m = p.materials[s.material];
+        st_u32 row = ST_NO_SPECTRUM;
+        if (m.kind == ST_MATERIAL_EMISSIVE) row = m.spectrum_a;
+        if (m.kind == ST_MATERIAL_LAMBERT && m.spectrum_b != ST_NO_SPECTRUM) row = m.spectrum_b;
+        if (row == ST_NO_SPECTRUM || (s.kind != ST_SHAPE_RECTANGLE && s.kind != ST_SHAPE_SPHERE)) continue;
+        StEmitter e{};
+        e.shape = static_cast<st_u32>(i);
+        e.radiance = row;
+        if (s.kind == ST_SHAPE_SPHERE) {
+            e.area = static_cast<float>(4 * M_PI * double(s.a[3]) * s.a[3]);
+        } else {
+            const Vec3 u{s.u[0], s.u[1], s.u[2]}, v{s.v[0], s.v[1], s.v[2]};
+            e.area = static_cast<float>(length(cross(u, v)));
+        }
+        p.emitters.push_back(e);
+        p.shape_emitter[i] = static_cast<st_u32>(p.emitters.size());
+    }
+}
+
+// Point and spot lights, and beams, with their spectra.
+void pack_lights(const Scene& scene, PackedScene& p) {
+    for (const PointLight& l : scene.point_lights) {
+        StPointLight d{};
+        store(d.position, l.position, 1);
+        store(d.direction, l.direction, l.cos_outer);
+        d.cos_inner = static_cast<float>(l.cos_inner);
+        d.spectrum = add_spectrum(p, l.intensity, true);
+        p.point_lights.push_back(d);
+    }
+    for (const BeamLight& l : scene.beam_lights) {
+        StBeamLight d{};
+        store(d.center, l.center, l.radius);
+        store(d.direction, l.direction);
+        store(d.slit, l.slit_axis, 0.5 * l.slit_length);
+        d.slit_half_width = static_cast<float>(0.5 * l.slit_width);
+        d.spectrum = add_spectrum(p, l.irradiance, true);
+        p.beam_lights.push_back(d);
+    }
+}
+
 }  // namespace
 
 PackedScene pack_scene(const Scene& scene, int spp, int lane_groups, int used_lanes) {
@@ -191,87 +277,15 @@ PackedScene pack_scene(const Scene& scene, int spp, int lane_groups, int used_la
     f.scene_medium_attenuation = att_row[static_cast<std::size_t>(scene.scene_medium)];
 
     for (const Material& m : scene.materials) p.materials.push_back(pack_material(m, scene, p, medium_rows, ior_row, att_row));
-    for (const Shape& s : scene.shapes) {
-        StShape d{};
-        d.material = static_cast<st_u32>(s.material);
-        switch (s.kind) {
-        case ShapeKind::Sphere:
-            d.kind = ST_SHAPE_SPHERE;
-            store(d.a, s.centre, s.radius);
-            break;
-        case ShapeKind::Plane:
-            d.kind = ST_SHAPE_PLANE;
-            store(d.a, s.point);
-            store(d.n, s.normal);
-            break;
-        case ShapeKind::Rectangle:
-            d.kind = ST_SHAPE_RECTANGLE;
-            store(d.a, s.point);
-            store(d.u, s.edge_u, 1.0 / dot(s.edge_u, s.edge_u));
-            store(d.v, s.edge_v, 1.0 / dot(s.edge_v, s.edge_v));
-            store(d.n, s.normal);
-            break;
-        case ShapeKind::Convex: {
-            d.kind = ST_SHAPE_CONVEX;
-            d.plane_first = static_cast<st_u32>(p.planes.size());
-            d.plane_count = static_cast<st_u32>(s.convex.planes.size());
-            for (const auto& pl : s.convex.planes)
-                p.planes.push_back(StPlane{{static_cast<float>(pl[0]), static_cast<float>(pl[1]), static_cast<float>(pl[2])},
-                                           static_cast<float>(pl[3])});
-            // Bounding sphere about the vertex centroid, padded for float rounding.
-            const BoundingSphere b = bounding_sphere(s.convex.mesh.positions);
-            store(d.a, b.centre, b.radius * (1 + 1e-5) + 1e-6 * length(b.centre));
-            break;
-        }
-        case ShapeKind::Mesh:
-            continue;  // triangles go under the BVH below
-        }
-        p.shapes.push_back(d);
-    }
-    // Emitting rectangles and spheres, for the path tracer's next-event estimation.
-    p.shape_emitter.assign(p.shapes.size(), 0);
-    for (std::size_t i = 0; i < p.shapes.size(); ++i) {
-        const StShape& s = p.shapes[i];
-        const StMaterial& m = p.materials[s.material];
-        st_u32 row = ST_NO_SPECTRUM;
-        if (m.kind == ST_MATERIAL_EMISSIVE) row = m.spectrum_a;
-        if (m.kind == ST_MATERIAL_LAMBERT && m.spectrum_b != ST_NO_SPECTRUM) row = m.spectrum_b;
-        if (row == ST_NO_SPECTRUM || (s.kind != ST_SHAPE_RECTANGLE && s.kind != ST_SHAPE_SPHERE)) continue;
-        StEmitter e{};
-        e.shape = static_cast<st_u32>(i);
-        e.radiance = row;
-        if (s.kind == ST_SHAPE_SPHERE) {
-            e.area = static_cast<float>(4 * M_PI * double(s.a[3]) * s.a[3]);
-        } else {
-            const Vec3 u{s.u[0], s.u[1], s.u[2]}, v{s.v[0], s.v[1], s.v[2]};
-            e.area = static_cast<float>(length(cross(u, v)));
-        }
-        p.emitters.push_back(e);
-        p.shape_emitter[i] = static_cast<st_u32>(p.emitters.size());
-    }
+    for (const Shape& s : scene.shapes)
+        if (const std::optional<StShape> d = pack_shape(s, p)) p.shapes.push_back(*d);
+    pack_emitters(p);
     f.emitter_count = static_cast<st_u32>(p.emitters.size());
     pack_triangles(scene, p);
     f.bvh_node_count = static_cast<st_u32>(p.bvh_nodes.size());
     f.triangle_count = static_cast<st_u32>(p.triangles.size());
     f.prune_throughput = static_cast<float>(scene.render.min_branch_weight);
-
-    for (const PointLight& l : scene.point_lights) {
-        StPointLight d{};
-        store(d.position, l.position, 1);
-        store(d.direction, l.direction, l.cos_outer);
-        d.cos_inner = static_cast<float>(l.cos_inner);
-        d.spectrum = add_spectrum(p, l.intensity, true);
-        p.point_lights.push_back(d);
-    }
-    for (const BeamLight& l : scene.beam_lights) {
-        StBeamLight d{};
-        store(d.center, l.center, l.radius);
-        store(d.direction, l.direction);
-        store(d.slit, l.slit_axis, 0.5 * l.slit_length);
-        d.slit_half_width = static_cast<float>(0.5 * l.slit_width);
-        d.spectrum = add_spectrum(p, l.irradiance, true);
-        p.beam_lights.push_back(d);
-    }
+    pack_lights(scene, p);
     f.beam_light_count = static_cast<st_u32>(p.beam_lights.size());
     f.ambient_spectrum = scene.ambient ? add_spectrum(p, *scene.ambient, true) : ST_NO_SPECTRUM;
     f.background_spectrum = scene.background ? add_spectrum(p, *scene.background, true) : ST_NO_SPECTRUM;

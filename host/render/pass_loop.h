@@ -1,6 +1,7 @@
 // The render's passes: one sample per pixel each (every kernel of the plan, then light tracing's
-// splats into the pass's half), the error estimate at checkpoints, and the stop rules: the first
-// of the sample count, the time budget and the target error.
+// splats into the pass's half), the error estimate at checkpoints, and the stop rules
+// (render/stop_rule.h). How passes are launched is the schedule's (render/pass_schedule.h),
+// which pixels still sample the adaptive mask's (render/adaptive_mask.h).
 #pragma once
 
 #include <functional>
@@ -10,21 +11,9 @@
 #include "render/device_scene.h"
 #include "render/device_film.h"
 #include "render/packed_scene.h"
+#include "render/stop_rule.h"
 
 namespace spectrace {
-
-// A render stops on the first of: the sample count, the time budget (checked after every pass),
-// the target error, and an interrupt (render/interrupt.h). The target counts only from
-// kMinSamplesForTarget samples on and must be met at two consecutive checkpoints: a two-halves
-// estimate from a few samples is itself noisy, and stopping at its first low reading would pick
-// the optimistic ones.
-struct StopRules {
-    int spp = 16;
-    double time_budget_s = 0;  // 0: none
-    double target_error = 0;   // 0: none
-    static constexpr int kMinSamplesForTarget = 8;
-    static constexpr int kNoSampleCap = 1 << 30;
-};
 
 struct ErrorPoint {
     double seconds = 0;
@@ -42,7 +31,7 @@ struct PassOutcome {
     int samples = 0;
     std::vector<int> counts;  // per pixel, where adaptive sampling stopped some (else empty)
     double mean_samples = 0;  // per pixel, over the image
-    std::string stop_reason;  // "samples", "time", "error", "interrupted"
+    StopReason stop_reason = StopReason::Samples;
     std::vector<ErrorPoint> error_curve;
 };
 

@@ -69,48 +69,105 @@ StopRules stop_rules(const Scene& scene, const RenderControls& controls) {
     return r;
 }
 
-RenderResult render(DeviceSession& device, const Scene& scene, const RenderControls& controls) {
-    return render(device, scene, plan_kernels(scene, controls.plan_flags()), controls);
+RenderPlan plan_render(const Scene& scene, const RenderControls& controls) {
+    return {plan_kernels(scene, controls.plan_flags()), stop_rules(scene, controls)};
 }
 
-RenderResult render(DeviceSession& device, const Scene& scene, const KernelPlan& plan, const RenderControls& controls) {
-    const StopRules stop = stop_rules(scene, controls);
-    if (controls.fp64 && !device.entry().fp64)
-        throw std::runtime_error(fmt::format("device {} has no cl_khr_fp64: cannot build the fp64 kernel", device.entry().name));
+RenderResult render(DeviceSession& device, const Scene& scene, const RenderControls& controls) {
+    return render(device, scene, plan_render(scene, controls), controls);
+}
 
-    RenderResult result;
-    result.width = scene.film.width;
-    result.height = scene.film.height;
-    result.bins = plan.bins;
-    const WavelengthLanes& bins = result.bins;
-    RenderStats& stats = result.stats;
-    stats.device = device.entry().platform_name + ": " + device.entry().name;
+namespace {
 
-    const std::vector<BuiltProgram> built = build_parts(device, plan, stats);
-
-    PackedScene packed = pack_scene(scene, stop.spp, bins.lane_groups(), bins.used_lanes());
-    const std::size_t pixels = static_cast<std::size_t>(result.width) * static_cast<std::size_t>(result.height);
-    // Light tracing: by default one particle per pixel per pass (the same work as a camera
-    // sample); at most that, as one work item traces one particle.
+// The scene packed for the device, with light tracing's particles per pass: by default one per
+// pixel (the same work as a camera sample); at most that, as one work item traces one particle.
+PackedScene pack_for_render(const Scene& scene, const RenderPlan& plan, std::size_t pixels) {
+    const WavelengthLanes& bins = plan.kernels.bins;
+    PackedScene packed = pack_scene(scene, plan.stop.spp, bins.lane_groups(), bins.used_lanes());
     packed.frame.light_paths = static_cast<st_u32>(
         std::clamp<double>(std::llround(scene.render.light_paths_per_pixel * static_cast<double>(pixels)), 1.0,
                            static_cast<double>(pixels)));
-    const std::size_t global = padded_global_size(pixels * static_cast<std::size_t>(bins.lane_groups()));
+    return packed;
+}
 
-    const DeviceScene dscene(device.context(), packed, bins.lanes(),
-                             light_selection_cdf(scene, packed, bins, plan.features.integrator == Integrator::Hybrid));
-    const cl::Program* light_program = nullptr;
+// The plan's kernels, bound to the scene; `light_program` is the light part's program, if any.
+std::vector<PassKernel> make_kernels(const KernelPlan& plan, const std::vector<BuiltProgram>& built,
+                                     const DeviceScene& scene, const cl::Program** light_program) {
     std::vector<PassKernel> kernels;
+    *light_program = nullptr;
     for (std::size_t i = 0; i < plan.parts.size(); ++i) {
         kernels.push_back({cl::Kernel(built[i].program, plan.parts[i].kernel_name().c_str()), plan.parts[i].splats()});
-        dscene.bind(kernels.back().kernel);
-        if (plan.parts[i].splats()) light_program = &built[i].program;
+        scene.bind(kernels.back().kernel);
+        if (plan.parts[i].splats()) *light_program = &built[i].program;
     }
+    return kernels;
+}
+
+// What the passes did and counted, into the statistics.
+void record_passes(const PassOutcome& passes, const CounterTotals& counts, const PackedScene& packed, RenderStats& stats) {
+    stats.render_seconds = passes.seconds;
+    stats.samples = passes.samples;
+    stats.mean_samples = passes.mean_samples;
+    stats.stop_reason = passes.stop_reason;
+    stats.error_curve = passes.error_curve;
+    if (!stats.error_curve.empty()) {
+        stats.relative_error = stats.error_curve.back().relative_error;
+        stats.error_p95 = stats.error_curve.back().p95;
+        stats.lit_fraction = stats.error_curve.back().lit_fraction;
+    }
+    stats.rays = counts.rays;
+    stats.nonfinite = counts.nonfinite;
+    stats.dropped_branches = counts.dropped;
+    stats.lane_splits = counts.splits;
+    stats.split_rays = counts.split_rays;
+    stats.skipped_triangles = packed.skipped_triangles;
+}
+
+// The film's sums resolved into the result's images. Long renders (their float sums folded into
+// double) and shards resolve from the double sums, by the same arithmetic as a merge of shards.
+void resolve_film(DeviceFilm& film, const PassOutcome& passes, const RenderControls& controls, RenderResult& result) {
+    if (!film.folded() && !controls.keep_sums) {
+        film.resolve(passes.samples, passes.counts, result.spectral, result.lines, result.xyz);
+        return;
+    }
+    FilmSums sums = film.take_sums();
+    sums.width = result.width;
+    sums.height = result.height;
+    const std::size_t pixels = sums.pixels();
+    sums.counts.resize(pixels * ST_BATCHES);
+    for (std::size_t p = 0; p < pixels; ++p)
+        for (int b = 0; b < ST_BATCHES; ++b)
+            sums.counts[p * ST_BATCHES + static_cast<std::size_t>(b)] =
+                samples_in_batch(controls.first_sample, passes.counts.empty() ? passes.samples : passes.counts[p], b);
+    resolve_sums(result.bins, sums, result.spectral, result.lines, result.xyz);
+    if (controls.keep_sums) result.sums = std::make_shared<FilmSums>(std::move(sums));
+}
+
+}  // namespace
+
+RenderResult render(DeviceSession& device, const Scene& scene, const RenderPlan& plan, const RenderControls& controls) {
+    if (controls.fp64 && !device.entry().fp64)
+        throw std::runtime_error(fmt::format("device {} has no cl_khr_fp64: cannot build the fp64 kernel", device.entry().name));
+    RenderResult result;
+    result.width = scene.film.width;
+    result.height = scene.film.height;
+    result.bins = plan.kernels.bins;
+    const WavelengthLanes& bins = result.bins;
+    result.stats.device = device.entry().platform_name + ": " + device.entry().name;
+    const std::vector<BuiltProgram> built = build_parts(device, plan.kernels, result.stats);
+
+    const std::size_t pixels = static_cast<std::size_t>(result.width) * static_cast<std::size_t>(result.height);
+    const PackedScene packed = pack_for_render(scene, plan, pixels);
+    const std::size_t global = padded_global_size(pixels * static_cast<std::size_t>(bins.lane_groups()));
+    const DeviceScene dscene(device.context(), packed, bins.lanes(),
+                             light_selection_cdf(scene, packed, bins, plan.kernels.features.integrator == Integrator::Hybrid));
+    const cl::Program* light_program = nullptr;
+    std::vector<PassKernel> kernels = make_kernels(plan.kernels, built, dscene, &light_program);
     DeviceFilm film(device, bins, pixels, global, light_program, packed.frame.light_paths);
 
     const auto warm = Clock::now();
-    warm_up(device, kernels, global, dscene, packed, film, launches_in_slices(kernels, stop));
-    stats.build_seconds += seconds_since(warm);
+    warm_up(device, kernels, global, dscene, packed, film, launches_in_slices(kernels, plan.stop));
+    result.stats.build_seconds += seconds_since(warm);
     film.clear();
 
     PassInputs in{device, kernels, global, dscene, packed, bins, film, scene.render.seed, scene.spectral.jitter,
@@ -119,39 +176,9 @@ RenderResult render(DeviceSession& device, const Scene& scene, const KernelPlan&
     // tracer's particles land in any pixel).
     in.adaptive = controls.adaptive && light_program == nullptr && !controls.keep_sums;
     in.first_sample = controls.first_sample;
-    const PassOutcome passes = run_passes(in, stop, controls.progress);
-    stats.render_seconds = passes.seconds;
-    stats.samples = passes.samples;
-    stats.stop_reason = passes.stop_reason;
-    stats.error_curve = passes.error_curve;
-    stats.relative_error = stats.error_curve.empty() ? -1 : stats.error_curve.back().relative_error;
-    stats.error_p95 = stats.error_curve.empty() ? -1 : stats.error_curve.back().p95;
-    stats.lit_fraction = stats.error_curve.empty() ? 0 : stats.error_curve.back().lit_fraction;
-
-    const CounterTotals counts = film.counters();
-    stats.rays = counts.rays;
-    stats.nonfinite = counts.nonfinite;
-    stats.dropped_branches = counts.dropped;
-    stats.lane_splits = counts.splits;
-    stats.split_rays = counts.split_rays;
-    stats.skipped_triangles = packed.skipped_triangles;
-    stats.mean_samples = passes.mean_samples;
-    if (film.folded() || controls.keep_sums) {
-        // Long renders (their float sums folded into double) and shards resolve from the double
-        // sums, by the same arithmetic as a merge of shards.
-        FilmSums sums = film.take_sums();
-        sums.width = result.width;
-        sums.height = result.height;
-        sums.counts.resize(pixels * ST_BATCHES);
-        for (std::size_t p = 0; p < pixels; ++p)
-            for (int b = 0; b < ST_BATCHES; ++b)
-                sums.counts[p * ST_BATCHES + static_cast<std::size_t>(b)] =
-                    samples_in_batch(controls.first_sample, passes.counts.empty() ? passes.samples : passes.counts[p], b);
-        resolve_sums(bins, sums, result.spectral, result.lines, result.xyz);
-        if (controls.keep_sums) result.sums = std::make_shared<FilmSums>(std::move(sums));
-    } else {
-        film.resolve(passes.samples, passes.counts, result.spectral, result.lines, result.xyz);
-    }
+    const PassOutcome passes = run_passes(in, plan.stop, controls.progress);
+    record_passes(passes, film.counters(), packed, result.stats);
+    resolve_film(film, passes, controls, result);
     if (controls.aov)
         result.aov = render_aovs(device, built.front().program, dscene, film, packed, bins, scene.render.seed,
                                  scene.spectral.jitter, pixels);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,7 +56,7 @@ struct RenderStats {
     double relative_error = -1;      // estimated over the lit pixels (render/error_estimate.h), -1 if unknown
     double error_p95 = -1;           // the 95th percentile of the per-pixel error
     double lit_fraction = 0;         // of the pixels, that the error is measured over
-    std::string stop_reason;         // "samples", "time", "error"
+    std::optional<StopReason> stop_reason;  // none for a result that was not rendered
     std::vector<ErrorPoint> error_curve;
 };
 
@@ -78,8 +79,16 @@ struct RenderResult {
 // The stop rules of a render: the controls where set, else the scene's.
 StopRules stop_rules(const Scene& scene, const RenderControls& controls);
 
+// What a render runs, decided once before it starts: the kernels (with the traced lanes) and the
+// stop rules.
+struct RenderPlan {
+    KernelPlan kernels;
+    StopRules stop;
+};
+RenderPlan plan_render(const Scene& scene, const RenderControls& controls);
+
 RenderResult render(DeviceSession& device, const Scene& scene, const RenderControls& controls = {});
-// The same with the plan already made (plan_kernels(scene, controls.plan_flags())).
-RenderResult render(DeviceSession& device, const Scene& scene, const KernelPlan& plan, const RenderControls& controls);
+// The same with the plan already made (plan_render(scene, controls)).
+RenderResult render(DeviceSession& device, const Scene& scene, const RenderPlan& plan, const RenderControls& controls);
 
 }  // namespace spectrace

@@ -113,93 +113,117 @@ void check_energy(const JsonReader& r, const Scene& scene, std::initializer_list
     }
 }
 
+Spectrum spectrum_or(const JsonReader& r, const char* key, SpectrumRole role, double fallback) {
+    return r.has(key) ? read_spectrum(r.at(key), role) : Spectrum::constant(fallback);
+}
+
+PhongMaterial read_phong(const JsonReader& r) {
+    r.expect_object({"type", "ka", "kd", "ks", "exponent"});
+    PhongMaterial p;
+    p.ka = spectrum_or(r, "ka", SpectrumRole::Reflectance, 0.0);
+    p.kd = spectrum_or(r, "kd", SpectrumRole::Reflectance, 0.5);
+    p.ks = r.number_or("ks", 0.0, 0, 1);
+    p.exponent = r.number_or("exponent", 1.0, 0, 1e7);
+    return p;
+}
+
+LambertMaterial read_lambert(const JsonReader& r) {
+    r.expect_object({"type", "reflectance", "emission"});
+    LambertMaterial l;
+    l.reflectance = spectrum_or(r, "reflectance", SpectrumRole::Reflectance, 0.5);
+    if (auto e = r.find("emission")) l.emission = read_spectrum(*e, SpectrumRole::Emission);
+    return l;
+}
+
+// glossy (a lobe about the mirror direction) or retroreflective (about the way back).
+LobeMaterial read_lobe(const JsonReader& r, const Scene& scene, bool glossy) {
+    const char* lobe = glossy ? "specular" : "retro";
+    r.expect_object({"type", "diffuse", lobe, "exponent"});
+    LobeMaterial g;
+    g.diffuse = spectrum_or(r, "diffuse", SpectrumRole::Reflectance, 0.0);
+    g.lobe = r.number_or(lobe, glossy ? 0.5 : 0.8, 0, 1);
+    g.exponent = r.number_or("exponent", glossy ? 100.0 : 30.0, 0, 1e7);
+    check_energy(r, scene, {"diffuse", lobe}, [&](double nm) { return g.diffuse.at(nm) + g.lobe; });
+    return g;
+}
+
+// diffuse_transmission, or mixed_transmission (with a specular part straight through).
+ThinSheetMaterial read_thin_sheet(const JsonReader& r, const Scene& scene, bool mixed) {
+    const char* diffuse_t = mixed ? "diffuse_transmittance" : "transmittance";
+    if (mixed) r.expect_object({"type", "reflectance", diffuse_t, "specular_transmittance"});
+    else r.expect_object({"type", "reflectance", diffuse_t});
+    ThinSheetMaterial t;
+    t.reflectance = spectrum_or(r, "reflectance", SpectrumRole::Reflectance, 0.0);
+    t.diffuse_transmittance = spectrum_or(r, diffuse_t, SpectrumRole::Reflectance, mixed ? 0.2 : 0.5);
+    if (mixed) t.specular_transmittance = spectrum_or(r, "specular_transmittance", SpectrumRole::Reflectance, 0.5);
+    check_energy(r, scene, {"reflectance", diffuse_t, "specular_transmittance"}, [&](double nm) {
+        return t.reflectance.at(nm) + t.diffuse_transmittance.at(nm) +
+               (t.specular_transmittance ? t.specular_transmittance->at(nm) : 0.0);
+    });
+    return t;
+}
+
+EmissiveMaterial read_emissive(const JsonReader& r) {
+    r.expect_object({"type", "radiance", "cone"});
+    EmissiveMaterial e;
+    e.radiance = read_spectrum(r.at("radiance"), SpectrumRole::Emission);
+    if (auto cone = r.find("cone")) {
+        cone->expect_object({"angle", "inner_angle"});
+        read_cone_angles(*cone, e.cos_outer, e.cos_inner);
+    }
+    return e;
+}
+
+CheckerMaterial read_checker(const JsonReader& r) {
+    r.expect_object({"type", "even", "odd", "size"});
+    CheckerMaterial c;
+    c.even = read_spectrum(r.at("even"), SpectrumRole::Reflectance);
+    c.odd = read_spectrum(r.at("odd"), SpectrumRole::Reflectance);
+    c.cell_size = r.at("size").number_in(0, kInf, true);
+    return c;
+}
+
+// A dielectric's inside is a named medium or its own (appended to scene.media); its outside a
+// named medium or the scene's.
+DielectricMaterial read_dielectric(const JsonReader& r, const std::string& name, Scene& scene,
+                                   const std::map<std::string, int>& media, std::vector<std::string>& media_paths) {
+    r.expect_object({"type", "ior", "attenuation", "transmittance", "inside", "outside"});
+    DielectricMaterial d;
+    if (r.has("inside") == r.has("ior")) r.fail("a dielectric with either \"ior\" or \"inside\" (a medium name)");
+    if (auto in = r.find("inside")) {
+        if (r.has("attenuation") || r.has("transmittance"))
+            r.fail("attenuation in the medium named by \"inside\", not in the material");
+        d.inside = in->name_in(media, "a medium");
+    } else {
+        scene.media.push_back(read_medium(r, "material " + name));
+        media_paths.push_back(r.path() + "/ior");
+        d.inside = static_cast<int>(scene.media.size() - 1);
+    }
+    d.outside = r.has("outside") ? r.at("outside").name_in(media, "a medium") : scene.scene_medium;
+    return d;
+}
+
 // `media` maps medium names to indices in scene.media; inline dielectric media are appended.
 Material read_material(const JsonReader& r, const std::string& name, Scene& scene,
                        const std::map<std::string, int>& media, std::vector<std::string>& media_paths) {
     Material m;
     m.name = name;
     const std::string type = r.at("type").string();
-    auto medium_named = [&](const JsonReader& key) { return key.name_in(media, "a medium"); };
-    auto spectrum_or = [&](const char* key, SpectrumRole role, double fallback) {
-        return r.has(key) ? read_spectrum(r.at(key), role) : Spectrum::constant(fallback);
-    };
-    if (type == "phong") {
-        r.expect_object({"type", "ka", "kd", "ks", "exponent"});
-        PhongMaterial p;
-        p.ka = spectrum_or("ka", SpectrumRole::Reflectance, 0.0);
-        p.kd = spectrum_or("kd", SpectrumRole::Reflectance, 0.5);
-        p.ks = r.number_or("ks", 0.0, 0, 1);
-        p.exponent = r.number_or("exponent", 1.0, 0, 1e7);
-        m.model = p;
-    } else if (type == "lambert") {
-        r.expect_object({"type", "reflectance", "emission"});
-        LambertMaterial l;
-        l.reflectance = spectrum_or("reflectance", SpectrumRole::Reflectance, 0.5);
-        if (auto e = r.find("emission")) l.emission = read_spectrum(*e, SpectrumRole::Emission);
-        m.model = l;
-    } else if (type == "mirror") {
+    if (type == "phong") m.model = read_phong(r);
+    else if (type == "lambert") m.model = read_lambert(r);
+    else if (type == "mirror") {
         r.expect_object({"type", "reflectance"});
-        m.model = MirrorMaterial{spectrum_or("reflectance", SpectrumRole::Reflectance, 1.0)};
-    } else if (type == "glossy" || type == "retroreflective") {
-        const bool glossy = type == "glossy";
-        const char* lobe = glossy ? "specular" : "retro";
-        r.expect_object({"type", "diffuse", lobe, "exponent"});
-        LobeMaterial g;
-        g.diffuse = spectrum_or("diffuse", SpectrumRole::Reflectance, 0.0);
-        g.lobe = r.number_or(lobe, glossy ? 0.5 : 0.8, 0, 1);
-        g.exponent = r.number_or("exponent", glossy ? 100.0 : 30.0, 0, 1e7);
-        check_energy(r, scene, {"diffuse", lobe}, [&](double nm) { return g.diffuse.at(nm) + g.lobe; });
-        if (glossy) m.model = GlossyMaterial{g};
-        else m.model = RetroreflectiveMaterial{g};
-    } else if (type == "diffuse_transmission" || type == "mixed_transmission") {
-        const bool mixed = type == "mixed_transmission";
-        const char* diffuse_t = mixed ? "diffuse_transmittance" : "transmittance";
-        if (mixed) r.expect_object({"type", "reflectance", diffuse_t, "specular_transmittance"});
-        else r.expect_object({"type", "reflectance", diffuse_t});
-        ThinSheetMaterial t;
-        t.reflectance = spectrum_or("reflectance", SpectrumRole::Reflectance, 0.0);
-        t.diffuse_transmittance = spectrum_or(diffuse_t, SpectrumRole::Reflectance, mixed ? 0.2 : 0.5);
-        if (mixed) t.specular_transmittance = spectrum_or("specular_transmittance", SpectrumRole::Reflectance, 0.5);
-        check_energy(r, scene, {"reflectance", diffuse_t, "specular_transmittance"}, [&](double nm) {
-            return t.reflectance.at(nm) + t.diffuse_transmittance.at(nm) +
-                   (t.specular_transmittance ? t.specular_transmittance->at(nm) : 0.0);
-        });
-        m.model = t;
-    } else if (type == "emissive") {
-        r.expect_object({"type", "radiance", "cone"});
-        EmissiveMaterial e;
-        e.radiance = read_spectrum(r.at("radiance"), SpectrumRole::Emission);
-        if (auto cone = r.find("cone")) {
-            cone->expect_object({"angle", "inner_angle"});
-            read_cone_angles(*cone, e.cos_outer, e.cos_inner);
-        }
-        m.model = e;
-    } else if (type == "checker") {
-        r.expect_object({"type", "even", "odd", "size"});
-        CheckerMaterial c;
-        c.even = read_spectrum(r.at("even"), SpectrumRole::Reflectance);
-        c.odd = read_spectrum(r.at("odd"), SpectrumRole::Reflectance);
-        c.cell_size = r.at("size").number_in(0, kInf, true);
-        m.model = c;
-    } else if (type == "dielectric") {
-        r.expect_object({"type", "ior", "attenuation", "transmittance", "inside", "outside"});
-        DielectricMaterial d;
-        if (r.has("inside") == r.has("ior")) r.fail("a dielectric with either \"ior\" or \"inside\" (a medium name)");
-        if (auto in = r.find("inside")) {
-            if (r.has("attenuation") || r.has("transmittance"))
-                r.fail("attenuation in the medium named by \"inside\", not in the material");
-            d.inside = medium_named(*in);
-        } else {
-            scene.media.push_back(read_medium(r, "material " + name));
-            media_paths.push_back(r.path() + "/ior");
-            d.inside = static_cast<int>(scene.media.size() - 1);
-        }
-        d.outside = r.has("outside") ? medium_named(r.at("outside")) : scene.scene_medium;
-        m.model = d;
-    } else {
+        m.model = MirrorMaterial{spectrum_or(r, "reflectance", SpectrumRole::Reflectance, 1.0)};
+    } else if (type == "glossy") m.model = GlossyMaterial{read_lobe(r, scene, true)};
+    else if (type == "retroreflective") m.model = RetroreflectiveMaterial{read_lobe(r, scene, false)};
+    else if (type == "diffuse_transmission" || type == "mixed_transmission")
+        m.model = read_thin_sheet(r, scene, type == "mixed_transmission");
+    else if (type == "emissive") m.model = read_emissive(r);
+    else if (type == "checker") m.model = read_checker(r);
+    else if (type == "dielectric") m.model = read_dielectric(r, name, scene, media, media_paths);
+    else
         r.at("type").fail("\"phong\", \"lambert\", \"glossy\", \"retroreflective\", \"diffuse_transmission\", "
                           "\"mixed_transmission\", \"mirror\", \"dielectric\", \"emissive\" or \"checker\"");
-    }
     return m;
 }
 
