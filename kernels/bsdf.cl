@@ -147,8 +147,17 @@ inline real lobe_cos_n(const Scatter* s, real3 wi, real3 wo, real3 n) {
 }
 #endif
 
+/* Shading normals: a surface scatters only what arrives from above its shading normal n (n lies
+ * on the arriving side of the geometric normal, so this always holds where they are the same).
+ * Where a mesh's interpolated normal leans away from the arriving ray nothing scatters, in both
+ * directions of transport alike: camera paths (wi from the viewer) and particles (wi from the
+ * light) see one BSDF, f(wi, wo) = 0 unless both directions lie above n (or wo below it, through
+ * a transmitting sheet). */
+inline bool arrives_above(real3 wi, real3 n) { return !(dot(wi, n) > 0); }
+
 /* f(wi -> wo) of the non-delta parts, per lane (the cosine is not included). */
 inline lanes_t scatter_f(const Scatter* s, real3 wi, real3 wo, real3 n) {
+    if (!arrives_above(wi, n)) return (lanes_t)(0);
     const real c = dot(wo, n);
     if (c < 0) return s->transmit / ST_PI;
     if (!(c > 0)) return (lanes_t)(0);
@@ -177,6 +186,7 @@ inline real scatter_pdf(const Scatter* s, real3 wi, real3 wo, real3 n) {
 inline lanes_t scatter_sample(const Scatter* s, real3 wi, real3 n, real u0, real u1, real u2, real3* wo, bool* delta) {
     *delta = false;
     *wo = n;
+    if (!arrives_above(wi, n)) return (lanes_t)(0);
     /* The part: 0 reflect, 1 transmit, 2 specular transmission, 3 lobe; a u0 that rounding puts above the sum of
      * the probabilities goes to the last part there is. */
     uint part = 3;

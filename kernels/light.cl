@@ -195,7 +195,7 @@ inline void packet_particle_diffuse(const SceneRefs* sc, Packet* p, const Packet
 #else
     const lmask_t owned = in;
 #endif
-    const lanes_t rho = packet_diffuse_reflectance(sc, mat, ps, group);
+    const lanes_t rho = select((lanes_t)(0), packet_diffuse_reflectance(sc, mat, ps, group), packet_arrives_above(p, ps));
 #ifdef ST_HAS_MESH
     const lanes_t cos_in = fabs(dot3(p->d, ps->nf));
     const lanes_t in_shading = select((lanes_t)(0), fabs(dot3(p->d, ps->n)) / cos_in, cos_in > 0);
@@ -346,30 +346,41 @@ inline Ray emit_particle(const SceneRefs* sc, __global const StBeamLight* beams,
     return ray;
 }
 
+/* light_paths particles over the width x height slots, spread evenly: devices hand out work items
+ * in contiguous runs, so particles packed into the first slots would leave all but one core idle.
+ * Slot s carries particle floor(s L / P) where that is a new one; every slot carries one when
+ * L = P. False: the slot carries none. */
+inline bool particle_of_slot(__constant const StFrame* frame, uint slot, uint* particle) {
+    const uint slots = frame->width * frame->height;
+    if (slot >= slots) return false;
+    const ulong scaled = (ulong)slot * frame->light_paths;
+    if (scaled % slots >= frame->light_paths) return false;
+    *particle = (uint)(scaled / slots);
+    return true;
+}
+
+/* How many lights particles start at (light_cdf's entries). */
+inline uint particle_lights(__constant const StFrame* frame) {
+#ifdef ST_HYBRID
+    /* Area lights are the path tracer's in hybrid: it finds all their light. */
+    return frame->point_light_count + frame->beam_light_count;
+#else
+    return frame->point_light_count + frame->beam_light_count + frame->emitter_count;
+#endif
+}
+
 __kernel void render_light(ST_RENDER_PARAMS) {
     const uint id = get_global_id(0);
     const uint groups = ST_LANE_GROUPS;
     const uint slot = id / groups, group = id % groups;
-    /* light_paths particles over the width x height slots, spread evenly: devices hand out work
-     * items in contiguous runs, so particles packed into the first slots would leave all but one
-     * core idle. Slot s carries particle floor(s L / P) where that is a new one; every slot
-     * carries one when L = P. */
-    const uint slots = frame->width * frame->height;
-    if (slot >= slots) return;
-    const ulong scaled = (ulong)slot * frame->light_paths;
-    if (scaled % slots >= frame->light_paths) return;
-    const uint particle = (uint)(scaled / slots);
+    uint particle;
+    if (!particle_of_slot(frame, slot, &particle)) return;
     const uint lanes = groups * ST_LANE_WIDTH;
     const SceneRefs sc = ST_SCENE_REFS(lanes);
     __global StCounters* counter = counters + id;
     /* One stream per particle and pass, shared by the lane groups (see path.cl). */
     const uint pattern = hash_combine(hash_combine(hash_u32(particle), frame->seed ^ 0x5bd1e995u), hash_u32(sample_index));
-#ifdef ST_HYBRID
-    /* Area lights are the path tracer's in hybrid: it finds all their light. */
-    const uint n_lights = frame->point_light_count + frame->beam_light_count;
-#else
-    const uint n_lights = frame->point_light_count + frame->beam_light_count + frame->emitter_count;
-#endif
+    const uint n_lights = particle_lights(frame);
     if (n_lights == 0) return;
 
     uint rays = 0;

@@ -32,6 +32,9 @@ inline lanes_t packet_emitted(const SceneRefs* sc, const Packet* p, const Packet
 /* A material whose scattering is rho / pi on the arriving side and nothing else. */
 inline bool plain_diffuse(MaterialRef m) { return m->kind == ST_MATERIAL_LAMBERT || m->kind == ST_MATERIAL_CHECKER; }
 
+/* arrives_above (bsdf.cl) per lane: the lanes whose ray arrives from above the shading normal. */
+inline lmask_t packet_arrives_above(const Packet* p, const PacketSurface* ps) { return ~(dot3(p->d, ps->n) > 0); }
+
 /* rho per lane (material_scatter, bsdf.cl: a checker's cell parity per lane's point). */
 inline lanes_t packet_diffuse_reflectance(const SceneRefs* sc, MaterialRef mat, const PacketSurface* ps, uint group) {
     const lanes_t rho = spectrum_lanes(sc->spectra, sc->lanes, reflectance_row(mat), group);

@@ -63,9 +63,10 @@ inline void whitted_packet_dielectric(const SceneRefs* sc, Packet* p, Packet* re
 }
 
 /* shade_local (shading.cl) across the lanes in `in` of a plain diffuse surface: emission, ambient
- * and point lights, towards each lane's viewer per unit weight. */
-inline lanes_t whitted_packet_diffuse(const SceneRefs* sc, const PacketSurface* ps, MaterialRef mat, uint group, lmask_t inl,
-                                      uint* rays) {
+ * and point lights (for the lanes that arrive above the shading normal), towards each lane's
+ * viewer per unit weight. */
+inline lanes_t whitted_packet_diffuse(const SceneRefs* sc, const Packet* p, const PacketSurface* ps, MaterialRef mat,
+                                      uint group, lmask_t inl, uint* rays) {
     const lanes_t rho = packet_diffuse_reflectance(sc, mat, ps, group);
     lanes_t out = (lanes_t)(0);
 #if defined(ST_HAS_LAMBERT) && defined(ST_HAS_EMISSIVE)
@@ -76,7 +77,7 @@ inline lanes_t whitted_packet_diffuse(const SceneRefs* sc, const PacketSurface* 
         out += spectrum_lanes(sc->spectra, sc->lanes, sc->frame->ambient_spectrum, group) * rho;
 #endif
 #ifdef ST_HAS_POINT_LIGHT
-    out += packet_point_lights(sc, ps, rho, group, inl, rays);
+    out += packet_point_lights(sc, ps, rho, group, inl & packet_arrives_above(p, ps), rays);
 #endif
     return out;
 }
@@ -146,7 +147,7 @@ inline void whitted_packets(const SceneRefs* sc, const Packet* first, uint group
                 }
 #endif
                 if (plain_diffuse(mat)) {
-                    *radiance += select((lanes_t)(0), p.weight * whitted_packet_diffuse(sc, &ps, mat, group, inl, rays), inl);
+                    *radiance += select((lanes_t)(0), p.weight * whitted_packet_diffuse(sc, &p, &ps, mat, group, inl, rays), inl);
                     p.weight = select(p.weight, (lanes_t)(0), inl);
                     continue;
                 }
