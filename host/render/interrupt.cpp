@@ -2,7 +2,9 @@
 
 #include <atomic>
 #include <csignal>
+#include <thread>
 
+#include <pthread.h>
 #include <time.h>
 
 namespace spectrace {
@@ -18,24 +20,56 @@ long long now_ms() {  // clock_gettime is async-signal-safe
     return static_cast<long long>(t.tv_sec) * 1000 + t.tv_nsec / 1000000;
 }
 
-extern "C" void on_signal(int signal) {
+// The first signal asks to stop; a second one ends the process, as the default action does; but
+// not one that comes with the first (timeout(1) signals the process and then its group: one
+// request, delivered twice). True: end now.
+bool note_signal(int signal) {
     if (pending.load() == 0) {
         first_at_ms.store(now_ms());
         pending.store(signal);
-        return;
+        return false;
     }
-    // A second one ends at once, as the default action does; but not one that comes with the first
-    // (timeout(1) signals the process and then its group: one request, delivered twice).
-    if (now_ms() - first_at_ms.load() < 250) return;
+    return now_ms() - first_at_ms.load() >= 250;
+}
+
+extern "C" void on_signal(int signal) {
+    if (!note_signal(signal)) return;
     std::signal(signal, SIG_DFL);
     std::raise(signal);
 }
 
+sigset_t stop_signals() {
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGINT);
+    sigaddset(&set, SIGTERM);
+    return set;
+}
+
+// Waits for the stop signals, which every other thread blocks.
+void wait_for_signals(sigset_t set) {
+    for (;;) {
+        int signal = 0;
+        if (sigwait(&set, &signal) != 0 || !note_signal(signal)) continue;
+        std::signal(signal, SIG_DFL);
+        pthread_sigmask(SIG_UNBLOCK, &set, nullptr);
+        std::raise(signal);
+    }
+}
+
 }  // namespace
 
+// The signals are taken by one thread of our own with sigwait, and blocked in every other: the
+// threads PoCL starts later inherit the mask. A handler alone is not enough: PoCL's kernel compiler
+// (LLVM) installs handlers of its own over ours for SIGINT and SIGTERM, and two signals that come
+// together (as timeout(1) sends them) then now and then killed the process before anything was
+// written (measured: 1 to 4 renders in 12). The handler stays as the fallback for a thread that does not block them.
 void install_interrupt_handlers() {
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
+    const sigset_t set = stop_signals();
+    pthread_sigmask(SIG_BLOCK, &set, nullptr);
+    std::thread(wait_for_signals, set).detach();
 }
 
 int interrupt_signal() { return pending.load(); }
