@@ -142,9 +142,8 @@ typedef struct StPointLight {
 } StPointLight;
 ST_STATIC_ASSERT(sizeof(StPointLight) == 48, "StPointLight layout");
 
-/* A collimated beam: a disk of radius center[3] about center, emitting along the unit direction
- * with irradiance E(lambda) = spectrum row (W m^-2 nm^-1, scale folded in) over its cross-section. */
-/* A collimated beam: center = (centre of its cross-section, disk radius, or 0 for a slit);
+/* A collimated beam, emitting along the unit direction with irradiance E(lambda) = spectrum row
+ * (W m^-2 nm^-1, scale folded in) over its cross-section: center = (centre of its cross-section, disk radius, or 0 for a slit);
  * direction = (unit direction, 0); slit = (unit axis of the slit's length, half-length), and
  * slit_half_width across it (a rectangular cross-section; unused for a disk). */
 typedef struct StBeamLight {
@@ -221,7 +220,7 @@ ST_STATIC_ASSERT(sizeof(StCounters) == 32, "StCounters layout");
 
 /* The arguments of every render kernel (render_whitted, render_path, render_light) and of the
  * probe kernels that look at a scene, in order, as X(OpenCL type, name). This one list makes the
- * kernel signatures (ST_RENDER_PARAMS, kernels/scene_refs.cl) and the host's argument indices
+ * kernel signatures (ST_RENDER_PARAMS below; SceneRefs gathers them, kernels/geometry.cl) and the host's argument indices
  * (StRenderArg, bound by host/render/device_scene.cpp). A kernel ignores what its integrator does
  * not use; the host binds every argument of every kernel. */
 #define ST_RENDER_ARGS(X, SEP)                                                           \

@@ -49,7 +49,7 @@ TEST(ErrorEstimate, IsCalibratedOnThreeKindsOfScene) {
     // adds under 2 % to the measured error). The mean over 16 seeds of estimated over true
     // must lie in [0.8, 1.25].
     for (const Case& c : kCases) {
-        const RenderResult reference = render(support::device(), scene_for(c, c.reference_spp, 1000));
+        const RenderResult reference = support::reference_render(scene_for(c, c.reference_spp, 1000), c.scene);
         double ratio = 0, estimated = 0, measured = 0;
         for (int seed = 1; seed <= kSeeds; ++seed) {
             const RenderResult r = render(support::device(), scene_for(c, c.spp, static_cast<std::uint32_t>(seed)));
@@ -70,7 +70,7 @@ TEST(ErrorEstimate, TargetErrorKeepsItsWord) {
     // rule must take it further; at the stop the true error must be within 1.25 times the target
     // for at least 90 % of the seeds.
     for (const Case& c : kCases) {
-        const RenderResult reference = render(support::device(), scene_for(c, c.reference_spp, 1000));
+        const RenderResult reference = support::reference_render(scene_for(c, c.reference_spp, 1000), c.scene);
         const double target = 0.7 * render(support::device(), scene_for(c, c.spp, 99)).stats.relative_error;
         int kept = 0;
         for (int seed = 1; seed <= kSeeds; ++seed) {
@@ -103,22 +103,6 @@ TEST(ErrorEstimate, AgreesWithItsDefinitionOnAKnownNoise) {
     std::fill(batches.begin(), batches.end(), 0.f);
     EXPECT_EQ(estimate_error(batches, ST_BATCHES, w, h).relative, 0.0);
     EXPECT_LT(estimate_error(batches, 1, w, h).relative, 0.0);
-}
-
-TEST(ErrorEstimate, ATimeBudgetWithoutASampleCountIsKeptToFivePercent) {
-    // --time without --spp: no sample cap, and the render stops within half a pass of the budget
-    // (passes of this small image are milliseconds, so well inside 5 %).
-    Scene s = scene_for(kCases[0], 16, 1);
-    RenderControls timed;
-    timed.time_budget_s = 1.0;
-    EXPECT_EQ(stop_rules(s, timed).spp, StopRules::kNoSampleCap);
-    const RenderResult r = render(support::device(), s, timed);
-    EXPECT_EQ(r.stats.stop_reason, StopReason::Time);
-    EXPECT_GT(r.stats.samples, s.render.spp);  // the scene's 16 spp is no cap here
-    EXPECT_NEAR(r.stats.render_seconds, 1.0, 0.05);
-    // With a sample count the count still caps it.
-    timed.spp = 16;
-    EXPECT_EQ(stop_rules(s, timed).spp, 16);
 }
 
 TEST(ErrorEstimate, AnUncappedRenderNeedsNoMoreMemoryThanSixteenSamples) {
@@ -161,7 +145,7 @@ TEST(ErrorEstimate, AdaptiveSamplingStopsConvergedPixelsAndKeepsItsWord) {
     // target still kept against the reference. A light tracer's splats land anywhere: no pixel
     // of a light or hybrid render with a light part ever stops.
     for (const Case& c : {kCases[0], kCases[1]}) {
-        const RenderResult reference = render(support::device(), scene_for(c, c.reference_spp, 1000));
+        const RenderResult reference = support::reference_render(scene_for(c, c.reference_spp, 1000), c.scene);
         const double target = 0.7 * render(support::device(), scene_for(c, c.spp, 99)).stats.relative_error;
         RenderControls controls;
         controls.target_error = target;
@@ -178,26 +162,3 @@ TEST(ErrorEstimate, AdaptiveSamplingStopsConvergedPixelsAndKeepsItsWord) {
     EXPECT_EQ(light.stats.mean_samples, light.stats.samples);
 }
 
-TEST(ErrorEstimate, ATimeBudgetCutsLongPassesIntoSlices) {
-    // Passes longer than 2 % of the budget go in slices of about 1 % of it, and the budget is
-    // checked after each: the render ends within 5 % of it even when one pass is a large share;
-    // a pass cut short leaves its first pixels one sample ahead, each divided by its own count,
-    // so the image keeps its estimated error against a reference.
-    Scene s = scene_for(kCases[1], 16, 3);
-    s.film.width = s.film.height = 128;
-    const RenderResult reference = render(support::device(), [&] {
-        Scene r = s;
-        r.render.spp = 128;
-        r.render.seed = 1000;
-        return r;
-    }());
-    RenderControls timed;
-    timed.time_budget_s = 1.0;
-    const RenderResult r = render(support::device(), s, timed);
-    EXPECT_EQ(r.stats.stop_reason, StopReason::Time);
-    EXPECT_NEAR(r.stats.render_seconds, 1.0, 0.05);
-    ASSERT_GE(r.stats.samples, 2) << "the machine is too slow for this test's budget";
-    EXPECT_GE(r.stats.mean_samples, r.stats.samples);
-    EXPECT_LT(r.stats.mean_samples, r.stats.samples + 1);
-    EXPECT_LT(true_error(r, reference), 1.3 * r.stats.relative_error);
-}

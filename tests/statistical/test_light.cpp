@@ -257,7 +257,7 @@ TEST(Hybrid, SpotsLeftOutOfTheLightPartLoseNoLight) {
     // the glass only by particles in both. Means over 8 seeds agree.
     const auto light = support::over_seeds(spot_caustic_scene(Integrator::Light));
     const auto hybrid = support::over_seeds(spot_caustic_scene(Integrator::Hybrid));
-    EXPECT_TRUE(support::same_mean(light, hybrid));
+    EXPECT_TRUE(support::same_image(light, hybrid));
     // The grazing spot adds light the check would miss if it were lost: well beyond the tolerance.
     Scene without = spot_caustic_scene(Integrator::Light);
     without.point_lights.pop_back();
@@ -272,7 +272,7 @@ TEST(Hybrid, FewerLightPathsPerPassKeepTheMean) {
     const auto full = support::over_seeds(s);
     s.render.light_paths_per_pixel = 0.3;
     const auto fewer = support::over_seeds(s);
-    EXPECT_TRUE(support::same_mean(full, fewer));
+    EXPECT_TRUE(support::same_image(full, fewer));
     EXPECT_GT(fewer.relative_error, full.relative_error);
 }
 
@@ -484,7 +484,7 @@ TEST(Light, PathAndLightAgreeWithAnAreaLightAndNoSpecularChains) {
     const auto path = support::over_seeds(base, Integrator::Path);
     const auto light = support::over_seeds(base, Integrator::Light);
     EXPECT_GT(light.mean, 0.0);
-    EXPECT_TRUE(support::same_mean(path, light)) << "path vs light";
+    EXPECT_TRUE(support::same_image(path, light)) << "path vs light";
 }
 
 namespace {
@@ -514,7 +514,7 @@ TEST(Light, ShadingNormalsAgreeWithThePathTracer) {
     // octahedron came out 8 % brighter than the path tracer's (about 5 standard errors).
     const auto path = support::over_seeds(smooth_octahedron(Integrator::Path));
     const auto light = support::over_seeds(smooth_octahedron(Integrator::Light));
-    EXPECT_TRUE(support::same_mean(path, light));
+    EXPECT_TRUE(support::same_image(path, light));
 }
 
 TEST(Light, CountsSplatsThatFloatOrTheFixedPointCannotHold) {

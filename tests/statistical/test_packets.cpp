@@ -20,61 +20,17 @@ namespace {
 
 bool dispersive(const Scene& s) { return plan_kernels(s, {}).features.dispersion; }
 
-// XYZ summed over each of 3 x 3 blocks of the image: 27 numbers that move if light is lost,
-// added or put in the wrong place.
-constexpr int kBlocks = 3;
-std::vector<double> block_sums(const RenderResult& r) {
-    std::vector<double> out(kBlocks * kBlocks * 3, 0.0);
-    for (int y = 0; y < r.height; ++y)
-        for (int x = 0; x < r.width; ++x) {
-            const int b = (y * kBlocks / r.height) * kBlocks + x * kBlocks / r.width;
-            for (int c = 0; c < 3; ++c) out[static_cast<std::size_t>(b * 3 + c)] += r.xyz[static_cast<std::size_t>((y * r.width + x) * 3 + c)];
-        }
-    return out;
-}
-
-// Means and variances of the block sums over seeds 1..seeds.
-struct BlockStatistics {
-    std::vector<double> mean, variance_of_mean;
-};
-BlockStatistics over_seeds(Scene s, const RenderControls& c, int seeds) {
+// Block sums (support::block_sums) over seeds 1..seeds.
+support::OverSeeds over_seeds(Scene s, const RenderControls& c, int seeds) {
     std::vector<std::vector<double>> runs;
     for (int k = 1; k <= seeds; ++k) {
         s.render.seed = static_cast<std::uint32_t>(k);
         const RenderResult r = render(support::device(), s, c);
         EXPECT_EQ(r.stats.nonfinite, 0u);
         EXPECT_EQ(r.stats.dropped_branches, 0u);
-        runs.push_back(block_sums(r));
+        runs.push_back(support::block_sums(r));
     }
-    BlockStatistics st;
-    const std::size_t n = runs.front().size();
-    st.mean.assign(n, 0.0);
-    st.variance_of_mean.assign(n, 0.0);
-    for (const auto& r : runs)
-        for (std::size_t i = 0; i < n; ++i) st.mean[i] += r[i] / seeds;
-    for (const auto& r : runs)
-        for (std::size_t i = 0; i < n; ++i) st.variance_of_mean[i] += (r[i] - st.mean[i]) * (r[i] - st.mean[i]) / ((seeds - 1.0) * seeds);
-    return st;
-}
-
-// The mean of z^2 over the blocks that hold light, z the difference of the two estimates over
-// its standard error. With 8 seeds each z is t-distributed with 7 degrees of freedom on either
-// side: E[z^2] = 7/5, and the mean over 27 blocks has a standard deviation of about 0.54; 4.0 is
-// five of those above its expectation. A bias of a few per cent of a block (a lost lane is 1/16)
-// gives values in the hundreds.
-double mean_z2(const BlockStatistics& a, const BlockStatistics& b) {
-    double sum = 0;
-    int n = 0;
-    for (std::size_t i = 0; i < a.mean.size(); ++i) {
-        const double var = a.variance_of_mean[i] + b.variance_of_mean[i];
-        // Float rounding between the kernels (1e-5 of the block) stands in for a noise-free block.
-        const double floor = 1e-5 * std::max(std::abs(a.mean[i]), std::abs(b.mean[i]));
-        if (std::max(std::abs(a.mean[i]), std::abs(b.mean[i])) == 0) continue;
-        const double d = a.mean[i] - b.mean[i];
-        sum += d * d / (var + floor * floor);
-        ++n;
-    }
-    return n ? sum / n : 0;
+    return support::over_seed_values(runs);
 }
 
 }  // namespace
@@ -84,7 +40,7 @@ TEST(Packets, EveryDispersiveSceneGivesTheImageOfOneRayPerWavelength) {
     // own and never splits: the reference for what the packets must give. Whitted is
     // deterministic: the images agree to float rounding (vector and scalar arithmetic round
     // differently in the last bit, so a few silhouette pixels may flip). The others are compared
-    // block by block against the spread over seeds.
+    // block by block against the spread over seeds (support::same_image).
     RenderControls one_lane;
     one_lane.lane_width = 1;
     int scenes = 0;
@@ -106,9 +62,7 @@ TEST(Packets, EveryDispersiveSceneGivesTheImageOfOneRayPerWavelength) {
             EXPECT_LT(num / den, 1e-6) << name << ": relative squared difference";
             continue;
         }
-        const double z2 = mean_z2(over_seeds(s, {}, 8), over_seeds(s, one_lane, 8));
-        EXPECT_LT(z2, 4.0) << name;
-        RecordProperty(name, fmt::format("{:.2f}", z2));
+        EXPECT_TRUE(support::same_image(over_seeds(s, {}, 8), over_seeds(s, one_lane, 8))) << name;
     }
     EXPECT_GE(scenes, 5);
 }
@@ -125,8 +79,7 @@ TEST(Packets, HeroBaselineEstimatesTheSameImageWithOneLanePerSplit) {
         EXPECT_EQ(h.stats.split_rays, h.stats.lane_splits) << name;
         EXPECT_NE(plan_kernels(hero, {}).options().find("-DST_DISPERSION_HERO"), std::string::npos);
         EXPECT_EQ(plan_kernels(s, {}).options().find("-DST_DISPERSION_HERO"), std::string::npos);
-        const double z2 = mean_z2(over_seeds(s, {}, 8), over_seeds(hero, {}, 8));
-        EXPECT_LT(z2, 4.0) << name;
+        EXPECT_TRUE(support::same_image(over_seeds(s, {}, 8), over_seeds(hero, {}, 8))) << name;
     }
 }
 

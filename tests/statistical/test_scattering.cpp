@@ -82,7 +82,7 @@ TEST(Scattering, PathAndLightAgreeWithTransmittingSheetsAndARetroreflector) {
     const auto path = support::over_seeds(base, Integrator::Path);
     const auto light = support::over_seeds(base, Integrator::Light);
     EXPECT_GT(light.mean, 0.0);
-    EXPECT_TRUE(support::same_mean(path, light)) << "path vs light";
+    EXPECT_TRUE(support::same_image(path, light)) << "path vs light";
 }
 
 TEST(Scattering, StraightPassesAreCrossedByShadowRaysAndCameraLinksAlike) {
@@ -108,7 +108,7 @@ TEST(Scattering, StraightPassesAreCrossedByShadowRaysAndCameraLinksAlike) {
     const auto light = support::over_seeds(s, Integrator::Light);
     const auto hybrid = support::over_seeds(s, Integrator::Hybrid);
     for (const auto& [name, other] : {std::pair{"light", light}, std::pair{"hybrid", hybrid}})
-        EXPECT_TRUE(support::same_mean(path, other)) << "path vs " << name;
+        EXPECT_TRUE(support::same_image(path, other)) << "path vs " << name;
     const auto opaque_pass = support::over_seeds(support::scene_from_json(fill(base, {{"PASS", "0"}})), Integrator::Path);
     EXPECT_GT(path.mean, opaque_pass.mean + 10 * std::hypot(path.standard_error, opaque_pass.standard_error));
     // With a mirror on the floor the hybrid light tracer has a share (the point light's L S D E,
@@ -121,7 +121,7 @@ TEST(Scattering, StraightPassesAreCrossedByShadowRaysAndCameraLinksAlike) {
     const Scene m = support::scene_from_json(with_mirror);
     const auto light_m = support::over_seeds(m, Integrator::Light);
     const auto hybrid_m = support::over_seeds(m, Integrator::Hybrid);
-    EXPECT_TRUE(support::same_mean(light_m, hybrid_m)) << "with a mirror: light vs hybrid";
+    EXPECT_TRUE(support::same_image(light_m, hybrid_m)) << "with a mirror: light vs hybrid";
 }
 
 TEST(Scattering, PathAndLightAgreeUnderAFrostedCeiling) {
@@ -145,7 +145,7 @@ TEST(Scattering, PathAndLightAgreeUnderAFrostedCeiling) {
         const Scene s = support::scene_from_json(fill(base, {{"LAMP", lamp}}));
         const auto path = support::over_seeds(s, Integrator::Path);
         const auto light = support::over_seeds(s, Integrator::Light);
-        EXPECT_TRUE(support::same_mean(path, light)) << lamp << ": path vs light";
+        EXPECT_TRUE(support::same_image(path, light)) << lamp << ": path vs light";
     }
 }
 

@@ -4,11 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <sys/wait.h>
 
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
+#include "util/temporary_file.h"
 
 namespace spectrace::support {
 
@@ -57,19 +59,47 @@ double image_mean_luminance(const std::vector<float>& xyz) {
     return m / double(xyz.size() / 3);
 }
 
+std::vector<double> block_sums(const RenderResult& r) {
+    std::vector<double> out(kBlocks * kBlocks * 3, 0.0);
+    for (int y = 0; y < r.height; ++y)
+        for (int x = 0; x < r.width; ++x) {
+            const int b = (y * kBlocks / r.height) * kBlocks + x * kBlocks / r.width;
+            for (int c = 0; c < 3; ++c)
+                out[static_cast<std::size_t>(b * 3 + c)] += r.xyz[static_cast<std::size_t>((y * r.width + x) * 3 + c)];
+        }
+    return out;
+}
+
+OverSeeds over_seed_values(const std::vector<std::vector<double>>& per_seed) {
+    OverSeeds st;
+    st.seeds = static_cast<int>(per_seed.size());
+    const std::size_t n = per_seed.front().size();
+    const double k = st.seeds;
+    st.mean.assign(n, 0.0);
+    st.variance_of_mean.assign(n, 0.0);
+    for (const auto& r : per_seed)
+        for (std::size_t i = 0; i < n; ++i) st.mean[i] += r[i] / k;
+    for (const auto& r : per_seed)
+        for (std::size_t i = 0; i < n; ++i) st.variance_of_mean[i] += (r[i] - st.mean[i]) * (r[i] - st.mean[i]) / ((k - 1) * k);
+    return st;
+}
+
 SeedStatistics over_seeds(Scene scene, int seeds) {
     std::vector<double> m;
+    std::vector<std::vector<double>> blocks;
     SeedStatistics s;
     for (int seed = 1; seed <= seeds; ++seed) {
         scene.render.seed = static_cast<std::uint32_t>(seed);
         const RenderResult r = render(device(), scene);
         m.push_back(image_mean_luminance(r.xyz));
+        blocks.push_back(block_sums(r));
         s.relative_error += r.stats.relative_error / seeds;
     }
     double var = 0;
     for (double x : m) s.mean += x / seeds;
     for (double x : m) var += (x - s.mean) * (x - s.mean) / (seeds - 1);
     s.standard_error = std::sqrt(var / seeds);
+    s.blocks = over_seed_values(blocks);
     return s;
 }
 
@@ -78,11 +108,92 @@ SeedStatistics over_seeds(Scene scene, Integrator integrator) {
     return over_seeds(std::move(scene));
 }
 
-::testing::AssertionResult same_mean(const SeedStatistics& a, const SeedStatistics& b) {
-    const double tolerance = 4 * std::hypot(a.standard_error, b.standard_error) + 1e-3 * a.mean;
-    auto result = std::abs(a.mean - b.mean) < tolerance ? ::testing::AssertionSuccess() : ::testing::AssertionFailure();
-    return result << a.mean << " +- " << a.standard_error << " vs " << b.mean << " +- " << b.standard_error
-                  << " (tolerance " << tolerance << ")";
+namespace {
+
+// The regularised incomplete beta function I_x(a, b), by its continued fraction (modified Lentz).
+double incomplete_beta(double a, double b, double x) {
+    if (x <= 0) return 0;
+    if (x >= 1) return 1;
+    if (x > (a + 1) / (a + b + 2)) return 1 - incomplete_beta(b, a, 1 - x);
+    const double front = std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x)) / a;
+    const double tiny = 1e-300;
+    double f = 1, c = 1, d = 0;
+    for (int i = 0; i <= 400; ++i) {
+        const int m = i / 2;
+        double num = 1;
+        if (i > 0) num = i % 2 ? -((a + m) * (a + b + m) * x) / ((a + 2 * m) * (a + 2 * m + 1))
+                               : (m * (b - m) * x) / ((a + 2 * m - 1) * (a + 2 * m));
+        d = 1 + num * d;
+        d = std::abs(d) < tiny ? tiny : d;
+        d = 1 / d;
+        c = 1 + num / c;
+        c = std::abs(c) < tiny ? tiny : c;
+        f *= c * d;
+        if (std::abs(1 - c * d) < 1e-15) break;
+    }
+    return front * (f - 1);
+}
+
+}  // namespace
+
+double student_t_two_sided_p(double t, double dof) { return incomplete_beta(dof / 2, 0.5, dof / (dof + t * t)); }
+
+double student_t_two_sided_quantile(double p, double dof) {
+    double lo = 0, hi = 1e6;  // P is 1 at 0 and falls with t
+    for (int i = 0; i < 200; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (student_t_two_sided_p(mid, dof) > p ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+::testing::AssertionResult same_image(const OverSeeds& a, const OverSeeds& b) {
+    std::vector<std::size_t> lit;
+    for (std::size_t i = 0; i < a.mean.size(); ++i)
+        if (std::max(std::abs(a.mean[i]), std::abs(b.mean[i])) > 0) lit.push_back(i);
+    if (lit.empty()) return ::testing::AssertionSuccess() << "both black";
+    const double family = 1e-3;
+    const double p_each = -std::expm1(std::log1p(-family) / static_cast<double>(lit.size()));  // Sidak
+    const double bound = student_t_two_sided_quantile(p_each, std::min(a.seeds, b.seeds) - 1.0);
+    double worst = 0;
+    std::size_t at = lit.front();
+    for (std::size_t i : lit) {
+        const double rounding = 1e-3 * std::max(std::abs(a.mean[i]), std::abs(b.mean[i]));
+        const double z = std::abs(a.mean[i] - b.mean[i]) / std::sqrt(a.variance_of_mean[i] + b.variance_of_mean[i] + rounding * rounding);
+        if (z > worst) { worst = z; at = i; }
+    }
+    auto result = worst <= bound ? ::testing::AssertionSuccess() : ::testing::AssertionFailure();
+    const char* channel[] = {"X", "Y", "Z"};
+    return result << "largest |z| " << worst << " (bound " << bound << " over " << lit.size() << " block values) in block "
+                  << at / 3 << " of " << kBlocks << "x" << kBlocks << " (row " << at / 3 / kBlocks << ", column "
+                  << at / 3 % kBlocks << "), " << channel[at % 3] << ": " << a.mean[at] << " +- "
+                  << std::sqrt(a.variance_of_mean[at]) << " vs " << b.mean[at] << " +- " << std::sqrt(b.variance_of_mean[at]);
+}
+
+::testing::AssertionResult same_image(const SeedStatistics& a, const SeedStatistics& b) { return same_image(a.blocks, b.blocks); }
+
+RenderResult reference_render(const Scene& scene, const std::string& name) {
+    // Keyed by the test binary's modification time: a rebuilt binary (host or kernel change) makes
+    // its references anew.
+    const auto built = std::filesystem::last_write_time("/proc/self/exe").time_since_epoch().count();
+    const std::filesystem::path dir(SPECTRACE_TEST_REFERENCE_DIR);
+    const auto path = dir / (name + "-" + std::to_string(scene.film.width) + "x" + std::to_string(scene.film.height) + "-" +
+                             std::to_string(scene.render.spp) + "spp-seed" + std::to_string(scene.render.seed) + "-" +
+                             std::to_string(built) + ".xyz");
+    RenderResult r;
+    r.width = scene.film.width;
+    r.height = scene.film.height;
+    const std::size_t floats = static_cast<std::size_t>(r.width) * static_cast<std::size_t>(r.height) * 3;
+    if (std::ifstream in{path, std::ios::binary}) {
+        r.xyz.resize(floats);
+        if (in.read(reinterpret_cast<char*>(r.xyz.data()), static_cast<std::streamsize>(floats * sizeof(float))) &&
+            in.peek() == std::char_traits<char>::eof())
+            return r;
+    }
+    r = render(device(), scene);
+    std::filesystem::create_directories(dir);
+    write_file_atomically(path.string(), std::string_view(reinterpret_cast<const char*>(r.xyz.data()), floats * sizeof(float)));
+    return r;
 }
 
 std::string temp_folder(const std::string& name) {

@@ -39,19 +39,44 @@ MeanAndError pixel_mean(const RenderResult& r);
 // The luminance (Y) of a render averaged over its pixels.
 double image_mean_luminance(const std::vector<float>& xyz);
 
+// XYZ summed over each of kBlocks x kBlocks blocks of the image, 3 numbers per block: they move if
+// light is lost, added, put in the wrong place or given the wrong colour.
+constexpr int kBlocks = 4;
+std::vector<double> block_sums(const RenderResult& r);
+
+// Per-seed values: their mean and the variance of that mean (the spread over seeds / seeds).
+struct OverSeeds {
+    std::vector<double> mean, variance_of_mean;
+    int seeds = 0;
+};
+OverSeeds over_seed_values(const std::vector<std::vector<double>>& per_seed);
+
 // Renders `scene` with seeds 1..seeds and returns the mean image luminance, its standard error
-// over the seeds (the honest error bar for heavy-tailed estimators such as caustics), and the
-// renders' mean estimated relative error.
+// over the seeds (the honest error bar for heavy-tailed estimators such as caustics), the
+// renders' mean estimated relative error, and the block sums over the seeds.
 struct SeedStatistics {
     double mean = 0, standard_error = 0, relative_error = 0;
+    OverSeeds blocks;
 };
 SeedStatistics over_seeds(Scene scene, int seeds = 8);
 // The same, rendered by `integrator`.
 SeedStatistics over_seeds(Scene scene, Integrator integrator);
 
-// Two unbiased estimates of one image agree: their means differ by less than four standard errors
-// (combined), plus 0.1 % of the first for float rounding. The failure message gives both.
-::testing::AssertionResult same_mean(const SeedStatistics& a, const SeedStatistics& b);
+// Two unbiased estimates of one image agree block by block: every block's X, Y and Z differ by
+// less than the bound that all of them together stay within with probability 1 - 1e-3 when the
+// two estimate the same image: Student's t with seeds - 1 degrees of freedom (Welch's smallest)
+// at the Sidak-corrected level for the number of blocks that hold light. A block's tolerance
+// also allows 1e-3 of its value for float rounding. The failure message names the worst block.
+::testing::AssertionResult same_image(const OverSeeds& a, const OverSeeds& b);
+::testing::AssertionResult same_image(const SeedStatistics& a, const SeedStatistics& b);
+
+// Student's t distribution: P(|T| > t) with `dof` degrees of freedom, and the t that it is p at.
+double student_t_two_sided_p(double t, double dof);
+double student_t_two_sided_quantile(double p, double dof);
+
+// A render made once per test build and kept in the build folder (test-references/): long
+// references that several tests compare with. Only the XYZ image (and the size) is kept.
+RenderResult reference_render(const Scene& scene, const std::string& name);
 
 // A fresh empty folder under the build tree for one test's files.
 std::string temp_folder(const std::string& name);

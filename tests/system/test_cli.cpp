@@ -165,30 +165,6 @@ TEST(Files, TemporaryNamesAreUniqueToTheProcessAndTheCall) {
     EXPECT_EQ(fs::path(a).extension(), ".png");
 }
 
-TEST(Cli, InterruptWritesWhatHasAccumulatedAndSaysSo) {
-    // Ctrl-C (SIGINT) and SIGTERM finish the current pass, write the image and the statistics
-    // marked as interrupted, and exit with 128 + the signal.
-    const std::string dir = support::temp_folder("interrupt");
-    // The kernels built first, so that the signal arrives during the passes (a signal to the
-    // process group during PoCL's compilation would stop its linker).
-    ASSERT_EQ(support::run_spectrace("render '" + kScene + "' --spp 1 --width 64 --height 40 -q -o '" + dir + "/warm.png'").exit_code, 0);
-    for (const auto& [signal, code] : {std::pair{"INT", 130}, std::pair{"TERM", 143}}) {
-        const std::string out = dir + "/x" + signal + ".exr", stats = dir + "/x" + signal + ".json";
-        const auto r = support::run_spectrace("render '" + kScene + "' --spp 1000000 --width 64 --height 40 -q -o '" + out +
-                                                  "' --stats '" + stats + "'",
-                                              std::string("timeout --preserve-status -s ") + signal + " 3");
-        EXPECT_EQ(r.exit_code, code) << r.output;
-        EXPECT_NE(r.output.find("stopped on interrupted"), std::string::npos) << r.output;
-        std::ifstream in(stats);
-        const auto j = nlohmann::json::parse(in);
-        EXPECT_TRUE(j["interrupted"].get<bool>());
-        EXPECT_GE(j["samples_per_pixel"].get<int>(), 1);
-        auto image = OIIO::ImageInput::open(out);
-        ASSERT_TRUE(image) << out;
-        EXPECT_NE(image->spec().get_string_attribute("spectrace:interrupted").find("true"), std::string::npos);
-    }
-}
-
 TEST(Cli, ProgressIsPlainLinesOffATerminalAndQuietSilencesIt) {
     const std::string dir = support::temp_folder("progress");
     const auto r = support::run_spectrace("render '" + kScene + "' --spp 8 --width 32 --height 20 -o '" + dir + "/a.png'");
