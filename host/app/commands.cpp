@@ -37,16 +37,37 @@ int run_merge(const MergeCommand& cmd) {
     exp.exposure_ev = cmd.exposure;
     exp.spectral = cmd.spectral;
     const bool to_film = fs::path(cmd.output).extension() == ".film";
+    if (to_film && cmd.spectral) throw InputError(fmt::format("{}: --spectral needs an .exr output, not a film", cmd.output));
     if (to_film) check_writable_output(cmd.output);
     else validate_export(cmd.output, color, exp);
     if (!cmd.stats_file.empty()) check_writable_output(cmd.stats_file);
+    std::vector<NamedPath> parts;
+    for (const std::string& p : cmd.parts) parts.push_back({"film", p});
+    check_outputs_apart({{"output", cmd.output}, {"--stats output", cmd.stats_file}}, parts);
     // One film in memory besides the sum: each part is read, checked and added in turn.
+    // A signal stops the merge between films, with nothing written (a second one at once,
+    // removing any temporary being written: render/interrupt.h).
+    auto stop_if_asked = [&] {
+        if (interrupt_signal() != 0) throw Interrupted(fmt::format("interrupted: the merge into {} was stopped, nothing written", cmd.output));
+    };
     FilmFile total = read_film(cmd.parts.front());
-    for (std::size_t i = 1; i < cmd.parts.size(); ++i) merge_film(total, read_film(cmd.parts[i]), cmd.parts[i]);
+    for (std::size_t i = 1; i < cmd.parts.size(); ++i) {
+        stop_if_asked();
+        merge_film(total, read_film(cmd.parts[i]), cmd.parts[i]);
+    }
+    stop_if_asked();
     if (to_film) {
         write_film(cmd.output, total);
         fmt::print("wrote         {} ({} films, {} sample ranges)\n", cmd.output, cmd.parts.size(), total.header.ranges.size());
         return kExitOk;
+    }
+    // An image of part of the samples is another image than the one planned: said, not guessed.
+    if (const std::string missing = missing_samples(total.header); !missing.empty()) {
+        const std::string what = fmt::format("the {} films leave samples {} of the {} planned out", cmd.parts.size(), missing,
+                                             total.header.planned_samples);
+        if (!cmd.partial) throw InputError(fmt::format("{}: {} (give every shard, or --partial for an image of what there is)",
+                                                       cmd.parts.front(), what));
+        fmt::print(stderr, "spectrace: warning: {}: the image holds only the samples there are\n", what);
     }
     RenderResult result;
     result.width = total.sums.width;

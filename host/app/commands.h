@@ -45,6 +45,7 @@ struct MergeCommand {
     DisplayChoice display;
     double exposure = 0;
     bool spectral = false;
+    bool partial = false;  // an image from films that leave planned samples out (else refused)
 };
 
 int run_merge(const MergeCommand& cmd);

@@ -11,6 +11,7 @@
 #include "render/error_estimate.h"
 #include "io/image_output.h"
 #include "util/errors.h"
+#include "util/input_file.h"
 
 namespace spectrace {
 
@@ -23,17 +24,23 @@ struct Loaded {
     std::string colorspace;  // scene-linear images: their colour space in the config
 };
 
-Loaded load(const std::string& path, const ColorPipeline& color) {
+// An image's first `channels` channels (3, or 1 for a mask), refusing special files (a FIFO would
+// hang, /dev/zero never end) and non-finite pixels (a NaN reference would read as a perfect match).
+Loaded load(const std::string& path, const ColorPipeline& color, int channels = 3) {
+    check_input_file(path, "image", kMaxImageBytes, "");
     auto in = OIIO::ImageInput::open(path);
     if (!in) throw InputError(fmt::format("{}: expected a readable image ({})", path, OIIO::geterror()));
     const OIIO::ImageSpec& spec = in->spec();
-    if (spec.nchannels < 3) throw InputError(fmt::format("{}: expected at least 3 channels, it has {}", path, spec.nchannels));
+    if (spec.nchannels < channels)
+        throw InputError(fmt::format("{}: expected at least {} channels, it has {}", path, channels, spec.nchannels));
     Loaded l;
     l.width = spec.width;
     l.height = spec.height;
     l.rgb.resize(static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height) * 3);
-    if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, l.rgb.data()))
+    if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, l.rgb.data(), 3 * sizeof(float)))
         throw InputError(fmt::format("{}: expected a readable image ({})", path, in->geterror()));
+    const auto bad = std::count_if(l.rgb.begin(), l.rgb.end(), [](float v) { return !std::isfinite(v); });
+    if (bad > 0) throw InputError(fmt::format("{}: {} pixel values are NaN or infinite: nothing to compare with", path, bad));
     l.scene_linear = is_scene_linear_path(path);
     if (l.scene_linear) {
         l.colorspace = spec.get_string_attribute("spectrace:colorSpace");
@@ -88,7 +95,7 @@ ImageDifference compare_images(const std::string& path_a, const std::string& pat
     same_size(a, path_a);
     std::vector<bool> counted(static_cast<std::size_t>(b.width) * static_cast<std::size_t>(b.height), true);
     if (!mask_path.empty()) {
-        const Loaded m = load(mask_path, color);
+        const Loaded m = load(mask_path, color, 1);
         same_size(m, mask_path);
         for (std::size_t p = 0; p < counted.size(); ++p) counted[p] = m.rgb[3 * p] > 0;
     }

@@ -36,6 +36,7 @@ int run_convergence(const ConvergenceCommand& cmd) {
     const int max_spp = cmd.max_spp > 0 ? cmd.max_spp : scene.render.spp;
     const std::string plot = cmd.plot.empty() ? std::filesystem::path(cmd.csv).replace_extension(".png").string() : cmd.plot;
     check_writable_output(cmd.csv);
+    check_outputs_apart({{"--csv output", cmd.csv}, {"plot", plot}}, {{"scene file", cmd.scene}, {"reference", cmd.reference}});
     DeviceSession device(cmd.device, cmd.kernel_cache);
 
     std::vector<float> reference;

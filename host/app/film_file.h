@@ -2,9 +2,10 @@
 // belong to, so that shards rendered anywhere merge exactly (`spectrace render --shard K/N -o
 // part.film`, `spectrace merge part-*.film -o image.exr`). A merged film merges again.
 //
-// Layout: the line "spectrace film 1", a line of JSON (the header below and the byte count of the
-// data), the data (lane sums and batch sums as little-endian doubles, then the per-pixel batch
-// counts as int32) and the line "end of film". Anything else is refused.
+// Layout: the line "spectrace film 2", a line of JSON (the header below, the byte count of the
+// data and its 64-bit checksum), the data (lane sums and batch sums as little-endian doubles, then
+// the per-pixel batch counts as int32) and the line "end of film". Anything else is refused
+// (format 1, before the checksum, with a word that it is older).
 #pragma once
 
 #include <array>
@@ -27,8 +28,8 @@ struct FilmHeader {
     int bins = 0, lane_width = 16;
     std::vector<int> active;
     std::vector<double> lines;
-    std::uint32_t planned_samples = 0;                    // of the whole split render
-    std::vector<std::array<std::uint32_t, 2>> ranges;     // [first sample, samples taken] of each shard in it
+    std::uint64_t planned_samples = 0;                    // of the whole split render
+    std::vector<std::array<std::uint64_t, 2>> ranges;     // [first sample, samples taken] of each shard in it
     double seconds = 0;                                   // render time, summed over the shards
 
     void set_lanes(const WavelengthLanes& lanes);  // the lane fields above
@@ -46,12 +47,18 @@ struct FilmFile {
 // of two (the run is then an aligned block, itself a net); unbiased for any split.
 std::array<std::uint32_t, 2> shard_range(int k, int n, std::uint32_t samples);
 
-// The digest of a render's inputs: the scene file's bytes and the options that change the image.
-std::string render_digest(const std::string& scene_bytes, const std::string& options);
+// The digest of a render's inputs: the scene's input digest (Scene::input_digest: its file's and its
+// OBJ files' bytes as loaded) and the options that change the image.
+std::string render_digest(const std::string& input_digest, const std::string& options);
 
 void write_film(const std::string& path, const FilmFile& film);  // atomically (util/temporary_file.h)
-// Throws InputError naming the file and what is wrong (not a film, truncated, inconsistent).
+// Throws InputError naming the file and what is wrong: not a regular file, not a film, a header
+// field out of range or inconsistent with the others (lanes, bins, traced bins, lines, sample
+// ranges inside the planned samples and apart), a size the file does not have (checked before
+// anything is allocated), non-finite sums, or per-pixel counts that the ranges do not account for.
 FilmFile read_film(const std::string& path);
+// The planned samples that the film's ranges leave out, as "first..end" runs ("" when none).
+std::string missing_samples(const FilmHeader& header);
 // Adds `part` (read from part_path) to `into`. Throws InputError naming part_path and the field
 // when they do not belong together: another version, scene or options (digest), film size or
 // lanes, or a sample range that overlaps one already in `into`.

@@ -80,6 +80,7 @@ CLI::App* add_merge(CLI::App& app, MergeCommand& m) {
     add_colour_options(merge, m.ocio_config, m.display, m.working_space);
     merge->add_option("--exposure", m.exposure, "exposure in stops")->check(kFinite & CLI::Range(-64.0, 64.0));
     merge->add_flag("--spectral", m.spectral, "with .exr: also write the spectral channels");
+    merge->add_flag("--partial", m.partial, "write an image even when the films leave planned samples out (a warning)");
     merge->add_option("--stats", m.stats_file, "write the merged render's statistics (JSON) to this file");
     return merge;
 }
@@ -165,13 +166,19 @@ int main(int argc, char** argv) {
         }
         if (*devices) return run_devices();
         if (*colors) return run_colors(colors_ocio);
-        if (*merge) return run_merge(m);
+        if (*merge) {
+            install_interrupt_handlers();
+            return run_merge(m);
+        }
         if (*convergence) return run_convergence(conv);
         if (*compare) return run_compare(cmp.image, cmp.reference, cmp.json, cmp.ocio, cmp.mask);
         if (*check) return run_check(check_scene, check_generic, check_sandbox);
     } catch (const InputError& e) {
         fmt::print(stderr, "spectrace: error: {}\n", e.what());
         return kExitBadInput;
+    } catch (const Interrupted& e) {
+        fmt::print(stderr, "spectrace: {}\n", e.what());
+        return 128 + interrupt_signal();
     } catch (const NoDeviceError& e) {
         fmt::print(stderr, "spectrace: error: {}\n", e.what());
         return kExitNoDevice;

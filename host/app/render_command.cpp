@@ -36,12 +36,12 @@ void write_shard_film(const RenderCommand& cmd, const RenderJob& job, const Rend
     FilmFile film;
     FilmHeader& h = film.header;
     h.version = SPECTRACE_VERSION;
-    h.digest = render_digest(read_input_file(cmd.scene, "scene file", kMaxSceneBytes, cmd.scene), image_options(cmd, job.scene));
+    h.digest = render_digest(job.scene.input_digest, image_options(cmd, job.scene));
     h.scene = cmd.scene;
     h.seed = job.scene.render.seed;
     h.set_lanes(result.bins);
     h.planned_samples = shard.planned;
-    h.ranges = {{shard.range[0], static_cast<std::uint32_t>(result.stats.samples)}};
+    h.ranges = {{shard.range[0], static_cast<std::uint64_t>(result.stats.samples)}};
     h.seconds = result.stats.render_seconds;
     film.sums = *result.sums;
     write_film(job.output.path, film);

@@ -1,6 +1,7 @@
 #include "app/render_job.h"
 
-#include <cstdio>
+#include <charconv>
+#include <string_view>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -65,9 +66,15 @@ ShardPlan plan_shard(const std::array<int, 2>& shard, const Scene& scene, Render
 
 std::optional<std::array<int, 2>> parse_shard(const std::string& text) {
     if (text.empty()) return std::nullopt;
+    // Digits, a slash, digits, and nothing else (no sign, no space, nothing that wraps).
+    auto number = [&](std::string_view digits, int* out) {
+        const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), *out);
+        return !digits.empty() && digits.front() != '-' && error == std::errc() && end == digits.data() + digits.size();
+    };
+    const std::size_t slash = text.find('/');
     int k = -1, n = 0;
-    char slash = 0, extra = 0;
-    if (std::sscanf(text.c_str(), "%d %c %d %c", &k, &slash, &n, &extra) != 3 || slash != '/' || n < 1 || k < 0 || k >= n)
+    if (slash == std::string::npos || !number(std::string_view(text).substr(0, slash), &k) ||
+        !number(std::string_view(text).substr(slash + 1), &n) || n < 1 || k < 0 || k >= n)
         throw InputError(fmt::format("--shard {}: expected K/N with 0 <= K < N, e.g. 0/4", text));
     return std::array<int, 2>{k, n};
 }
@@ -108,6 +115,10 @@ OutputPlan plan_outputs(const RenderCommand& cmd, const RenderJob& job, const Co
         validate_export(out.path, color, exp);
     }
     if (!out.stats_file.empty()) check_writable_output(out.stats_file);
+    std::vector<NamedPath> inputs = {{"scene file", cmd.scene}};
+    for (const Shape& s : job.scene.shapes)
+        if (!s.mesh.file.empty()) inputs.push_back({"OBJ file", s.mesh.file});
+    check_outputs_apart({{"output", out.path}, {"--stats output", out.stats_file}}, inputs);
     return out;
 }
 

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "render/interrupt.h"
 #include "render/kernel_plan.h"
 #include "shared/layout.h"
 #include "util/errors.h"
@@ -51,16 +52,31 @@ std::string progress_line(const StopRules& stop, double t, int spp, double err) 
 
 std::string format_error(double e) { return e < 0 ? "unknown (needs 2 samples)" : fmt::format("{:.3g} %", 100 * e); }
 
+namespace {
+
+// A progress line, flushed; a reader that went away (`| head -1`) asks the render to stop and save
+// (render/interrupt.h) rather than losing it.
+void show_progress(const std::string& text) {
+    try {
+        fmt::print("{}", text);
+        if (std::fflush(stdout) == 0) return;
+    } catch (const std::exception&) {
+    }
+    report_stdout_closed();
+}
+
+}  // namespace
+
 ProgressFn progress_display(const RenderCommand& cmd, const StopRules& stop) {
     if (cmd.verbose)
-        return [](double t, int spp, double err) { fmt::print("  {:8.3f} s  {:6d} spp  error {}\n", t, spp, format_error(err)); };
+        return [](double t, int spp, double err) {
+            show_progress(fmt::format("  {:8.3f} s  {:6d} spp  error {}\n", t, spp, format_error(err)));
+        };
     if (cmd.quiet) return nullptr;
     const bool terminal = isatty(STDOUT_FILENO) != 0;
     return [stop, terminal](double t, int spp, double err) {
         const std::string line = progress_line(stop, t, spp, err);
-        if (terminal) fmt::print("\r{:<78}", line);
-        else fmt::print("progress      {}\n", line);
-        std::fflush(stdout);
+        show_progress(terminal ? fmt::format("\r{:<78}", line) : fmt::format("progress      {}\n", line));
     };
 }
 

@@ -1,5 +1,6 @@
 #include "device/program_cache.h"
 
+#include <charconv>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
@@ -8,7 +9,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <OpenImageIO/hash.h>
 #include <fmt/format.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "device/kernel_sources.h"
 #include "util/temporary_file.h"
@@ -36,22 +40,51 @@ std::string build_log(const cl::Program& program, const cl::Device& device) {
     }
 }
 
-bool read_file(const std::string& path, std::vector<unsigned char>& out) {
+// A cache entry: this magic line, the binary's SHA-1 and size, then the binary. PoCL binaries are
+// native code and PoCL trusts them (one byte short crashed it): an entry runs only when its
+// checksum holds, and anything else (truncated, flipped bytes, an older entry, a FIFO, a device,
+// a directory at the key) is rebuilt from source and, where possible, overwritten.
+constexpr std::string_view kEntryMagic = "spectrace kernel 1\n";
+constexpr std::uintmax_t kMaxEntryBytes = 1ull << 30;
+
+std::string sha1_of(const unsigned char* data, std::size_t size) { return OIIO::SHA1(data, size).digest(); }
+
+bool read_entry(const std::string& path, std::vector<unsigned char>& out) {
+    struct stat st{};
+    if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || static_cast<std::uintmax_t>(st.st_size) > kMaxEntryBytes)
+        return false;
     std::ifstream in(path, std::ios::binary);
-    if (!in) return false;
-    out.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    return !out.empty();
+    std::string magic(kEntryMagic.size(), '\0'), sum, size_line;
+    if (!in.read(magic.data(), static_cast<std::streamsize>(magic.size())) || magic != kEntryMagic) return false;
+    if (!std::getline(in, sum) || !std::getline(in, size_line)) return false;
+    std::size_t size = 0;
+    const auto [end, error] = std::from_chars(size_line.data(), size_line.data() + size_line.size(), size);
+    if (error != std::errc() || end != size_line.data() + size_line.size() || size == 0 ||
+        static_cast<std::uintmax_t>(in.tellg()) + size != static_cast<std::uintmax_t>(st.st_size))
+        return false;
+    out.resize(size);
+    if (!in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(size))) return false;
+    return sha1_of(out.data(), out.size()) == sum;
 }
 
-// Writes atomically, so a concurrent reader never sees half a binary; an unwritable cache is not an
+// Writes atomically, so a concurrent reader never sees half an entry; an unwritable cache is not an
 // error (the build still succeeded).
-void write_file(const std::string& path, const std::vector<unsigned char>& data) {
+void write_entry(const std::string& path, const std::vector<unsigned char>& data) {
     std::error_code ec;
     fs::create_directories(fs::path(path).parent_path(), ec);
+    const std::string head = fmt::format("{}{}\n{}\n", kEntryMagic, sha1_of(data.data(), data.size()), data.size());
     try {
-        write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(data.data()), data.size()));
+        write_file_atomically(path, {head, std::string_view(reinterpret_cast<const char*>(data.data()), data.size())});
     } catch (const std::runtime_error&) {
     }
+}
+
+// A folder others can write to (and that is not ours) could hand us their native code: not used.
+bool safe_folder(const std::string& folder) {
+    struct stat st{};
+    if (::stat(folder.c_str(), &st) != 0) return true;  // made by us on the first write
+    if (!S_ISDIR(st.st_mode)) return false;
+    return st.st_uid == ::geteuid() || (st.st_mode & (S_IWGRP | S_IWOTH)) == 0;
 }
 
 }  // namespace
@@ -74,10 +107,20 @@ BuiltProgram ProgramCache::build(const cl::Context& context, const cl::Device& d
 
     const std::string key = device.getInfo<CL_DEVICE_NAME>() + '\n' + device.getInfo<CL_DRIVER_VERSION>() + '\n' +
                             device.getInfo<CL_DEVICE_VERSION>() + '\n' + options + '\n' + source;
-    if (folder_ != "off") out.cache_file = fmt::format("{}/{:016x}.bin", folder_, fnv1a(key));
+    if (folder_ != "off") {
+        if (safe_folder(folder_)) {
+            out.cache_file = fmt::format("{}/{:016x}.bin", folder_, fnv1a(key));
+        } else {
+            static bool warned = false;
+            if (!warned)
+                fmt::print(stderr, "spectrace: warning: kernel cache {}: writable by others and not yours; not used (a "
+                           "cached kernel is native code)\n", folder_);
+            warned = true;
+        }
+    }
 
     std::vector<unsigned char> binary;
-    if (!out.cache_file.empty() && read_file(out.cache_file, binary)) {
+    if (!out.cache_file.empty() && read_entry(out.cache_file, binary)) {
         try {
             cl::Program::Binaries bins{binary};
             cl::Program p(context, {device}, bins);
@@ -99,7 +142,7 @@ BuiltProgram ProgramCache::build(const cl::Context& context, const cl::Device& d
         out.program = p;
         if (!out.cache_file.empty()) {
             const auto bins = p.getInfo<CL_PROGRAM_BINARIES>();
-            if (!bins.empty() && !bins[0].empty()) write_file(out.cache_file, bins[0]);
+            if (!bins.empty() && !bins[0].empty()) write_entry(out.cache_file, bins[0]);
         }
     }
     out.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

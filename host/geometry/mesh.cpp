@@ -13,6 +13,7 @@
 #include <tiny_obj_loader.h>
 
 #include "util/errors.h"
+#include "util/checksum.h"
 #include "util/input_file.h"
 
 namespace spectrace {
@@ -119,6 +120,8 @@ TriangleMesh load_obj(const std::string& path, const std::string& scene_file, co
     if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream, &no_materials, true))
         throw InputError(fmt::format("{}: expected a readable OBJ file: {}", where, err));
     TriangleMesh mesh;
+    mesh.file = path;
+    mesh.file_digest = checksum64_hex({text});
     for (std::size_t i = 0; i + 2 < attrib.vertices.size(); i += 3) {
         const Vec3 v{attrib.vertices[i], attrib.vertices[i + 1], attrib.vertices[i + 2]};
         if (!finite(v)) throw InputError(fmt::format("{}: vertex {} is not finite ({}, {}, {})", where, i / 3 + 1, v.x, v.y, v.z));

@@ -16,6 +16,8 @@ struct TriangleMesh {
     std::vector<Vec3> normals;  // empty, or one per position
     std::vector<std::array<int, 3>> triangles;
     int skipped_degenerate = 0;  // zero-area triangles removed on load (counted, reported)
+    std::string file;            // the OBJ file it was read from ("" for inline meshes)
+    std::string file_digest;     // checksum of the OBJ file's bytes as read (util/checksum.h)
 };
 
 // Loads an OBJ file (all its shapes, triangulated). Throws InputError naming the file for a

@@ -7,6 +7,8 @@
 #include <pthread.h>
 #include <time.h>
 
+#include "util/temporary_file.h"
+
 namespace spectrace {
 
 namespace {
@@ -38,11 +40,13 @@ extern "C" void on_signal(int signal) {
     std::raise(signal);
 }
 
+// Ctrl-C, kill, a closed terminal and Ctrl-\\ all ask to stop and save.
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+
 sigset_t stop_signals() {
     sigset_t set;
     sigemptyset(&set);
-    sigaddset(&set, SIGINT);
-    sigaddset(&set, SIGTERM);
+    for (int s : kStopSignals) sigaddset(&set, s);
     return set;
 }
 
@@ -51,6 +55,7 @@ void wait_for_signals(sigset_t set) {
     for (;;) {
         int signal = 0;
         if (sigwait(&set, &signal) != 0 || !note_signal(signal)) continue;
+        remove_temporaries_in_flight();
         std::signal(signal, SIG_DFL);
         pthread_sigmask(SIG_UNBLOCK, &set, nullptr);
         std::raise(signal);
@@ -65,8 +70,10 @@ void wait_for_signals(sigset_t set) {
 // together (as timeout(1) sends them) then now and then killed the process before anything was
 // written (measured: 1 to 4 renders in 12). The handler stays as the fallback for a thread that does not block them.
 void install_interrupt_handlers() {
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
+    for (int s : kStopSignals) std::signal(s, on_signal);
+    // A closed stdout (`spectrace render ... | head -1`) is a failed write, not a death: the
+    // progress display then asks to stop (report_stdout_closed), and the render is saved.
+    std::signal(SIGPIPE, SIG_IGN);
     const sigset_t set = stop_signals();
     pthread_sigmask(SIG_BLOCK, &set, nullptr);
     std::thread(wait_for_signals, set).detach();
@@ -75,5 +82,10 @@ void install_interrupt_handlers() {
 int interrupt_signal() { return pending.load(); }
 
 void request_interrupt(int signal) { pending.store(signal); }
+
+void report_stdout_closed() {
+    int none = 0;
+    pending.compare_exchange_strong(none, SIGPIPE);
+}
 
 }  // namespace spectrace

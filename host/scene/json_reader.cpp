@@ -65,6 +65,9 @@ private:
 }  // namespace
 
 nlohmann::json parse_json(const std::string& text, const std::string& file) {
+    // nlohmann's parser takes a NUL byte for the end of the text: what follows one would be ignored.
+    if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
+        throw InputError(fmt::format("{}: /: expected JSON text, found a NUL byte at offset {}", file, nul));
     PointerTracker where;
     try {
         return nlohmann::json::parse(text, [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {

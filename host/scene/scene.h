@@ -185,6 +185,9 @@ struct BeamLight {
 
 struct Scene {
     std::string source;  // the file it came from
+    // A checksum of the scene file's bytes and of every OBJ file it names, as they were read: what a
+    // shard's film digest covers (a file edited during a render cannot pass for the one rendered).
+    std::string input_digest;
     double metres_per_unit = 1;  // converts attenuation per metre into per scene unit
     std::vector<Medium> media;   // [0] is air, [1] vacuum, then the scene's own
     int scene_medium = 0;        // the medium around everything (the camera's)

@@ -19,6 +19,7 @@
 #include "scene/shape_reader.h"
 #include "scene/spectrum_reader.h"
 #include "spectral/cie.h"
+#include "util/checksum.h"
 #include "util/input_file.h"
 
 namespace spectrace {
@@ -355,7 +356,13 @@ Scene with_fixed_sampling(Scene scene, int width, int height, int spp) {
 }
 
 Scene load_scene(const std::string& path, const LoadOptions& options) {
-    return parse_scene(read_input_file(path, "scene file", kMaxSceneBytes, path + ": /: "), path, options);
+    const std::string text = read_input_file(path, "scene file", kMaxSceneBytes, path + ": /: ");
+    Scene scene = parse_scene(text, path, options);
+    std::string meshes;
+    for (const Shape& s : scene.shapes)
+        if (!s.mesh.file_digest.empty()) meshes += s.mesh.file_digest + "\n";
+    scene.input_digest = checksum64_hex({text, meshes});
+    return scene;
 }
 
 std::optional<Integrator> integrator_named(const std::string& name) {

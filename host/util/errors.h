@@ -19,6 +19,11 @@ struct InputError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// A command stopped by a signal before it finished (exit 128 + the signal, render/interrupt.h).
+struct Interrupted : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
 // No OpenCL platform or device could be found or chosen.
 struct NoDeviceError : std::runtime_error {
     using std::runtime_error::runtime_error;

@@ -12,6 +12,12 @@ namespace spectrace {
 constexpr std::uintmax_t kMaxSceneBytes = 64ull << 20;  // 64 MiB of JSON
 constexpr std::uintmax_t kMaxMeshBytes = 1ull << 30;    // 1 GiB of OBJ
 
+constexpr std::uintmax_t kMaxImageBytes = 16ull << 30;  // 16 GiB: an image to compare
+
+// Refuses (InputError, as below) what is not a regular file of at most max_bytes; returns its size.
+std::uintmax_t check_input_file(const std::string& path, const std::string& what, std::uintmax_t max_bytes,
+                                const std::string& context);
+
 // `what` names the kind of file for messages ("scene file", "OBJ file").
 std::string read_input_file(const std::string& path, const std::string& what, std::uintmax_t max_bytes,
                             const std::string& context);

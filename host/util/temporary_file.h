@@ -19,6 +19,18 @@ std::string temporary_sibling(const std::string& path);
 // is writable, and it is not a directory or other non-regular file).
 void check_writable_output(const std::string& path);
 
+// A file a command reads or writes, named for messages ("scene file", "--stats output").
+struct NamedPath {
+    std::string what, path;
+};
+// Throws InputError (exit 2, before any work) when an output is one of the inputs, or two outputs
+// are one file (the same path, a link to it, or another spelling of it). Empty paths are skipped.
+void check_outputs_apart(const std::vector<NamedPath>& outputs, const std::vector<NamedPath>& inputs);
+
+// Removes every temporary that a write is filling now (the signal thread calls it before a second
+// signal ends the process: a film half-written is gigabytes left behind otherwise).
+void remove_temporaries_in_flight();
+
 // Writes `bytes` to `path` as above; throws std::runtime_error "PATH: cannot write (REASON)".
 void write_file_atomically(const std::string& path, std::string_view bytes);
 // The same for bytes in several pieces, written in order (no copy into one buffer).

@@ -126,7 +126,12 @@ TEST(Distributed, MergeCommandRefusesPartsThatDoNotBelongAndWritesNothing) {
     std::ofstream(dir + "/truncated.film", std::ios::binary)
         << std::ifstream(dir + "/b.film", std::ios::binary).rdbuf();
     fs::resize_file(dir + "/truncated.film", fs::file_size(dir + "/truncated.film") - 100);
-    std::ofstream(dir + "/version.film", std::ios::binary) << [&] {
+    {  // a whole film of another version (an edited one is damage: its checksum fails)
+        FilmFile other = read_film(dir + "/b.film");
+        other.header.version = "9.9.9";
+        write_film(dir + "/version.film", other);
+    }
+    std::ofstream(dir + "/edited.film", std::ios::binary) << [&] {
         std::ifstream f(dir + "/b.film", std::ios::binary);
         std::string t((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
         const auto at = t.find("\"version\":\"" SPECTRACE_VERSION "\"");
@@ -138,7 +143,8 @@ TEST(Distributed, MergeCommandRefusesPartsThatDoNotBelongAndWritesNothing) {
                          Bad{in("a.film") + " " + in("seed.film"), "the seed is 9"},
                          Bad{in("a.film") + " " + in("a.film"), "overlap"},
                          Bad{in("a.film") + " " + in("truncated.film"), "truncated"},
-                         Bad{in("a.film") + " " + in("version.film"), "spectrace version is 9.9.9"}}) {
+                         Bad{in("a.film") + " " + in("version.film"), "spectrace version is 9.9.9"},
+                         Bad{in("a.film") + " " + in("edited.film"), "do not match their checksum"}}) {
         const auto r = merge(b.parts, "bad.exr");
         EXPECT_EQ(r.exit_code, 2) << b.parts << "\n" << r.output;
         EXPECT_NE(r.output.find(b.says), std::string::npos) << r.output;
