@@ -183,6 +183,40 @@ inline real3 geometric_normal(const SceneRefs* sc, const Hit* hit, real3 p) {
     return load_real3(s->n);
 }
 
+/* The hit point, put back on the surface it hit. o + t d carries rounding error of the size of |o|
+ * and t (a few ulps of each), not of |p|: a point near the world origin, seen from afar, lay off
+ * its surface by more than offset_ray_origin's 2^-17 |p|, and its next ray met the same surface
+ * again (a plane through the origin had a dark pixel there, a slab at the origin lost 6 % of its
+ * light). Made again from the surface's own parameters, its error is of the size of |p| and of
+ * those: a plane's or a face's point is moved along the normal onto it, a sphere's to its radius,
+ * a triangle's is made from its barycentric coordinates. */
+inline real3 surface_point(const SceneRefs* sc, const Ray* ray, const Hit* hit) {
+    const real3 p = ray->origin + hit->t * ray->direction;
+#ifdef ST_HAS_MESH
+    if (hit->triangle >= 0) {
+        __global const StTriangle* t = sc->triangles + hit->triangle;
+        return (REAL(1.0) - hit->u - hit->v) * (real3)(t->v0[0], t->v0[1], t->v0[2]) +
+               hit->u * (real3)(t->v1[0], t->v1[1], t->v1[2]) + hit->v * (real3)(t->v2[0], t->v2[1], t->v2[2]);
+    }
+#endif
+    __global const StShape* s = sc->shapes + hit->shape;
+#ifdef ST_HAS_SPHERE
+    if (s->kind == ST_SHAPE_SPHERE) {
+        const real3 c = load_real3(s->a);
+        return c + (real)s->a[3] * normalize(p - c);
+    }
+#endif
+#ifdef ST_HAS_CONVEX
+    if (s->kind == ST_SHAPE_CONVEX) {
+        __global const StPlane* pl = sc->planes + s->plane_first + hit->face;
+        const real3 n = (real3)(pl->n[0], pl->n[1], pl->n[2]);
+        return p - n * (dot(n, p) - (real)pl->d);
+    }
+#endif
+    const real3 n = load_real3(s->n); /* a plane or a rectangle */
+    return p - n * (dot(n, p) - dot(n, load_real3(s->a)));
+}
+
 inline real3 shading_normal(const SceneRefs* sc, const Hit* hit, real3 geometric) {
 #ifdef ST_HAS_MESH
     if (hit->triangle >= 0) return triangle_shading_normal(sc, hit, geometric);

@@ -121,9 +121,10 @@ inline Surface packet_surface_lane(const SceneRefs* sc, const PacketSurface* ps,
 }
 
 /* Finds every live lane's next surface; lanes that leave the scene end (their escape is added by
- * the caller first: *escaped). The surface is surface_at's (transport.cl) across lanes; a lane
- * that met a triangle takes its normals from the scalar code, and so does the attenuation of the
- * segment travelled. Counts one ray per live lane. */
+ * the caller first: *escaped). The surface is surface_at's (transport.cl) across lanes; each hit
+ * point is put back on its surface (surface_point, in lane form), a lane that met a triangle takes
+ * its normals from the scalar code, and so does the attenuation of the segment travelled. Counts
+ * one ray per live lane. */
 inline PacketSurface packet_next_surface(const SceneRefs* sc, Packet* p, uint group, PacketHit* hit, lmask_t* escaped,
                                          uint* rays) {
     const lmask_t live = packet_live(p);
@@ -135,6 +136,12 @@ inline PacketSurface packet_next_surface(const SceneRefs* sc, Packet* p, uint gr
     PacketSurface ps;
     ps.material = select((lint_t)(-1), hit->material, ST_IMASK(met));
     ps.p = add3(p->o, scale3(p->d, select((lanes_t)(0), hit->t, met)));
+    /* surface_point (geometry.cl) across lanes: each shape's hit point back on its surface (a
+     * triangle's below, by the scalar code). */
+    const lmask_t sphere = ST_LMASK(hit->sphere);
+    const lanes3 on_plane = sub3(ps.p, scale3(hit->normal, dot3(hit->normal, ps.p) - hit->param));
+    const lanes3 on_sphere = add3(hit->centre, scale3(normalize3(sub3(ps.p, hit->centre)), hit->param));
+    ps.p = select3(ps.p, select3(on_plane, on_sphere, sphere), met & ST_LMASK(on_shape));
     const lanes3 ng = select3(hit->normal, normalize3(sub3(ps.p, hit->centre)), ST_LMASK(hit->sphere));
     const lmask_t front = dot3(ng, p->d) < 0;
     ps.front = ST_IMASK(front);

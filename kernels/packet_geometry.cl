@@ -84,6 +84,7 @@ typedef struct {
     lint_t material;
     lint_t sphere; /* -1: the normal is normalize(p - centre) */
     lanes3 normal, centre;
+    lanes_t param; /* shapes: a sphere's radius, else the plane's offset d (n . x = d) */
 } PacketHit;
 
 #ifdef ST_HAS_SPHERE
@@ -113,7 +114,7 @@ inline lanes_t packet_plane(const lanes3* o, const lanes3* d, real3 point, real3
 #ifdef ST_HAS_CONVEX
 /* intersect_convex (geometry.cl) per lane: the slab of every face plane. */
 inline lanes_t packet_convex(__global const StShape* s, __global const StPlane* planes, const lanes3* o,
-                             const lanes3* d, lanes_t t_max, lint_t* face, lanes3* normal) {
+                             const lanes3* d, lanes_t t_max, lint_t* face, lanes3* normal, lanes_t* plane_d) {
     const lanes3 f = sub3(*o, lanes3_of(load_real3(s->a)));
     const lanes_t b = dot3(f, *d), ff = dot3(f, f);
     const real r2 = (real)s->a[3] * (real)s->a[3];
@@ -122,6 +123,7 @@ inline lanes_t packet_convex(__global const StShape* s, __global const StPlane* 
     lanes_t t_in = (lanes_t)(-INFINITY), t_out = (lanes_t)(INFINITY);
     lint_t f_in = (lint_t)(-1), f_out = (lint_t)(-1);
     lanes3 n_in = lanes3_of((real3)(0)), n_out = n_in;
+    lanes_t d_in = (lanes_t)(0), d_out = d_in;
     for (uint i = 0; i < s->plane_count; ++i) {
         __global const StPlane* p = planes + s->plane_first + i;
         const real3 n = (real3)(p->n[0], p->n[1], p->n[2]);
@@ -133,9 +135,11 @@ inline lanes_t packet_convex(__global const StShape* s, __global const StPlane* 
         t_in = select(t_in, t, enter);
         f_in = select(f_in, (lint_t)(i), ST_IMASK(enter));
         if (normal) n_in = select3(n_in, lanes3_of(n), enter);
+        if (plane_d) d_in = select(d_in, (lanes_t)((real)p->d), enter);
         t_out = select(t_out, t, leave);
         f_out = select(f_out, (lint_t)(i), ST_IMASK(leave));
         if (normal) n_out = select3(n_out, lanes3_of(n), leave);
+        if (plane_d) d_out = select(d_out, (lanes_t)((real)p->d), leave);
         miss |= t_in > t_out;
         if (all(miss)) return (lanes_t)(-1);
     }
@@ -143,6 +147,7 @@ inline lanes_t packet_convex(__global const StShape* s, __global const StPlane* 
     const lmask_t out_hit = (t_out > 0) & (t_out < t_max) & (t_in <= 0);
     if (face) *face = select(select((lint_t)(-1), f_out, ST_IMASK(out_hit)), f_in, ST_IMASK(in_hit));
     if (normal) *normal = select3(n_out, n_in, in_hit);
+    if (plane_d) *plane_d = select(d_out, d_in, in_hit);
     const lanes_t t = select(select((lanes_t)(-1), t_out, out_hit), t_in, in_hit);
     return select(t, (lanes_t)(-1), miss);
 }
@@ -256,9 +261,9 @@ inline void packet_mesh(const SceneRefs* sc, const lanes3* o, const lanes3* d, l
 #endif
 
 /* The distance to shape s along every lane's ray, if closer than t_max (else -1); a convex shape
- * also gives the face and its normal where asked (face, normal not null). */
+ * also gives the face, its normal and its plane's offset d where asked (not null). */
 inline lanes_t packet_shape(const SceneRefs* sc, __global const StShape* s, const lanes3* o, const lanes3* d, lanes_t t_max,
-                            lint_t* face, lanes3* normal) {
+                            lint_t* face, lanes3* normal, lanes_t* plane_d) {
     switch (s->kind) {
 #ifdef ST_HAS_SPHERE
     case ST_SHAPE_SPHERE:
@@ -280,7 +285,7 @@ inline lanes_t packet_shape(const SceneRefs* sc, __global const StShape* s, cons
 #endif
 #ifdef ST_HAS_CONVEX
     case ST_SHAPE_CONVEX:
-        return packet_convex(s, sc->planes, o, d, t_max, face, normal);
+        return packet_convex(s, sc->planes, o, d, t_max, face, normal, plane_d);
 #endif
     default:
         return (lanes_t)(-1);
@@ -301,11 +306,14 @@ inline PacketHit packet_intersect(const SceneRefs* sc, const lanes3* o, const la
     hit.sphere = (lint_t)(0);
     hit.normal = lanes3_of((real3)(0, 0, 1));
     hit.centre = hit.normal;
+    hit.param = (lanes_t)(0);
     for (uint i = 0; i < sc->frame->shape_count; ++i) {
         __global const StShape* s = sc->shapes + i;
         lint_t face = (lint_t)(-1);
         lanes3 normal = lanes3_of(load_real3(s->n));
-        const lanes_t t = packet_shape(sc, s, o, d, hit.t, &face, &normal);
+        /* surface_point's parameter: a sphere's radius, a plane's or a face's offset along its normal */
+        lanes_t param = (lanes_t)(s->kind == ST_SHAPE_SPHERE ? (real)s->a[3] : dot(load_real3(s->n), load_real3(s->a)));
+        const lanes_t t = packet_shape(sc, s, o, d, hit.t, &face, &normal, &param);
         const lmask_t nearer = live & (t > 0);
         if (!any(nearer)) continue;
         const lint_t nearer_i = ST_IMASK(nearer);
@@ -313,6 +321,7 @@ inline PacketHit packet_intersect(const SceneRefs* sc, const lanes3* o, const la
         hit.shape = select(hit.shape, (lint_t)((int)i), nearer_i);
         hit.face = select(hit.face, face, nearer_i);
         hit.material = select(hit.material, (lint_t)((int)s->material), nearer_i);
+        hit.param = select(hit.param, param, nearer);
         const bool sphere = s->kind == ST_SHAPE_SPHERE;
         hit.sphere = select(hit.sphere, (lint_t)(sphere ? -1 : 0), nearer_i);
         if (sphere) hit.centre = select3(hit.centre, lanes3_of(load_real3(s->a)), nearer);
@@ -343,7 +352,7 @@ inline PacketHit packet_intersect(const SceneRefs* sc, const lanes3* o, const la
 inline lmask_t packet_occluded(const SceneRefs* sc, const lanes3* o, const lanes3* d, lmask_t live, lanes_t t_max) {
     lmask_t blocked = ~live;
     for (uint i = 0; i < sc->frame->shape_count && !all(blocked); ++i)
-        blocked |= packet_shape(sc, sc->shapes + i, o, d, t_max, 0, 0) > 0;
+        blocked |= packet_shape(sc, sc->shapes + i, o, d, t_max, 0, 0, 0) > 0;
 #ifdef ST_HAS_MESH
     if (!all(blocked)) {
         PacketHit hit;

@@ -27,7 +27,7 @@ typedef struct {
 inline Surface surface_at(const SceneRefs* sc, const Ray* ray, const Hit* hit) {
     Surface s;
     s.mat = sc->materials + hit_material(sc, hit);
-    s.p = ray->origin + hit->t * ray->direction;
+    s.p = surface_point(sc, ray, hit);
     const real3 ng = geometric_normal(sc, hit, s.p);
     s.front = dot(ng, ray->direction) < 0;
     s.nf = s.front ? ng : -ng;

@@ -41,7 +41,7 @@ inline lanes_t transmittance_along(const SceneRefs* sc, const Ray* ray, real t_m
         __global const StMaterial* m = sc->materials + hit_material(sc, &h);
         if (k == ST_MAX_SHEETS || !has_specular_transmission(m)) return (lanes_t)(0);
         through *= spectrum_lanes(sc->spectra, sc->lanes, sheet_specular_transmittance_row(m), group);
-        const real3 p = r.origin + h.t * r.direction;
+        const real3 p = surface_point(sc, &r, &h);
         const real3 ng = geometric_normal(sc, &h, p);
         r.origin = offset_ray_origin(p, dot(ng, r.direction) > 0 ? ng : -ng);
         left = dot(end - r.origin, r.direction);
