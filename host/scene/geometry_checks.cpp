@@ -28,7 +28,9 @@ double largest(const Shape& s) {
     return m;
 }
 
-bool near(double a, double b, double scale) { return std::abs(a - b) <= 1e-9 * std::max(1.0, scale); }
+// Apart by less than float32 can tell (the kernels' geometry is float32): 2^-20 of the scale, a
+// few float ulps (spheres one double ulp apart, or one float ulp, are the same surface there).
+bool near(double a, double b, double scale) { return std::abs(a - b) <= 0x1p-20 * std::max(1.0, scale); }
 bool near(Vec3 a, Vec3 b, double scale) { return near(a.x, b.x, scale) && near(a.y, b.y, scale) && near(a.z, b.z, scale); }
 
 // The same surface, whatever the order of its faces or the sign of a plane's normal.
@@ -57,6 +59,51 @@ bool same_surface(const Shape& a, const Shape& b) {
     return false;
 }
 
+// Whether point p lies in the convex polyhedron (its boundary included, within float32's reach).
+bool inside(const ConvexPolyhedron& c, Vec3 p, double scale) {
+    return std::all_of(c.planes.begin(), c.planes.end(), [&](const auto& q) {
+        return q[0] * p.x + q[1] * p.y + q[2] * p.z - q[3] <= 0x1p-20 * std::max(1.0, scale);
+    });
+}
+
+// Two convex polyhedra that share part of a face: a face plane of one is a face plane of the other
+// turned round, and a vertex on it of one lies in the other (two glass boxes side by side).
+bool share_a_face(const Shape& a, const Shape& b) {
+    if (a.kind != ShapeKind::Convex || b.kind != ShapeKind::Convex) return false;
+    const double k = std::max(largest(a), largest(b));
+    for (const auto& p : a.convex.planes)
+        for (const auto& q : b.convex.planes) {
+            if (!(near(p[0], -q[0], 1) && near(p[1], -q[1], 1) && near(p[2], -q[2], 1) && near(p[3], -q[3], k))) continue;
+            auto on_plane = [&](Vec3 v) { return near(p[0] * v.x + p[1] * v.y + p[2] * v.z, p[3], k); };
+            for (const Vec3& v : a.convex.mesh.positions)
+                if (on_plane(v) && inside(b.convex, v, k)) return true;
+            for (const Vec3& v : b.convex.mesh.positions)
+                if (on_plane(v) && inside(a.convex, v, k)) return true;
+        }
+    return false;
+}
+
+// The first pair of triangles of a mesh with the same three corners (as float32 sees them), or -1.
+std::array<long, 2> duplicate_triangles(const TriangleMesh& m) {
+    std::vector<std::pair<std::array<float, 9>, long>> keys;
+    keys.reserve(m.triangles.size());
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+        std::array<std::array<float, 3>, 3> corners;
+        for (int k = 0; k < 3; ++k) {
+            const Vec3 v = m.positions[static_cast<std::size_t>(m.triangles[t][static_cast<std::size_t>(k)])];
+            corners[static_cast<std::size_t>(k)] = {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
+        }
+        std::sort(corners.begin(), corners.end());
+        std::array<float, 9> key;
+        for (int k = 0; k < 9; ++k) key[static_cast<std::size_t>(k)] = corners[static_cast<std::size_t>(k / 3)][static_cast<std::size_t>(k % 3)];
+        keys.push_back({key, static_cast<long>(t)});
+    }
+    std::sort(keys.begin(), keys.end());
+    for (std::size_t i = 1; i < keys.size(); ++i)
+        if (keys[i].first == keys[i - 1].first) return {std::min(keys[i - 1].second, keys[i].second), std::max(keys[i - 1].second, keys[i].second)};
+    return {-1, -1};
+}
+
 // Distance from p to the sphere's surface.
 double distance_to_surface(const Shape& s, Vec3 p) { return std::abs(length(p - s.centre) - s.radius); }
 
@@ -79,13 +126,21 @@ void check_geometry(Scene& scene, const JsonReader& shapes) {
                     scene.source, shapes.at(i).path(), s.radius, d, kMaxSphereRadiusOverDistance));
         }
         if (!scene.materials[static_cast<std::size_t>(s.material)].is<DielectricMaterial>()) continue;
-        for (std::size_t j = 0; j < i; ++j)
-            if (scene.materials[static_cast<std::size_t>(scene.shapes[j].material)].is<DielectricMaterial>() &&
-                same_surface(s, scene.shapes[j]))
-                shapes.at(i).fail(fmt::format("a dielectric surface apart from every other; it coincides with "
-                                              "/shapes/{} (model a shared interface as one surface whose material names "
-                                              "both media: \"inside\" and \"outside\")",
-                                              j));
+        const char* one_surface = "(model a shared interface as one surface whose material names both media: \"inside\" and "
+                                  "\"outside\")";
+        for (std::size_t j = 0; j < i; ++j) {
+            if (!scene.materials[static_cast<std::size_t>(scene.shapes[j].material)].is<DielectricMaterial>()) continue;
+            if (same_surface(s, scene.shapes[j]))
+                shapes.at(i).fail(fmt::format("a dielectric surface apart from every other; it coincides with /shapes/{} {}", j,
+                                              one_surface));
+            if (share_a_face(s, scene.shapes[j]))
+                shapes.at(i).fail(fmt::format("a dielectric surface apart from every other; it shares a face with /shapes/{} {}",
+                                              j, one_surface));
+        }
+        if (s.kind == ShapeKind::Mesh)
+            if (const auto d = duplicate_triangles(s.mesh); d[0] >= 0)
+                shapes.at(i).fail(fmt::format("a dielectric mesh whose triangles are apart; triangles {} and {} are the same "
+                                              "surface", d[0], d[1]));
     }
 }
 

@@ -282,11 +282,31 @@ TEST(Robustness, CoincidentDielectricSurfacesAreRefused) {
         const std::string scene = write(dir + "/s.json", json);
         expect_bad_input(support::run_spectrace("check " + quoted(scene)), {scene, "/shapes/1", "coincides with /shapes/0"});
     }
-    // Apart, or one of them not a dielectric: fine.
-    std::string json = glass;
-    json.replace(json.find("SHAPE2"), 6, R"({"type": "sphere", "center": [0, 0, 0], "radius": 1.001, "material": "h"})");
-    json.replace(json.find("SHAPE"), 5, pairs[0][0]);
-    EXPECT_EQ(support::run_spectrace("check " + quoted(write(dir + "/s.json", json))).exit_code, 0);
+    auto with = [&](const std::string& a, const std::string& b) {
+        std::string json = glass;
+        json.replace(json.find("SHAPE2"), 6, b);
+        json.replace(json.find("SHAPE"), 5, a);
+        return write(dir + "/s.json", json);
+    };
+    // Were accepted (#28): spheres one float ulp apart (the same surface in float32), two glass
+    // boxes side by side sharing part of a face, a glass mesh with a triangle twice.
+    const std::string ulp = with(pairs[0][0], R"({"type": "sphere", "center": [0, 0, 0], "radius": 1.00000012, "material": "h"})");
+    expect_bad_input(support::run_spectrace("check " + quoted(ulp)), {ulp, "/shapes/1", "coincides with /shapes/0"});
+    const std::string box = R"({"type": "box", "size": [1, 1, 1], "material": "g", "transform": {"translate": [X, 0.2, 0]}})";
+    auto box_at = [&](const char* x) {
+        std::string b = box;
+        return b.replace(b.find('X'), 1, x);
+    };
+    const std::string shared = with(box_at("0"), box_at("1"));
+    expect_bad_input(support::run_spectrace("check " + quoted(shared)), {shared, "/shapes/1", "shares a face with /shapes/0"});
+    const std::string twice = with(R"({"type": "mesh", "material": "g", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]],
+        "indices": [[0, 1, 2], [0, 1, 3], [2, 1, 0], [0, 2, 3]]})", R"({"type": "plane", "point": [0, -1, 0], "normal": [0, 1, 0], "material": "g"})");
+    expect_bad_input(support::run_spectrace("check " + quoted(twice)), {twice, "/shapes/0", "triangles 0 and 2 are the same"});
+    // Apart, or one of them not a dielectric: fine (a sphere 1e-3 larger; boxes with a gap; boxes
+    // on one plane but side by side along it, touching nowhere).
+    for (const std::string& fine : {with(pairs[0][0], R"({"type": "sphere", "center": [0, 0, 0], "radius": 1.001, "material": "h"})"),
+                                    with(box_at("0"), box_at("1.01")), with(box_at("0"), R"({"type": "box", "size": [1, 1, 1], "material": "g", "transform": {"translate": [1, 3, 0]}})")})
+        EXPECT_EQ(support::run_spectrace("check " + quoted(fine)).exit_code, 0) << fine;
 }
 
 TEST(Robustness, SceneScalesBeyondFloat32AreRefusedOrWarnedAbout) {
