@@ -1,14 +1,9 @@
 #include "app/commands.h"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <filesystem>
 
-#include <unistd.h>
-
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "app/film_file.h"
 #include "app/image_export.h"
@@ -16,13 +11,9 @@
 #include "app/render_report.h"
 #include "device/devices.h"
 #include "render/interrupt.h"
-#include "render/kernel_plan.h"
-#include "render/memory_estimate.h"
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
-#include "shared/layout.h"
 #include "util/errors.h"
-#include "util/input_file.h"
 #include "util/temporary_file.h"
 
 namespace spectrace {

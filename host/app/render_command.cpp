@@ -9,7 +9,6 @@
 #include "app/render_report.h"
 #include "render/interrupt.h"
 #include "util/errors.h"
-#include "util/input_file.h"
 
 namespace spectrace {
 

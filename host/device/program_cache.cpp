@@ -9,12 +9,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <OpenImageIO/hash.h>
 #include <fmt/format.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include "device/kernel_sources.h"
+#include "util/checksum.h"
 #include "util/temporary_file.h"
 
 namespace spectrace {
@@ -40,14 +40,16 @@ std::string build_log(const cl::Program& program, const cl::Device& device) {
     }
 }
 
-// A cache entry: this magic line, the binary's SHA-1 and size, then the binary. PoCL binaries are
+// A cache entry: this magic line, the binary's checksum (util/checksum.h) and size, then the binary. PoCL binaries are
 // native code and PoCL trusts them (one byte short crashed it): an entry runs only when its
 // checksum holds, and anything else (truncated, flipped bytes, an older entry, a FIFO, a device,
 // a directory at the key) is rebuilt from source and, where possible, overwritten.
-constexpr std::string_view kEntryMagic = "spectrace kernel 1\n";
+constexpr std::string_view kEntryMagic = "spectrace kernel 2\n";
 constexpr std::uintmax_t kMaxEntryBytes = 1ull << 30;
 
-std::string sha1_of(const unsigned char* data, std::size_t size) { return OIIO::SHA1(data, size).digest(); }
+std::string checksum_of(const std::vector<unsigned char>& data) {
+    return checksum64_hex({std::string_view(reinterpret_cast<const char*>(data.data()), data.size())});
+}
 
 bool read_entry(const std::string& path, std::vector<unsigned char>& out) {
     struct stat st{};
@@ -64,7 +66,7 @@ bool read_entry(const std::string& path, std::vector<unsigned char>& out) {
         return false;
     out.resize(size);
     if (!in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(size))) return false;
-    return sha1_of(out.data(), out.size()) == sum;
+    return checksum_of(out) == sum;
 }
 
 // Writes atomically, so a concurrent reader never sees half an entry; an unwritable cache is not an
@@ -72,7 +74,7 @@ bool read_entry(const std::string& path, std::vector<unsigned char>& out) {
 void write_entry(const std::string& path, const std::vector<unsigned char>& data) {
     std::error_code ec;
     fs::create_directories(fs::path(path).parent_path(), ec);
-    const std::string head = fmt::format("{}{}\n{}\n", kEntryMagic, sha1_of(data.data(), data.size()), data.size());
+    const std::string head = fmt::format("{}{}\n{}\n", kEntryMagic, checksum_of(data), data.size());
     try {
         write_file_atomically(path, {head, std::string_view(reinterpret_cast<const char*>(data.data()), data.size())});
     } catch (const std::runtime_error&) {

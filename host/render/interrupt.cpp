@@ -22,16 +22,21 @@ long long now_ms() {  // clock_gettime is async-signal-safe
     return static_cast<long long>(t.tv_sec) * 1000 + t.tv_nsec / 1000000;
 }
 
+// The first request to stop (a signal, or a closed stdout) and when it came; false if one came before.
+bool first_request(int signal) {
+    int none = 0;
+    if (!pending.compare_exchange_strong(none, signal)) return false;
+    first_at_ms.store(now_ms());
+    return true;
+}
+
 // The first signal asks to stop; a second one ends the process, as the default action does; but
 // not one that comes with the first (timeout(1) signals the process and then its group: one
 // request, delivered twice). True: end now.
 bool note_signal(int signal) {
-    if (pending.load() == 0) {
-        first_at_ms.store(now_ms());
-        pending.store(signal);
-        return false;
-    }
-    return now_ms() - first_at_ms.load() >= 250;
+    if (first_request(signal)) return false;
+    const long long first = first_at_ms.load();  // 0: the first request is being stamped right now
+    return first != 0 && now_ms() - first >= 250;
 }
 
 extern "C" void on_signal(int signal) {
@@ -83,9 +88,6 @@ int interrupt_signal() { return pending.load(); }
 
 void request_interrupt(int signal) { pending.store(signal); }
 
-void report_stdout_closed() {
-    int none = 0;
-    pending.compare_exchange_strong(none, SIGPIPE);
-}
+void report_stdout_closed() { first_request(SIGPIPE); }
 
 }  // namespace spectrace
