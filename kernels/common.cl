@@ -150,19 +150,4 @@ inline uint16 hash_combine_lanes(uint16 a, uint16 b) { ST_HASH_COMBINE(hash_u32_
 /* A uniform float in [0, 1) from 24 random bits. */
 inline real u32_to_unit(uint x) { return (real)(x >> 8) * REAL(5.9604644775390625e-8); }
 
-/* ---- robust ray origins ---- */
-
-/* Moves p off the surface along the geometric normal n by an amount proportional to p's largest
- * coordinate, so a ray leaving p cannot hit the same surface again at t ~ 0 at any scene scale.
- * A hit point's rounding error is a few ulps of its largest coordinate (and of the ray origin's),
- * in every component: per-component ulp offsets (Ray Tracing Gems ch. 6) fail on a plane through
- * y = 0 far from the origin, where y is tiny but its error is not; and a fixed offset near the
- * origin fails for tiny scenes. The offset is 2^-17 of the magnitude, about 64 float32 ulps, in
- * the fp64 build too: the scene's geometry is stored in float32 for both. */
-inline real3 offset_ray_origin(real3 p, real3 n) {
-    const real3 a = fabs(p);
-    const real m = fmax(fmax(a.x, a.y), a.z);
-    return p + n * (m * REAL(7.62939453125e-6) + REAL(1e-30));
-}
-
 #endif

@@ -139,7 +139,7 @@ inline bool particle_scatter(const SceneRefs* sc, Branch* b, const Surface* s, u
 #endif
     if (!delta) ++b->particle.bends;
     if (!owned && !delta) return false; /* first bend diffuse: the path tracer's share */
-    if (!leave_surface(b, s, wo)) return false;
+    if (!leave_surface(b, s, wo, true)) return false;
     if (!delta) ++b->diffuse_depth;
     return true;
 }
@@ -153,7 +153,7 @@ typedef struct {
     lint_t pixel;
 } PacketCameraLink;
 
-inline PacketCameraLink packet_connect_camera(const SceneRefs* sc, const PacketSurface* ps, const lanes3* facing,
+inline PacketCameraLink packet_connect_camera(const SceneRefs* sc, const Surface_x16* ps, const lanes3* facing,
                                               lmask_t in, uint group, uint* rays) {
     __constant const StFrame* frame = sc->frame;
     PacketCameraLink link;
@@ -184,21 +184,21 @@ inline PacketCameraLink packet_connect_camera(const SceneRefs* sc, const PacketS
 
 /* particle_scatter at a plain diffuse surface, across the lanes in `in`: each lane's camera
  * connection and splat, then its cosine-sampled bounce. */
-inline void packet_particle_diffuse(const SceneRefs* sc, Packet* p, const PacketSurface* ps, MaterialRef mat, uint group,
+inline void packet_particle_diffuse(const SceneRefs* sc, Packet* p, const Surface_x16* ps, MaterialRef mat, uint group,
                                     uint pattern, uint16 streams, uint dim, lmask_t in, __global long* splats,
                                     __global StCounters* counter, uint* rays) {
     const lmask_t deep = in & ST_LMASK(p->diffuse_depth >= (int)sc->frame->max_diffuse_depth);
     p->weight = select(p->weight, (lanes_t)(0), deep);
     in &= ~deep;
 #ifdef ST_HYBRID
-    const lmask_t owned = in & ST_LMASK(p->via_specular != 0);
+    const lmask_t owned = in & ST_LMASK(p->particle.via_specular != 0);
 #else
     const lmask_t owned = in;
 #endif
     const lanes_t rho = select((lanes_t)(0), packet_diffuse_reflectance(sc, mat, ps, group), packet_arrives_above(p, ps));
 #ifdef ST_HAS_MESH
-    const lanes_t cos_in = fabs(dot3(p->d, ps->nf));
-    const lanes_t in_shading = select((lanes_t)(0), fabs(dot3(p->d, ps->n)) / cos_in, cos_in > 0);
+    const lanes_t cos_in = fabs(dot3(p->ray.direction, ps->nf));
+    const lanes_t in_shading = select((lanes_t)(0), fabs(dot3(p->ray.direction, ps->n)) / cos_in, cos_in > 0);
 #else
     const lanes_t in_shading = (lanes_t)(1);
 #endif
@@ -215,16 +215,16 @@ inline void packet_particle_diffuse(const SceneRefs* sc, Packet* p, const Packet
         }
         if (bad) counter->nonfinite += bad;
     }
-    const lanes3 wo = packet_cosine_about(&ps->n, packet_random(pattern, streams, dim), packet_random(pattern, streams, dim + 1));
+    const lanes3 wo = packet_cosine_about(&ps->n, stream_random_x16(pattern, streams, dim), stream_random_x16(pattern, streams, dim + 1));
     lanes_t w = p->weight * rho;
 #ifdef ST_HAS_MESH
     const lanes_t cos_out = fabs(dot3(wo, ps->n));
     w *= select((lanes_t)(0), in_shading * (fabs(dot3(wo, ps->nf)) / cos_out), cos_out > 0);
 #endif
     p->weight = select(p->weight, w, in);
-    p->bends = select(p->bends, p->bends + 1, ST_IMASK(in));
+    p->particle.bends = select(p->particle.bends, p->particle.bends + 1, ST_IMASK(in));
     p->weight = select(p->weight, (lanes_t)(0), in & ~owned); /* first bend diffuse: the path tracer's share */
-    packet_leave_surface(p, ps, &wo, owned);
+    leave_surface_x16(p, ps, wo, owned);
     p->diffuse_depth = select(p->diffuse_depth, p->diffuse_depth + 1, ST_IMASK(owned));
 }
 
@@ -233,26 +233,27 @@ inline void packet_particle_diffuse(const SceneRefs* sc, Packet* p, const Packet
  * by particle_scatter as a one-lane branch. */
 inline void light_packet(const SceneRefs* sc, Packet* p, uint group, uint pattern, real start_power, __global long* splats,
                          __global StCounters* counter, uint* rays) {
-    for (uint dim = ST_EMISSION_DIMS; any(packet_live(p)); dim += 4) {
+    for (uint dim = ST_EMISSION_DIMS; any(branch_live_x16(p)); dim += 4) {
         const uint16 streams = ST_PARTICLE_STREAM(p->branch);
-        PacketHit hit;
-        lmask_t escaped;
-        const PacketSurface ps = packet_next_surface(sc, p, group, &hit, &escaped, rays);
-        p->weight = select(p->weight, (lanes_t)(0), escaped);
+        Hit_x16 hit;
+        Surface_x16 ps;
+        const lmask_t met = next_surface_x16(sc, p, group, &hit, &ps, rays);
+        p->weight = select(p->weight, (lanes_t)(0), ~met);
+        if (!any(met)) return;
         if (p->depth >= sc->frame->max_depth) return;
         lint_t todo;
 #ifdef ST_HAS_EMISSIVE
         /* Emitters absorb: their lanes end before the roulette, as in render_light. */
-        todo = ST_IMASK(packet_live(p));
+        todo = ST_IMASK(branch_live_x16(p));
         while (any(todo)) {
             uint m;
             const lint_t in = next_material_group(&todo, &ps, &m);
             if (sc->materials[m].kind == ST_MATERIAL_EMISSIVE) p->weight = select(p->weight, (lanes_t)(0), ST_LMASK(in));
         }
 #endif
-        packet_roulette(p, (lanes_t)(1), start_power, pattern, streams, dim + 3, packet_live(p));
+        survives_roulette_x16(p, (lanes_t)(1), start_power, pattern, streams, dim + 3, branch_live_x16(p));
         ++p->depth;
-        todo = ST_IMASK(packet_live(p));
+        todo = ST_IMASK(branch_live_x16(p));
         while (any(todo)) {
             uint m;
             const lint_t in = next_material_group(&todo, &ps, &m);
@@ -277,14 +278,14 @@ inline void light_packet(const SceneRefs* sc, Packet* p, uint group, uint patter
                 continue;
             }
             /* The first bend decides hybrid ownership (render_light). */
-            p->via_specular = select(p->via_specular, (lint_t)(1), in & (p->bends == 0));
-            p->bends = select(p->bends, p->bends + 1, in);
+            p->particle.via_specular = select(p->particle.via_specular, (lint_t)(1), in & (p->particle.bends == 0));
+            p->particle.bends = select(p->particle.bends, p->particle.bends + 1, in);
             if (mat->kind == ST_MATERIAL_MIRROR) {
-                packet_mirror(sc, p, &ps, mat, group, inl);
+                reflect_at_mirror_x16(sc, p, &ps, mat, group, inl);
                 continue;
             }
-            const PacketInterface it = packet_interface(sc, p, &ps, mat, group);
-            packet_choose_fresnel(p, &ps, &it, packet_random(pattern, streams, dim + 2), false, inl);
+            const Interface_x16 it = dielectric_interface_x16(sc, mat, &ps, &p->ray, group);
+            choose_fresnel_x16(p, &it, &ps, stream_random_x16(pattern, streams, dim + 2), false, inl);
         }
     }
 }
@@ -408,7 +409,7 @@ __kernel void render_light(ST_RENDER_PARAMS) {
             if (mat->kind == ST_MATERIAL_EMISSIVE) break; /* emitters absorb */
             if (b.depth >= frame->max_depth) break;
             /* Russian roulette, on the power relative to what the particle started with. */
-            if (!survives_roulette(&b, REAL(1.0), start_power, pattern, ST_PARTICLE_STREAM(b.branch), dim + 3)) break;
+            if (!survives_roulette(&b, REAL(1.0), start_power, pattern, ST_PARTICLE_STREAM(b.branch), dim + 3, true)) break;
             ++b.depth;
             /* Hybrid ownership is decided by the first interaction that bends the path: specular
              * transmission straight through before it is crossed by the path tracer's shadow rays too. */
@@ -422,7 +423,7 @@ __kernel void render_light(ST_RENDER_PARAMS) {
             }
 #ifdef ST_HAS_MIRROR
             if (mat->kind == ST_MATERIAL_MIRROR) {
-                reflect_at_mirror(&sc, &b, &s, group);
+                reflect_at_mirror(&sc, &b, &s, s.mat, group, true);
                 continue;
             }
 #endif

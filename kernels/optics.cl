@@ -3,7 +3,7 @@
 #ifndef SPECTRACE_OPTICS_CL
 #define SPECTRACE_OPTICS_CL
 
-#include "common.cl"
+#include "ray_width.cl"
 
 /* cos theta_t^2 = 1 - eta^2 (1 - cos_i^2), negative under total internal reflection. Evaluated
  * as (1 - eta)(1 + eta) + eta^2 cos_i^2: for eta near 1 at grazing incidence the textbook form
@@ -30,16 +30,5 @@ inline lanes_t fresnel_dielectric(lanes_t cos_i, lanes_t eta) {
     r = select(r, (lanes_t)(0), eta == (lanes_t)(1));
     return select(r, (lanes_t)(1), tir);
 }
-
-/* The refracted direction for incident unit direction d, unit normal n facing the incident side
- * (dot(d, n) < 0), relative index eta and cos_t (>= 0). */
-inline real3 refract_direction(real3 d, real3 n, real cos_i, real eta, real cos_t) {
-    return normalize(eta * d + (eta * cos_i - cos_t) * n);
-}
-
-inline real3 reflect_direction(real3 d, real3 n) { return d - REAL(2.0) * dot(d, n) * n; }
-
-/* Lane l of a vector (private memory: a cast, not a switch). */
-inline real lane_of(lanes_t v, uint l) { return ((const real*)&v)[l]; }
 
 #endif

@@ -22,10 +22,10 @@ inline lanes_t cone_factor_lanes(lanes_t c, real cos_outer, real cos_inner) {
 
 /* An emitter's radiance towards each lane's viewer, times its emission cone (emission_cone,
  * lights.cl), for the lanes in `in`. */
-inline lanes_t packet_emitted(const SceneRefs* sc, const Packet* p, const PacketSurface* ps, MaterialRef mat, uint group,
+inline lanes_t packet_emitted(const SceneRefs* sc, const Packet* p, const Surface_x16* ps, MaterialRef mat, uint group,
                               lmask_t in) {
     const lanes_t le = spectrum_lanes(sc->spectra, sc->lanes, emissive_radiance_row(mat), group);
-    const lanes_t cone = cone_factor_lanes(-dot3(p->d, ps->nf), (real)emissive_cone_outer(mat), (real)emissive_cone_inner(mat));
+    const lanes_t cone = cone_factor_lanes(-dot3(p->ray.direction, ps->nf), (real)emissive_cone_outer(mat), (real)emissive_cone_inner(mat));
     return select((lanes_t)(0), p->weight * le * cone, in);
 }
 
@@ -33,10 +33,10 @@ inline lanes_t packet_emitted(const SceneRefs* sc, const Packet* p, const Packet
 inline bool plain_diffuse(MaterialRef m) { return m->kind == ST_MATERIAL_LAMBERT || m->kind == ST_MATERIAL_CHECKER; }
 
 /* arrives_above (bsdf.cl) per lane: the lanes whose ray arrives from above the shading normal. */
-inline lmask_t packet_arrives_above(const Packet* p, const PacketSurface* ps) { return ~(dot3(p->d, ps->n) > 0); }
+inline lmask_t packet_arrives_above(const Packet* p, const Surface_x16* ps) { return ~(dot3(p->ray.direction, ps->n) > 0); }
 
 /* rho per lane (material_scatter, bsdf.cl: a checker's cell parity per lane's point). */
-inline lanes_t packet_diffuse_reflectance(const SceneRefs* sc, MaterialRef mat, const PacketSurface* ps, uint group) {
+inline lanes_t packet_diffuse_reflectance(const SceneRefs* sc, MaterialRef mat, const Surface_x16* ps, uint group) {
     const lanes_t rho = spectrum_lanes(sc->spectra, sc->lanes, reflectance_row(mat), group);
 #ifdef ST_HAS_CHECKER
     if (mat->kind == ST_MATERIAL_CHECKER) {
@@ -67,14 +67,15 @@ inline lanes_t packet_transmittance(const SceneRefs* sc, const lanes3* o, const 
     return through;
 #else
     *rays += popcount_lanes(live);
-    return select((lanes_t)(0), (lanes_t)(1), live & ~packet_occluded(sc, o, d, live, t_max));
+    const Ray_x16 ray = {*o, *d};
+    return select((lanes_t)(0), (lanes_t)(1), live & ~occluded_x16(sc, &ray, t_max, live));
 #endif
 }
 
 /* The segments from every lane's surface point, offset to `side`, to its target (segment_to,
  * visibility.cl): the direction and the distance from the offset origin. */
 inline lanes3 packet_segments(const lanes3* p, const lanes3* side, const lanes3* target, lanes3* origin, lanes_t* dist) {
-    *origin = offset_origins(*p, *side);
+    *origin = offset_ray_origin_x16(*p, *side);
     const lanes3 to = sub3(*target, *origin);
     *dist = sqrt(dot3(to, to));
     return scale3(to, REAL(1.0) / *dist);
@@ -84,7 +85,7 @@ inline lanes3 packet_segments(const lanes3* p, const lanes3* side, const lanes3*
 /* Every point light's direct light at the lanes in `in`, reflected towards the viewer by rho / pi
  * (point_light_arriving, lights.cl, with scatter_f of a plain diffuse surface): the sum of
  * I cone through / d^2 rho / pi cos over the lights above each lane's surface. */
-inline lanes_t packet_point_lights(const SceneRefs* sc, const PacketSurface* ps, lanes_t rho, uint group, lmask_t in,
+inline lanes_t packet_point_lights(const SceneRefs* sc, const Surface_x16* ps, lanes_t rho, uint group, lmask_t in,
                                    uint* rays) {
     lanes_t out = (lanes_t)(0);
     for (uint i = 0; i < sc->frame->point_light_count; ++i) {
@@ -127,12 +128,12 @@ inline lanes3 packet_cosine_about(const lanes3* n, lanes_t u1, lanes_t u2) {
 
 /* Leaves a diffuse surface in direction wo for the lanes in `in` (leave_surface, transport.cl):
  * lanes whose wo lies below the geometric surface, or that carry nothing, end. */
-inline void packet_leave_surface(Packet* p, const PacketSurface* ps, const lanes3* wo, lmask_t in) {
+inline void packet_leave_surface(Packet* p, const Surface_x16* ps, const lanes3* wo, lmask_t in) {
     const lanes_t side = dot3(*wo, ps->nf);
     const lmask_t ok = in & (fabs(side) > 0) & ((side > 0) == (dot3(*wo, ps->n) > 0)) & (p->weight > 0);
     const lanes3 up = select3(neg3(ps->nf), ps->nf, side > 0);
-    p->o = select3(p->o, offset_origins(ps->p, up), ok);
-    p->d = select3(p->d, *wo, ok);
+    p->ray.origin = select3(p->ray.origin, offset_ray_origin_x16(ps->p, up), ok);
+    p->ray.direction = select3(p->ray.direction, *wo, ok);
     p->weight = select(p->weight, (lanes_t)(0), in & ~ok);
 }
 

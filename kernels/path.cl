@@ -54,13 +54,11 @@ inline real power_heuristic(real a, real b) {
  * passes since the last scattering vertex do not bend the ray, so the densities are those of that
  * vertex, at the whole distance from it (next-event estimation crosses the same passes). */
 inline real emission_mis_weight(const SceneRefs* sc, __global const StEmitter* emitters,
-                                __global const uint* shape_emitter, const Hit* hit, const Branch* b) {
+                                __global const uint* shape_emitter, const Hit* hit, const Surface* s, const Branch* b) {
     if (!(b->cam.last_pdf > 0) || hit->shape < 0 || shape_emitter[hit->shape] == 0) return 1;
     __global const StEmitter* e = emitters + (shape_emitter[hit->shape] - 1);
-    const real3 p = b->ray.origin + hit->t * b->ray.direction;
-    const real3 ng = geometric_normal(sc, hit, p);
     const real d = b->cam.transmitted_distance + hit->t;
-    const real light = emitter_pdf(sc, e, d * d, dot(ng, b->ray.direction));
+    const real light = emitter_pdf(sc, e, d * d, dot(s->nf, b->ray.direction));
     return power_heuristic(b->cam.last_pdf, light);
 }
 
@@ -101,7 +99,7 @@ inline bool path_found_emission(const SceneRefs* sc, __global const StEmitter* e
 #ifdef ST_HAS_EMISSIVE
     if (s->mat->kind == ST_MATERIAL_EMISSIVE) {
         *radiance += b->weight * spectrum_lanes(sc->spectra, sc->lanes, emissive_radiance_row(s->mat), group) *
-                     (emission_mis_weight(sc, emitters, shape_emitter, hit, b) *
+                     (emission_mis_weight(sc, emitters, shape_emitter, hit, s, b) *
                       emission_cone(s->mat, -dot(b->ray.direction, s->nf)));
         return true;
     }
@@ -109,7 +107,7 @@ inline bool path_found_emission(const SceneRefs* sc, __global const StEmitter* e
 #if defined(ST_HAS_LAMBERT) && defined(ST_HAS_EMISSIVE)
     if (lambert_emits(s->mat))
         *radiance += b->weight * spectrum_lanes(sc->spectra, sc->lanes, lambert_emission_row(s->mat), group) *
-                     emission_mis_weight(sc, emitters, shape_emitter, hit, b);
+                     emission_mis_weight(sc, emitters, shape_emitter, hit, s, b);
 #endif
     return false;
 }
@@ -127,7 +125,7 @@ inline bool path_scatter(const SceneRefs* sc, __global const StEmitter* emitters
     bool delta;
     b->weight *= scatter_sample(&bs, wi, s->n, stream_random(pattern, stream, dim + 2), stream_random(pattern, stream, dim),
                                 stream_random(pattern, stream, dim + 1), &wo, &delta);
-    if (!leave_surface(b, s, wo)) return false;
+    if (!leave_surface(b, s, wo, true)) return false;
     if (delta) {
         b->cam.transmitted_distance += hit->t; /* straight through: the last vertex's density still holds */
     } else {
@@ -144,19 +142,13 @@ inline bool path_scatter(const SceneRefs* sc, __global const StEmitter* emitters
  * by path_scatter as a one-lane branch. */
 inline void path_packet(const SceneRefs* sc, __global const StEmitter* emitters, __global const uint* shape_emitter,
                         Packet* p, uint group, uint pattern, uint sample_index, lanes_t* radiance, uint* rays) {
-    for (uint dim = 0; any(packet_live(p)); dim += 8) {
+    for (uint dim = 0; any(branch_live_x16(p)); dim += 8) {
         const uint16 streams = ST_PATH_STREAM(sample_index, p->branch);
-        PacketHit hit;
-        lmask_t escaped;
-        const PacketSurface ps = packet_next_surface(sc, p, group, &hit, &escaped, rays);
-#ifdef ST_HAS_BACKGROUND
-        if (sc->frame->background_spectrum != ST_NO_SPECTRUM && any(escaped))
-            *radiance += select((lanes_t)(0), p->weight, escaped) *
-                         spectrum_lanes(sc->spectra, sc->lanes, sc->frame->background_spectrum, group);
-#endif
-        p->weight = select(p->weight, (lanes_t)(0), escaped);
+        Hit_x16 hit;
+        Surface_x16 ps;
+        if (!any(camera_next_surface_x16(sc, p, group, &hit, &ps, rays, radiance))) return;
 #ifdef ST_HAS_EMISSIVE
-        for (uint bits = lane_bits(packet_live(p)); bits;) {
+        for (uint bits = lane_bits(branch_live_x16(p)); bits;) {
             const uint l = next_lane(&bits);
             const Surface s = packet_surface_lane(sc, &ps, l);
             if (s.mat->kind != ST_MATERIAL_EMISSIVE && !lambert_emits(s.mat)) continue;
@@ -166,9 +158,9 @@ inline void path_packet(const SceneRefs* sc, __global const StEmitter* emitters,
         }
 #endif
         if (p->depth >= sc->frame->max_depth) return;
-        packet_roulette(p, p->eta_scale, REAL(1.0), pattern, streams, dim + 3, packet_live(p));
+        survives_roulette_x16(p, p->cam.eta_scale, REAL(1.0), pattern, streams, dim + 3, branch_live_x16(p));
         ++p->depth;
-        lint_t todo = ST_IMASK(packet_live(p));
+        lint_t todo = ST_IMASK(branch_live_x16(p));
         while (any(todo)) {
             uint m;
             const lint_t in = next_material_group(&todo, &ps, &m);
@@ -186,16 +178,16 @@ inline void path_packet(const SceneRefs* sc, __global const StEmitter* emitters,
                 continue;
             }
             const lmask_t inl = ST_LMASK(in);
-            p->last_pdf = select(p->last_pdf, (lanes_t)(0), inl);
+            p->cam.last_pdf = select(p->cam.last_pdf, (lanes_t)(0), inl);
 #ifdef ST_HAS_MIRROR
             if (mat->kind == ST_MATERIAL_MIRROR) {
-                packet_mirror(sc, p, &ps, mat, group, inl);
+                reflect_at_mirror_x16(sc, p, &ps, mat, group, inl);
                 continue;
             }
 #endif
             if (mat->kind == ST_MATERIAL_DIELECTRIC) {
-                const PacketInterface it = packet_interface(sc, p, &ps, mat, group);
-                packet_choose_fresnel(p, &ps, &it, packet_random(pattern, streams, dim + 2), true, inl);
+                const Interface_x16 it = dielectric_interface_x16(sc, mat, &ps, &p->ray, group);
+                choose_fresnel_x16(p, &it, &ps, stream_random_x16(pattern, streams, dim + 2), true, inl);
                 continue;
             }
             p->weight = select(p->weight, (lanes_t)(0), inl); /* not rendered here (the host rejects it) */
@@ -232,7 +224,7 @@ __kernel void render_path(ST_RENDER_PARAMS) {
             if (path_found_emission(&sc, emitters, shape_emitter, &b, &hit, &s, group, &radiance)) break;
             if (b.depth >= frame->max_depth) break;
             /* Russian roulette, on the throughput without the eta^2 radiance factor. */
-            if (!survives_roulette(&b, b.cam.eta_scale, REAL(1.0), pattern, stream, dim + 3)) break;
+            if (!survives_roulette(&b, b.cam.eta_scale, REAL(1.0), pattern, stream, dim + 3, true)) break;
             ++b.depth;
             if (scatters(mat->kind)) {
                 if (path_scatter(&sc, emitters, &b, &s, &hit, group, pattern, stream, dim, &radiance, &rays)) continue;
@@ -241,7 +233,7 @@ __kernel void render_path(ST_RENDER_PARAMS) {
 #ifdef ST_HAS_MIRROR
             if (mat->kind == ST_MATERIAL_MIRROR) {
                 b.cam.last_pdf = 0;
-                reflect_at_mirror(&sc, &b, &s, group);
+                reflect_at_mirror(&sc, &b, &s, s.mat, group, true);
                 continue;
             }
 #endif

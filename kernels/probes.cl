@@ -2,6 +2,7 @@
  * (in the kernel, in its precision), not only in a host re-implementation. Built with every
  * feature on. One work-item per probe. The kernels that look at a scene take the render kernels'
  * arguments first (ST_RENDER_PARAMS), bound by the same host code, then their own. */
+#define ST_PROBES /* both ray widths, to compare them */
 #include "shading.cl"
 #include "optics.cl"
 #include "transport.cl"
@@ -16,8 +17,9 @@ __kernel void probe_shade_local(ST_RENDER_PARAMS, __global const float* points, 
     const uint i = get_global_id(0);
     const real3 p = load_real3(points + 4 * i);
     const real3 v = normalize(load_real3(views + 4 * i));
-    Hit hit = {0, (int)shape_ids[i], -1, -1, 0, 0};
-    real3 n = geometric_normal(&sc, &hit, p);
+    Hit hit = no_hit(0);
+    take_shape_hit(&sc, shape_ids[i], 0, -1, true, &hit);
+    real3 n = geometric_normal(&sc, &hit, p, true);
     if (dot(n, v) < 0) n = -n;
     uint rays = 0;
     const lanes_t r = shade_local(&sc, materials + shapes[shape_ids[i]].material, 0, p, n, n, v, &rays);
@@ -29,8 +31,9 @@ __kernel void probe_shape_normal(ST_RENDER_PARAMS, __global const float* points,
                                  __global float* out) {
     ST_PROBE_SCENE;
     const uint i = get_global_id(0);
-    Hit hit = {0, (int)shape_ids[i], -1, -1, 0, 0};
-    const real3 n = geometric_normal(&sc, &hit, load_real3(points + 4 * i));
+    Hit hit = no_hit(0);
+    take_shape_hit(&sc, shape_ids[i], 0, -1, true, &hit);
+    const real3 n = geometric_normal(&sc, &hit, load_real3(points + 4 * i), true);
     vstore4((float4)((float)n.x, (float)n.y, (float)n.z, 0.f), i, out);
 }
 
@@ -40,8 +43,8 @@ __kernel void probe_intersect(ST_RENDER_PARAMS, __global const float* origins, _
     ST_PROBE_SCENE;
     const uint i = get_global_id(0);
     Ray ray = {load_real3(origins + 4 * i), normalize(load_real3(directions + 4 * i))};
-    const Hit h = intersect_scene(&sc, &ray, INFINITY);
-    t_out[i] = (h.shape < 0 && h.triangle < 0) ? -1.0f : (float)h.t;
+    const Hit h = intersect_scene(&sc, &ray, INFINITY, true);
+    t_out[i] = hit_something(&h) ? (float)h.t : -1.0f;
 }
 
 /* Fresnel reflectance and cos^2 theta_t for (cos_i, eta) pairs: out = (R, cos_t^2) per probe. */
@@ -70,21 +73,21 @@ __kernel void probe_transmitted(ST_RENDER_PARAMS, __global const float* origins,
     Ray ray = {load_real3(origins + 4 * i), normalize(load_real3(directions + 4 * i))};
     float status = 0;
     for (int k = 0; k < 16; ++k) {
-        const Hit hit = intersect_scene(&sc, &ray, INFINITY);
-        if (hit.shape < 0 && hit.triangle < 0) break;
-        const Surface s = surface_at(&sc, &ray, &hit);
+        const Hit hit = intersect_scene(&sc, &ray, INFINITY, true);
+        if (!hit_something(&hit)) break;
+        const Surface s = surface_at(&sc, &ray, &hit, true);
         if (s.mat->kind != ST_MATERIAL_DIELECTRIC) {
             status = 2;
             break;
         }
         /* The renderer's own interface: its indices, angles and refraction. */
-        const Interface it = dielectric_interface(&sc, &s, &ray, 0);
+        const Interface it = dielectric_interface(&sc, s.mat, &s, &ray, 0);
         const real c2 = lane_of(it.c2, lane);
         if (c2 <= 0) {
             status = 1;
             break;
         }
-        ray.direction = refract_direction(ray.direction, s.n, it.cos_i, lane_of(it.eta, lane), sqrt(c2));
+        ray.direction = refracted_direction(ray.direction, s.n, it.cos_i, lane_of(it.eta, lane), sqrt(c2));
         ray.origin = offset_ray_origin(s.p, -s.nf);
     }
     vstore4((float4)((float)ray.direction.x, (float)ray.direction.y, (float)ray.direction.z, status), i, out);
@@ -114,4 +117,64 @@ __kernel void probe_scatter_sample(const uint kind, const float4 parts, const fl
     const real pdf = delta ? REAL(0.0) : scatter_pdf(&s, d, wo, nn);
     vstore8((float8)((float)wo.x, (float)wo.y, (float)wo.z, (float)lane_of(w, 0), delta ? 1.f : 0.f, (float)pdf, 0.f, 0.f),
             i, out);
+}
+
+/* Both ray widths on the same rays, lane for lane: 16 rays per work-item traced as one packet and
+ * one by one. Per ray and width (20 floats each, width 16 first): t (-1: a miss), the shape or
+ * 1000 + the triangle met, the surface point, the geometric and shading normals facing the ray,
+ * the offset origin above the surface, the mirror direction, the refracted direction at eta 1/1.5
+ * (0 under total internal reflection), and whether anything lies closer than half the hit's
+ * distance (it must not). */
+inline void probe_width_record(__global float* o, real t, int id, real3 p, real3 nf, real3 n, real3 off, real3 mir,
+                               real3 refr, bool blocked) {
+    const real3 v[6] = {p, nf, n, off, mir, refr};
+    o[0] = (float)t;
+    o[1] = (float)id;
+    for (int k = 0; k < 6; ++k) {
+        o[2 + 3 * k] = (float)v[k].x;
+        o[3 + 3 * k] = (float)v[k].y;
+        o[4 + 3 * k] = (float)v[k].z;
+    }
+    o[19] = blocked ? 1.f : 0.f;
+}
+
+__kernel void probe_widths(ST_RENDER_PARAMS, __global const float* origins, __global const float* directions,
+                           __global float* out) {
+    ST_PROBE_SCENE;
+    const uint g = get_global_id(0);
+    Ray_x16 rays;
+    for (uint l = 0; l < 16; ++l) {
+        set_lane3(&rays.origin, l, load_real3(origins + 4 * (16 * g + l)));
+        set_lane3(&rays.direction, l, normalize(load_real3(directions + 4 * (16 * g + l))));
+    }
+    const lanes_t eta = (lanes_t)(REAL(1.0) / REAL(1.5));
+    const Hit_x16 h16 = intersect_scene_x16(&sc, &rays, (lanes_t)(INFINITY), (lmask_t)(-1));
+    const lmask_t met = hit_something_x16(&h16);
+    const Surface_x16 s16 = surface_at_x16(&sc, &rays, &h16, met);
+    const lanes_t cos16 = -dot3(rays.direction, s16.n), c2_16 = cos_t_squared(cos16, eta);
+    const lanes3 refr16 = select3(lanes3_of((real3)(0)),
+                                  refracted_direction_x16(rays.direction, s16.n, cos16, eta, sqrt(fmax(c2_16, (lanes_t)(0)))),
+                                  c2_16 > 0);
+    const lanes3 mir16 = mirror_direction_x16(rays.direction, s16.n);
+    const lanes3 off16 = offset_ray_origin_x16(s16.p, s16.nf);
+    const lmask_t blocked16 = occluded_x16(&sc, &rays, h16.t * REAL(0.5), met);
+    for (uint l = 0; l < 16; ++l) {
+        __global float* o = out + (size_t)(16 * g + l) * 40;
+        const bool m = mask_of(met, l);
+        const int id = lint_of(h16.triangle, l) >= 0 ? 1000 + lint_of(h16.triangle, l) : lint_of(h16.shape, l);
+        probe_width_record(o, m ? lane_of(h16.t, l) : REAL(-1.0), id, lane3_of(s16.p, l), lane3_of(s16.nf, l),
+                           lane3_of(s16.n, l), lane3_of(off16, l), lane3_of(mir16, l), lane3_of(refr16, l), mask_of(blocked16, l));
+        const Ray r = ray_of_lane(&rays, l);
+        const Hit h = intersect_scene(&sc, &r, INFINITY, true);
+        if (!hit_something(&h)) {
+            probe_width_record(o + 20, REAL(-1.0), -1, (real3)(0), (real3)(0), (real3)(0), (real3)(0), (real3)(0), (real3)(0), false);
+            continue;
+        }
+        const Surface s = surface_at(&sc, &r, &h, true);
+        const real c = -dot(r.direction, s.n), c2 = lane_of(cos_t_squared((lanes_t)(c), eta), 0);
+        const real3 refr = c2 > 0 ? refracted_direction(r.direction, s.n, c, lane_of(eta, 0), sqrt(c2)) : (real3)(0);
+        probe_width_record(o + 20, h.t, h.triangle >= 0 ? 1000 + h.triangle : h.shape, s.p, s.nf, s.n,
+                           offset_ray_origin(s.p, s.nf), mirror_direction(r.direction, s.n), refr,
+                           occluded(&sc, &r, h.t * REAL(0.5), true));
+    }
 }

@@ -36,19 +36,19 @@ inline lanes_t transmittance_along(const SceneRefs* sc, const Ray* ray, real t_m
     const real3 end = ray->origin + t_max * ray->direction;
     real left = t_max;
     for (uint k = 0;; ++k) {
-        const Hit h = intersect_scene(sc, &r, left);
-        if (h.shape < 0 && h.triangle < 0) return through;
-        __global const StMaterial* m = sc->materials + hit_material(sc, &h);
+        const Hit h = intersect_scene(sc, &r, left, true);
+        if (!hit_something(&h)) return through;
+        __global const StMaterial* m = sc->materials + h.material;
         if (k == ST_MAX_SHEETS || !has_specular_transmission(m)) return (lanes_t)(0);
         through *= spectrum_lanes(sc->spectra, sc->lanes, sheet_specular_transmittance_row(m), group);
-        const real3 p = surface_point(sc, &r, &h);
-        const real3 ng = geometric_normal(sc, &h, p);
+        const real3 p = surface_point(sc, &r, &h, true);
+        const real3 ng = geometric_normal(sc, &h, p, true);
         r.origin = offset_ray_origin(p, dot(ng, r.direction) > 0 ? ng : -ng);
         left = dot(end - r.origin, r.direction);
         if (!(left > 0)) return through;
     }
 #else
-    return occluded(sc, ray, t_max) ? (lanes_t)(0) : (lanes_t)(1);
+    return occluded(sc, ray, t_max, true) ? (lanes_t)(0) : (lanes_t)(1);
 #endif
 }
 

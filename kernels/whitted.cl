@@ -50,22 +50,22 @@ inline bool whitted_emission(const SceneRefs* sc, const Branch* b, const Surface
 #endif
 /* A dielectric across the lanes in `in`, both ways, weighted by Fresnel: the reflected lanes join
  * this step's reflected packet; under total internal reflection a lane is all reflected. */
-inline void whitted_packet_dielectric(const SceneRefs* sc, Packet* p, Packet* refl, const PacketSurface* ps, MaterialRef mat,
+inline void whitted_packet_dielectric(const SceneRefs* sc, Packet* p, Packet* refl, const Surface_x16* ps, MaterialRef mat,
                                       uint group, lmask_t inl) {
-    const PacketInterface it = packet_interface(sc, p, ps, mat, group);
+    const Interface_x16 it = dielectric_interface_x16(sc, mat, ps, &p->ray, group);
     refl->weight = select(refl->weight, p->weight * it.fr, inl);
-    refl->d = select3(refl->d, packet_reflected(p, ps), inl);
-    refl->o = select3(refl->o, offset_origins(ps->p, ps->nf), inl);
-    const lanes_t t = select((lanes_t)(0), packet_transmitted(p->weight, &it, true), it.c2 > 0);
-    p->d = select3(p->d, packet_refracted(p, ps, &it), inl);
-    p->o = select3(p->o, offset_origins(ps->p, neg3(ps->nf)), inl);
+    refl->ray.direction = select3(refl->ray.direction, mirror_direction_x16(p->ray.direction, ps->n), inl);
+    refl->ray.origin = select3(refl->ray.origin, offset_ray_origin_x16(ps->p, ps->nf), inl);
+    const lanes_t t = select((lanes_t)(0), transmitted(p->weight, it.fr, it.eta, true), it.c2 > 0);
+    p->ray.direction = select3(p->ray.direction, refracted_x16(p, ps, &it), inl);
+    p->ray.origin = select3(p->ray.origin, offset_ray_origin_x16(ps->p, neg3(ps->nf)), inl);
     p->weight = select(p->weight, t, inl);
 }
 
 /* shade_local (shading.cl) across the lanes in `in` of a plain diffuse surface: emission, ambient
  * and point lights (for the lanes that arrive above the shading normal), towards each lane's
  * viewer per unit weight. */
-inline lanes_t whitted_packet_diffuse(const SceneRefs* sc, const Packet* p, const PacketSurface* ps, MaterialRef mat,
+inline lanes_t whitted_packet_diffuse(const SceneRefs* sc, const Packet* p, const Surface_x16* ps, MaterialRef mat,
                                       uint group, lmask_t inl, uint* rays) {
     const lanes_t rho = packet_diffuse_reflectance(sc, mat, ps, group);
     lanes_t out = (lanes_t)(0);
@@ -83,7 +83,7 @@ inline lanes_t whitted_packet_diffuse(const SceneRefs* sc, const Packet* p, cons
 }
 
 /* Every other surface, per lane of `in`, as a one-lane branch: emission, or whitted_shade. */
-inline void whitted_packet_lanes(const SceneRefs* sc, Packet* p, const PacketSurface* ps, lint_t in, uint group,
+inline void whitted_packet_lanes(const SceneRefs* sc, Packet* p, const Surface_x16* ps, lint_t in, uint group,
                                  real min_weight, lanes_t* radiance, uint* rays) {
     for (uint bits = lane_bits(ST_LMASK(in)); bits;) {
         const uint l = next_lane(&bits);
@@ -105,20 +105,14 @@ inline void whitted_packets(const SceneRefs* sc, const Packet* first, uint group
     stack[top++] = *first;
     while (top > 0) {
         Packet p = stack[--top];
-        while (any(packet_live(&p))) {
-            PacketHit hit;
-            lmask_t escaped;
-            const PacketSurface ps = packet_next_surface(sc, &p, group, &hit, &escaped, rays);
-#ifdef ST_HAS_BACKGROUND
-            if (sc->frame->background_spectrum != ST_NO_SPECTRUM && any(escaped))
-                *radiance += select((lanes_t)(0), p.weight, escaped) *
-                             spectrum_lanes(sc->spectra, sc->lanes, sc->frame->background_spectrum, group);
-#endif
-            p.weight = select(p.weight, (lanes_t)(0), escaped);
+        while (any(branch_live_x16(&p))) {
+            Hit_x16 hit;
+            Surface_x16 ps;
+            if (!any(camera_next_surface_x16(sc, &p, group, &hit, &ps, rays, radiance))) break;
             Packet refl = p;
             refl.weight = (lanes_t)(0);
             const bool deep = p.depth >= sc->frame->max_depth;
-            lint_t todo = ST_IMASK(packet_live(&p));
+            lint_t todo = ST_IMASK(branch_live_x16(&p));
             while (any(todo)) {
                 uint m;
                 const lint_t in = next_material_group(&todo, &ps, &m);
@@ -127,7 +121,7 @@ inline void whitted_packets(const SceneRefs* sc, const Packet* first, uint group
 #ifdef ST_HAS_MIRROR
                 if (mat->kind == ST_MATERIAL_MIRROR) {
                     if (deep) p.weight = select(p.weight, (lanes_t)(0), inl);
-                    else packet_mirror(sc, &p, &ps, mat, group, inl);
+                    else reflect_at_mirror_x16(sc, &p, &ps, mat, group, inl);
                     continue;
                 }
 #endif
@@ -158,7 +152,7 @@ inline void whitted_packets(const SceneRefs* sc, const Packet* first, uint group
             p.weight = select((lanes_t)(0), p.weight, p.weight > min_weight);
             refl.depth = p.depth;
             refl.weight = select((lanes_t)(0), refl.weight, refl.weight > min_weight);
-            if (any(packet_live(&refl))) {
+            if (any(branch_live_x16(&refl))) {
                 if (top < ST_PACKET_STACK) stack[top++] = refl;
                 else c->dropped += 1;
             }
@@ -193,7 +187,7 @@ __kernel void render_whitted(ST_RENDER_PARAMS) {
 #ifdef ST_HAS_MIRROR
             if (mat->kind == ST_MATERIAL_MIRROR) {
                 if (b.depth >= frame->max_depth) break;
-                reflect_at_mirror(&sc, &b, &s, group);
+                reflect_at_mirror(&sc, &b, &s, s.mat, group, true);
                 ++b.depth;
                 if (!(max_lane(b.weight) > min_weight)) break;
                 continue;
@@ -202,13 +196,9 @@ __kernel void render_whitted(ST_RENDER_PARAMS) {
 #ifdef ST_HAS_DIELECTRIC
             if (mat->kind == ST_MATERIAL_DIELECTRIC) {
                 if (b.depth >= frame->max_depth) break;
-                const Interface it = dielectric_interface(&sc, &s, &b.ray, group);
+                const Interface it = dielectric_interface(&sc, mat, &s, &b.ray, group);
                 /* Reflection: one shared ray, weighted per lane. */
-                Branch refl = b;
-                refl.weight = b.weight * it.fr;
-                refl.ray.origin = offset_ray_origin(s.p, s.nf);
-                refl.ray.direction = it.r_dir;
-                refl.depth = b.depth + 1;
+                const Branch refl = reflected_branch(&b, &it, &s, 1);
                 push_branch(stack, &top, &refl, min_weight, counter);
 #ifdef ST_HAS_DISPERSION
                 if (b.lane < 0 && (mat->flags & ST_MATERIAL_DISPERSIVE)) {
@@ -217,7 +207,7 @@ __kernel void render_whitted(ST_RENDER_PARAMS) {
                     ++b.depth;
                     uint next_branch = 0;
                     const Packet split = split_to_packet(&b, &it, &s, true, min_weight, &next_branch, counter);
-                    if (any(packet_live(&split))) whitted_packets(&sc, &split, group, min_weight, &radiance, &rays, counter);
+                    if (any(branch_live_x16(&split))) whitted_packets(&sc, &split, group, min_weight, &radiance, &rays, counter);
                     break;
 #elif defined(ST_DISPERSION_HERO)
                     counter->splits += 1;
@@ -231,9 +221,9 @@ __kernel void render_whitted(ST_RENDER_PARAMS) {
                 const uint l = b.lane >= 0 ? (uint)b.lane : 0u;
                 const real c2l = lane_of(it.c2, l);
                 if (c2l <= 0) break;
-                b.weight = transmitted(b.weight, &it, true);
+                b.weight = transmitted(b.weight, it.fr, it.eta, true);
                 b.ray.origin = offset_ray_origin(s.p, -s.nf);
-                b.ray.direction = refract_direction(b.ray.direction, s.n, it.cos_i, lane_of(it.eta, l), sqrt(c2l));
+                b.ray.direction = refracted_direction(b.ray.direction, s.n, it.cos_i, lane_of(it.eta, l), sqrt(c2l));
                 ++b.depth;
                 if (!(max_lane(b.weight) > min_weight)) break;
                 continue;

@@ -26,8 +26,12 @@ std::string resolve(const std::string& from, const std::string& name) {
     return name;
 }
 
+// Files under width/ are written once over the ray width and included once per width
+// (kernels/ray_width.cl); every other file is inlined at its first include only.
+bool included_per_width(const std::string& path) { return path.rfind("width/", 0) == 0; }
+
 void append(const std::string& path, std::set<std::string>& done, std::ostringstream& out) {
-    if (!done.insert(path).second) return;
+    if (!done.insert(path).second && !included_per_width(path)) return;
     const EmbeddedFile* file = find_file(path);
     if (!file) throw std::runtime_error("kernel source not embedded: kernels/" + path);
     std::istringstream in(file->text);

@@ -37,6 +37,7 @@ struct Builder {
     std::vector<int> index;
     std::vector<StBvhNode> nodes;
     int max_leaf;
+    int max_depth;
     int depth = 0;
 
     void store(StBvhNode& n, const Box& b) {
@@ -62,7 +63,9 @@ struct Builder {
             nodes[static_cast<std::size_t>(node)].left_first = static_cast<st_u32>(first);
             nodes[static_cast<std::size_t>(node)].count = static_cast<st_u32>(count);
         };
-        if (count <= max_leaf) return make_leaf();
+        // A traversal stack of ST_BVH_STACK nodes holds that many levels (nearer child first: one
+        // pending sibling per level); a deeper tree would lose nodes.
+        if (count <= max_leaf || level >= max_depth) return make_leaf();
 
         constexpr int kBins = 16;
         double best_cost = std::numeric_limits<double>::infinity();
@@ -123,9 +126,10 @@ struct Builder {
 
 }  // namespace
 
-Bvh build_bvh(const BvhInput& input, int max_leaf) {
+Bvh build_bvh(const BvhInput& input, int max_leaf, int max_depth) {
     Builder b;
     b.max_leaf = max_leaf;
+    b.max_depth = max_depth;
     const std::size_t n = input.triangles.size();
     b.boxes.resize(n);
     b.centres.resize(n);

@@ -20,7 +20,8 @@ struct Bvh {
     int depth = 0;
 };
 
-// Leaves hold at most `max_leaf` triangles.
-Bvh build_bvh(const BvhInput& input, int max_leaf = 4);
+// Leaves hold at most `max_leaf` triangles, except at level `max_depth` (the root is level 1),
+// which keeps whatever is left in one leaf: the kernels' traversal stack holds ST_BVH_STACK levels.
+Bvh build_bvh(const BvhInput& input, int max_leaf = 4, int max_depth = ST_BVH_STACK);
 
 }  // namespace spectrace

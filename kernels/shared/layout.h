@@ -120,6 +120,9 @@ typedef struct StTriangle {
 ST_STATIC_ASSERT(sizeof(StTriangle) == 48, "StTriangle layout");
 #define ST_NO_NORMALS 0xffffffffu
 
+/* The BVH traversal stack's size (kernels/width/mesh.cl); the host builds no deeper tree. */
+#define ST_BVH_STACK 64
+
 /* A BVH node. Interior (count == 0): children are nodes left_first and left_first + 1. Leaf:
  * triangles [left_first, left_first + count). Bounds are rounded outwards to float. */
 typedef struct StBvhNode {

@@ -94,6 +94,26 @@ TEST(Bvh, BoundsContainTheirTrianglesAndEveryTriangleIsInOneLeaf) {
     EXPECT_LT(bvh.depth, 40);
 }
 
+TEST(Bvh, NoTreeIsDeeperThanItsTraversalStack) {
+    // The kernels' stack holds ST_BVH_STACK levels, and the builder stops there: with the limit
+    // at 6 levels, a soup that needs about 12 keeps every triangle in the leaves of level 6.
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(-10, 10);
+    BvhInput in;
+    for (int i = 0; i < 4000; ++i) {
+        const Vec3 c{u(rng), u(rng), u(rng)};
+        in.triangles.push_back({c, c + Vec3{0.1, 0, 0}, c + Vec3{0, 0.1, 0}});
+    }
+    EXPECT_GT(build_bvh(in).depth, 6);
+    EXPECT_LE(build_bvh(in).depth, ST_BVH_STACK);
+    const Bvh bvh = build_bvh(in, 4, 6);
+    EXPECT_EQ(bvh.depth, 6);
+    std::vector<int> seen(in.triangles.size(), 0);
+    for (const StBvhNode& n : bvh.nodes)
+        for (st_u32 k = n.left_first; n.count > 0 && k < n.left_first + n.count; ++k) ++seen[static_cast<std::size_t>(bvh.order[k])];
+    for (int s : seen) ASSERT_EQ(s, 1);
+}
+
 TEST(Bvh, KernelTraversalFindsTheNearestTriangleLikeBruteForce) {
     // A random triangle soup as an inline mesh; rays from random points; the kernel's nearest hit
     // against a double-precision brute-force search.

@@ -1,0 +1,23 @@
+/* Everything a kernel reads about the scene, gathered so functions take one argument. */
+#ifndef SPECTRACE_SCENE_REFS_CL
+#define SPECTRACE_SCENE_REFS_CL
+
+#include "common.cl"
+
+typedef struct {
+    __constant const StFrame* frame;
+    __global const StShape* shapes;
+    __global const StPlane* planes;
+    __global const StTriangle* triangles;
+    __global const float* normals; /* 3 float4 per triangle with vertex normals */
+    __global const StBvhNode* nodes;
+    __global const StMaterial* materials;
+    __global const StPointLight* lights;
+    __global const float* spectra;
+    uint lanes;
+} SceneRefs;
+
+/* The SceneRefs of a kernel whose parameters are ST_RENDER_PARAMS (kernels/shared/layout.h). */
+#define ST_SCENE_REFS(lane_count) {frame, shapes, planes, triangles, normals, nodes, materials, lights, spectra, lane_count}
+
+#endif

@@ -1,0 +1,86 @@
+/* A branch of a path, over a ray width (kernels/ray_width.cl): a ray (or a packet's rays) with
+ * its wavelength weights and the state only camera paths or only particles keep, and one step to
+ * the next surface. At width 1 the branch's wavelength lanes share the ray (or it carries one lane
+ * alone, `lane`); at width 16 ray l carries wavelength lane l. No include guard: included once per
+ * width. */
+
+/* What only a camera path keeps (path tracer; whitted uses eta_scale through the shared crossing code). */
+typedef struct {
+    rreal_t eta_scale;            /* the (eta_t/eta_i)^2 factors taken out again, for roulette */
+    rreal_t last_pdf;             /* solid-angle density of the last sampled direction; 0 after the
+                                     camera or a specular interaction (no light sampling competes) */
+    rreal_t transmitted_distance; /* travelled through specular transmissions since then */
+} W(CameraPathState);
+
+/* What only a particle keeps (light tracer). */
+typedef struct {
+    rint_t via_specular; /* the first interaction that bent it was specular (hybrid's ownership) */
+    rint_t bends;        /* interactions other than specular transmission straight through */
+} W(ParticleState);
+
+typedef struct {
+    W(Ray) ray;
+    lanes_t weight;        /* throughput (camera paths) or power (particles) per lane; 0: ended */
+    uint depth;            /* interactions so far (StFrame.max_depth): every live ray takes one per step */
+    rint_t diffuse_depth;  /* of them, scattering at non-specular surfaces (StFrame.max_diffuse_depth) */
+    int lane;              /* width 1: -1, every lane shares the ray; else the single lane it carries */
+    ruint_t branch;        /* names the branch's random stream */
+    W(CameraPathState) cam;
+    W(ParticleState) particle;
+} W(Branch);
+
+/* The rays that still carry light. */
+inline rmask_t W(branch_live)(const W(Branch)* b) { return r_carried(b->weight) > 0; }
+
+/* A uniform number for dimension `dim` of random stream `stream` of a pattern (a pixel's or a
+ * particle's, kernels/camera.cl and light.cl); each integrator names its branches' streams. */
+inline rreal_t W(stream_random)(uint pattern, ruint_t stream, uint dim) {
+    return r_unit(r_hash_combine(r_hash_combine((ruint_t)(pattern), stream), (ruint_t)(dim)));
+}
+
+/* Beer-Lambert over the segment of length t just travelled, in the medium it crossed: inside a
+ * dielectric when leaving it, its outside when entering it, else the scene's medium. */
+inline void W(attenuate)(const SceneRefs* sc, const W(Surface)* s, rreal_t t, uint group, rmask_t met, lanes_t* weight) {
+#ifdef ST_HAS_ATTENUATION
+    rint_t row = (rint_t)((int)sc->frame->scene_medium_attenuation);
+    ST_EACH_RAY(met) {
+#if ST_RAY_WIDTH == 1
+        MaterialRef m = s->mat;
+#else
+        MaterialRef m = sc->materials + ST_RAY_INT(s->material);
+#endif
+        if (m->kind == ST_MATERIAL_DIELECTRIC)
+            ST_PUT_INT(row, (int)(ST_RAY_MASK(s->front) ? dielectric_attenuation_outside_row(m)
+                                                          : dielectric_attenuation_inside_row(m)));
+    }
+    const rmask_t absorbing = met & m_int(row != (int)ST_NO_SPECTRUM);
+    if (m_any(absorbing)) *weight = r_select(*weight, *weight * exp(-r_spectrum(sc, row, group, absorbing) * t), absorbing);
+#endif
+}
+
+/* Traces each live ray of a branch to the next surface it meets and attenuates its weight over the
+ * way: the rays that met one (the others left the scene). Counts the rays. */
+inline rmask_t W(next_surface)(const SceneRefs* sc, W(Branch)* b, uint group, W(Hit)* hit, W(Surface)* s, uint* rays) {
+    const rmask_t live = W(branch_live)(b);
+    *rays += r_count(live);
+    *hit = W(intersect_scene)(sc, &b->ray, (rreal_t)(INFINITY), live);
+    const rmask_t met = live & W(hit_something)(hit);
+    if (!m_any(met)) return met;
+    *s = W(surface_at)(sc, &b->ray, hit, met);
+    W(attenuate)(sc, s, hit->t, group, met, &b->weight);
+    return met;
+}
+
+/* The same for a camera branch: the rays that leave the scene add the background's radiance and end. */
+inline rmask_t W(camera_next_surface)(const SceneRefs* sc, W(Branch)* b, uint group, W(Hit)* hit, W(Surface)* s,
+                                      uint* rays, lanes_t* radiance) {
+    const rmask_t met = W(next_surface)(sc, b, group, hit, s, rays);
+    const rmask_t escaped = W(branch_live)(b) & m_not(met);
+#ifdef ST_HAS_BACKGROUND
+    if (sc->frame->background_spectrum != ST_NO_SPECTRUM && m_any(escaped))
+        *radiance += r_select((lanes_t)(0), b->weight, escaped) *
+                     spectrum_lanes(sc->spectra, sc->lanes, sc->frame->background_spectrum, group);
+#endif
+    b->weight = r_select(b->weight, (lanes_t)(0), escaped);
+    return met;
+}

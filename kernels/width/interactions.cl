@@ -1,0 +1,92 @@
+/* What happens to a branch's rays at a surface, over a ray width (kernels/ray_width.cl): Russian
+ * roulette, a mirror, a dielectric interface (exact Fresnel reflectance, Snell refraction, total
+ * internal reflection) passed by Fresnel probability, and leaving a scattering surface. Each acts
+ * on the rays in `in` and leaves the others as they were. At width 1 a branch's lanes share one
+ * index unless it carries one lane (`lane`): r_own takes that lane's value of a spectrum, where a
+ * packet's ray l has lane l's. No include guard: included once per width. */
+
+/* Russian roulette after ST_RR_START interactions: each ray survives with probability
+ * min(0.95, its largest weight x scale / reference) and is reweighted; the others end (weight 0).
+ * The random number is dimension `dim` of the ray's stream (drawn only when needed). */
+inline rmask_t W(survives_roulette)(W(Branch)* b, rreal_t scale, real reference, uint pattern, ruint_t stream, uint dim,
+                                    rmask_t in) {
+    if (b->depth < ST_RR_START) return in;
+    const rreal_t q = fmin((rreal_t)(0.95), r_carried(b->weight) * scale / reference);
+    const rmask_t survive = in & (W(stream_random)(pattern, stream, dim) < q);
+    b->weight = r_select(b->weight, r_select((lanes_t)(0), b->weight / q, survive), in);
+    return survive;
+}
+
+/* The mirror direction of unit d about unit normal n. */
+inline rvec3_t W(mirror_direction)(rvec3_t d, rvec3_t n) {
+    return v3_normalize(v3_sub(d, v3_scale(n, REAL(2.0) * v3_dot(d, n))));
+}
+
+/* The refracted direction for incident unit direction d, unit normal n facing the incident side
+ * (dot(d, n) < 0), relative index eta and cos_t (>= 0). */
+inline rvec3_t W(refracted_direction)(rvec3_t d, rvec3_t n, rreal_t cos_i, rreal_t eta, rreal_t cos_t) {
+    return v3_normalize(v3_add(v3_scale(d, eta), v3_scale(n, eta * cos_i - cos_t)));
+}
+
+/* A mirror: the reflectance per lane, the mirror direction of the shading normal. */
+inline void W(reflect_at_mirror)(const SceneRefs* sc, W(Branch)* b, const W(Surface)* s, MaterialRef mat, uint group,
+                                 rmask_t in) {
+    const lanes_t r = spectrum_lanes(sc->spectra, sc->lanes, reflectance_row(mat), group);
+    b->weight = r_select(b->weight, b->weight * r, in);
+    b->ray.origin = v3_select(b->ray.origin, W(offset_ray_origin)(s->p, s->nf), in);
+    b->ray.direction = v3_select(b->ray.direction, W(mirror_direction)(b->ray.direction, s->n), in);
+}
+
+/* A dielectric interface as the rays' lanes see it: relative index (incident over transmitted),
+ * reflectance, cos^2 of the refraction angle (<= 0 under total internal reflection). */
+typedef struct {
+    lanes_t eta, fr, c2;
+    rreal_t cos_i;
+} W(Interface);
+
+inline W(Interface) W(dielectric_interface)(const SceneRefs* sc, MaterialRef mat, const W(Surface)* s, const W(Ray)* ray,
+                                            uint group) {
+    W(Interface) it;
+    const lanes_t n_in = spectrum_lanes(sc->spectra, sc->lanes, dielectric_index_inside_row(mat), group);
+    const lanes_t n_out = spectrum_lanes(sc->spectra, sc->lanes, dielectric_index_outside_row(mat), group);
+    it.eta = r_select(n_in / n_out, n_out / n_in, s->front);
+    it.cos_i = fmin((rreal_t)(1), fmax((rreal_t)(0), -v3_dot(ray->direction, s->n)));
+    it.fr = fresnel_dielectric((lanes_t)(it.cos_i), it.eta);
+    it.c2 = cos_t_squared((lanes_t)(it.cos_i), it.eta);
+    return it;
+}
+
+/* The refracted direction of each ray at the interface, in its own index. */
+inline rvec3_t W(refracted)(const W(Branch)* b, const W(Surface)* s, const W(Interface)* it) {
+    const rreal_t c2 = r_own(it->c2, b->lane);
+    return W(refracted_direction)(b->ray.direction, s->n, it->cos_i, r_own(it->eta, b->lane), sqrt(fmax(c2, (rreal_t)(0))));
+}
+
+/* A ray with one index passes a dielectric: reflection with the probability F of its own lane
+ * (always under total internal reflection), refraction otherwise, weighted so that the estimate
+ * stays unbiased; radiance (camera paths) crosses with the eta^2 factor, power (particles) without. */
+inline void W(choose_fresnel)(W(Branch)* b, const W(Interface)* it, const W(Surface)* s, rreal_t u, bool radiance,
+                              rmask_t in) {
+    const rreal_t f = r_own(it->fr, b->lane), c2 = r_own(it->c2, b->lane), e = r_own(it->eta, b->lane);
+    const rmask_t refl = in & ((c2 <= 0) | (u < f));
+    const rmask_t refr = in & m_not(refl);
+    const lanes_t w_refl = b->weight * (it->fr / fmax(f, (rreal_t)(1e-30))); /* = 1 in the ray's own lane */
+    const lanes_t w_refr = transmitted(b->weight, it->fr, it->eta, radiance) / ((rreal_t)(1) - f);
+    b->weight = r_select(r_select(b->weight, w_refr, refr), w_refl, refl);
+    if (radiance) b->cam.eta_scale = r_select(b->cam.eta_scale, b->cam.eta_scale / (e * e), refr);
+    b->ray.origin = v3_select(v3_select(b->ray.origin, W(offset_ray_origin)(s->p, v3_neg(s->nf)), refr),
+                              W(offset_ray_origin)(s->p, s->nf), refl);
+    b->ray.direction = v3_select(v3_select(b->ray.direction, W(refracted)(b, s, it), refr),
+                                 W(mirror_direction)(b->ray.direction, s->n), refl);
+}
+
+/* Leaves a scattering surface in the sampled direction wo: the rays in `in` whose wo lies below the
+ * geometric surface (shading normals) or that carry nothing end. Returns the rays that go on. */
+inline rmask_t W(leave_surface)(W(Branch)* b, const W(Surface)* s, rvec3_t wo, rmask_t in) {
+    const rreal_t side = v3_dot(wo, s->nf);
+    const rmask_t ok = in & (fabs(side) > 0) & ((side > 0) == (v3_dot(wo, s->n) > 0)) & (r_carried(b->weight) > 0);
+    b->ray.origin = v3_select(b->ray.origin, W(offset_ray_origin)(s->p, v3_select(v3_neg(s->nf), s->nf, side > 0)), ok);
+    b->ray.direction = v3_select(b->ray.direction, wo, ok);
+    b->weight = r_select(b->weight, (lanes_t)(0), in & m_not(ok));
+    return ok;
+}

@@ -1,0 +1,113 @@
+/* The surface record of a hit, over a ray width (kernels/ray_width.cl): the point put back on its
+ * surface, the geometric and shading normals turned towards the arriving ray, the material. A
+ * packet's rays that met triangles gather their vertices lane by lane (the one-ray formulas below,
+ * run per lane); everything else is computed across the lanes. No include guard: included once
+ * per width. */
+
+typedef struct {
+    rvec3_t p;
+    rvec3_t nf;    /* geometric normal, turned to face the arriving ray */
+    rvec3_t n;     /* shading normal, same side */
+    rmask_t front; /* the ray arrived on the side the geometric normal points to */
+#if ST_RAY_WIDTH == 1
+    MaterialRef mat;
+#else
+    rint_t material; /* -1 for a ray that met nothing */
+#endif
+} W(Surface);
+
+/* The hit point of each ray in `met`, put back on the surface it hit. o + t d carries rounding
+ * error of the size of |o| and t (a few ulps of each), not of |p|: a point near the world origin,
+ * seen from afar, lay off its surface by more than offset_ray_origin's 2^-17 |p|, and its next ray
+ * met the same surface again (a plane through the origin had a dark pixel there, a slab at the
+ * origin lost 6 % of its light). Made again from the surface's own parameters, its error is of the
+ * size of |p| and of those: a plane's or a face's point is moved along the normal onto it, a
+ * sphere's to its radius, a triangle's is made from its barycentric coordinates. */
+inline rvec3_t W(surface_point)(const SceneRefs* sc, const W(Ray)* ray, const W(Hit)* hit, rmask_t met) {
+    rvec3_t p = v3_add(ray->origin, v3_scale(ray->direction, r_select((rreal_t)(0), hit->t, met)));
+    const rmask_t shape = met & m_int(hit->shape >= 0);
+    const rmask_t sphere = shape & m_int(hit->sphere != 0);
+    if (m_any(sphere)) {
+        const rvec3_t c = hit->normal;
+        p = v3_select(p, v3_add(c, v3_scale(v3_normalize(v3_sub(p, c)), hit->param)), sphere);
+    }
+    const rmask_t flat = shape & m_not(sphere);
+    if (m_any(flat)) {
+        const rvec3_t n = hit->normal;
+        p = v3_select(p, v3_sub(p, v3_scale(n, v3_dot(n, p) - hit->param)), flat);
+    }
+#ifdef ST_HAS_MESH
+    ST_EACH_RAY(met & m_int(hit->triangle >= 0)) {
+        __global const StTriangle* t = sc->triangles + ST_RAY_INT(hit->triangle);
+        const real u = ST_RAY_REAL(hit->u), v = ST_RAY_REAL(hit->v);
+        ST_PUT_VEC3(p, (REAL(1.0) - u - v) * (real3)(t->v0[0], t->v0[1], t->v0[2]) +
+                           u * (real3)(t->v1[0], t->v1[1], t->v1[2]) + v * (real3)(t->v2[0], t->v2[1], t->v2[2]));
+    }
+#endif
+    return p;
+}
+
+/* The geometric normal at p of each ray's hit in `met` (unit length, not yet turned towards the
+ * viewer). The sphere's is normalize(p - c): in the x-z slice through the centre that is the
+ * lecture's [x/r0, 0, sqrt(1 - x^2/r0^2)]; normalize() rather than /r, since p carries rounding
+ * error and a unit normal matters more. */
+inline rvec3_t W(geometric_normal)(const SceneRefs* sc, const W(Hit)* hit, rvec3_t p, rmask_t met) {
+    const rmask_t sphere = met & m_int((hit->shape >= 0) & (hit->sphere != 0));
+    rvec3_t ng = v3_select(hit->normal, v3_normalize(v3_sub(p, hit->normal)), sphere);
+#ifdef ST_HAS_MESH
+    ST_EACH_RAY(met & m_int(hit->triangle >= 0)) {
+        __global const StTriangle* t = sc->triangles + ST_RAY_INT(hit->triangle);
+        const real3 a = (real3)(t->v0[0], t->v0[1], t->v0[2]);
+        const real3 b = (real3)(t->v1[0], t->v1[1], t->v1[2]);
+        const real3 c = (real3)(t->v2[0], t->v2[1], t->v2[2]);
+        ST_PUT_VEC3(ng, normalize(cross(b - a, c - a)));
+    }
+#endif
+    return ng;
+}
+
+/* The shading normal on the side of nf: a mesh's interpolated vertex normals where it has them,
+ * the geometric normal elsewhere. */
+inline rvec3_t W(shading_normal)(const SceneRefs* sc, const W(Hit)* hit, rvec3_t nf, rmask_t met) {
+    rvec3_t n = nf;
+#ifdef ST_HAS_MESH
+    ST_EACH_RAY(met & m_int(hit->triangle >= 0)) {
+        __global const StTriangle* t = sc->triangles + ST_RAY_INT(hit->triangle);
+        if (t->normals != ST_NO_NORMALS) {
+            __global const float* nn = sc->normals + (size_t)t->normals * 12;
+            const real u = ST_RAY_REAL(hit->u), v = ST_RAY_REAL(hit->v);
+            const real3 s = normalize((REAL(1.0) - u - v) * load_real3(nn) + u * load_real3(nn + 4) + v * load_real3(nn + 8));
+            ST_PUT_VEC3(n, dot(s, ST_RAY_VEC3(nf)) < 0 ? -s : s);
+        }
+    }
+#endif
+    return n;
+}
+
+/* The surface each ray in `met` met. */
+inline W(Surface) W(surface_at)(const SceneRefs* sc, const W(Ray)* ray, const W(Hit)* hit, rmask_t met) {
+    W(Surface) s;
+#if ST_RAY_WIDTH == 1
+    s.mat = sc->materials + hit->material;
+#else
+    s.material = i_select((rint_t)(-1), hit->material, met);
+#endif
+    s.p = W(surface_point)(sc, ray, hit, met);
+    const rvec3_t ng = W(geometric_normal)(sc, hit, s.p, met);
+    s.front = v3_dot(ng, ray->direction) < 0;
+    s.nf = v3_select(v3_neg(ng), ng, s.front);
+    s.n = W(shading_normal)(sc, hit, s.nf, met);
+    return s;
+}
+
+/* Moves p off the surface along the geometric normal n by an amount proportional to p's largest
+ * coordinate, so a ray leaving p cannot hit the same surface again at t ~ 0 at any scene scale.
+ * A hit point's rounding error is a few ulps of its largest coordinate (it is put back on its
+ * surface, above), in every component: per-component ulp offsets (Ray Tracing Gems ch. 6) fail on
+ * a plane through y = 0 far from the origin, where y is tiny but its error is not; and a fixed
+ * offset near the origin fails for tiny scenes. The offset is 2^-17 of the magnitude, about 64
+ * float32 ulps, in the fp64 build too: the scene's geometry is stored in float32 for both. */
+inline rvec3_t W(offset_ray_origin)(rvec3_t p, rvec3_t n) {
+    const rreal_t m = fmax(fmax(fabs(p.x), fabs(p.y)), fabs(p.z));
+    return v3_add(p, v3_scale(n, m * REAL(7.62939453125e-6) + REAL(1e-30)));
+}

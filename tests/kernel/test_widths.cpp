@@ -1,0 +1,92 @@
+// Geometry and the interactions along a ray are written once over the ray width (kernels/width/)
+// and compiled for one ray and for a packet of 16. The two forms must agree lane for lane: the
+// same surface met, at the same distance, with the same point, normals, offset origin, mirror and
+// refracted directions, and nothing found closer by the occlusion test. The widths differ only in
+// rounding (built-in dot and normalize against their lane forms), so values agree to 1e-4.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "probe_scene.h"
+#include "scene/scene_loader.h"
+
+using namespace spectrace;
+
+namespace {
+
+constexpr int kRays = 512;
+constexpr int kFloats = 20;  // per ray and width (kernels/probes.cl, probe_widths)
+
+struct Comparison {
+    int hits = 0, same_surface = 0, disagreeing_values = 0, blocked = 0;
+};
+
+Comparison compare_widths(const char* scene_file, unsigned seed) {
+    const Scene scene = load_scene(std::string(SPECTRACE_SOURCE_DIR "/scenes/") + scene_file);
+    support::ProbeScene probe(scene, support::centre_wavelengths(380, 780));
+    // Rays from around the camera into the half-space it looks into, and from anywhere in the
+    // scene in every direction (inside glass too).
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1, 1);
+    std::vector<float> o, d;
+    const Vec3 cam = scene.camera.position, ahead = normalize(scene.camera.look_at - scene.camera.position);
+    const double reach = length(scene.camera.look_at - scene.camera.position);
+    for (int i = 0; i < kRays; ++i) {
+        Vec3 origin = cam + Vec3{u(rng), u(rng), u(rng)} * 0.05 * reach, dir = ahead + Vec3{u(rng), u(rng), u(rng)} * 0.4;
+        if (i % 2) {
+            origin = scene.camera.look_at + Vec3{u(rng), u(rng), u(rng)} * 0.5 * reach;
+            dir = Vec3{u(rng), u(rng), u(rng)};
+        }
+        o.insert(o.end(), {float(origin.x), float(origin.y), float(origin.z), 0.f});
+        d.insert(d.end(), {float(dir.x), float(dir.y), float(dir.z), 0.f});
+    }
+    cl::Kernel k = probe.kernel("probe_widths");
+    int a = probe.bind_scene(k);
+    k.setArg(a++, probe.input(o));
+    k.setArg(a++, probe.input(d));
+    const cl::Buffer out = probe.output(kRays * 2 * kFloats);
+    k.setArg(a++, out);
+    const auto got = probe.run(k, kRays / 16, out, kRays * 2 * kFloats);
+    Comparison c;
+    for (int i = 0; i < kRays; ++i) {
+        const float* packet = got.data() + i * 2 * kFloats;
+        const float* one = packet + kFloats;
+        if (packet[0] < 0 && one[0] < 0) {
+            ++c.same_surface;
+            continue;
+        }
+        c.hits += one[0] > 0;
+        // Rays through an edge may meet either neighbour: compare the rest only where both met one surface.
+        if (packet[1] != one[1] || packet[0] < 0 || one[0] < 0) continue;
+        ++c.same_surface;
+        const double scale = std::max({1.0, std::abs(double(one[2])), std::abs(double(one[3])), std::abs(double(one[4]))});
+        bool close = std::abs(packet[0] - one[0]) <= 1e-4 * std::max(1.0, double(one[0]));
+        for (int j = 2; j < 5; ++j) close &= std::abs(packet[j] - one[j]) <= 1e-4 * scale;  // point
+        for (int j = 5; j < 11; ++j) close &= std::abs(packet[j] - one[j]) <= 1e-4;          // normals
+        for (int j = 11; j < 14; ++j) close &= std::abs(packet[j] - one[j]) <= 1e-4 * scale; // offset origin
+        for (int j = 14; j < 19; ++j) close &= std::abs(packet[j] - one[j]) <= 1e-3;         // directions
+        // The offset origin lies off the surface, above it, in both forms.
+        close &= (packet[11] - packet[2]) * packet[5] + (packet[12] - packet[3]) * packet[6] + (packet[13] - packet[4]) * packet[7] > 0;
+        c.disagreeing_values += !close;
+        c.blocked += packet[19] != 0 || one[19] != 0;
+    }
+    return c;
+}
+
+void expect_widths_agree(const char* scene_file, unsigned seed) {
+    const Comparison c = compare_widths(scene_file, seed);
+    EXPECT_GT(c.hits, kRays / 4) << scene_file;
+    EXPECT_GE(c.same_surface, kRays - 3) << scene_file << ": rays meeting different surfaces (edges aside)";
+    EXPECT_EQ(c.disagreeing_values, 0) << scene_file;
+    EXPECT_EQ(c.blocked, 0) << scene_file << ": the occlusion test found something nearer than the nearest hit";
+}
+
+}  // namespace
+
+TEST(RayWidths, SpheresAndPlanesAgreeLaneForLane) { expect_widths_agree("dispersion-spheres.json", 1); }
+TEST(RayWidths, ConvexPrismAgreesLaneForLane) { expect_widths_agree("prism-view.json", 2); }
+TEST(RayWidths, RectanglesAndSlabsAgreeLaneForLane) { expect_widths_agree("rear-projection.json", 3); }
+TEST(RayWidths, MeshWithVertexNormalsAgreesLaneForLane) { expect_widths_agree("caustic.json", 4); }
+TEST(RayWidths, FacetedMeshAgreesLaneForLane) { expect_widths_agree("diamond.json", 5); }
