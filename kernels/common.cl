@@ -119,16 +119,6 @@ inline uint drop_nonfinite(lanes_t* v) {
 }
 #endif
 
-/* A cone's factor for a direction at cosine c from its axis: 1 inside cos_inner, 0 outside
- * cos_outer, smooth in between; cos_outer < -1 means no cone. */
-inline real cone_factor(real c, real cos_outer, real cos_inner) {
-    if (cos_outer < REAL(-1.0)) return 1;
-    if (c >= cos_inner) return 1;
-    if (c <= cos_outer) return 0;
-    const real x = (c - cos_outer) / (cos_inner - cos_outer);
-    return x * x * (REAL(3.0) - REAL(2.0) * x);
-}
-
 /* ---- hashing: counter-based, so every value depends only on (pixel, sample, dimension, seed) ---- */
 
 /* "lowbias32" integer hash (Chris Wellons, hash-prospector), and a combination of two values;

@@ -20,11 +20,11 @@
  * counted once. */
 #pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable
 
+#define ST_PARTICLE_STATE /* kernels/width/branch.cl */
 #include "camera.cl"
 #include "transport.cl"
 #include "bsdf.cl"
 #include "lights.cl"
-#include "packet_diffuse.cl"
 
 /* Random dimensions 0 .. ST_EMISSION_DIMS - 1 of branch 0 choose the light, the point and the
  * direction of emission; the vertices use those above. */
@@ -34,46 +34,6 @@
  * stream_random). */
 #define ST_PARTICLE_STREAM(branch) ((branch) * 0x9e3779b9u + 1u)
 #define light_random(pattern, branch, dim) stream_random(pattern, ST_PARTICLE_STREAM(branch), dim)
-
-/* The connection of a surface point to the camera: the direction to it and the factor that
- * turns f times the particle's power into a splat, cos(theta_x) / (d^2 cos^3(theta_c) A_pixel). */
-typedef struct {
-    bool visible;
-    real3 wo;
-    real factor;
-    lanes_t through; /* the specular transmittance of the sheets on the way */
-    size_t index; /* of the pixel's lane group in the splat buffer */
-} CameraLink;
-
-inline CameraLink connect_camera(const SceneRefs* sc, real3 p, real3 nf, uint group, uint* rays) {
-    __constant const StFrame* frame = sc->frame;
-    CameraLink link;
-    link.visible = false;
-    const real3 cam = load_real3c(frame->origin);
-    const real3 w = cam - p;
-    const real dist2 = dot(w, w);
-    const real dist = sqrt(dist2);
-    link.wo = w / dist;
-    const real cos_x = dot(nf, link.wo);
-    if (cos_x <= 0) return link; /* the camera is on the other side */
-    const real3 h = load_real3c(frame->horizontal), v = load_real3c(frame->vertical), tl = load_real3c(frame->top_left);
-    const real3 forward = tl + REAL(0.5) * (h + v); /* unit: the image plane lies at distance 1 */
-    const real cos_c = -dot(link.wo, forward);
-    if (cos_c <= 0) return link;
-    const real3 q = -link.wo / cos_c - tl;
-    const real s = dot(q, h) / dot(h, h), t = dot(q, v) / dot(v, v);
-    if (!(s >= 0 && s < 1 && t >= 0 && t < 1)) return link;
-    const Segment shadow = segment_to(p, nf, cam);
-    link.through = connect(sc, &shadow, shadow.dist, group, rays);
-    if (!(max_lane(link.through) > 0)) return link;
-    const real pixel_area = length(h) * length(v) / (real)(frame->width * frame->height);
-    link.factor = cos_x / (dist2 * cos_c * cos_c * cos_c * pixel_area);
-    const uint px = min((uint)(s * (real)frame->width), frame->width - 1);
-    const uint py = min((uint)(t * (real)frame->height), frame->height - 1);
-    link.index = (size_t)(py * frame->width + px) * sc->lanes + (size_t)group * ST_LANE_WIDTH;
-    link.visible = true;
-    return link;
-}
 
 /* Adds value (per lane) to the linked pixel, in fixed point. A lane that is NaN, infinite or too
  * large for the fixed point never reaches the image: it is counted (a bug to report), as the
@@ -89,148 +49,19 @@ inline uint add_splat(volatile __global long* dst, real x) {
     return !(x <= 0);
 }
 
-inline void splat(__global long* splats, const CameraLink* link, lanes_t value, __global StCounters* counter) {
-    const lanes_t c = value * link->through * (link->factor * ST_SPLAT_SCALE);
-    volatile __global long* dst = (volatile __global long*)splats + link->index;
-    uint bad = 0;
-    for (uint l = 0; l < ST_LANE_WIDTH; ++l) bad += add_splat(dst + l, lane_of(c, l));
-    if (bad) counter->nonfinite += bad;
-}
-
-/* A particle at a scattering vertex: its connection to the camera (when it owns the light, see
- * ST_HYBRID above), then the direction sampled by the scattering model. False: it ends. */
-inline bool particle_scatter(const SceneRefs* sc, Branch* b, const Surface* s, uint group, uint pattern, uint dim,
-                             __global long* splats, __global StCounters* counter, uint* rays) {
-    __constant const StFrame* frame = sc->frame;
-    if (b->diffuse_depth >= frame->max_diffuse_depth) return false;
-#ifdef ST_HYBRID
-    /* Hybrid: a particle whose first bend is diffuse is the path tracer's; passing straight
-     * through decides nothing (the particle goes on, still unowned). */
-    const bool owned = b->particle.via_specular;
-#else
-    const bool owned = true;
-#endif
-    const Scatter bs = material_scatter(sc, s->mat, s->p, s->nf, group);
-    const real3 wi = b->ray.direction;
-    /* Shading normals: particles arrive with the geometric cosine in their density, while the
-     * scattering integral wants the shading one (and leave with the geometric one, below): the
-     * adjoint BSDF correction of Veach (1997, sec. 5.3). Exactly 1 where the shading normal is the
-     * geometric one: only meshes have others. */
-#ifdef ST_HAS_MESH
-    const real cos_in = fabs(dot(wi, s->nf));
-    const real in_shading = cos_in > 0 ? fabs(dot(wi, s->n)) / cos_in : REAL(0.0);
-#else
-    const real in_shading = 1;
-#endif
-    if (owned) {
-        /* Towards the camera from the side it is on (either side of a sheet that transmits). */
-        real3 facing = s->nf;
-        if (scatter_transmits(&bs) && dot(load_real3c(frame->origin) - s->p, s->nf) < 0) facing = -s->nf;
-        const CameraLink link = connect_camera(sc, s->p, facing, group, rays);
-        if (link.visible) splat(splats, &link, b->weight * (in_shading * scatter_f(&bs, wi, link.wo, s->n)), counter);
-    }
-    real3 wo;
-    bool delta;
-    b->weight *= scatter_sample(&bs, wi, s->n, light_random(pattern, b->branch, dim + 2), light_random(pattern, b->branch, dim),
-                                light_random(pattern, b->branch, dim + 1), &wo, &delta);
-#ifdef ST_HAS_MESH
-    const real cos_out = fabs(dot(wo, s->n));
-    if (!delta) b->weight *= cos_out > 0 ? in_shading * (fabs(dot(wo, s->nf)) / cos_out) : REAL(0.0);
-#endif
-    if (!delta) ++b->particle.bends;
-    if (!owned && !delta) return false; /* first bend diffuse: the path tracer's share */
-    if (!leave_surface(b, s, wo, true)) return false;
-    if (!delta) ++b->diffuse_depth;
-    return true;
-}
+#define ST_RAY_WIDTH 1
+#include "width/define.cl"
+#include "width/light.cl"
+#include "width/undef.cl"
 
 #ifdef ST_PACKETS
-/* connect_camera across the lanes in `in`, from each lane's point offset to `facing`. */
-typedef struct {
-    lmask_t visible;
-    lanes3 wo;
-    lanes_t factor;  /* times `through`, the sheets' transmittance on the way */
-    lint_t pixel;
-} PacketCameraLink;
+#define ST_RAY_WIDTH 16
+#include "width/define.cl"
+#include "width/light.cl"
+#include "width/undef.cl"
 
-inline PacketCameraLink packet_connect_camera(const SceneRefs* sc, const Surface_x16* ps, const lanes3* facing,
-                                              lmask_t in, uint group, uint* rays) {
-    __constant const StFrame* frame = sc->frame;
-    PacketCameraLink link;
-    const lanes3 cam = lanes3_of(load_real3c(frame->origin));
-    const lanes3 w = sub3(cam, ps->p);
-    const lanes_t dist2 = dot3(w, w);
-    link.wo = scale3(w, REAL(1.0) / sqrt(dist2));
-    const lanes_t cos_x = dot3(*facing, link.wo);
-    const real3 h = load_real3c(frame->horizontal), v = load_real3c(frame->vertical), tl = load_real3c(frame->top_left);
-    const real3 forward = tl + REAL(0.5) * (h + v);
-    const lanes_t cos_c = -dot3r(link.wo, forward);
-    const lanes3 q = sub3(scale3(neg3(link.wo), REAL(1.0) / cos_c), lanes3_of(tl));
-    const lanes_t s = dot3r(q, h) / dot(h, h), t = dot3r(q, v) / dot(v, v);
-    link.visible = in & (cos_x > 0) & (cos_c > 0) & (s >= 0) & (s < 1) & (t >= 0) & (t < 1);
-    if (!any(link.visible)) return link;
-    lanes3 origin;
-    lanes_t dist;
-    const lanes3 dir = packet_segments(&ps->p, facing, &cam, &origin, &dist);
-    const lanes_t through = packet_transmittance(sc, &origin, &dir, dist, link.visible, group, rays);
-    link.visible &= through > 0;
-    const real pixel_area = length(h) * length(v) / (real)(frame->width * frame->height);
-    link.factor = through * (cos_x / (dist2 * cos_c * cos_c * cos_c * pixel_area));
-    const lint_t px = min(convert_int16(s * (real)frame->width), (lint_t)((int)frame->width - 1));
-    const lint_t py = min(convert_int16(t * (real)frame->height), (lint_t)((int)frame->height - 1));
-    link.pixel = py * (int)frame->width + px;
-    return link;
-}
-
-/* particle_scatter at a plain diffuse surface, across the lanes in `in`: each lane's camera
- * connection and splat, then its cosine-sampled bounce. */
-inline void packet_particle_diffuse(const SceneRefs* sc, Packet* p, const Surface_x16* ps, MaterialRef mat, uint group,
-                                    uint pattern, uint16 streams, uint dim, lmask_t in, __global long* splats,
-                                    __global StCounters* counter, uint* rays) {
-    const lmask_t deep = in & ST_LMASK(p->diffuse_depth >= (int)sc->frame->max_diffuse_depth);
-    p->weight = select(p->weight, (lanes_t)(0), deep);
-    in &= ~deep;
-#ifdef ST_HYBRID
-    const lmask_t owned = in & ST_LMASK(p->particle.via_specular != 0);
-#else
-    const lmask_t owned = in;
-#endif
-    const lanes_t rho = select((lanes_t)(0), packet_diffuse_reflectance(sc, mat, ps, group), packet_arrives_above(p, ps));
-#ifdef ST_HAS_MESH
-    const lanes_t cos_in = fabs(dot3(p->ray.direction, ps->nf));
-    const lanes_t in_shading = select((lanes_t)(0), fabs(dot3(p->ray.direction, ps->n)) / cos_in, cos_in > 0);
-#else
-    const lanes_t in_shading = (lanes_t)(1);
-#endif
-    if (any(owned)) {
-        const PacketCameraLink link = packet_connect_camera(sc, ps, &ps->nf, owned, group, rays);
-        const lanes_t f = select((lanes_t)(0), rho / ST_PI, dot3(link.wo, ps->n) > 0);
-        const lanes_t c = p->weight * (in_shading * f) * (link.factor * ST_SPLAT_SCALE);
-        const size_t base = (size_t)group * ST_LANE_WIDTH;
-        uint bad = 0;
-        for (uint bits = lane_bits(link.visible); bits;) {
-            const uint l = next_lane(&bits);
-            bad += add_splat((volatile __global long*)splats + (size_t)lint_of(link.pixel, l) * sc->lanes + base + l,
-                             lane_of(c, l));
-        }
-        if (bad) counter->nonfinite += bad;
-    }
-    const lanes3 wo = packet_cosine_about(&ps->n, stream_random_x16(pattern, streams, dim), stream_random_x16(pattern, streams, dim + 1));
-    lanes_t w = p->weight * rho;
-#ifdef ST_HAS_MESH
-    const lanes_t cos_out = fabs(dot3(wo, ps->n));
-    w *= select((lanes_t)(0), in_shading * (fabs(dot3(wo, ps->nf)) / cos_out), cos_out > 0);
-#endif
-    p->weight = select(p->weight, w, in);
-    p->particle.bends = select(p->particle.bends, p->particle.bends + 1, ST_IMASK(in));
-    p->weight = select(p->weight, (lanes_t)(0), in & ~owned); /* first bend diffuse: the path tracer's share */
-    leave_surface_x16(p, ps, wo, owned);
-    p->diffuse_depth = select(p->diffuse_depth, p->diffuse_depth + 1, ST_IMASK(owned));
-}
-
-/* The lanes of a dispersive split, traced to their ends together (kernels/packet.cl): the same
- * steps as a branch in render_light, across the lanes, with each lane's scattering vertices run
- * by particle_scatter as a one-lane branch. */
+/* The lanes of a dispersive split, traced to their ends together (kernels/packet.cl): the steps
+ * of a branch in render_light, for each group of lanes that met one material. */
 inline void light_packet(const SceneRefs* sc, Packet* p, uint group, uint pattern, real start_power, __global long* splats,
                          __global StCounters* counter, uint* rays) {
     for (uint dim = ST_EMISSION_DIMS; any(branch_live_x16(p)); dim += 4) {
@@ -241,11 +72,9 @@ inline void light_packet(const SceneRefs* sc, Packet* p, uint group, uint patter
         p->weight = select(p->weight, (lanes_t)(0), ~met);
         if (!any(met)) return;
         if (p->depth >= sc->frame->max_depth) return;
-        lint_t todo;
 #ifdef ST_HAS_EMISSIVE
         /* Emitters absorb: their lanes end before the roulette, as in render_light. */
-        todo = ST_IMASK(branch_live_x16(p));
-        while (any(todo)) {
+        for (lint_t todo = ST_IMASK(met); any(todo);) {
             uint m;
             const lint_t in = next_material_group(&todo, &ps, &m);
             if (sc->materials[m].kind == ST_MATERIAL_EMISSIVE) p->weight = select(p->weight, (lanes_t)(0), ST_LMASK(in));
@@ -253,39 +82,25 @@ inline void light_packet(const SceneRefs* sc, Packet* p, uint group, uint patter
 #endif
         survives_roulette_x16(p, (lanes_t)(1), start_power, pattern, streams, dim + 3, branch_live_x16(p));
         ++p->depth;
-        todo = ST_IMASK(branch_live_x16(p));
-        while (any(todo)) {
+        for (lint_t todo = ST_IMASK(branch_live_x16(p)); any(todo);) {
             uint m;
-            const lint_t in = next_material_group(&todo, &ps, &m);
-            const lmask_t inl = ST_LMASK(in);
+            const lmask_t in = ST_LMASK(next_material_group(&todo, &ps, &m));
             MaterialRef mat = sc->materials + m;
-            if (plain_diffuse(mat)) {
-                packet_particle_diffuse(sc, p, &ps, mat, group, pattern, streams, dim, inl, splats, counter, rays);
-                continue;
-            }
             if (scatters(mat->kind)) {
-                for (uint bits = lane_bits(ST_LMASK(in)); bits;) {
-                    const uint l = next_lane(&bits);
-                    Branch b = packet_lane(p, l);
-                    const Surface s = packet_surface_lane(sc, &ps, l);
-                    const bool on = particle_scatter(sc, &b, &s, group, pattern, dim, splats, counter, rays);
-                    packet_store_lane(p, l, &b, on);
-                }
+                particle_scatter_x16(sc, p, &ps, mat, group, pattern, streams, dim, in, splats, counter, rays);
                 continue;
             }
             if (mat->kind != ST_MATERIAL_MIRROR && mat->kind != ST_MATERIAL_DIELECTRIC) {
-                p->weight = select(p->weight, (lanes_t)(0), inl); /* not rendered here (the host rejects it) */
+                p->weight = select(p->weight, (lanes_t)(0), in); /* not rendered here (the host rejects it) */
                 continue;
             }
-            /* The first bend decides hybrid ownership (render_light). */
-            p->particle.via_specular = select(p->particle.via_specular, (lint_t)(1), in & (p->particle.bends == 0));
-            p->particle.bends = select(p->particle.bends, p->particle.bends + 1, in);
+            note_specular_bend_x16(p, in);
             if (mat->kind == ST_MATERIAL_MIRROR) {
-                reflect_at_mirror_x16(sc, p, &ps, mat, group, inl);
+                reflect_at_mirror_x16(sc, p, &ps, mat, group, in);
                 continue;
             }
             const Interface_x16 it = dielectric_interface_x16(sc, mat, &ps, &p->ray, group);
-            choose_fresnel_x16(p, &it, &ps, stream_random_x16(pattern, streams, dim + 2), false, inl);
+            choose_fresnel_x16(p, &it, &ps, stream_random_x16(pattern, streams, dim + 2), false, in);
         }
     }
 }
@@ -333,8 +148,8 @@ inline Ray emit_particle(const SceneRefs* sc, __global const StBeamLight* beams,
         emitter_point(shape, light_random(pattern, 0, 1), light_random(pattern, 0, 2), &y, &ny);
         const lanes_t le = spectrum_lanes(sc->spectra, sc->lanes, e->radiance, group);
         const real3 toward = dot(ny, load_real3c(frame->origin) - y) > 0 ? ny : -ny;
-        const CameraLink link = connect_camera(sc, y, toward, group, rays);
-        if (link.visible) splat(splats, &link, le * ((real)e->area * emission_cone(em, dot(link.wo, toward)) / pmf), counter);
+        const CameraLink link = connect_camera(sc, y, toward, group, true, rays);
+        if (link.visible) splat(splats, sc, &link, group, le * ((real)e->area * emission_cone(em, dot(link.wo, toward)) / pmf), counter);
         if (light_random(pattern, 0, 3) < REAL(0.5)) ny = -ny;
         ray.origin = offset_ray_origin(y, ny);
         ray.direction = sample_cosine_about(ny, light_random(pattern, 0, 4), light_random(pattern, 0, 5));
@@ -390,7 +205,7 @@ __kernel void render_light(ST_RENDER_PARAMS) {
     const Ray ray = emit_particle(&sc, beams, emitters, light_cdf, n_lights, pattern, group, &power, &via_specular, splats,
                                   counter, &rays);
     Branch first = start_branch(ray, power);
-    first.particle.via_specular = via_specular;
+    first.particle.via_specular = via_specular ? 1 : 0;
     Branch stack[ST_BRANCH_STACK];
     int top = 0;
     push_branch(stack, &top, &first, REAL(0.0), counter);
@@ -413,12 +228,10 @@ __kernel void render_light(ST_RENDER_PARAMS) {
             ++b.depth;
             /* Hybrid ownership is decided by the first interaction that bends the path: specular
              * transmission straight through before it is crossed by the path tracer's shadow rays too. */
-            if (mat->kind == ST_MATERIAL_MIRROR || mat->kind == ST_MATERIAL_DIELECTRIC) {
-                if (b.particle.bends == 0) b.particle.via_specular = true;
-                ++b.particle.bends;
-            }
+            if (mat->kind == ST_MATERIAL_MIRROR || mat->kind == ST_MATERIAL_DIELECTRIC) note_specular_bend(&b, true);
             if (scatters(mat->kind)) {
-                if (particle_scatter(&sc, &b, &s, group, pattern, dim, splats, counter, &rays)) continue;
+                if (particle_scatter(&sc, &b, &s, mat, group, pattern, ST_PARTICLE_STREAM(b.branch), dim, true, splats, counter, &rays))
+                    continue;
                 break;
             }
 #ifdef ST_HAS_MIRROR

@@ -11,41 +11,19 @@
 #include "bsdf.cl" /* onb, sample_sphere */
 #include "visibility.cl"
 
-/* The factor of an emitting surface's radiance in a direction at cosine c to its normal: its
- * emission cone for an emissive material, 1 otherwise. */
-inline real emission_cone(MaterialRef m, real c) {
-    if (m->kind != ST_MATERIAL_EMISSIVE) return 1;
-    return cone_factor(c, (real)emissive_cone_outer(m), (real)emissive_cone_inner(m));
-}
+#define ST_RAY_WIDTH 1
+#include "width/define.cl"
+#include "width/lights.cl"
+#include "width/undef.cl"
 
-/* A point light's cone factor towards a point in direction l from the point (l towards the light). */
-inline real spot_factor(__global const StPointLight* light, real3 l) {
-    const real3 axis = load_real3(light->direction);
-    return cone_factor(-dot(l, axis), (real)light->direction[3], (real)light->cos_inner);
-}
+#ifdef ST_WIDTH_16
+#define ST_RAY_WIDTH 16
+#include "width/define.cl"
+#include "width/lights.cl"
+#include "width/undef.cl"
+#endif
 
 #ifdef ST_HAS_POINT_LIGHT
-/* What point light i delivers at p, per lane: I cone through / d^2, the irradiance at normal
- * incidence (the Ii of eq. 11), or zero when it lies below the surface (unless both_sides: a
- * surface that transmits), where the shading and geometric normals disagree, outside its cone,
- * or in shadow. *l is the unit direction to it, *ln its cosine to n. Counts the shadow ray. */
-inline lanes_t point_light_arriving(const SceneRefs* sc, uint i, real3 p, real3 nf, real3 n, bool both_sides,
-                                    uint group, real3* l, real* ln, uint* rays) {
-    const real3 light = load_real3(sc->lights[i].position);
-    /* Shading uses the true point; only the shadow ray starts from the offset origin. */
-    const real3 to_light = light - p;
-    const real dist2 = dot(to_light, to_light);
-    *l = to_light * rsqrt(dist2);
-    *ln = dot(*l, n);
-    if (!(*ln > 0) && !(both_sides && *ln < 0)) return (lanes_t)(0);
-    if ((dot(*l, nf) > 0) != (*ln > 0)) return (lanes_t)(0);
-    const real cone = spot_factor(sc->lights + i, *l);
-    if (!(cone > 0)) return (lanes_t)(0);
-    const Segment shadow = segment_to(p, *ln > 0 ? nf : -nf, light);
-    const lanes_t through = connect(sc, &shadow, shadow.dist, group, rays);
-    return spectrum_lanes(sc->spectra, sc->lanes, sc->lights[i].spectrum, group) * through * (cone / dist2);
-}
-
 /* A particle leaving a point light: the direction uniform over the sphere, or over a spot light's
  * outer cone; returns the solid angle sampled times the cone factor (the particle's power over I). */
 inline real emit_from_point_light(__global const StPointLight* pl, real u1, real u2, Ray* ray) {
@@ -98,12 +76,6 @@ inline void emitter_point(__global const StShape* shape, real u1, real u2, real3
         *ny = load_real3(shape->n);
         *y = load_real3(shape->a) + u1 * load_real3(shape->u) + u2 * load_real3(shape->v);
     }
-}
-
-/* Density, per solid angle at the receiving point, of choosing this point of emitter e by
- * next-event estimation: 1/N for the emitter, 1/area for the point, d^2/|cos| for the measure. */
-inline real emitter_pdf(const SceneRefs* sc, __global const StEmitter* e, real dist2, real cos_l) {
-    return dist2 / ((real)sc->frame->emitter_count * (real)e->area * fmax(fabs(cos_l), REAL(1e-30)));
 }
 
 #endif

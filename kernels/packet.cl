@@ -1,21 +1,22 @@
 /* Dispersion packets. At a dispersive interface a shared branch's lanes part: each lane's
  * refracted ray has its own direction. Rather than 16 branches that each run the 16-lane code for
- * one live lane, the refracted rays travel on as one packet: lane l of every vector is ray l
- * (carrying wavelength l alone), traced together (kernels/packet_geometry.cl), with the specular
- * interactions that follow (mirror, dielectric: Fresnel, Snell, total internal reflection) done
- * across the lanes too. Lanes that end (absorbed, escaped, rouletted, totally reflected away)
- * are masked off; a lane that never carried light (padding, no power) never starts. At a
- * scattering surface (next-event estimation, camera connections, sampling a direction) each lane
- * runs the scalar code of its integrator as a one-lane branch (packet_lane), so that code has
- * one definition. Nothing is dropped and no lane is chosen over another: every lane keeps its
- * own path. A packet never needs to split again: its lanes are single wavelengths, so Fresnel
- * chooses reflection or refraction per lane (path, light), and whitted, which follows both, makes
- * a reflected packet beside the refracted one.
+ * one live lane, the refracted rays travel on as one packet, a branch at ray width 16
+ * (Branch_x16, kernels/width/branch.cl): lane l of every vector is ray l, carrying wavelength l
+ * alone. Every vertex after the split runs across the lanes with the same one definition as a
+ * single ray (kernels/width/): intersection, mirrors and dielectrics, scattering with next-event
+ * estimation and MIS, camera links and splats. Lanes that end (absorbed, escaped, rouletted,
+ * totally reflected away) are masked off; a lane that never carried light (padding, no power)
+ * never starts. The integrators' packet loops group the live lanes by the material they met
+ * (next_material_group), so a vertex sees one material. Nothing is dropped and no lane is chosen
+ * over another: every lane keeps its own path. A packet never needs to split again: its lanes are
+ * single wavelengths, so Fresnel chooses reflection or refraction per lane (path, light), and
+ * whitted, which follows both, makes a reflected packet beside the refracted one.
  *
- * ST_PACKETS is defined for kernels of dispersive scenes (ST_HAS_DISPERSION) with 16 lanes; a
- * kernel built with ST_DISPERSION_HERO instead keeps one lane chosen uniformly at a dispersive
- * interface, weighted by the lanes it stands for (pbrt-v4's TerminateSecondary): the baseline
- * that measures what keeping every wavelength is worth (docs/performance.md). */
+ * ST_PACKETS is defined for kernels of dispersive scenes (ST_HAS_DISPERSION) with 16 lanes
+ * (kernels/ray_width.cl); a kernel built with ST_DISPERSION_HERO instead keeps one lane chosen
+ * uniformly at a dispersive interface, weighted by the lanes it stands for (pbrt-v4's
+ * TerminateSecondary): the baseline that measures what keeping every wavelength is worth
+ * (docs/performance.md). */
 #ifndef SPECTRACE_PACKET_CL
 #define SPECTRACE_PACKET_CL
 
@@ -25,89 +26,38 @@
 /* The refracted rays of one split, one per lane, with the state of each lane's path. */
 typedef Branch_x16 Packet;
 
-/* The packet of a shared branch's refracted rays at a dispersive interface: every lane that
- * carries light and is not totally reflected. Lanes are numbered as branches in lane order after
- * the reflected branch (which the caller numbered), so each keeps the random stream a branch of
- * its own would have. Lanes no brighter than min_weight (whitted's pruning) do not start. */
-inline Packet split_to_packet(const Branch* b, const Interface* it, const Surface* s, bool radiance, real min_weight,
-                              uint* next_branch, __global StCounters* c) {
+/* The packet of a shared branch's refracted rays at a dispersive interface, their weight times
+ * `scale`: every lane that carries light and is not totally reflected. Lanes are numbered as
+ * branches in lane order from *next_branch, so each keeps the random stream a branch of its own
+ * would have. Lanes no brighter than min_weight (whitted's pruning) do not start. */
+inline Packet split_to_packet(const Branch* b, const Interface* it, const Surface* s, bool radiance, real scale,
+                              real min_weight, uint* next_branch, __global StCounters* c) {
     c->splits += 1;
     Packet p;
     const lanes_t t = transmitted(b->weight, it->fr, it->eta, radiance);
-    p.weight = select((lanes_t)(0), t, (it->c2 > 0) & (t > min_weight));
+    p.weight = select((lanes_t)(0), t * scale, (it->c2 > 0) & (t > min_weight));
     p.ray.direction = refracted_direction_x16(lanes3_of(b->ray.direction), lanes3_of(s->n), (lanes_t)(it->cos_i), it->eta,
                                               sqrt(fmax(it->c2, (lanes_t)(0))));
     p.ray.origin = lanes3_of(offset_ray_origin(s->p, -s->nf));
     p.depth = b->depth;
-    p.diffuse_depth = (lint_t)(b->diffuse_depth);
     p.lane = -1;
+#if defined(ST_CAMERA_PATH_STATE) || defined(ST_PARTICLE_STATE)
+    p.diffuse_depth = (lint_t)(b->diffuse_depth);
+#endif
+#ifdef ST_CAMERA_PATH_STATE
     p.cam.eta_scale = radiance ? b->cam.eta_scale / (it->eta * it->eta) : (lanes_t)(b->cam.eta_scale);
     p.cam.last_pdf = (lanes_t)(b->cam.last_pdf);
     p.cam.transmitted_distance = (lanes_t)(b->cam.transmitted_distance);
+#endif
+#ifdef ST_PARTICLE_STATE
     p.particle.via_specular = (lint_t)(b->particle.via_specular);
     p.particle.bends = (lint_t)(b->particle.bends);
+#endif
     for (uint l = 0; l < ST_LANE_WIDTH; ++l) {
         ((uint*)&p.branch)[l] = lane_of(it->c2, l) > 0 ? (*next_branch)++ : 0u;
     }
     c->split_rays += popcount_lanes(branch_live_x16(&p));
     return p;
-}
-
-/* Lane l as the one-lane branch of transport.cl. */
-inline Branch packet_lane(const Packet* p, uint l) {
-    Branch b;
-    b.ray = ray_of_lane(&p->ray, l);
-    b.weight = select((lanes_t)(0), p->weight, lane_mask(l));
-    b.depth = p->depth;
-    b.diffuse_depth = lint_of(p->diffuse_depth, l);
-    b.lane = (int)l;
-    b.branch = ((const uint*)&p->branch)[l];
-    b.cam.eta_scale = lane_of(p->cam.eta_scale, l);
-    b.cam.last_pdf = lane_of(p->cam.last_pdf, l);
-    b.cam.transmitted_distance = lane_of(p->cam.transmitted_distance, l);
-    b.particle.via_specular = lint_of(p->particle.via_specular, l);
-    b.particle.bends = lint_of(p->particle.bends, l);
-    return b;
-}
-
-/* Stores a one-lane branch back into lane l (alive: it goes on; else the lane ends). */
-inline void packet_store_lane(Packet* p, uint l, const Branch* b, bool alive) {
-    set_lane3(&p->ray.origin, l, b->ray.origin);
-    set_lane3(&p->ray.direction, l, b->ray.direction);
-    set_lane(&p->weight, l, alive ? lane_of(b->weight, l) : REAL(0.0));
-    set_lint(&p->diffuse_depth, l, b->diffuse_depth);
-    set_lane(&p->cam.eta_scale, l, b->cam.eta_scale);
-    set_lane(&p->cam.last_pdf, l, b->cam.last_pdf);
-    set_lane(&p->cam.transmitted_distance, l, b->cam.transmitted_distance);
-    set_lint(&p->particle.via_specular, l, b->particle.via_specular);
-    set_lint(&p->particle.bends, l, b->particle.bends);
-}
-
-/* Surface lane l as the scalar Surface. */
-inline Surface packet_surface_lane(const SceneRefs* sc, const Surface_x16* ps, uint l) {
-    Surface s;
-    s.p = lane3_of(ps->p, l);
-    s.nf = lane3_of(ps->nf, l);
-    s.n = lane3_of(ps->n, l);
-    s.front = mask_of(ps->front, l);
-    s.mat = sc->materials + lint_of(ps->material, l);
-    return s;
-}
-
-/* Lane l of a packet hit as the scalar Hit. */
-inline Hit packet_hit_lane(const Hit_x16* h, uint l) {
-    Hit hit;
-    hit.t = lane_of(h->t, l);
-    hit.shape = lint_of(h->shape, l);
-    hit.triangle = lint_of(h->triangle, l);
-    hit.face = lint_of(h->face, l);
-    hit.u = lane_of(h->u, l);
-    hit.v = lane_of(h->v, l);
-    hit.material = lint_of(h->material, l);
-    hit.sphere = lint_of(h->sphere, l);
-    hit.normal = lane3_of(h->normal, l);
-    hit.param = lane_of(h->param, l);
-    return hit;
 }
 
 /* The live lanes that met material m, taken out of *todo; m is the first such lane's. */

@@ -22,7 +22,7 @@ __kernel void probe_shade_local(ST_RENDER_PARAMS, __global const float* points, 
     real3 n = geometric_normal(&sc, &hit, p, true);
     if (dot(n, v) < 0) n = -n;
     uint rays = 0;
-    const lanes_t r = shade_local(&sc, materials + shapes[shape_ids[i]].material, 0, p, n, n, v, &rays);
+    const lanes_t r = shade_local(&sc, materials + shapes[shape_ids[i]].material, 0, p, n, n, v, true, &rays);
     vstore16(convert_float16(r), i, out);
 }
 
@@ -112,7 +112,7 @@ __kernel void probe_scatter_sample(const uint kind, const float4 parts, const fl
     scatter_choose_by_weight(&s);
     const real3 d = normalize((real3)(wi.x, wi.y, wi.z)), nn = normalize((real3)(n.x, n.y, n.z));
     real3 wo;
-    bool delta;
+    int delta;
     const lanes_t w = scatter_sample(&s, d, nn, u0, u1, u2, &wo, &delta);
     const real pdf = delta ? REAL(0.0) : scatter_pdf(&s, d, wo, nn);
     vstore8((float8)((float)wo.x, (float)wo.y, (float)wo.z, (float)lane_of(w, 0), delta ? 1.f : 0.f, (float)pdf, 0.f, 0.f),

@@ -48,14 +48,20 @@ inline Branch start_branch(Ray ray, lanes_t weight) {
     b.ray = ray;
     b.weight = weight;
     b.depth = 0;
-    b.diffuse_depth = 0;
     b.lane = -1;
     b.branch = 0;
+#if defined(ST_CAMERA_PATH_STATE) || defined(ST_PARTICLE_STATE)
+    b.diffuse_depth = 0;
+#endif
+#ifdef ST_CAMERA_PATH_STATE
     b.cam.eta_scale = 1;
     b.cam.last_pdf = 0;
     b.cam.transmitted_distance = 0;
+#endif
+#ifdef ST_PARTICLE_STATE
     b.particle.via_specular = 0;
     b.particle.bends = 0;
+#endif
     return b;
 }
 
@@ -90,9 +96,7 @@ inline void push_branch(Branch* stack, int* top, const Branch* b, real min_weigh
  * `deeper`, as the next branch. */
 inline Branch reflected_branch(const Branch* b, const Interface* it, const Surface* s, uint deeper) {
     Branch refl = *b;
-    refl.weight = b->weight * it->fr;
-    refl.ray.origin = offset_ray_origin(s->p, s->nf);
-    refl.ray.direction = mirror_direction(b->ray.direction, s->n);
+    take_reflection(&refl, b, it, s, true);
     refl.depth = b->depth + deeper;
     return refl;
 }
@@ -103,20 +107,25 @@ inline Branch reflected_branch(const Branch* b, const Interface* it, const Surfa
  * the packet *split and the branch ends here (the caller traces the packet). */
 typedef enum { ST_CROSSED, ST_SPLIT } Crossing;
 
-/* A sampled path (camera or particle) at a dielectric. At a dispersive interface a shared
- * branch's reflection goes on as a shared branch on the stack and its refracted lanes become a
- * packet (hero baseline: one lane goes on alone); otherwise Fresnel chooses reflection or
- * refraction with dimension `dim` of stream `stream`. */
+/* A sampled path (camera or particle) at a dielectric: reflection or refraction chosen by Fresnel
+ * probability with dimension `dim` of stream `stream`. At a dispersive interface a shared branch
+ * reflects with the reflected share of the light its lanes carry (reflection does not part the
+ * lanes: it goes on shared) or its refracted lanes become a packet, weighted by the other share
+ * (hero baseline: one lane goes on alone); otherwise its one index decides. */
 inline Crossing cross_dielectric(Branch* stack, int* top, uint* next_branch, Branch* b, const SceneRefs* sc,
                                  const Surface* s, uint group, uint pattern, uint stream, uint dim, bool radiance,
                                  __global StCounters* c, Packet* split) {
     const Interface it = dielectric_interface(sc, s->mat, s, &b->ray, group);
 #ifdef ST_PACKETS
     if (b->lane < 0 && (s->mat->flags & ST_MATERIAL_DISPERSIVE)) {
-        Branch refl = reflected_branch(b, &it, s, 0);
-        refl.branch = (*next_branch)++;
-        push_branch(stack, top, &refl, REAL(0.0), c);
-        *split = split_to_packet(b, &it, s, radiance, REAL(0.0), next_branch, c);
+        const real carried = (real)sum_lanes(b->weight);
+        const real p_reflect = carried > 0 ? (real)sum_lanes(b->weight * it.fr) / carried : REAL(1.0);
+        if (stream_random(pattern, stream, dim) < p_reflect) {
+            take_reflection(b, b, &it, s, true);
+            b->weight /= p_reflect;
+            return ST_CROSSED;
+        }
+        *split = split_to_packet(b, &it, s, radiance, REAL(1.0) / (REAL(1.0) - p_reflect), REAL(0.0), next_branch, c);
         return ST_SPLIT;
     }
 #endif

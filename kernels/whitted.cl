@@ -14,90 +14,26 @@
 #include "camera.cl"
 #include "shading.cl"
 #include "transport.cl"
-#include "packet_diffuse.cl"
+#include "lights.cl"
 
-/* The light leaving a non-specular surface towards the viewer (shade_local), and whether the
- * branch goes on straight through a mixed transmitter (weighted by its specular transmittance). */
-inline bool whitted_shade(const SceneRefs* sc, Branch* b, const Surface* s, uint group, real min_weight,
-                          lanes_t* radiance, uint* rays) {
-    *radiance += b->weight * shade_local(sc, s->mat, group, s->p, s->nf, s->n, -b->ray.direction, rays);
-#ifdef ST_HAS_SPECULAR_TRANSMISSION
-    if (has_specular_transmission(s->mat) && b->depth < sc->frame->max_depth) {
-        b->weight *= spectrum_lanes(sc->spectra, sc->lanes, sheet_specular_transmittance_row(s->mat), group);
-        b->ray.origin = offset_ray_origin(s->p, -s->nf);
-        ++b->depth;
-        return max_lane(b->weight) > min_weight;
-    }
-#endif
-    return false;
-}
-
-/* Emission seen directly: true, the branch ends there. */
-inline bool whitted_emission(const SceneRefs* sc, const Branch* b, const Surface* s, uint group, lanes_t* radiance) {
-#ifdef ST_HAS_EMISSIVE
-    if (s->mat->kind == ST_MATERIAL_EMISSIVE) {
-        *radiance += b->weight * spectrum_lanes(sc->spectra, sc->lanes, emissive_radiance_row(s->mat), group) *
-                     emission_cone(s->mat, -dot(b->ray.direction, s->nf));
-        return true;
-    }
-#endif
-    return false;
-}
+#define ST_RAY_WIDTH 1
+#include "width/define.cl"
+#include "width/whitted.cl"
+#include "width/undef.cl"
 
 #ifdef ST_PACKETS
+#define ST_RAY_WIDTH 16
+#include "width/define.cl"
+#include "width/whitted.cl"
+#include "width/undef.cl"
+
 #ifndef ST_PACKET_STACK
 #define ST_PACKET_STACK 8
 #endif
-/* A dielectric across the lanes in `in`, both ways, weighted by Fresnel: the reflected lanes join
- * this step's reflected packet; under total internal reflection a lane is all reflected. */
-inline void whitted_packet_dielectric(const SceneRefs* sc, Packet* p, Packet* refl, const Surface_x16* ps, MaterialRef mat,
-                                      uint group, lmask_t inl) {
-    const Interface_x16 it = dielectric_interface_x16(sc, mat, ps, &p->ray, group);
-    refl->weight = select(refl->weight, p->weight * it.fr, inl);
-    refl->ray.direction = select3(refl->ray.direction, mirror_direction_x16(p->ray.direction, ps->n), inl);
-    refl->ray.origin = select3(refl->ray.origin, offset_ray_origin_x16(ps->p, ps->nf), inl);
-    const lanes_t t = select((lanes_t)(0), transmitted(p->weight, it.fr, it.eta, true), it.c2 > 0);
-    p->ray.direction = select3(p->ray.direction, refracted_x16(p, ps, &it), inl);
-    p->ray.origin = select3(p->ray.origin, offset_ray_origin_x16(ps->p, neg3(ps->nf)), inl);
-    p->weight = select(p->weight, t, inl);
-}
 
-/* shade_local (shading.cl) across the lanes in `in` of a plain diffuse surface: emission, ambient
- * and point lights (for the lanes that arrive above the shading normal), towards each lane's
- * viewer per unit weight. */
-inline lanes_t whitted_packet_diffuse(const SceneRefs* sc, const Packet* p, const Surface_x16* ps, MaterialRef mat,
-                                      uint group, lmask_t inl, uint* rays) {
-    const lanes_t rho = packet_diffuse_reflectance(sc, mat, ps, group);
-    lanes_t out = (lanes_t)(0);
-#if defined(ST_HAS_LAMBERT) && defined(ST_HAS_EMISSIVE)
-    if (lambert_emits(mat)) out = spectrum_lanes(sc->spectra, sc->lanes, lambert_emission_row(mat), group);
-#endif
-#ifdef ST_HAS_AMBIENT
-    if (sc->frame->ambient_spectrum != ST_NO_SPECTRUM)
-        out += spectrum_lanes(sc->spectra, sc->lanes, sc->frame->ambient_spectrum, group) * rho;
-#endif
-#ifdef ST_HAS_POINT_LIGHT
-    out += packet_point_lights(sc, ps, rho, group, inl & packet_arrives_above(p, ps), rays);
-#endif
-    return out;
-}
-
-/* Every other surface, per lane of `in`, as a one-lane branch: emission, or whitted_shade. */
-inline void whitted_packet_lanes(const SceneRefs* sc, Packet* p, const Surface_x16* ps, lint_t in, uint group,
-                                 real min_weight, lanes_t* radiance, uint* rays) {
-    for (uint bits = lane_bits(ST_LMASK(in)); bits;) {
-        const uint l = next_lane(&bits);
-        Branch b = packet_lane(p, l);
-        const Surface s = packet_surface_lane(sc, ps, l);
-        bool on = false;
-        if (!whitted_emission(sc, &b, &s, group, radiance)) on = whitted_shade(sc, &b, &s, group, min_weight, radiance, rays);
-        packet_store_lane(p, l, &b, on);
-    }
-}
-
-/* The lanes of a dispersive split (kernels/packet.cl), with every reflected packet they make
- * at later dielectrics, on a stack of their own. Non-specular surfaces are shaded per lane by
- * whitted_shade as one-lane branches. */
+/* The lanes of a dispersive split (kernels/packet.cl), with every reflected packet they make at
+ * later dielectrics, on a stack of their own: the steps of a branch in render_whitted, for each
+ * group of lanes that met one material. */
 inline void whitted_packets(const SceneRefs* sc, const Packet* first, uint group, real min_weight, lanes_t* radiance,
                             uint* rays, __global StCounters* c) {
     Packet stack[ST_PACKET_STACK];
@@ -109,47 +45,41 @@ inline void whitted_packets(const SceneRefs* sc, const Packet* first, uint group
             Hit_x16 hit;
             Surface_x16 ps;
             if (!any(camera_next_surface_x16(sc, &p, group, &hit, &ps, rays, radiance))) break;
-            Packet refl = p;
+            Packet refl;
             refl.weight = (lanes_t)(0);
+            bool reflects = false; /* refl is made at the first dielectric */
             const bool deep = p.depth >= sc->frame->max_depth;
-            lint_t todo = ST_IMASK(branch_live_x16(&p));
-            while (any(todo)) {
+            for (lint_t todo = ST_IMASK(branch_live_x16(&p)); any(todo);) {
                 uint m;
-                const lint_t in = next_material_group(&todo, &ps, &m);
-                const lmask_t inl = ST_LMASK(in);
+                const lmask_t in = ST_LMASK(next_material_group(&todo, &ps, &m));
                 MaterialRef mat = sc->materials + m;
-#ifdef ST_HAS_MIRROR
-                if (mat->kind == ST_MATERIAL_MIRROR) {
-                    if (deep) p.weight = select(p.weight, (lanes_t)(0), inl);
-                    else reflect_at_mirror_x16(sc, &p, &ps, mat, group, inl);
-                    continue;
-                }
-#endif
-                if (mat->kind == ST_MATERIAL_DIELECTRIC) {
+                if (mat->kind == ST_MATERIAL_MIRROR || mat->kind == ST_MATERIAL_DIELECTRIC) {
                     if (deep) {
-                        p.weight = select(p.weight, (lanes_t)(0), inl);
-                        continue;
+                        p.weight = select(p.weight, (lanes_t)(0), in);
+                    } else if (mat->kind == ST_MATERIAL_MIRROR) {
+                        reflect_at_mirror_x16(sc, &p, &ps, mat, group, in);
+                    } else {
+                        /* both ways, weighted by Fresnel: the reflected lanes join this step's reflected packet */
+                        const Interface_x16 it = dielectric_interface_x16(sc, mat, &ps, &p.ray, group);
+                        if (!reflects) {
+                            refl = p;
+                            refl.weight = (lanes_t)(0);
+                            reflects = true;
+                        }
+                        take_reflection_x16(&refl, &p, &it, &ps, in);
+                        take_refraction_x16(&p, &it, &ps, in);
                     }
-                    whitted_packet_dielectric(sc, &p, &refl, &ps, mat, group, inl);
                     continue;
                 }
-#ifdef ST_HAS_EMISSIVE
-                if (mat->kind == ST_MATERIAL_EMISSIVE) {
-                    *radiance += packet_emitted(sc, &p, &ps, mat, group, inl);
-                    p.weight = select(p.weight, (lanes_t)(0), inl);
-                    continue;
-                }
-#endif
-                if (plain_diffuse(mat)) {
-                    *radiance += select((lanes_t)(0), p.weight * whitted_packet_diffuse(sc, &p, &ps, mat, group, inl, rays), inl);
-                    p.weight = select(p.weight, (lanes_t)(0), inl);
-                    continue;
-                }
-                whitted_packet_lanes(sc, &p, &ps, in, group, min_weight, radiance, rays);
+                lmask_t on = (lmask_t)(0);
+                if (!any(whitted_emission_x16(sc, &p, &ps, mat, group, in, radiance)))
+                    on = whitted_shade_x16(sc, &p, &ps, mat, group, min_weight, in, radiance, rays);
+                p.weight = select(p.weight, (lanes_t)(0), in & ~on);
             }
             /* Every lane still going took one interaction; branches below min_weight end. */
             ++p.depth;
             p.weight = select((lanes_t)(0), p.weight, p.weight > min_weight);
+            if (!reflects) continue;
             refl.depth = p.depth;
             refl.weight = select((lanes_t)(0), refl.weight, refl.weight > min_weight);
             if (any(branch_live_x16(&refl))) {
@@ -183,11 +113,11 @@ __kernel void render_whitted(ST_RENDER_PARAMS) {
             Surface s;
             if (!camera_next_surface(&sc, &b, group, &hit, &s, &rays, &radiance)) break;
             __global const StMaterial* mat = s.mat;
-            if (whitted_emission(&sc, &b, &s, group, &radiance)) break;
+            if (whitted_emission(&sc, &b, &s, mat, group, true, &radiance)) break;
 #ifdef ST_HAS_MIRROR
             if (mat->kind == ST_MATERIAL_MIRROR) {
                 if (b.depth >= frame->max_depth) break;
-                reflect_at_mirror(&sc, &b, &s, s.mat, group, true);
+                reflect_at_mirror(&sc, &b, &s, mat, group, true);
                 ++b.depth;
                 if (!(max_lane(b.weight) > min_weight)) break;
                 continue;
@@ -206,7 +136,7 @@ __kernel void render_whitted(ST_RENDER_PARAMS) {
                     /* Dispersive: the lanes refract each in its own direction, as one packet. */
                     ++b.depth;
                     uint next_branch = 0;
-                    const Packet split = split_to_packet(&b, &it, &s, true, min_weight, &next_branch, counter);
+                    const Packet split = split_to_packet(&b, &it, &s, true, REAL(1.0), min_weight, &next_branch, counter);
                     if (any(branch_live_x16(&split))) whitted_packets(&sc, &split, group, min_weight, &radiance, &rays, counter);
                     break;
 #elif defined(ST_DISPERSION_HERO)
@@ -216,21 +146,16 @@ __kernel void render_whitted(ST_RENDER_PARAMS) {
                 }
 #endif
                 /* Transmission: the radiance scales by (eta_i / eta_t)^2 (the camera side over the
-                 * light side). One index for the whole branch: lane l's when it carries one lane.
+                 * light side), in the branch's one index (lane l's when it carries one lane l).
                  * Under total internal reflection the reflected branch is all. */
-                const uint l = b.lane >= 0 ? (uint)b.lane : 0u;
-                const real c2l = lane_of(it.c2, l);
-                if (c2l <= 0) break;
-                b.weight = transmitted(b.weight, it.fr, it.eta, true);
-                b.ray.origin = offset_ray_origin(s.p, -s.nf);
-                b.ray.direction = refracted_direction(b.ray.direction, s.n, it.cos_i, lane_of(it.eta, l), sqrt(c2l));
+                take_refraction(&b, &it, &s, true);
                 ++b.depth;
                 if (!(max_lane(b.weight) > min_weight)) break;
                 continue;
             }
 #endif
-            if (whitted_shade(&sc, &b, &s, group, min_weight, &radiance, &rays)) continue;
-            break;
+            if (!whitted_shade(&sc, &b, &s, mat, group, min_weight, true, &radiance, &rays)) break;
+            ++b.depth; /* straight through a mixed transmitter */
         }
     }
 

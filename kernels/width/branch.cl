@@ -18,15 +18,23 @@ typedef struct {
     rint_t bends;        /* interactions other than specular transmission straight through */
 } W(ParticleState);
 
+/* A branch holds only its integrator's state: camera paths' (ST_CAMERA_PATH_STATE, path.cl) or
+ * particles' (ST_PARTICLE_STATE, light.cl); whitted needs neither. */
 typedef struct {
     W(Ray) ray;
     lanes_t weight;        /* throughput (camera paths) or power (particles) per lane; 0: ended */
     uint depth;            /* interactions so far (StFrame.max_depth): every live ray takes one per step */
-    rint_t diffuse_depth;  /* of them, scattering at non-specular surfaces (StFrame.max_diffuse_depth) */
     int lane;              /* width 1: -1, every lane shares the ray; else the single lane it carries */
     ruint_t branch;        /* names the branch's random stream */
+#if defined(ST_CAMERA_PATH_STATE) || defined(ST_PARTICLE_STATE)
+    rint_t diffuse_depth;  /* of them, scattering at non-specular surfaces (StFrame.max_diffuse_depth) */
+#endif
+#ifdef ST_CAMERA_PATH_STATE
     W(CameraPathState) cam;
+#endif
+#ifdef ST_PARTICLE_STATE
     W(ParticleState) particle;
+#endif
 } W(Branch);
 
 /* The rays that still carry light. */

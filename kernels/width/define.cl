@@ -18,6 +18,8 @@
 #define v3_dotr(a, b) dot(a, b)   /* with a real3 */
 #define v3_cross(a, b) cross(a, b)
 #define v3_normalize(a) normalize(a)
+#define v3_length(a) length(a)
+#define v3_div(a, s) ((a) / (s))
 #define v3_select(a, b, m) ((m) ? (b) : (a))
 #define r_select(a, b, m) ((m) ? (b) : (a))
 #define i_select(a, b, m) ((m) ? (b) : (a))
@@ -33,11 +35,16 @@
 #define r_hash_combine hash_combine
 #define r_unit(x) u32_to_unit(x)
 #define r_count(m) ((m) ? 1u : 0u)
+#define r_to_int(x) ((int)(x))
 /* Spectrum rows (one per ray) at lane group `group`: every wavelength of the ray's row. */
 #define r_spectrum(sc, rows, group, mask) spectrum_lanes((sc)->spectra, (sc)->lanes, rows, group)
 /* The one-ray forms of a packet's gathers: "for each ray in mask" runs its body once per ray,
  * where ST_RAY_ reads that ray's value of a per-ray variable and ST_PUT_ writes it (a packet runs
  * the body per lane l; nothing else in the widths differs by lane). */
+/* acc += w x where mask holds; the one-ray form keeps the product last, as the fused
+ * multiply-add of the plain expression (a select in between would round differently). */
+#define ST_ADD_WHERE(acc, mask, w, x) \
+    if (mask) (acc) += (w) * (x)
 #define ST_EACH_RAY(mask) if (mask)
 #define ST_RAY_INT(v) (v)
 #define ST_RAY_MASK(m) (m)
@@ -63,6 +70,8 @@
 #define v3_dotr dot3r
 #define v3_cross cross3
 #define v3_normalize normalize3
+#define v3_length(a) sqrt(dot3(a, a))
+#define v3_div(a, s) scale3(a, REAL(1.0) / (s))
 #define v3_select select3
 #define r_select(a, b, m) select(a, b, m)
 #define i_select(a, b, m) select(a, b, ST_IMASK(m))
@@ -78,8 +87,10 @@
 #define r_hash_combine hash_combine_lanes
 #define r_unit(x) (convert_lanes((x) >> 8) * REAL(5.9604644775390625e-8))
 #define r_count(m) popcount_lanes(m)
+#define r_to_int(x) convert_int16(x)
 /* Ray l's wavelength of its row: lane l of row rows[l] (for the rays in mask; 0 elsewhere). */
 #define r_spectrum(sc, rows, group, mask) spectrum_gather((sc)->spectra, (sc)->lanes, rows, group, mask)
+#define ST_ADD_WHERE(acc, mask, w, x) ((acc) += select((lanes_t)(0), (w) * (x), mask))
 #define ST_EACH_RAY(mask) for (uint bits_ = lane_bits(mask), l_ = 0; bits_ != 0 && ((l_ = next_lane(&bits_)), 1);)
 #define ST_RAY_INT(v) lint_of(v, l_)
 #define ST_RAY_MASK(m) mask_of(m, l_)

@@ -73,7 +73,9 @@ inline void W(choose_fresnel)(W(Branch)* b, const W(Interface)* it, const W(Surf
     const lanes_t w_refl = b->weight * (it->fr / fmax(f, (rreal_t)(1e-30))); /* = 1 in the ray's own lane */
     const lanes_t w_refr = transmitted(b->weight, it->fr, it->eta, radiance) / ((rreal_t)(1) - f);
     b->weight = r_select(r_select(b->weight, w_refr, refr), w_refl, refl);
+#ifdef ST_CAMERA_PATH_STATE
     if (radiance) b->cam.eta_scale = r_select(b->cam.eta_scale, b->cam.eta_scale / (e * e), refr);
+#endif
     b->ray.origin = v3_select(v3_select(b->ray.origin, W(offset_ray_origin)(s->p, v3_neg(s->nf)), refr),
                               W(offset_ray_origin)(s->p, s->nf), refl);
     b->ray.direction = v3_select(v3_select(b->ray.direction, W(refracted)(b, s, it), refr),
@@ -89,4 +91,22 @@ inline rmask_t W(leave_surface)(W(Branch)* b, const W(Surface)* s, rvec3_t wo, r
     b->ray.direction = v3_select(b->ray.direction, wo, ok);
     b->weight = r_select(b->weight, (lanes_t)(0), in & m_not(ok));
     return ok;
+}
+
+/* The reflected part of each ray in `in` at the interface, weighted by F, into *refl (the other
+ * rays of *refl are left as they were). */
+inline void W(take_reflection)(W(Branch)* refl, const W(Branch)* b, const W(Interface)* it, const W(Surface)* s,
+                               rmask_t in) {
+    refl->weight = r_select(refl->weight, b->weight * it->fr, in);
+    refl->ray.origin = v3_select(refl->ray.origin, W(offset_ray_origin)(s->p, s->nf), in);
+    refl->ray.direction = v3_select(refl->ray.direction, W(mirror_direction)(b->ray.direction, s->n), in);
+}
+
+/* The refracted part of each ray in `in`, weighted by (1 - F) and eta^2 (radiance): whitted follows
+ * both parts; under total internal reflection nothing is refracted (weight 0). */
+inline void W(take_refraction)(W(Branch)* b, const W(Interface)* it, const W(Surface)* s, rmask_t in) {
+    const rmask_t through = in & (r_own(it->c2, b->lane) > 0);
+    b->weight = r_select(b->weight, r_select((lanes_t)(0), transmitted(b->weight, it->fr, it->eta, true), through), in);
+    b->ray.direction = v3_select(b->ray.direction, W(refracted)(b, s, it), in);
+    b->ray.origin = v3_select(b->ray.origin, W(offset_ray_origin)(s->p, v3_neg(s->nf)), in);
 }

@@ -7,6 +7,7 @@
 #undef r_hash_combine
 #undef r_unit
 #undef r_count
+#undef r_to_int
 #undef r_spectrum
 #undef rmask_t
 #undef rvec3_t
@@ -20,6 +21,8 @@
 #undef v3_dotr
 #undef v3_cross
 #undef v3_normalize
+#undef v3_length
+#undef v3_div
 #undef v3_select
 #undef r_select
 #undef i_select
@@ -32,6 +35,7 @@
 #undef ST_ALL_RAYS
 #undef r_carried
 #undef ST_EACH_RAY
+#undef ST_ADD_WHERE
 #undef ST_RAY_INT
 #undef ST_RAY_MASK
 #undef ST_RAY_REAL

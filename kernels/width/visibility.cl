@@ -1,0 +1,63 @@
+/* Visibility between two points, over a ray width (kernels/ray_width.cl), for every shadow ray and
+ * camera connection: a segment from a surface point (its origin offset off the surface) to a
+ * target, and what crosses it. No include guard: included once per width. */
+
+/* The ray from surface point p, offset to the side of normal `side`, towards `target`; dist is
+ * the distance from that origin to the target, dist2 its square. */
+typedef struct {
+    W(Ray) ray;
+    rreal_t dist, dist2;
+} W(Segment);
+
+inline W(Segment) W(segment_to)(rvec3_t p, rvec3_t side, rvec3_t target) {
+    W(Segment) seg;
+    seg.ray.origin = W(offset_ray_origin)(p, side);
+    const rvec3_t to = v3_sub(target, seg.ray.origin);
+    seg.dist2 = v3_dot(to, to);
+    seg.dist = v3_length(to);
+    seg.ray.direction = v3_div(to, seg.dist);
+    return seg;
+}
+
+/* What reaches distance t_max along each ray in `live`, per lane: 0 behind anything opaque, else
+ * the product of the specular transmittances tau_s of the thin sheets it crosses (passing straight
+ * through does not bend the ray, so the connection stays exact). More than ST_MAX_SHEETS sheets
+ * count as opaque. Without such sheets this is the occlusion test. */
+inline lanes_t W(transmittance_along)(const SceneRefs* sc, const W(Ray)* ray, rreal_t t_max, uint group, rmask_t live) {
+#ifdef ST_HAS_SPECULAR_TRANSMISSION
+    lanes_t through = r_select((lanes_t)(0), (lanes_t)(1), live);
+    W(Ray) r = *ray;
+    const rvec3_t end = v3_add(ray->origin, v3_scale(ray->direction, t_max));
+    rreal_t left = t_max;
+    for (uint k = 0; m_any(live); ++k) {
+        const W(Hit) h = W(intersect_scene)(sc, &r, left, live);
+        live &= W(hit_something)(&h);
+        if (!m_any(live)) break;
+        rint_t row = (rint_t)((int)ST_NO_SPECTRUM);
+        ST_EACH_RAY(live) {
+            MaterialRef m = sc->materials + ST_RAY_INT(h.material);
+            if (has_specular_transmission(m)) ST_PUT_INT(row, (int)sheet_specular_transmittance_row(m));
+        }
+        const rmask_t opaque = live & m_int(row == (int)ST_NO_SPECTRUM);
+        through = r_select(through, (lanes_t)(0), k == ST_MAX_SHEETS ? live : opaque);
+        live &= m_not(opaque);
+        if (k == ST_MAX_SHEETS || !m_any(live)) break;
+        through = r_select(through, through * r_spectrum(sc, row, group, live), live);
+        const rvec3_t p = W(surface_point)(sc, &r, &h, live);
+        const rvec3_t ng = W(geometric_normal)(sc, &h, p, live);
+        r.origin = v3_select(r.origin, W(offset_ray_origin)(p, v3_select(v3_neg(ng), ng, v3_dot(ng, r.direction) > 0)), live);
+        left = r_select(left, v3_dot(v3_sub(end, r.origin), r.direction), live);
+        live &= left > 0;
+    }
+    return through;
+#else
+    return r_select((lanes_t)(0), (lanes_t)(1), live & m_not(W(occluded)(sc, ray, t_max, live)));
+#endif
+}
+
+/* What crosses the segment up to distance `reach` from its origin (the target itself is not
+ * tested when reach < dist), for the rays in `live`; counts the rays. */
+inline lanes_t W(connect)(const SceneRefs* sc, const W(Segment)* seg, rreal_t reach, uint group, rmask_t live, uint* rays) {
+    *rays += r_count(live);
+    return W(transmittance_along)(sc, &seg->ray, reach, group, live);
+}
