@@ -26,16 +26,16 @@
 /* The refracted rays of one split, one per lane, with the state of each lane's path. */
 typedef Branch_x16 Packet;
 
-/* The packet of a shared branch's refracted rays at a dispersive interface, their weight times
- * `scale`: every lane that carries light and is not totally reflected. Lanes are numbered as
- * branches in lane order from *next_branch, so each keeps the random stream a branch of its own
- * would have. Lanes no brighter than min_weight (whitted's pruning) do not start. */
-inline Packet split_to_packet(const Branch* b, const Interface* it, const Surface* s, bool radiance, real scale,
-                              real min_weight, uint* next_branch, __global StCounters* c) {
+/* The packet of a shared branch's refracted rays at a dispersive interface: every lane that
+ * carries light and is not totally reflected. Lanes are numbered as branches in lane order after
+ * the reflected branch (which the caller numbered), so each keeps the random stream a branch of
+ * its own would have. Lanes no brighter than min_weight (whitted's pruning) do not start. */
+inline Packet split_to_packet(const Branch* b, const Interface* it, const Surface* s, bool radiance, real min_weight,
+                              uint* next_branch, __global StCounters* c) {
     c->splits += 1;
     Packet p;
     const lanes_t t = transmitted(b->weight, it->fr, it->eta, radiance);
-    p.weight = select((lanes_t)(0), t * scale, (it->c2 > 0) & (t > min_weight));
+    p.weight = select((lanes_t)(0), t, (it->c2 > 0) & (t > min_weight));
     p.ray.direction = refracted_direction_x16(lanes3_of(b->ray.direction), lanes3_of(s->n), (lanes_t)(it->cos_i), it->eta,
                                               sqrt(fmax(it->c2, (lanes_t)(0))));
     p.ray.origin = lanes3_of(offset_ray_origin(s->p, -s->nf));

@@ -107,25 +107,22 @@ inline Branch reflected_branch(const Branch* b, const Interface* it, const Surfa
  * the packet *split and the branch ends here (the caller traces the packet). */
 typedef enum { ST_CROSSED, ST_SPLIT } Crossing;
 
-/* A sampled path (camera or particle) at a dielectric: reflection or refraction chosen by Fresnel
- * probability with dimension `dim` of stream `stream`. At a dispersive interface a shared branch
- * reflects with the reflected share of the light its lanes carry (reflection does not part the
- * lanes: it goes on shared) or its refracted lanes become a packet, weighted by the other share
- * (hero baseline: one lane goes on alone); otherwise its one index decides. */
+/* A sampled path (camera or particle) at a dielectric. At a dispersive interface a shared
+ * branch's reflection goes on as a shared branch on the stack and its refracted lanes become a
+ * packet (hero baseline: one lane goes on alone); otherwise Fresnel chooses reflection or
+ * refraction with dimension `dim` of stream `stream`. Choosing between the reflected branch and
+ * the packet by the reflected share of the lanes' light instead would halve a split's work, but
+ * reflections of bright emitters then converge slower (docs/performance.md). */
 inline Crossing cross_dielectric(Branch* stack, int* top, uint* next_branch, Branch* b, const SceneRefs* sc,
                                  const Surface* s, uint group, uint pattern, uint stream, uint dim, bool radiance,
                                  __global StCounters* c, Packet* split) {
     const Interface it = dielectric_interface(sc, s->mat, s, &b->ray, group);
 #ifdef ST_PACKETS
     if (b->lane < 0 && (s->mat->flags & ST_MATERIAL_DISPERSIVE)) {
-        const real carried = (real)sum_lanes(b->weight);
-        const real p_reflect = carried > 0 ? (real)sum_lanes(b->weight * it.fr) / carried : REAL(1.0);
-        if (stream_random(pattern, stream, dim) < p_reflect) {
-            take_reflection(b, b, &it, s, true);
-            b->weight /= p_reflect;
-            return ST_CROSSED;
-        }
-        *split = split_to_packet(b, &it, s, radiance, REAL(1.0) / (REAL(1.0) - p_reflect), REAL(0.0), next_branch, c);
+        Branch refl = reflected_branch(b, &it, s, 0);
+        refl.branch = (*next_branch)++;
+        push_branch(stack, top, &refl, REAL(0.0), c);
+        *split = split_to_packet(b, &it, s, radiance, REAL(0.0), next_branch, c);
         return ST_SPLIT;
     }
 #endif

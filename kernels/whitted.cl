@@ -136,7 +136,7 @@ __kernel void render_whitted(ST_RENDER_PARAMS) {
                     /* Dispersive: the lanes refract each in its own direction, as one packet. */
                     ++b.depth;
                     uint next_branch = 0;
-                    const Packet split = split_to_packet(&b, &it, &s, true, REAL(1.0), min_weight, &next_branch, counter);
+                    const Packet split = split_to_packet(&b, &it, &s, true, min_weight, &next_branch, counter);
                     if (any(branch_live_x16(&split))) whitted_packets(&sc, &split, group, min_weight, &radiance, &rays, counter);
                     break;
 #elif defined(ST_DISPERSION_HERO)

@@ -87,10 +87,7 @@ TEST(Packets, OnlyLanesThatCarryLightStartARay) {
     // A beam through a prism: every lane with power refracts at the first face (well below the
     // critical angle), so the rays after a split are the lanes that carry light: 3 for three
     // laser lines (13 lanes of the group pad), 16 for a white beam of 16 bins, and 40 over 3
-    // splits for 40 bins (the third group has 8 lanes and 8 of padding; padding that started rays
-    // would make it 16). A particle reflects at a dispersive face with the reflected share of its
-    // lanes' power instead of splitting, and that share differs a little between the lane groups,
-    // which share their random numbers: so the groups split nearly, not exactly, equally often.
+    // splits for 40 bins (the third group has 8 lanes and 8 of padding).
     const auto beam = [](const std::string& spectrum, int bins, const std::string& integrator) {
         return support::scene_from_json(fmt::format(R"({{
           "camera": {{"position": [1.62, -0.18, 1.8], "look_at": [3.9, -1.2, 0], "fov": 18}},
@@ -117,11 +114,8 @@ TEST(Packets, OnlyLanesThatCarryLightStartARay) {
         for (const char* integrator : {"light", "hybrid"}) {
             const RenderResult r = render(support::device(), beam(c.spectrum, c.bins, integrator));
             ASSERT_GT(r.stats.lane_splits, 0u) << c.spectrum << " " << integrator;
-            const double per_split = double(r.stats.split_rays) / double(r.stats.lane_splits);
-            if (c.bins == 16)
-                EXPECT_DOUBLE_EQ(per_split, c.rays_per_split) << c.spectrum << ", " << integrator;
-            else
-                EXPECT_NEAR(per_split, c.rays_per_split, 0.1) << c.bins << " bins, " << integrator;
+            EXPECT_DOUBLE_EQ(double(r.stats.split_rays) / double(r.stats.lane_splits), c.rays_per_split)
+                << c.spectrum << ", " << c.bins << " bins, " << integrator;
             EXPECT_EQ(r.stats.nonfinite, 0u);
         }
     }
