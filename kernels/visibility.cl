@@ -1,5 +1,5 @@
 /* Visibility between two points, for every shadow ray and camera connection: a segment from a
- * surface point (its origin offset off the surface, kernels/common.cl) to a target, and what
+ * surface point (its origin offset off the surface, kernels/width/surface.cl) to a target, and what
  * crosses it: nothing behind anything opaque, the specular transmittance of every thin sheet it
  * passes straight through. */
 #ifndef SPECTRACE_VISIBILITY_CL

@@ -51,7 +51,7 @@ Disc traced_disc(const PointLight& spot, double n) {
         const double cz = 1 - u01(rng) * (1 - cos_max), sz_ = std::sqrt(1 - cz * cz), phi = 2 * M_PI * u01(rng);
         const Vec3 d = axis * cz + (a * std::cos(phi) + b * std::sin(phi)) * sz_;
         Vec3 p, q, d2, d3;
-        // The spot's smooth edge, as kernels/common.cl's cone_factor.
+        // The spot's smooth edge, as kernels/width/lights.cl's cone_factor.
         const double x = std::clamp((cz - spot.cos_outer) / (spot.cos_inner - spot.cos_outer), 0.0, 1.0);
         double t = x * x * (3 - 2 * x);
         if (!sphere_hit(spot.position, d, top, rc, false, &p)) continue;
