@@ -59,51 +59,6 @@ inline uint add_splat(volatile __global long* dst, real x) {
 #include "width/define.cl"
 #include "width/light.cl"
 #include "width/undef.cl"
-
-/* The lanes of a dispersive split, traced to their ends together (kernels/packet.cl): the steps
- * of a branch in render_light, for each group of lanes that met one material. */
-inline void light_packet(const SceneRefs* sc, Packet* p, uint group, uint pattern, real start_power, __global long* splats,
-                         __global StCounters* counter, uint* rays) {
-    for (uint dim = ST_EMISSION_DIMS; any(branch_live_x16(p)); dim += 4) {
-        const uint16 streams = ST_PARTICLE_STREAM(p->branch);
-        Hit_x16 hit;
-        Surface_x16 ps;
-        const lmask_t met = next_surface_x16(sc, p, group, &hit, &ps, rays);
-        p->weight = select(p->weight, (lanes_t)(0), ~met);
-        if (!any(met)) return;
-        if (p->depth >= sc->frame->max_depth) return;
-#ifdef ST_HAS_EMISSIVE
-        /* Emitters absorb: their lanes end before the roulette, as in render_light. */
-        for (lint_t todo = ST_IMASK(met); any(todo);) {
-            uint m;
-            const lint_t in = next_material_group(&todo, &ps, &m);
-            if (sc->materials[m].kind == ST_MATERIAL_EMISSIVE) p->weight = select(p->weight, (lanes_t)(0), ST_LMASK(in));
-        }
-#endif
-        survives_roulette_x16(p, (lanes_t)(1), start_power, pattern, streams, dim + 3, branch_live_x16(p));
-        ++p->depth;
-        for (lint_t todo = ST_IMASK(branch_live_x16(p)); any(todo);) {
-            uint m;
-            const lmask_t in = ST_LMASK(next_material_group(&todo, &ps, &m));
-            MaterialRef mat = sc->materials + m;
-            if (scatters(mat->kind)) {
-                particle_scatter_x16(sc, p, &ps, mat, group, pattern, streams, dim, in, splats, counter, rays);
-                continue;
-            }
-            if (mat->kind != ST_MATERIAL_MIRROR && mat->kind != ST_MATERIAL_DIELECTRIC) {
-                p->weight = select(p->weight, (lanes_t)(0), in); /* not rendered here (the host rejects it) */
-                continue;
-            }
-            note_specular_bend_x16(p, in);
-            if (mat->kind == ST_MATERIAL_MIRROR) {
-                reflect_at_mirror_x16(sc, p, &ps, mat, group, in);
-                continue;
-            }
-            const Interface_x16 it = dielectric_interface_x16(sc, mat, &ps, &p->ray, group);
-            choose_fresnel_x16(p, &it, &ps, stream_random_x16(pattern, streams, dim + 2), false, in);
-        }
-    }
-}
 #endif
 
 /* A particle's start: a light chosen by power (light_cdf: point lights, beams, area lights), then a
@@ -206,55 +161,28 @@ __kernel void render_light(ST_RENDER_PARAMS) {
                                   counter, &rays);
     Branch first = start_branch(ray, power);
     first.particle.via_specular = via_specular ? 1 : 0;
-    Branch stack[ST_BRANCH_STACK];
-    int top = 0;
-    push_branch(stack, &top, &first, REAL(0.0), counter);
-    uint next_branch = 1;
+    BranchStack stack;
+    stack.top = 0;
+    stack.next_branch = 1;
+    push_branch(stack.items, &stack.top, &first, REAL(0.0), counter);
     const real start_power = max_lane(first.weight); /* roulette's reference */
 
-    while (top > 0) {
-        Branch b = stack[--top];
+    while (stack.top > 0) {
+        Branch b = stack.items[--stack.top];
+        Packet split;
+        bool split_made = false;
         /* Branch 0's dimensions below ST_EMISSION_DIMS are the emission's: sharing them made the
          * first bounce's direction depend on the emitting side's choice. */
-        for (uint dim = ST_EMISSION_DIMS;; dim += 4) {
-            Hit hit;
-            Surface s;
-            if (!next_surface(&sc, &b, group, &hit, &s, &rays)) break;
-            __global const StMaterial* mat = s.mat;
-            if (mat->kind == ST_MATERIAL_EMISSIVE) break; /* emitters absorb */
-            if (b.depth >= frame->max_depth) break;
-            /* Russian roulette, on the power relative to what the particle started with. */
-            if (!survives_roulette(&b, REAL(1.0), start_power, pattern, ST_PARTICLE_STREAM(b.branch), dim + 3, true)) break;
-            ++b.depth;
-            /* Hybrid ownership is decided by the first interaction that bends the path: specular
-             * transmission straight through before it is crossed by the path tracer's shadow rays too. */
-            if (mat->kind == ST_MATERIAL_MIRROR || mat->kind == ST_MATERIAL_DIELECTRIC) note_specular_bend(&b, true);
-            if (scatters(mat->kind)) {
-                if (particle_scatter(&sc, &b, &s, mat, group, pattern, ST_PARTICLE_STREAM(b.branch), dim, true, splats, counter, &rays))
-                    continue;
-                break;
-            }
-#ifdef ST_HAS_MIRROR
-            if (mat->kind == ST_MATERIAL_MIRROR) {
-                reflect_at_mirror(&sc, &b, &s, s.mat, group, true);
-                continue;
-            }
-#endif
-#ifdef ST_HAS_DIELECTRIC
-            if (mat->kind == ST_MATERIAL_DIELECTRIC) {
-                /* Power crosses without the eta^2 factor of radiance. */
-                Packet split;
-                if (cross_dielectric(stack, &top, &next_branch, &b, &sc, &s, group, pattern, ST_PARTICLE_STREAM(b.branch),
-                                     dim + 2, false, counter, &split) == ST_CROSSED)
-                    continue;
-#ifdef ST_PACKETS
-                light_packet(&sc, &split, group, pattern, start_power, splats, counter, &rays);
-#endif
-                break;
-            }
-#endif
-            break;
+        for (uint dim = ST_EMISSION_DIMS;
+             light_step(&sc, &b, group, pattern, start_power, dim, &stack, &split, &split_made, splats, &rays, counter); dim += 4) {
         }
+#ifdef ST_PACKETS
+        /* The lanes of a dispersive split, traced to their ends together (kernels/packet.cl). */
+        for (uint dim = ST_EMISSION_DIMS;
+             split_made && any(light_step_x16(&sc, &split, group, pattern, start_power, dim, 0, 0, 0, splats, &rays, counter));
+             dim += 4) {
+        }
+#endif
     }
     counter->rays += rays;
 }

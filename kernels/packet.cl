@@ -7,7 +7,7 @@
  * estimation and MIS, camera links and splats. Lanes that end (absorbed, escaped, rouletted,
  * totally reflected away) are masked off; a lane that never carried light (padding, no power)
  * never starts. The integrators' packet loops group the live lanes by the material they met
- * (next_material_group), so a vertex sees one material. Nothing is dropped and no lane is chosen
+ * (next_material, kernels/width/branch.cl), so a vertex sees one material. Nothing is dropped and no lane is chosen
  * over another: every lane keeps its own path. A packet never needs to split again: its lanes are
  * single wavelengths, so Fresnel chooses reflection or refraction per lane (path, light), and
  * whitted, which follows both, makes a reflected packet beside the refracted one.
@@ -60,14 +60,6 @@ inline Packet split_to_packet(const Branch* b, const Interface* it, const Surfac
     return p;
 }
 
-/* The live lanes that met material m, taken out of *todo; m is the first such lane's. */
-inline lint_t next_material_group(lint_t* todo, const Surface_x16* ps, uint* m) {
-    uint bits = lane_bits(ST_LMASK(*todo));
-    *m = (uint)lint_of(ps->material, next_lane(&bits));
-    const lint_t same = *todo & (ps->material == (int)*m);
-    *todo &= ~same;
-    return same;
-}
 #else
 typedef struct {
     uint none;

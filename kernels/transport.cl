@@ -103,6 +103,14 @@ inline Branch reflected_branch(const Branch* b, const Interface* it, const Surfa
 
 #include "packet.cl"
 
+/* The branches a work-item has still to trace, and the number the next new one takes (it names
+ * the branch's random stream). */
+typedef struct {
+    Branch items[ST_BRANCH_STACK];
+    int top;
+    uint next_branch;
+} BranchStack;
+
 /* How a branch left a dielectric: it goes on (reflected or refracted), or its lanes parted into
  * the packet *split and the branch ends here (the caller traces the packet). */
 typedef enum { ST_CROSSED, ST_SPLIT } Crossing;

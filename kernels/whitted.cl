@@ -32,8 +32,7 @@
 #endif
 
 /* The lanes of a dispersive split (kernels/packet.cl), with every reflected packet they make at
- * later dielectrics, on a stack of their own: the steps of a branch in render_whitted, for each
- * group of lanes that met one material. */
+ * later dielectrics, on a stack of their own. */
 inline void whitted_packets(const SceneRefs* sc, const Packet* first, uint group, real min_weight, lanes_t* radiance,
                             uint* rays, __global StCounters* c) {
     Packet stack[ST_PACKET_STACK];
@@ -41,51 +40,13 @@ inline void whitted_packets(const SceneRefs* sc, const Packet* first, uint group
     stack[top++] = *first;
     while (top > 0) {
         Packet p = stack[--top];
-        while (any(branch_live_x16(&p))) {
-            Hit_x16 hit;
-            Surface_x16 ps;
-            if (!any(camera_next_surface_x16(sc, &p, group, &hit, &ps, rays, radiance))) break;
+        for (lmask_t on = branch_live_x16(&p); any(on);) {
             Packet refl;
-            refl.weight = (lanes_t)(0);
-            bool reflects = false; /* refl is made at the first dielectric */
-            const bool deep = p.depth >= sc->frame->max_depth;
-            for (lint_t todo = ST_IMASK(branch_live_x16(&p)); any(todo);) {
-                uint m;
-                const lmask_t in = ST_LMASK(next_material_group(&todo, &ps, &m));
-                MaterialRef mat = sc->materials + m;
-                if (mat->kind == ST_MATERIAL_MIRROR || mat->kind == ST_MATERIAL_DIELECTRIC) {
-                    if (deep) {
-                        p.weight = select(p.weight, (lanes_t)(0), in);
-                    } else if (mat->kind == ST_MATERIAL_MIRROR) {
-                        reflect_at_mirror_x16(sc, &p, &ps, mat, group, in);
-                    } else {
-                        /* both ways, weighted by Fresnel: the reflected lanes join this step's reflected packet */
-                        const Interface_x16 it = dielectric_interface_x16(sc, mat, &ps, &p.ray, group);
-                        if (!reflects) {
-                            refl = p;
-                            refl.weight = (lanes_t)(0);
-                            reflects = true;
-                        }
-                        take_reflection_x16(&refl, &p, &it, &ps, in);
-                        take_refraction_x16(&p, &it, &ps, in);
-                    }
-                    continue;
-                }
-                lmask_t on = (lmask_t)(0);
-                if (!any(whitted_emission_x16(sc, &p, &ps, mat, group, in, radiance)))
-                    on = whitted_shade_x16(sc, &p, &ps, mat, group, min_weight, in, radiance, rays);
-                p.weight = select(p.weight, (lanes_t)(0), in & ~on);
-            }
-            /* Every lane still going took one interaction; branches below min_weight end. */
-            ++p.depth;
-            p.weight = select((lanes_t)(0), p.weight, p.weight > min_weight);
-            if (!reflects) continue;
-            refl.depth = p.depth;
-            refl.weight = select((lanes_t)(0), refl.weight, refl.weight > min_weight);
-            if (any(branch_live_x16(&refl))) {
-                if (top < ST_PACKET_STACK) stack[top++] = refl;
-                else c->dropped += 1;
-            }
+            bool reflects = false;
+            on = whitted_step_x16(sc, &p, group, 0, min_weight, &refl, &reflects, 0, 0, radiance, rays, c);
+            if (!reflects || !any(branch_live_x16(&refl))) continue;
+            if (top < ST_PACKET_STACK) stack[top++] = refl;
+            else c->dropped += 1;
         }
     }
 }
@@ -97,71 +58,31 @@ __kernel void render_whitted(ST_RENDER_PARAMS) {
     const uint group = w.group, lanes = w.lanes;
     const SceneRefs sc = ST_SCENE_REFS(lanes);
     __global StCounters* counter = counters + get_global_id(0);
-
-    Branch stack[ST_BRANCH_STACK];
-    int top = 0;
-    stack[top] = camera_branch(frame, w.pixel, group, sample_index, subpixel);
-    ++top;
+    const uint pattern = pixel_pattern(frame, w.pixel, sample_index); /* the hero baseline's only */
     const real min_weight = (real)frame->prune_throughput;
 
+    BranchStack stack;
+    stack.items[0] = camera_branch(frame, w.pixel, group, sample_index, subpixel);
+    stack.top = 1;
     lanes_t radiance = (lanes_t)(0);
     uint rays = 0;
-    while (top > 0) {
-        Branch b = stack[--top];
-        for (;;) {
-            Hit hit;
-            Surface s;
-            if (!camera_next_surface(&sc, &b, group, &hit, &s, &rays, &radiance)) break;
-            __global const StMaterial* mat = s.mat;
-            if (whitted_emission(&sc, &b, &s, mat, group, true, &radiance)) break;
-#ifdef ST_HAS_MIRROR
-            if (mat->kind == ST_MATERIAL_MIRROR) {
-                if (b.depth >= frame->max_depth) break;
-                reflect_at_mirror(&sc, &b, &s, mat, group, true);
-                ++b.depth;
-                if (!(max_lane(b.weight) > min_weight)) break;
-                continue;
-            }
-#endif
-#ifdef ST_HAS_DIELECTRIC
-            if (mat->kind == ST_MATERIAL_DIELECTRIC) {
-                if (b.depth >= frame->max_depth) break;
-                const Interface it = dielectric_interface(&sc, mat, &s, &b.ray, group);
-                /* Reflection: one shared ray, weighted per lane. */
-                const Branch refl = reflected_branch(&b, &it, &s, 1);
-                push_branch(stack, &top, &refl, min_weight, counter);
-#ifdef ST_HAS_DISPERSION
-                if (b.lane < 0 && (mat->flags & ST_MATERIAL_DISPERSIVE)) {
-#if defined(ST_PACKETS)
-                    /* Dispersive: the lanes refract each in its own direction, as one packet. */
-                    ++b.depth;
-                    uint next_branch = 0;
-                    const Packet split = split_to_packet(&b, &it, &s, true, min_weight, &next_branch, counter);
-                    if (any(branch_live_x16(&split))) whitted_packets(&sc, &split, group, min_weight, &radiance, &rays, counter);
-                    break;
-#elif defined(ST_DISPERSION_HERO)
-                    counter->splits += 1;
-                    keep_hero_lane(&b, &it, stream_random(pixel_pattern(frame, w.pixel, sample_index), ST_HERO_STREAM, b.depth), counter);
-#endif
-                }
-#endif
-                /* Transmission: the radiance scales by (eta_i / eta_t)^2 (the camera side over the
-                 * light side), in the branch's one index (lane l's when it carries one lane l).
-                 * Under total internal reflection the reflected branch is all. */
-                take_refraction(&b, &it, &s, true);
-                ++b.depth;
-                if (!(max_lane(b.weight) > min_weight)) break;
-                continue;
-            }
-#endif
-            if (!whitted_shade(&sc, &b, &s, mat, group, min_weight, true, &radiance, &rays)) break;
-            ++b.depth; /* straight through a mixed transmitter */
+    while (stack.top > 0) {
+        Branch b = stack.items[--stack.top];
+        Packet split;
+        bool split_made = false;
+        for (bool on = true; on;) {
+            Branch refl;
+            bool reflects = false;
+            on = whitted_step(&sc, &b, group, pattern, min_weight, &refl, &reflects, &split, &split_made, &radiance, &rays,
+                              counter);
+            if (reflects) push_branch(stack.items, &stack.top, &refl, min_weight, counter);
         }
+#ifdef ST_PACKETS
+        if (split_made && any(branch_live_x16(&split))) whitted_packets(&sc, &split, group, min_weight, &radiance, &rays, counter);
+#endif
     }
-
     accumulate(frame, &w, sample_index, radiance, rays, accum, batches, xyz_rows, counter);
 }
-
 
 /* The auxiliary images (--aov) come from the same program, built with the same features. */
 #include "aov.cl"

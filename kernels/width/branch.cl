@@ -40,6 +40,36 @@ typedef struct {
 /* The rays that still carry light. */
 inline rmask_t W(branch_live)(const W(Branch)* b) { return r_carried(b->weight) > 0; }
 
+/* The rays of `live` by the material they met, one material at a time, so that a vertex sees one
+ * material (a packet's lanes may meet several):
+ *   for (W(MaterialGroups) g = W(material_groups)(live); W(next_material)(sc, &s, &g, &mat, &in);) */
+typedef struct {
+    rint_t todo;
+} W(MaterialGroups);
+
+inline W(MaterialGroups) W(material_groups)(rmask_t live) {
+    W(MaterialGroups) g = {i_select((rint_t)(0), (rint_t)(-1), live)};
+    return g;
+}
+
+inline bool W(next_material)(const SceneRefs* sc, const W(Surface)* s, W(MaterialGroups)* g, MaterialRef* mat, rmask_t* in) {
+#if ST_RAY_WIDTH == 1
+    if (!g->todo) return false;
+    g->todo = 0;
+    *mat = s->mat;
+    *in = 1;
+#else
+    if (!any(g->todo)) return false;
+    uint bits = lane_bits(ST_LMASK(g->todo));
+    const int m = lint_of(s->material, next_lane(&bits)); /* the first waiting lane's */
+    const lint_t same = g->todo & (s->material == m);
+    g->todo &= ~same;
+    *mat = sc->materials + m;
+    *in = ST_LMASK(same);
+#endif
+    return true;
+}
+
 /* A uniform number for dimension `dim` of random stream `stream` of a pattern (a pixel's or a
  * particle's, kernels/camera.cl and light.cl); each integrator names its branches' streams. */
 inline rreal_t W(stream_random)(uint pattern, ruint_t stream, uint dim) {

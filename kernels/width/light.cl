@@ -122,3 +122,51 @@ inline rmask_t W(particle_scatter)(const SceneRefs* sc, W(Branch)* b, const W(Su
     b->diffuse_depth = i_select(b->diffuse_depth, b->diffuse_depth + 1, on & m_not(delta));
     return on;
 }
+
+/* One step of particles: to the next surface (emitters absorb), Russian roulette on the power
+ * relative to what the particle started with, then each material's vertex. Returns the rays that
+ * go on. A one-ray branch that meets a dispersive interface splits (cross_dielectric, as in
+ * path_step); power crosses without the eta^2 factor of radiance. */
+inline rmask_t W(light_step)(const SceneRefs* sc, W(Branch)* b, uint group, uint pattern, real start_power, uint dim,
+                             BranchStack* stack, Packet* split, bool* split_made, __global long* splats, uint* rays,
+                             __global StCounters* c) {
+    const ruint_t stream = ST_PARTICLE_STREAM(b->branch);
+    W(Hit) hit;
+    W(Surface) s;
+    const rmask_t met = W(next_surface)(sc, b, group, &hit, &s, rays);
+    b->weight = r_select(b->weight, (lanes_t)(0), m_not(met));
+    if (!m_any(met)) return met;
+    MaterialRef mat;
+    rmask_t in;
+#ifdef ST_HAS_EMISSIVE
+    for (W(MaterialGroups) g = W(material_groups)(met); W(next_material)(sc, &s, &g, &mat, &in);)
+        if (mat->kind == ST_MATERIAL_EMISSIVE) b->weight = r_select(b->weight, (lanes_t)(0), in);
+#endif
+    if (b->depth >= sc->frame->max_depth) return m_not(ST_ALL_RAYS);
+    const rmask_t live = W(survives_roulette)(b, (rreal_t)(1), start_power, pattern, stream, dim + 3, W(branch_live)(b));
+    ++b->depth;
+    for (W(MaterialGroups) g = W(material_groups)(live); W(next_material)(sc, &s, &g, &mat, &in);) {
+        if (scatters(mat->kind)) {
+            W(particle_scatter)(sc, b, &s, mat, group, pattern, stream, dim, in, splats, c, rays);
+            continue;
+        }
+        if (mat->kind != ST_MATERIAL_MIRROR && mat->kind != ST_MATERIAL_DIELECTRIC) {
+            b->weight = r_select(b->weight, (lanes_t)(0), in); /* not rendered here (the host rejects it) */
+            continue;
+        }
+        W(note_specular_bend)(b, in);
+        if (mat->kind == ST_MATERIAL_MIRROR) {
+            W(reflect_at_mirror)(sc, b, &s, mat, group, in);
+            continue;
+        }
+#if ST_RAY_WIDTH == 1
+        *split_made = cross_dielectric(stack->items, &stack->top, &stack->next_branch, b, sc, &s, group, pattern, stream, dim + 2,
+                                       false, c, split) == ST_SPLIT;
+        if (*split_made) return 0;
+#else
+        const W(Interface) it = W(dielectric_interface)(sc, mat, &s, &b->ray, group);
+        W(choose_fresnel)(b, &it, &s, W(stream_random)(pattern, stream, dim + 2), false, in);
+#endif
+    }
+    return W(branch_live)(b);
+}

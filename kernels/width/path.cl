@@ -148,3 +148,57 @@ inline rmask_t W(path_scatter)(const SceneRefs* sc, __global const StEmitter* em
     b->cam.transmitted_distance = r_select(b->cam.transmitted_distance, (rreal_t)(0), bent);
     return on;
 }
+
+/* One step of a camera path's rays: to the next surface, the light found there, Russian roulette
+ * on the throughput without the eta^2 radiance factor, then each material's vertex. Returns the
+ * rays that go on. A one-ray branch that meets a dispersive interface splits (cross_dielectric):
+ * its reflection waits on the stack, its refracted lanes become the packet *split (*split_made)
+ * and the branch ends; a packet's lanes each choose by their own Fresnel reflectance. */
+inline rmask_t W(path_step)(const SceneRefs* sc, __global const StEmitter* emitters, __global const uint* shape_emitter,
+                            W(Branch)* b, uint group, uint pattern, uint sample_index, uint dim, BranchStack* stack,
+                            Packet* split, bool* split_made, lanes_t* radiance, uint* rays, __global StCounters* c) {
+    const ruint_t stream = ST_PATH_STREAM(sample_index, b->branch);
+    W(Hit) hit;
+    W(Surface) s;
+    const rmask_t met = W(camera_next_surface)(sc, b, group, &hit, &s, rays, radiance);
+    if (!m_any(met)) return met;
+    MaterialRef mat;
+    rmask_t in;
+#ifdef ST_HAS_EMISSIVE
+    for (W(MaterialGroups) g = W(material_groups)(met); W(next_material)(sc, &s, &g, &mat, &in);) {
+        const rmask_t ended = W(path_found_emission)(sc, emitters, shape_emitter, b, &hit, &s, mat, group, in, radiance);
+        b->weight = r_select(b->weight, (lanes_t)(0), ended);
+    }
+#endif
+    if (b->depth >= sc->frame->max_depth) return m_not(ST_ALL_RAYS);
+    const rmask_t live = W(survives_roulette)(b, b->cam.eta_scale, REAL(1.0), pattern, stream, dim + 3, W(branch_live)(b));
+    ++b->depth;
+    for (W(MaterialGroups) g = W(material_groups)(live); W(next_material)(sc, &s, &g, &mat, &in);) {
+        if (scatters(mat->kind)) {
+            W(path_scatter)(sc, emitters, b, &s, &hit, mat, group, pattern, stream, dim, in, radiance, rays);
+            continue;
+        }
+        b->cam.last_pdf = r_select(b->cam.last_pdf, (rreal_t)(0), in);
+#ifdef ST_HAS_MIRROR
+        if (mat->kind == ST_MATERIAL_MIRROR) {
+            W(reflect_at_mirror)(sc, b, &s, mat, group, in);
+            continue;
+        }
+#endif
+#ifdef ST_HAS_DIELECTRIC
+        if (mat->kind == ST_MATERIAL_DIELECTRIC) {
+#if ST_RAY_WIDTH == 1
+            *split_made = cross_dielectric(stack->items, &stack->top, &stack->next_branch, b, sc, &s, group, pattern, stream,
+                                           dim + 2, true, c, split) == ST_SPLIT;
+            if (*split_made) return 0;
+#else
+            const W(Interface) it = W(dielectric_interface)(sc, mat, &s, &b->ray, group);
+            W(choose_fresnel)(b, &it, &s, W(stream_random)(pattern, stream, dim + 2), true, in);
+#endif
+            continue;
+        }
+#endif
+        b->weight = r_select(b->weight, (lanes_t)(0), in); /* not rendered here (the host rejects it) */
+    }
+    return W(branch_live)(b);
+}

@@ -31,3 +31,68 @@ inline rmask_t W(whitted_shade)(const SceneRefs* sc, W(Branch)* b, const W(Surfa
 #endif
     return m_not(ST_ALL_RAYS);
 }
+
+/* One step of whitted's rays: to the next surface, then each material's interaction: emission
+ * seen, a mirror's reflection, a dielectric's reflected part (into *refl, made at the first one:
+ * *reflects) and refracted part, or local shading (and straight on through a mixed transmitter).
+ * Every ray that goes on took one interaction; rays no brighter than min_weight end. Returns the
+ * rays that go on. A one-ray branch that meets a dispersive interface splits: its refracted lanes
+ * become the packet *split (*split_made) and the branch ends. */
+inline rmask_t W(whitted_step)(const SceneRefs* sc, W(Branch)* b, uint group, uint pattern, real min_weight, W(Branch)* refl,
+                               bool* reflects, Packet* split, bool* split_made, lanes_t* radiance, uint* rays,
+                               __global StCounters* c) {
+    W(Hit) hit;
+    W(Surface) s;
+    const rmask_t met = W(camera_next_surface)(sc, b, group, &hit, &s, rays, radiance);
+    if (!m_any(met)) return met;
+    const bool deep = b->depth >= sc->frame->max_depth;
+    MaterialRef mat;
+    rmask_t in;
+    for (W(MaterialGroups) g = W(material_groups)(met); W(next_material)(sc, &s, &g, &mat, &in);) {
+        if (mat->kind == ST_MATERIAL_MIRROR || mat->kind == ST_MATERIAL_DIELECTRIC) {
+            if (deep) {
+                b->weight = r_select(b->weight, (lanes_t)(0), in);
+            } else if (mat->kind == ST_MATERIAL_MIRROR) {
+                W(reflect_at_mirror)(sc, b, &s, mat, group, in);
+            } else {
+                const W(Interface) it = W(dielectric_interface)(sc, mat, &s, &b->ray, group);
+                if (!*reflects) {
+                    *refl = *b;
+                    refl->weight = (lanes_t)(0);
+                    *reflects = true;
+                }
+                W(take_reflection)(refl, b, &it, &s, in);
+#if ST_RAY_WIDTH == 1 && defined(ST_PACKETS)
+                if (b->lane < 0 && (mat->flags & ST_MATERIAL_DISPERSIVE)) {
+                    /* Dispersive: the lanes refract each in its own direction, as one packet. */
+                    refl->depth = ++b->depth;
+                    uint next_branch = 0;
+                    *split = split_to_packet(b, &it, &s, true, min_weight, &next_branch, c);
+                    *split_made = true;
+                    return 0;
+                }
+#elif ST_RAY_WIDTH == 1 && defined(ST_DISPERSION_HERO)
+                if (b->lane < 0 && (mat->flags & ST_MATERIAL_DISPERSIVE)) {
+                    c->splits += 1;
+                    keep_hero_lane(b, &it, stream_random(pattern, ST_HERO_STREAM, b->depth), c);
+                }
+#endif
+                /* The radiance scales by (eta_i / eta_t)^2 (the camera side over the light side),
+                 * in the ray's one index; under total internal reflection the reflection is all. */
+                W(take_refraction)(b, &it, &s, in);
+            }
+            continue;
+        }
+        rmask_t on = m_not(ST_ALL_RAYS);
+        if (!m_any(W(whitted_emission)(sc, b, &s, mat, group, in, radiance)))
+            on = W(whitted_shade)(sc, b, &s, mat, group, min_weight, in, radiance, rays);
+        b->weight = r_select(b->weight, (lanes_t)(0), in & m_not(on));
+    }
+    ++b->depth;
+    b->weight = r_select((lanes_t)(0), b->weight, r_carried(b->weight) > min_weight);
+    if (*reflects) {
+        refl->depth = b->depth;
+        refl->weight = r_select((lanes_t)(0), refl->weight, r_carried(refl->weight) > min_weight);
+    }
+    return W(branch_live)(b);
+}
