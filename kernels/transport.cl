@@ -15,7 +15,7 @@
 #include "optics.cl"
 
 #ifndef ST_BRANCH_STACK
-#define ST_BRANCH_STACK 24
+#error "ST_BRANCH_STACK comes from the host's flag table (host/render/features.cpp)"
 #endif
 
 /* Russian roulette starts after this many interactions. */

@@ -28,7 +28,7 @@
 #include "width/undef.cl"
 
 #ifndef ST_PACKET_STACK
-#define ST_PACKET_STACK 8
+#error "ST_PACKET_STACK comes from the host's flag table (host/render/features.cpp)"
 #endif
 
 /* The lanes of a dispersive split (kernels/packet.cl), with every reflected packet they make at

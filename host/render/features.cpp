@@ -51,6 +51,11 @@ Features Features::generic(int lane_groups, bool fp64) {
     return f;
 }
 
+int Features::branch_stack() const {
+    const bool sampled = integrator == Integrator::Path || integrator == Integrator::Light;
+    return sampled && !packets() ? 1 : 24;
+}
+
 std::string Features::build_options() const {
     // -cl-std=CL1.2 only: never the fast-relaxed-math or finite-math-only options, which break the
     // NaN checks and the accuracy the tests demand.
@@ -59,6 +64,8 @@ std::string Features::build_options() const {
     if (fp64) o += " -DST_FP64";
     if (hybrid) o += " -DST_HYBRID";
     if (hero && dispersion) o += " -DST_DISPERSION_HERO";
+    o += fmt::format(" -DST_BRANCH_STACK={}", branch_stack());
+    if (packet_stack() > 0) o += fmt::format(" -DST_PACKET_STACK={}", packet_stack());
     for (const auto& flag : kFlags)
         if (this->*flag.member) o += std::string(" -D") + flag.define;
     return o;

@@ -30,6 +30,14 @@ struct Features {
     // Every feature on: the generic kernel, for comparison (--generic).
     static Features generic(int lane_groups, bool fp64);
 
+    // A dispersive split's lanes go on as a packet (ST_PACKETS, kernels/ray_width.cl).
+    bool packets() const { return dispersion && lane_width == 16 && !hero; }
+    // The branch stack's size (ST_BRANCH_STACK): whitted waits a reflected branch at every
+    // dielectric; path and light only at a packet split, else they hold the first branch alone.
+    int branch_stack() const;
+    // Whitted's stack of reflected packets (ST_PACKET_STACK), 0 where there are none.
+    int packet_stack() const { return integrator == Integrator::Whitted && packets() ? 8 : 0; }
+
     // The OpenCL compiler options, in a fixed order.
     std::string build_options() const;
     // The feature names that are on, e.g. {"sphere", "phong", "point_light"}.

@@ -45,6 +45,37 @@ TEST(Features, FollowTheScene) {
     EXPECT_TRUE(n.plane && n.lambert && n.point_light);
 }
 
+TEST(Features, StacksAreSizedForTheirIntegrator) {
+    // Every -D is in the flag table (check, -v and the kernel cache key see it). Path and light
+    // hold a second branch only where a packet split waits its reflection; whitted waits one at
+    // every dielectric, and its reflected packets have a stack of their own.
+    Scene s = load_scene(SPECTRACE_SOURCE_DIR "/scenes/dispersion-spheres.json");
+    const auto options = [](Features f, Integrator kind) {
+        f.integrator = kind;
+        return f.build_options();
+    };
+    Features dispersive = analyse_features(s);
+    ASSERT_TRUE(dispersive.packets());
+    EXPECT_NE(options(dispersive, Integrator::Whitted).find("-DST_BRANCH_STACK=24 -DST_PACKET_STACK=8"), std::string::npos);
+    EXPECT_NE(options(dispersive, Integrator::Path).find("-DST_BRANCH_STACK=24 "), std::string::npos);
+    EXPECT_EQ(options(dispersive, Integrator::Path).find("ST_PACKET_STACK"), std::string::npos);
+    Features hero = dispersive;
+    hero.hero = true;
+    EXPECT_NE(options(hero, Integrator::Light).find("-DST_BRANCH_STACK=1 "), std::string::npos);
+    const Features plain = analyse_features(load_scene(SPECTRACE_SOURCE_DIR "/scenes/phong-spheres.json"));
+    EXPECT_NE(options(plain, Integrator::Path).find("-DST_BRANCH_STACK=1 "), std::string::npos);
+    EXPECT_NE(options(plain, Integrator::Whitted).find("-DST_BRANCH_STACK=24 "), std::string::npos);
+    // The smaller stacks drop nothing: a shipped scene's path render at a stack of one.
+    s = load_scene(SPECTRACE_SOURCE_DIR "/scenes/globe-lamp.json");
+    s.film.width = 32;
+    s.film.height = 18;
+    s.render.spp = 2;
+    const RenderResult r = render(support::device(), s);
+    EXPECT_NE(r.stats.build_options.find("-DST_BRANCH_STACK=1 "), std::string::npos);
+    EXPECT_EQ(r.stats.dropped_branches, 0u);
+    EXPECT_GT(r.stats.rays, 0u);
+}
+
 TEST(Features, BinsWithoutEmittedPowerAreLeftOut) {
     const Scene s = support::scene_from_json(kNarrowBand);
     const WavelengthLanes bins = active_bins(s);
