@@ -12,8 +12,8 @@
  * single wavelengths, so Fresnel chooses reflection or refraction per lane (path, light), and
  * whitted, which follows both, makes a reflected packet beside the refracted one.
  *
- * ST_PACKETS is defined for kernels of dispersive scenes (ST_HAS_DISPERSION) with 16 lanes
- * (kernels/ray_width.cl); a kernel built with ST_DISPERSION_HERO instead keeps one lane chosen
+ * ST_PACKETS is defined (by the host's flag table) for kernels of dispersive scenes with 16
+ * lanes; a kernel built with ST_DISPERSION_HERO instead keeps one lane chosen
  * uniformly at a dispersive interface, weighted by the lanes it stands for (pbrt-v4's
  * TerminateSecondary): the baseline that measures what keeping every wavelength is worth
  * (docs/performance.md). */

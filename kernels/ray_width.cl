@@ -17,10 +17,11 @@
 
 #include "common.cl"
 
-/* Packets carry the lanes of a dispersive split; a one-lane build has nothing to split, and the
- * hero baseline keeps one lane instead. The probes build both widths to compare them. */
-#if defined(ST_HAS_DISPERSION) && ST_LANE_WIDTH == 16 && !defined(ST_DISPERSION_HERO)
-#define ST_PACKETS
+/* ST_PACKETS (the host's flag table, Features::packets): the lanes of a dispersive split go on as
+ * a packet; a one-lane build has nothing to split, and the hero baseline keeps one lane instead.
+ * The probes build both widths to compare them. */
+#if defined(ST_PACKETS) && (ST_LANE_WIDTH != 16 || !defined(ST_HAS_DISPERSION) || defined(ST_DISPERSION_HERO))
+#error "ST_PACKETS needs 16 lanes and dispersion, and no hero baseline"
 #endif
 #if ST_LANE_WIDTH == 16 && (defined(ST_PACKETS) || defined(ST_PROBES))
 #define ST_WIDTH_16 /* the width-16 forms are compiled */
@@ -51,9 +52,6 @@ inline lanes3 scale3(lanes3 a, lanes_t s) { return make3(a.x * s, a.y * s, a.z *
 inline lanes3 neg3(lanes3 a) { return make3(-a.x, -a.y, -a.z); }
 inline lanes_t dot3(lanes3 a, lanes3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline lanes_t dot3r(lanes3 a, real3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline lanes3 cross3(lanes3 a, lanes3 b) {
-    return make3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
-}
 inline lanes3 normalize3(lanes3 a) { return scale3(a, rsqrt(dot3(a, a))); }
 inline lanes3 select3(lanes3 a, lanes3 b, lmask_t m) { return make3(select(a.x, b.x, m), select(a.y, b.y, m), select(a.z, b.z, m)); }
 inline real3 lane3_of(lanes3 v, uint l) { return (real3)(lane_of(v.x, l), lane_of(v.y, l), lane_of(v.z, l)); }

@@ -92,15 +92,6 @@ inline void push_branch(Branch* stack, int* top, const Branch* b, real min_weigh
     stack[(*top)++] = *b;
 }
 
-/* The reflected part of a branch at a dielectric, weighted by F, one interaction deeper by
- * `deeper`, as the next branch. */
-inline Branch reflected_branch(const Branch* b, const Interface* it, const Surface* s, uint deeper) {
-    Branch refl = *b;
-    take_reflection(&refl, b, it, s, true);
-    refl.depth = b->depth + deeper;
-    return refl;
-}
-
 #include "packet.cl"
 
 /* The branches a work-item has still to trace, and the number the next new one takes (it names
@@ -127,7 +118,8 @@ inline Crossing cross_dielectric(Branch* stack, int* top, uint* next_branch, Bra
     const Interface it = dielectric_interface(sc, s->mat, s, &b->ray, group);
 #ifdef ST_PACKETS
     if (b->lane < 0 && (s->mat->flags & ST_MATERIAL_DISPERSIVE)) {
-        Branch refl = reflected_branch(b, &it, s, 0);
+        Branch refl = *b;
+        take_reflection(&refl, b, &it, s, true);
         refl.branch = (*next_branch)++;
         push_branch(stack, top, &refl, REAL(0.0), c);
         *split = split_to_packet(b, &it, s, radiance, REAL(0.0), next_branch, c);

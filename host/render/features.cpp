@@ -64,6 +64,7 @@ std::string Features::build_options() const {
     if (fp64) o += " -DST_FP64";
     if (hybrid) o += " -DST_HYBRID";
     if (hero && dispersion) o += " -DST_DISPERSION_HERO";
+    if (packets()) o += " -DST_PACKETS";
     o += fmt::format(" -DST_BRANCH_STACK={}", branch_stack());
     if (packet_stack() > 0) o += fmt::format(" -DST_PACKET_STACK={}", packet_stack());
     for (const auto& flag : kFlags)

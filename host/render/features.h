@@ -30,7 +30,7 @@ struct Features {
     // Every feature on: the generic kernel, for comparison (--generic).
     static Features generic(int lane_groups, bool fp64);
 
-    // A dispersive split's lanes go on as a packet (ST_PACKETS, kernels/ray_width.cl).
+    // A dispersive split's lanes go on as a packet (-DST_PACKETS, kernels/ray_width.cl).
     bool packets() const { return dispersion && lane_width == 16 && !hero; }
     // The branch stack's size (ST_BRANCH_STACK): whitted waits a reflected branch at every
     // dielectric; path and light only at a packet split, else they hold the first branch alone.

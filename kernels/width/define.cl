@@ -16,7 +16,6 @@
 #define v3_neg(a) (-(a))
 #define v3_dot(a, b) dot(a, b)
 #define v3_dotr(a, b) dot(a, b)   /* with a real3 */
-#define v3_cross(a, b) cross(a, b)
 #define v3_normalize(a) normalize(a)
 #define v3_length(a) length(a)
 #define v3_div(a, s) ((a) / (s))
@@ -28,7 +27,6 @@
 #define m_not(m) (!(m))
 #define m_int(m) (m)              /* a mask from a comparison of rint_t, for rreal_t selects */
 #define r_min(v) (v)              /* the smallest over the rays */
-#define r_max(v) (v)
 #define ST_ALL_RAYS 1
 #define r_carried(w) max_lane(w)  /* the largest weight the ray carries: all its wavelengths */
 #define r_own(v, lane) lane_of(v, (lane) >= 0 ? (uint)(lane) : 0u) /* a spectrum's value for the ray's index */
@@ -68,7 +66,6 @@
 #define v3_neg neg3
 #define v3_dot dot3
 #define v3_dotr dot3r
-#define v3_cross cross3
 #define v3_normalize normalize3
 #define v3_length(a) sqrt(dot3(a, a))
 #define v3_div(a, s) scale3(a, REAL(1.0) / (s))
@@ -80,7 +77,6 @@
 #define m_not(m) (~(m))
 #define m_int(m) ST_LMASK(m)
 #define r_min(v) (-max_lane(-(v)))
-#define r_max(v) max_lane(v)
 #define ST_ALL_RAYS ((lmask_t)(-1))
 #define r_carried(w) (w) /* ray l carries lane l alone */
 #define r_own(v, lane) (v)

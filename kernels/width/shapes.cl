@@ -17,7 +17,7 @@ typedef struct {
     rint_t face;     /* convex: the face plane hit */
     rreal_t u, v;    /* triangle: barycentric coordinates of vertices 1 and 2 */
     rint_t material;
-    rint_t sphere;   /* 1 or -1: a sphere (geometric normal from the hit point) */
+    rint_t sphere;   /* nonzero: a sphere (geometric normal from the hit point) */
     rvec3_t normal;  /* a plane's, rectangle's or face's normal; a sphere's centre */
     rreal_t param;   /* a sphere's radius; else the plane's offset d (n . x = d) */
 } W(Hit);

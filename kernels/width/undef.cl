@@ -19,7 +19,6 @@
 #undef v3_neg
 #undef v3_dot
 #undef v3_dotr
-#undef v3_cross
 #undef v3_normalize
 #undef v3_length
 #undef v3_div
@@ -31,7 +30,6 @@
 #undef m_not
 #undef m_int
 #undef r_min
-#undef r_max
 #undef ST_ALL_RAYS
 #undef r_carried
 #undef ST_EACH_RAY

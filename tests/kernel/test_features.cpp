@@ -59,9 +59,11 @@ TEST(Features, StacksAreSizedForTheirIntegrator) {
     EXPECT_NE(options(dispersive, Integrator::Whitted).find("-DST_BRANCH_STACK=24 -DST_PACKET_STACK=8"), std::string::npos);
     EXPECT_NE(options(dispersive, Integrator::Path).find("-DST_BRANCH_STACK=24 "), std::string::npos);
     EXPECT_EQ(options(dispersive, Integrator::Path).find("ST_PACKET_STACK"), std::string::npos);
+    EXPECT_NE(options(dispersive, Integrator::Path).find("-DST_PACKETS "), std::string::npos);
     Features hero = dispersive;
     hero.hero = true;
     EXPECT_NE(options(hero, Integrator::Light).find("-DST_BRANCH_STACK=1 "), std::string::npos);
+    EXPECT_EQ(options(hero, Integrator::Light).find("-DST_PACKETS"), std::string::npos);
     const Features plain = analyse_features(load_scene(SPECTRACE_SOURCE_DIR "/scenes/phong-spheres.json"));
     EXPECT_NE(options(plain, Integrator::Path).find("-DST_BRANCH_STACK=1 "), std::string::npos);
     EXPECT_NE(options(plain, Integrator::Whitted).find("-DST_BRANCH_STACK=24 "), std::string::npos);
