@@ -22,7 +22,7 @@ inline uint albedo_row(__global const StMaterial* mat, real3 p, real3 nf, bool* 
 /* aov: ST_AOV_FLOATS floats per pixel, summed over the launches: albedo XYZ (under D65, white = the D65
  * white with Y = 1; albedo_rows weights the lanes so), shading normal (world space, facing the
  * camera), and the nearest depth along the camera's axis (ST_AOV_NO_DEPTH where nothing is hit). */
-__kernel void render_aov(ST_RENDER_PARAMS, __global const float* albedo_rows, __global float* aov) {
+__kernel void render_aov(ST_RENDER_PARAMS, ST_AOV_ARGS(ST_PARAM, ST_COMMA)) {
     const uint pixel = get_global_id(0);
     if (pixel >= frame->width * frame->height) return;
     const uint lanes = frame->lane_groups * ST_LANE_WIDTH;

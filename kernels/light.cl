@@ -189,8 +189,7 @@ __kernel void render_light(ST_RENDER_PARAMS) {
 
 /* Adds one pass's splats, as XYZ per pixel, to the pass's batch (before splats_to_accumulator
  * clears them): one work-item per pixel, so no two write the same batch entry. */
-__kernel void splats_to_batch(__global const long* splats, __global float* batches, __global const float* xyz_rows,
-                              const uint pixels, const uint lanes, const float scale, const uint batch_index) {
+__kernel void splats_to_batch(ST_SPLATS_TO_BATCH_ARGS(ST_PARAM, ST_COMMA)) {
     const uint pixel = get_global_id(0);
     if (pixel >= pixels) return;
     __global float* batch = batches + (size_t)batch_index * pixels * 3;
@@ -204,7 +203,7 @@ __kernel void splats_to_batch(__global const long* splats, __global float* batch
 
 /* Moves one pass's splats into a half-image accumulator (times `scale`: 1 / (ST_SPLAT_SCALE times
  * the particles of the pass)) and clears them for the next pass. */
-__kernel void splats_to_accumulator(__global long* splats, __global float* accum, const uint count, const float scale) {
+__kernel void splats_to_accumulator(ST_SPLATS_TO_ACCUMULATOR_ARGS(ST_PARAM, ST_COMMA)) {
     const uint i = get_global_id(0);
     if (i >= count) return;
     accum[i] += (float)splats[i] * scale;

@@ -41,8 +41,8 @@ std::vector<float> render_aovs(DeviceSession& device, const cl::Program& program
         const std::array<float, 2> position = subpixel_position(sample, seed);
         kernel.setArg(ST_ARG_sample_index, static_cast<cl_uint>(s));
         kernel.setArg(ST_ARG_subpixel, cl_float2{{position[0], position[1]}});
-        kernel.setArg(ST_RENDER_ARG_COUNT, rows);
-        kernel.setArg(ST_RENDER_ARG_COUNT + 1, out);
+        kernel.setArg(ST_AOV_ARG_albedo_rows, rows);
+        kernel.setArg(ST_AOV_ARG_aov, out);
         queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(padded_global_size(pixels)), cl::NDRange(kLocalSize));
         queue.finish();
     }

@@ -37,14 +37,14 @@ DeviceFilm::DeviceFilm(DeviceSession& device, const WavelengthLanes& bins, std::
     if (splats_on_) {
         const float scale = static_cast<float>(1.0 / (ST_SPLAT_SCALE * static_cast<double>(light_paths)));
         move_splats_ = cl::Kernel(*light_program, "splats_to_accumulator");
-        move_splats_.setArg(0, splats_);
-        move_splats_.setArg(3, scale);
+        move_splats_.setArg(ST_TO_ACCUMULATOR_ARG_splats, splats_);
+        move_splats_.setArg(ST_TO_ACCUMULATOR_ARG_scale, scale);
         splats_to_batch_ = cl::Kernel(*light_program, "splats_to_batch");
-        splats_to_batch_.setArg(0, splats_);
-        splats_to_batch_.setArg(1, batches_);
-        splats_to_batch_.setArg(2, xyz_rows_);
-        splats_to_batch_.setArg(4, static_cast<cl_uint>(bins.lanes()));
-        splats_to_batch_.setArg(5, scale);
+        splats_to_batch_.setArg(ST_TO_BATCH_ARG_splats, splats_);
+        splats_to_batch_.setArg(ST_TO_BATCH_ARG_batches, batches_);
+        splats_to_batch_.setArg(ST_TO_BATCH_ARG_xyz_rows, xyz_rows_);
+        splats_to_batch_.setArg(ST_TO_BATCH_ARG_lanes, static_cast<cl_uint>(bins.lanes()));
+        splats_to_batch_.setArg(ST_TO_BATCH_ARG_scale, scale);
     }
 }
 
@@ -67,12 +67,12 @@ void DeviceFilm::set_sampling(const std::vector<std::uint8_t>& sampling) {
 }
 
 void DeviceFilm::launch_splat_moves(std::size_t pixels, int sample) {
-    splats_to_batch_.setArg(3, static_cast<cl_uint>(pixels));
-    splats_to_batch_.setArg(6, static_cast<cl_uint>(sample % ST_BATCHES));
+    splats_to_batch_.setArg(ST_TO_BATCH_ARG_pixels, static_cast<cl_uint>(pixels));
+    splats_to_batch_.setArg(ST_TO_BATCH_ARG_batch_index, static_cast<cl_uint>(sample % ST_BATCHES));
     queue_.enqueueNDRangeKernel(splats_to_batch_, cl::NullRange, cl::NDRange(padded_global_size(pixels_)),
                                 cl::NDRange(kLocalSize));
-    move_splats_.setArg(1, sample % 2 == 0 ? half_a_ : half_b_);
-    move_splats_.setArg(2, static_cast<cl_uint>(pixels * static_cast<std::size_t>(bins_.lanes())));
+    move_splats_.setArg(ST_TO_ACCUMULATOR_ARG_accum, sample % 2 == 0 ? half_a_ : half_b_);
+    move_splats_.setArg(ST_TO_ACCUMULATOR_ARG_count, static_cast<cl_uint>(pixels * static_cast<std::size_t>(bins_.lanes())));
     queue_.enqueueNDRangeKernel(move_splats_, cl::NullRange, cl::NDRange(padded_global_size(accum_floats_)),
                                 cl::NDRange(kLocalSize));
 }

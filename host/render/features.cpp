@@ -53,7 +53,7 @@ Features Features::generic(int lane_groups, bool fp64) {
 
 int Features::branch_stack() const {
     const bool sampled = integrator == Integrator::Path || integrator == Integrator::Light;
-    return sampled && !packets() ? 1 : 24;
+    return sampled ? 1 : 24;
 }
 
 std::string Features::build_options() const {

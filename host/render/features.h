@@ -33,7 +33,8 @@ struct Features {
     // A dispersive split's lanes go on as a packet (-DST_PACKETS, kernels/ray_width.cl).
     bool packets() const { return dispersion && lane_width == 16 && !hero; }
     // The branch stack's size (ST_BRANCH_STACK): whitted waits a reflected branch at every
-    // dielectric; path and light only at a packet split, else they hold the first branch alone.
+    // dielectric; path and light hold one branch, the first, or the reflection a packet split
+    // leaves (the split's branch has ended, and its packet never splits again).
     int branch_stack() const;
     // Whitted's stack of reflected packets (ST_PACKET_STACK), 0 where there are none.
     int packet_stack() const { return integrator == Integrator::Whitted && packets() ? 8 : 0; }

@@ -242,7 +242,7 @@ void pack_lights(const Scene& scene, PackedScene& p) {
 
 }  // namespace
 
-PackedScene pack_scene(const Scene& scene, int spp, int lane_groups, int used_lanes) {
+PackedScene pack_scene(const Scene& scene, int lane_groups, int used_lanes) {
     PackedScene p;
     StFrame& f = p.frame;
     pack_camera(scene, f);
@@ -251,7 +251,6 @@ PackedScene pack_scene(const Scene& scene, int spp, int lane_groups, int used_la
     f.max_depth = static_cast<st_u32>(scene.render.max_depth);
     f.max_diffuse_depth = static_cast<st_u32>(scene.render.max_diffuse_depth);
     f.seed = scene.render.seed;
-    f.samples_planned = static_cast<st_u32>(spp);
     f.lane_groups = static_cast<st_u32>(lane_groups);
     f.used_lanes = static_cast<st_u32>(used_lanes);
 
@@ -283,16 +282,13 @@ PackedScene pack_scene(const Scene& scene, int spp, int lane_groups, int used_la
     f.emitter_count = static_cast<st_u32>(p.emitters.size());
     pack_triangles(scene, p);
     f.bvh_node_count = static_cast<st_u32>(p.bvh_nodes.size());
-    f.triangle_count = static_cast<st_u32>(p.triangles.size());
     f.prune_throughput = static_cast<float>(scene.render.min_branch_weight);
     pack_lights(scene, p);
     f.beam_light_count = static_cast<st_u32>(p.beam_lights.size());
     f.ambient_spectrum = scene.ambient ? add_spectrum(p, *scene.ambient, true) : ST_NO_SPECTRUM;
     f.background_spectrum = scene.background ? add_spectrum(p, *scene.background, true) : ST_NO_SPECTRUM;
     f.shape_count = static_cast<st_u32>(p.shapes.size());
-    f.material_count = static_cast<st_u32>(p.materials.size());
     f.point_light_count = static_cast<st_u32>(p.point_lights.size());
-    f.spectrum_count = static_cast<st_u32>(p.spectra.size());
     return p;
 }
 

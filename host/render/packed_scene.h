@@ -33,9 +33,8 @@ struct PackedScene {
     void tabulate_spectra(const WavelengthLanes& bins, const float* wavelengths, std::vector<float>& table) const;
 };
 
-// `spp` is the planned number of samples per pixel, `lane_groups` the groups of wavelength lanes,
-// `used_lanes` the lanes of them that carry a wavelength (the rest pad the last group).
-PackedScene pack_scene(const Scene& scene, int spp, int lane_groups, int used_lanes);
+// `lane_groups` is the groups of wavelength lanes, `used_lanes` the lanes of them that carry a wavelength (the rest pad the last group).
+PackedScene pack_scene(const Scene& scene, int lane_groups, int used_lanes);
 
 // The light tracer's choice of lights, in proportion to their power over the traced bins (point
 // lights 4 pi I, spots 2 pi (1 - cos outer) I, beams their area times E, area lights 2 pi A Le),

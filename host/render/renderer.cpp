@@ -83,7 +83,7 @@ namespace {
 // pixel (the same work as a camera sample); at most that, as one work item traces one particle.
 PackedScene pack_for_render(const Scene& scene, const RenderPlan& plan, std::size_t pixels) {
     const WavelengthLanes& bins = plan.kernels.bins;
-    PackedScene packed = pack_scene(scene, plan.stop.spp, bins.lane_groups(), bins.used_lanes());
+    PackedScene packed = pack_scene(scene, bins.lane_groups(), bins.used_lanes());
     packed.frame.light_paths = static_cast<st_u32>(
         std::clamp<double>(std::llround(scene.render.light_paths_per_pixel * static_cast<double>(pixels)), 1.0,
                            static_cast<double>(pixels)));

@@ -184,17 +184,13 @@ typedef struct StFrame {
     st_u32 width;
     st_u32 height;
     st_u32 shape_count;
-    st_u32 material_count;
     st_u32 point_light_count;
     st_u32 max_depth;       /* interactions of any kind along a path (scene.h, RenderSettings) */
     st_u32 ambient_spectrum;    /* Ia(lambda): uniform ambient radiance, or ST_NO_SPECTRUM */
     st_u32 background_spectrum; /* radiance of rays that escape, or ST_NO_SPECTRUM */
-    st_u32 spectrum_count;
     st_u32 lane_groups;
     st_u32 seed;
-    st_u32 samples_planned; /* even samples form half A, odd ones half B: two independent estimates */
     st_u32 bvh_node_count;  /* 0: no triangles */
-    st_u32 triangle_count;
     st_u32 scene_medium_attenuation; /* attenuation of the medium around everything, or ST_NO_SPECTRUM */
     float prune_throughput;          /* whitted: branches below this throughput are not traced */
     st_u32 beam_light_count;
@@ -206,7 +202,7 @@ typedef struct StFrame {
     st_u32 pad1;
     st_u32 pad2;
 } StFrame;
-ST_STATIC_ASSERT(sizeof(StFrame) == 160, "StFrame layout");
+ST_STATIC_ASSERT(sizeof(StFrame) == 144, "StFrame layout");
 
 /* Per-work-item counters, summed by the host after a render. */
 typedef struct StCounters {
@@ -248,13 +244,42 @@ ST_STATIC_ASSERT(sizeof(StCounters) == 32, "StCounters layout");
     X(__global float*, batches) SEP              /* XYZ sums per batch and pixel (ST_BATCHES) */ \
     X(__global const float*, xyz_rows) SEP       /* the lanes' XYZ weights: rows X, Y, Z of lanes floats */ \
     X(__global const uchar*, sampling)           /* per pixel: 1 while it takes samples (adaptive sampling) */
+
+/* The AOV kernel's own arguments (render_aov, kernels/aov.cl), after ST_RENDER_ARGS. */
+#define ST_AOV_ARGS(X, SEP)                                                              \
+    X(__global const float*, albedo_rows) SEP    /* rows X, Y, Z of the lanes' albedo weights */ \
+    X(__global float*, aov)                      /* ST_AOV_FLOATS per pixel, summed over launches */
+
+/* The light tracer's splat moves (kernels/light.cl): a pass's splats into its batch, then into a
+ * half-image accumulator. */
+#define ST_SPLATS_TO_BATCH_ARGS(X, SEP)                                                  \
+    X(__global const long*, splats) SEP                                                  \
+    X(__global float*, batches) SEP                                                      \
+    X(__global const float*, xyz_rows) SEP                                               \
+    X(const uint, pixels) SEP                                                            \
+    X(const uint, lanes) SEP                                                             \
+    X(const float, scale) SEP                                                            \
+    X(const uint, batch_index)
+#define ST_SPLATS_TO_ACCUMULATOR_ARGS(X, SEP)                                            \
+    X(__global long*, splats) SEP                                                        \
+    X(__global float*, accum) SEP                                                        \
+    X(const uint, count) SEP                                                             \
+    X(const float, scale)
+
 #define ST_COMMA ,
-#define ST_ARG_INDEX(type, name) ST_ARG_##name
 #ifdef __OPENCL_VERSION__
 #define ST_PARAM(type, name) type name
 #define ST_RENDER_PARAMS ST_RENDER_ARGS(ST_PARAM, ST_COMMA)
 #else
+/* The host's argument indices, one enum per list. */
+#define ST_ARG_INDEX(type, name) ST_ARG_##name
+#define ST_AOV_ARG_INDEX(type, name) ST_AOV_ARG_##name
+#define ST_TO_BATCH_ARG_INDEX(type, name) ST_TO_BATCH_ARG_##name
+#define ST_TO_ACCUMULATOR_ARG_INDEX(type, name) ST_TO_ACCUMULATOR_ARG_##name
 enum StRenderArg { ST_RENDER_ARGS(ST_ARG_INDEX, ST_COMMA), ST_RENDER_ARG_COUNT };
+enum StAovArg { ST_AOV_ARG_FIRST_ = ST_RENDER_ARG_COUNT - 1, ST_AOV_ARGS(ST_AOV_ARG_INDEX, ST_COMMA) };
+enum StSplatsToBatchArg { ST_SPLATS_TO_BATCH_ARGS(ST_TO_BATCH_ARG_INDEX, ST_COMMA) };
+enum StSplatsToAccumulatorArg { ST_SPLATS_TO_ACCUMULATOR_ARGS(ST_TO_ACCUMULATOR_ARG_INDEX, ST_COMMA) };
 #endif
 
 #endif

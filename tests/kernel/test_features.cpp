@@ -47,8 +47,8 @@ TEST(Features, FollowTheScene) {
 
 TEST(Features, StacksAreSizedForTheirIntegrator) {
     // Every -D is in the flag table (check, -v and the kernel cache key see it). Path and light
-    // hold a second branch only where a packet split waits its reflection; whitted waits one at
-    // every dielectric, and its reflected packets have a stack of their own.
+    // hold one branch: the first, or the reflection a packet split leaves when its branch ended;
+    // whitted waits one at every dielectric, and its reflected packets have a stack of their own.
     Scene s = load_scene(SPECTRACE_SOURCE_DIR "/scenes/dispersion-spheres.json");
     const auto options = [](Features f, Integrator kind) {
         f.integrator = kind;
@@ -57,7 +57,7 @@ TEST(Features, StacksAreSizedForTheirIntegrator) {
     Features dispersive = analyse_features(s);
     ASSERT_TRUE(dispersive.packets());
     EXPECT_NE(options(dispersive, Integrator::Whitted).find("-DST_BRANCH_STACK=24 -DST_PACKET_STACK=8"), std::string::npos);
-    EXPECT_NE(options(dispersive, Integrator::Path).find("-DST_BRANCH_STACK=24 "), std::string::npos);
+    EXPECT_NE(options(dispersive, Integrator::Path).find("-DST_BRANCH_STACK=1 "), std::string::npos);
     EXPECT_EQ(options(dispersive, Integrator::Path).find("ST_PACKET_STACK"), std::string::npos);
     EXPECT_NE(options(dispersive, Integrator::Path).find("-DST_PACKETS "), std::string::npos);
     Features hero = dispersive;
@@ -67,15 +67,20 @@ TEST(Features, StacksAreSizedForTheirIntegrator) {
     const Features plain = analyse_features(load_scene(SPECTRACE_SOURCE_DIR "/scenes/phong-spheres.json"));
     EXPECT_NE(options(plain, Integrator::Path).find("-DST_BRANCH_STACK=1 "), std::string::npos);
     EXPECT_NE(options(plain, Integrator::Whitted).find("-DST_BRANCH_STACK=24 "), std::string::npos);
-    // The smaller stacks drop nothing: a shipped scene's path render at a stack of one.
-    s = load_scene(SPECTRACE_SOURCE_DIR "/scenes/globe-lamp.json");
-    s.film.width = 32;
-    s.film.height = 18;
-    s.render.spp = 2;
-    const RenderResult r = render(support::device(), s);
-    EXPECT_NE(r.stats.build_options.find("-DST_BRANCH_STACK=1 "), std::string::npos);
-    EXPECT_EQ(r.stats.dropped_branches, 0u);
-    EXPECT_GT(r.stats.rays, 0u);
+    // A stack of one drops nothing: shipped scenes' path and light renders, with and without
+    // packet splits (hybrid runs both).
+    for (const char* name : {"globe-lamp", "dispersion-spheres", "newton-prism"}) {
+        s = load_scene(std::string(SPECTRACE_SOURCE_DIR "/scenes/") + name + ".json");
+        s.film.width = 32;
+        s.film.height = 18;
+        s.render.spp = 2;
+        s.render.integrator = Integrator::Hybrid;
+        const RenderResult r = render(support::device(), s);
+        EXPECT_NE(r.stats.build_options.find("-DST_BRANCH_STACK=1 "), std::string::npos) << name;
+        EXPECT_EQ(r.stats.dropped_branches, 0u) << name;
+        EXPECT_GT(r.stats.rays, 0u) << name;
+        if (std::string(name) != "globe-lamp") EXPECT_GT(r.stats.lane_splits, 0u) << name;
+    }
 }
 
 TEST(Features, BinsWithoutEmittedPowerAreLeftOut) {

@@ -235,7 +235,7 @@ TEST(Hybrid, LightPartChoosesOnlyLightsWhoseLightItCanOwn) {
     ASSERT_TRUE(light_part_owns_light_of(s, s.point_lights[0]));
     ASSERT_FALSE(light_part_owns_light_of(s, s.point_lights[1]));
     const KernelPlan plan = plan_kernels(s);
-    const PackedScene packed = pack_scene(s, 1, plan.bins.lane_groups(), plan.bins.used_lanes());
+    const PackedScene packed = pack_scene(s, plan.bins.lane_groups(), plan.bins.used_lanes());
     const std::vector<float> hybrid = light_selection_cdf(s, packed, plan.bins, true);
     ASSERT_EQ(hybrid.size(), 2u);
     EXPECT_EQ(hybrid[0], 1.0f);  // every particle from the spot on the glass

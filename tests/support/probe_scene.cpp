@@ -5,7 +5,7 @@
 namespace spectrace::support {
 
 ProbeScene::ProbeScene(const Scene& scene, const std::vector<float>& wavelengths, bool fp64)
-    : packed_(pack_scene(scene, 1, 1, ST_LANES_PER_GROUP)) {
+    : packed_(pack_scene(scene, 1, ST_LANES_PER_GROUP)) {
     packed_.tabulate_spectra(WavelengthLanes(380, 780, 16), wavelengths.data(), table_);
     program_ = device().build("probes.cl", Features::generic(1, fp64).build_options()).program;
     scene_ = std::make_unique<DeviceScene>(device().context(), packed_, ST_LANES_PER_GROUP, std::vector<float>{1.f});
