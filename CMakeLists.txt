@@ -22,6 +22,7 @@ find_package(fmt CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LCMS2 REQUIRED IMPORTED_TARGET lcms2)  # Little CMS: display ICC profiles
+find_package(ZLIB REQUIRED)  # CRC-32 of a PNG chunk edited after OpenImageIO wrote it
 
 # Kernel sources and the OCIO config are embedded in the binary (cmake/EmbedFiles.cmake).
 file(GLOB_RECURSE SPECTRACE_KERNEL_FILES RELATIVE ${CMAKE_SOURCE_DIR}/kernels
@@ -86,6 +87,7 @@ add_library(spectrace_core STATIC
   host/color/delta_e.cpp
   host/color/display_profile.cpp
   host/io/image_output.cpp
+  host/io/png_chunks.cpp
   host/util/input_file.cpp
   host/util/temporary_file.cpp
   host/app/colors.cpp
@@ -105,7 +107,7 @@ target_compile_definitions(spectrace_core PUBLIC SPECTRACE_VERSION="${PROJECT_VE
 set_source_files_properties(host/app/convergence.cpp PROPERTIES COMPILE_DEFINITIONS SPECTRACE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_compile_options(spectrace_core PRIVATE -Wall -Wextra)
 target_link_libraries(spectrace_core PUBLIC OpenCL::OpenCL OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
-                      nlohmann_json::nlohmann_json fmt::fmt tinyobjloader::tinyobjloader PkgConfig::LCMS2)
+                      nlohmann_json::nlohmann_json fmt::fmt tinyobjloader::tinyobjloader PkgConfig::LCMS2 ZLIB::ZLIB)
 
 add_executable(spectrace host/app/main.cpp)
 target_link_libraries(spectrace PRIVATE spectrace_core CLI11::CLI11)

@@ -9,7 +9,7 @@ packages=(
   # OpenCL: PoCL's CPU device, the ICD loader, C headers and C++ bindings, a device lister
   pocl-opencl-icd ocl-icd-libopencl1 ocl-icd-opencl-dev opencl-c-headers opencl-clhpp-headers clinfo
   # image and colour (OIIO's CMake config needs its tools package)
-  libopenimageio-dev openimageio-tools libopencolorio-dev opencolorio-tools liblcms2-dev
+  libopenimageio-dev openimageio-tools libopencolorio-dev opencolorio-tools liblcms2-dev zlib1g-dev
   # C++ libraries
   libcli11-dev nlohmann-json3-dev libfmt-dev libtinyobjloader-dev
   # tests and benchmarks (Slurm and munge: the split-render test on a loopback cluster)

@@ -17,17 +17,55 @@ namespace spectrace {
 
 namespace {
 
-// Chromaticities (R, G, B, white xy) of the scene-linear spaces spectrace's config defines.
-const std::map<std::string, std::vector<float>>& known_chromaticities() {
+// Chromaticities (R, G, B, white xy) that the working space's transform to XYZ cannot give: the
+// ACES spaces reach XYZ-D65 through a Bradford adaptation from their D60 white, which would move
+// their published primaries; and OpenEXR's convention for XYZ data.
+const std::map<std::string, std::vector<float>>& published_chromaticities() {
     static const std::map<std::string, std::vector<float>> table = {
         {"ACEScg", {0.713f, 0.293f, 0.165f, 0.830f, 0.128f, 0.044f, 0.32168f, 0.33767f}},
         {"ACES2065-1", {0.7347f, 0.2653f, 0.0f, 1.0f, 0.0001f, -0.077f, 0.32168f, 0.33767f}},
-        {"Linear Rec.709 (sRGB)", {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f}},
         // OpenEXR's convention for XYZ data: the primaries are X, Y, Z and the white is the
         // equal-energy point (1/3, 1/3), whatever the data's adapted white.
         {"CIE-XYZ-D65", {1.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 1.0f / 3.0f, 1.0f / 3.0f}},
     };
     return table;
+}
+
+// A working space's chromaticities from its own transform: the xy of RGB (1, 0, 0), (0, 1, 0),
+// (0, 0, 1) and (1, 1, 1) in XYZ-D65 (exact for a space with a D65 white; one with another white
+// is described as the config adapts it to D65). An .exr holds scene-linear values, so a space
+// whose transform is not linear (a log or display encoding: ACEScct, "sRGB - Texture") is
+// refused.
+std::vector<float> working_space_chromaticities(const ColorPipeline& color, const std::string& space) {
+    const std::vector<float> probes = {1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1, 0.2f, 0.5f, 0.8f, 0.8f, 0.04f, 0.1f};
+    std::vector<float> probe_sums = probes;
+    for (float& v : probe_sums) v *= 4;
+    const std::vector<float> xyz = color.colorspace_to_xyz(probes, space), xyz4 = color.colorspace_to_xyz(probe_sums, space);
+    const auto at = [&](const std::vector<float>& v, int i, int k) { return static_cast<double>(v[3 * i + k]); };
+    bool linear = true;
+    for (int i = 3; i < 6; ++i)
+        for (int k = 0; k < 3; ++k) {
+            // each probe against the primaries' sum, and four times it against four times the probe
+            double want = 0, size = 0;
+            for (int c = 0; c < 3; ++c) {
+                want += probes[3 * i + c] * at(xyz, c, k);
+                size += std::abs(probes[3 * i + c] * at(xyz, c, k));
+            }
+            const double tolerance = 1e-4 * size + 1e-7;
+            linear = linear && std::abs(at(xyz, i, k) - want) <= tolerance && std::abs(at(xyz4, i, k) - 4 * want) <= 4 * tolerance;
+        }
+    if (!linear)
+        throw InputError(fmt::format("working space \"{}\" is not scene-linear (its transform to XYZ is not a matrix): an "
+                                     ".exr holds linear values, so name a linear space such as ACEScg",
+                                     space));
+    if (auto it = published_chromaticities().find(space); it != published_chromaticities().end()) return it->second;
+    std::vector<float> out;
+    for (int i = 0; i < 4; ++i) {
+        const auto xy = cie::chromaticity({at(xyz, i, 0), at(xyz, i, 1), at(xyz, i, 2)});
+        out.push_back(static_cast<float>(xy[0]));
+        out.push_back(static_cast<float>(xy[1]));
+    }
+    return out;
 }
 
 // The JCGT 2021 spectral EXR channel name: "S0.550,000000nm" (comma as decimal mark).
@@ -102,6 +140,7 @@ void validate_export(const std::string& path, const ColorPipeline& color, const 
     // the render.
     if (is_scene_linear_path(path)) {
         color.xyz_to_colorspace({}, settings.working_space);
+        working_space_chromaticities(color, settings.working_space);
     } else {
         color.xyz_to_display({}, settings.display);
         if (settings.spectral) throw InputError(fmt::format("{}: --spectral needs an .exr output", path));
@@ -164,8 +203,7 @@ void fill_scene_linear(ImageToWrite& image, const RenderResult& result, const Co
     std::vector<float> rgb = color.xyz_to_colorspace(xyz, settings.working_space);
     image.string_attributes.emplace_back("oiio:ColorSpace", settings.working_space);
     image.string_attributes.emplace_back("spectrace:colorSpace", settings.working_space);
-    if (auto it = known_chromaticities().find(settings.working_space); it != known_chromaticities().end())
-        image.chromaticities = it->second;
+    image.chromaticities = working_space_chromaticities(color, settings.working_space);
     // OpenEXR's photometric scale: the luminance of RGB (1, 1, 1), whose Y is 1 in every
     // working space (each keeps Y), over the exposure the pixels carry.
     image.float_attributes.emplace_back("whiteLuminance", static_cast<float>(luminance_of_unit_y() / gain));

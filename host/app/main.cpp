@@ -29,9 +29,22 @@ const CLI::Validator kFinite(
     },
     "FINITE");
 
+// --ocio-config: an empty path would quietly mean the default config.
+CLI::Option* add_ocio_config_option(CLI::App* app, std::string& ocio_config) {
+    return app
+        ->add_option("--ocio-config", ocio_config, "OpenColorIO config (default: $OCIO, else spectrace's own)")
+        ->check(CLI::Validator(
+            [](std::string& path) {
+                return path.empty() ? std::string("an empty path names no config: leave the option out for $OCIO or "
+                                                  "spectrace's own config")
+                                    : std::string();
+            },
+            "PATH"));
+}
+
 // The colour options of an image output: render's and merge's.
 void add_colour_options(CLI::App* app, std::string& ocio_config, spectrace::DisplayChoice& display, std::string& working_space) {
-    app->add_option("--ocio-config", ocio_config, "OpenColorIO config (default: $OCIO, else spectrace's own)");
+    add_ocio_config_option(app, ocio_config);
     app->add_option("--display", display.display, "OCIO display for .png/.jpg/.tif (default: the config's)");
     app->add_option("--view", display.view, "OCIO view (default: the display's)");
     app->add_option("--look", display.look, "OCIO look, replacing the view's ('none' for none)");
@@ -112,7 +125,7 @@ CLI::App* add_compare(CLI::App& app, CompareArgs& c) {
     compare->add_option("reference", c.reference, "the reference image, the same size")->required();
     compare->add_flag("--json", c.json, "print the figures as JSON");
     compare->add_option("--mask", c.mask, "compare only the pixels where this image's first channel is above 0");
-    compare->add_option("--ocio-config", c.ocio, "OpenColorIO config (default: $OCIO, else spectrace's own)");
+    add_ocio_config_option(compare, c.ocio);
     return compare;
 }
 
@@ -133,7 +146,7 @@ int main(int argc, char** argv) {
     CLI::App* compare = add_compare(app, cmp);
     std::string colors_ocio;
     CLI::App* colors = app.add_subcommand("colors", "list the colour spaces, displays, views and looks of an OpenColorIO config");
-    colors->add_option("--ocio-config", colors_ocio, "OpenColorIO config (default: $OCIO, else spectrace's own)");
+    add_ocio_config_option(colors, colors_ocio);
 
     CLI::App* devices = app.add_subcommand("devices", "list OpenCL platforms and devices; * marks usable ones");
 

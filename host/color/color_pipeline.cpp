@@ -20,11 +20,28 @@ std::string join_names(int count, const std::function<const char*(int)>& name) {
     return s;
 }
 
+// OpenColorIO 2.2 brought built-in configs named ocio://...; the linked library may predate them,
+// and then reads such a name as a file that is not there.
+void refuse_builtin_config_name(const std::string& name, const std::string& origin) {
+#if OCIO_VERSION_HEX < 0x02020000
+    if (name.rfind("ocio://", 0) == 0)
+        throw InputError(fmt::format("OpenColorIO config {}: ocio:// names the built-in configs of OpenColorIO 2.2 and "
+                                     "later; spectrace is linked with OpenColorIO {}, which has none: name a config "
+                                     "file instead (the ACES configs are released as .ocio files)",
+                                     origin, OCIO_VERSION_FULL_STR));
+#else
+    (void)name;
+    (void)origin;
+#endif
+}
+
 }  // namespace
 
 ColorPipeline::ColorPipeline(const std::string& config_path) {
+    const char* env = std::getenv("OCIO");
+    if (!config_path.empty()) refuse_builtin_config_name(config_path, config_path);
+    else if (env && *env) refuse_builtin_config_name(env, fmt::format("$OCIO ({})", env));
     try {
-        const char* env = std::getenv("OCIO");
         if (!config_path.empty()) {
             config_ = OCIO::Config::CreateFromFile(config_path.c_str());
             origin_ = config_path;

@@ -8,6 +8,7 @@
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
+#include "io/png_chunks.h"
 #include "util/temporary_file.h"
 
 namespace spectrace {
@@ -81,6 +82,9 @@ void write_image(const std::string& path, const ImageToWrite& image) {
         throw fail(err);
     }
     if (!out->close()) throw fail(out->geterror());
+    // OpenImageIO 2.4 marks its sRGB chunk absolute colorimetric (colours kept as measured, the
+    // white not adapted to the viewer's); a rendered image for a screen wants perceptual.
+    if (is_png_path(path)) set_png_srgb_intent(encoded, PngIntent::Perceptual);
     write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(encoded.data()), encoded.size()));
 }
 

@@ -1,6 +1,7 @@
 #include "render/aov_pass.h"
 
 #include <algorithm>
+#include <array>
 
 #include "render/progressive_sequence.h"
 #include "shared/layout.h"
@@ -11,13 +12,18 @@ namespace spectrace {
 std::vector<float> albedo_rows(const WavelengthLanes& bins, const std::vector<float>& nm, bool jitter) {
     const auto weights = jitter ? bins.sampled_xyz_weights(nm) : bins.lane_xyz_weights();
     const std::size_t lanes = weights.size(), traced = bins.active().size();
-    double white_y = 0;
-    for (std::size_t l = 0; l < traced; ++l) white_y += weights[l][1] * cie::d65_at(nm[l]);
+    // Each channel over the sampled white's own: a pass's lanes sum the D65 white to
+    // (1.028, 0.988, 1.033) of its X, Y and Z, a different tint each pass. Scaled to the white
+    // the working spaces' matrices map to (1, 1, 1), a reflectance of 1 reads exactly white.
+    const std::array<double, 3> white = cie::linear_rec709_to_xyz({1, 1, 1});
+    std::array<double, 3> sampled{0, 0, 0};
+    for (std::size_t l = 0; l < traced; ++l)
+        for (std::size_t c = 0; c < 3; ++c) sampled[c] += weights[l][c] * cie::d65_at(nm[l]);
     std::vector<float> rows(3 * lanes, 0.f);
-    if (white_y <= 0) return rows;
+    if (!(sampled[0] > 0 && sampled[1] > 0 && sampled[2] > 0)) return rows;
     for (std::size_t l = 0; l < traced; ++l)
         for (std::size_t c = 0; c < 3; ++c)
-            rows[c * lanes + l] = static_cast<float>(weights[l][c] * cie::d65_at(nm[l]) / white_y);
+            rows[c * lanes + l] = static_cast<float>(weights[l][c] * cie::d65_at(nm[l]) * white[c] / sampled[c]);
     return rows;
 }
 

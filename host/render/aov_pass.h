@@ -22,8 +22,9 @@ std::vector<float> render_aovs(DeviceSession& device, const cl::Program& program
                                const DeviceFilm& film, const PackedScene& packed, const WavelengthLanes& bins,
                                std::uint32_t seed, bool jitter, std::size_t pixels);
 
-// The lane weights that give the albedo of a pass whose lanes sit at `nm`: the colour weights
-// times D65, over their Y for a reflectance of 1 (the traced bins only; line lanes take no part).
+// The lane weights that give the albedo of a pass whose lanes sit at `nm` as XYZ: the colour
+// weights times D65, each channel scaled so that a reflectance of 1 gives the D65 white
+// (0.3127, 0.3290) with Y = 1 exactly (the traced bins only; line lanes take no part).
 std::vector<float> albedo_rows(const WavelengthLanes& bins, const std::vector<float>& nm, bool jitter);
 
 }  // namespace spectrace

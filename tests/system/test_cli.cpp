@@ -134,6 +134,27 @@ TEST(Cli, OcioEnvironmentVariableAndFlagChooseTheConfig) {
     EXPECT_FALSE(fs::exists(dir + "/c.png"));
 }
 
+TEST(Cli, AnEmptyOrBuiltInConfigNameIsRefusedWithAReason) {
+    // An empty --ocio-config fell back to the built-in config without a word; ocio:// names
+    // failed as an unreadable file, without saying that the linked OpenColorIO 2.1 has none.
+    const std::string dir = support::temp_folder("cli_ocio_names");
+    for (const std::string command : {"render '" + kScene + "' -o '" + dir + "/a.png'" + kSmall, std::string("colors"),
+                                      "compare '" + dir + "/x.exr' '" + dir + "/y.exr'"}) {
+        const auto empty = support::run_spectrace(command + " --ocio-config ''");
+        EXPECT_EQ(empty.exit_code, 2) << command << ": " << empty.output;
+        EXPECT_NE(empty.output.find("an empty path names no config"), std::string::npos) << command << ": " << empty.output;
+    }
+    const auto builtin = support::run_spectrace("colors --ocio-config ocio://studio-config-latest");
+    EXPECT_EQ(builtin.exit_code, 2) << builtin.output;
+    EXPECT_NE(builtin.output.find("built-in configs of OpenColorIO 2.2"), std::string::npos) << builtin.output;
+    EXPECT_NE(builtin.output.find("linked with OpenColorIO 2."), std::string::npos) << builtin.output;
+    const auto env = support::run_spectrace("render '" + kScene + "' -o '" + dir + "/b.png'" + kSmall, "OCIO=ocio://default");
+    EXPECT_EQ(env.exit_code, 2) << env.output;
+    EXPECT_NE(env.output.find("$OCIO (ocio://default)"), std::string::npos) << env.output;
+    EXPECT_FALSE(fs::exists(dir + "/a.png"));
+    EXPECT_FALSE(fs::exists(dir + "/b.png"));
+}
+
 TEST(Cli, CheckCountsTheLightTracersSplatsInItsMemoryEstimate) {
     // Light tracing adds a 64-bit splat per lane and pixel to what the camera integrators hold:
     // 10^6 pixels x 16 lanes x 8 bytes.
@@ -191,6 +212,54 @@ TEST(Cli, AnXyzExrDeclaresTheEqualEnergyWhiteOfOpenExrsConvention) {
     EXPECT_FLOAT_EQ(c[3], 1.f);
     EXPECT_FLOAT_EQ(c[6], 1.f / 3.f);
     EXPECT_FLOAT_EQ(c[7], 1.f / 3.f);
+}
+
+TEST(Cli, AnExrDeclaresTheChromaticitiesOfItsWorkingSpacesTransformAndOnlyLinearSpacesAreAccepted) {
+    // Chromaticities came from a table of four names: a config's Linear Rec.2020 got none (readers
+    // assume Rec.709), and a log space such as ACEScct was written to an .exr without a word.
+    const std::string dir = support::temp_folder("cli_chromaticities");
+    std::ifstream shipped(SPECTRACE_SOURCE_DIR "/host/color/spectrace.ocio");
+    std::string text((std::istreambuf_iterator<char>(shipped)), std::istreambuf_iterator<char>());
+    text += R"(  - !<ColorSpace>
+    name: Linear Rec.2020
+    to_scene_reference: !<GroupTransform>
+      children:
+        # linear Rec.2020 -> CIE XYZ D65 (ITU-R BT.2020 primaries and white)
+        - !<MatrixTransform> {matrix: [0.6369580483, 0.1446169036, 0.1688809752, 0, 0.2627002120, 0.6779980715, 0.0593017165, 0, 0, 0.0280726930, 1.0609850577, 0, 0, 0, 0, 1]}
+        - !<BuiltinTransform> {style: UTILITY - ACES-AP0_to_CIE-XYZ-D65_BFD, direction: inverse}
+  - !<ColorSpace>
+    name: ACEScct
+    to_scene_reference: !<BuiltinTransform> {style: ACEScct_to_ACES2065-1}
+)";
+    const std::string config = dir + "/more.ocio";
+    std::ofstream(config) << text;
+    const auto chromaticities = [&](const std::string& space) {
+        const std::string out = dir + "/a.exr";
+        const auto r = support::run_spectrace("render '" + kScene + "' -o '" + out + "' --ocio-config '" + config +
+                                              "' --working-space '" + space + "'" + kSmall);
+        EXPECT_EQ(r.exit_code, 0) << r.output;
+        auto in = OIIO::ImageInput::open(out);
+        const OIIO::ParamValue* c = in ? in->spec().find_attribute("chromaticities") : nullptr;
+        std::vector<float> v;
+        if (c) v.assign(static_cast<const float*>(c->data()), static_cast<const float*>(c->data()) + 8);
+        return v;
+    };
+    const std::vector<std::pair<std::string, std::vector<float>>> cases = {
+        {"Linear Rec.2020", {0.708f, 0.292f, 0.170f, 0.797f, 0.131f, 0.046f, 0.3127f, 0.3290f}},
+        {"Linear Rec.709 (sRGB)", {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f}},
+        {"ACEScg", {0.713f, 0.293f, 0.165f, 0.830f, 0.128f, 0.044f, 0.32168f, 0.33767f}},
+    };
+    for (const auto& [space, want] : cases) {
+        const std::vector<float> got = chromaticities(space);
+        ASSERT_EQ(got.size(), 8u) << space;
+        for (int i = 0; i < 8; ++i) EXPECT_NEAR(got[i], want[i], 2e-4) << space << " value " << i;
+    }
+    const auto log = support::run_spectrace("render '" + kScene + "' -o '" + dir + "/cct.exr' --ocio-config '" + config +
+                                            "' --working-space ACEScct" + kSmall);
+    EXPECT_EQ(log.exit_code, 2) << log.output;
+    EXPECT_NE(log.output.find("\"ACEScct\" is not scene-linear"), std::string::npos) << log.output;
+    EXPECT_EQ(log.output.find("render "), std::string::npos) << "refused before the render: " << log.output;
+    EXPECT_FALSE(fs::exists(dir + "/cct.exr"));
 }
 
 TEST(Cli, OcioErrorsNameTheirSourceAndComeBeforeTheRender) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <regex>
 
@@ -13,6 +14,7 @@
 #include <lcms2_plugin.h>
 
 #include "color/display_profile.h"
+#include "io/png_chunks.h"
 #include "spectral/cie.h"
 #include "test_support.h"
 
@@ -102,6 +104,40 @@ TEST(Outputs, SpectralChannelsIntegratedOverTheirPassbandsGiveTheFilesXyzLinesIn
     EXPECT_EQ(r.spec.get_string_attribute("spectrace:lineChannels"), "S0.450,000000nm;S0.532,000000nm");
 }
 
+TEST(Outputs, TheReadmesCommandExtractsTheSpectra) {
+    // The README's oiiotool command, run as written on a 16-bin spectral render: the spectral
+    // channels with their names and passbands, and their values. ("S0.*" wrote one zero channel.)
+    std::ifstream readme(SPECTRACE_SOURCE_DIR "/README.md");
+    const std::string text((std::istreambuf_iterator<char>(readme)), std::istreambuf_iterator<char>());
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(text, m, std::regex("`(oiiotool render\\.exr [^`]*-o spectra\\.exr)`"))) << "no command in README.md";
+    const std::string dir = support::temp_folder("outputs_readme_spectra");
+    const auto r = support::run_spectrace("render '" SPECTRACE_SOURCE_DIR "/scenes/phong-spheres.json' -o '" + dir +
+                                          "/render.exr' --spectral --width 8 --height 5 --spp 2");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    ASSERT_EQ(std::system(("cd '" + dir + "' && " + m[1].str()).c_str()), 0) << m[1].str();
+    auto full = OIIO::ImageInput::open(dir + "/render.exr");
+    auto spectra = OIIO::ImageInput::open(dir + "/spectra.exr");
+    ASSERT_TRUE(full && spectra);
+    std::vector<std::string> want;
+    for (const auto& name : full->spec().channelnames)
+        if (name.rfind("S0.", 0) == 0) want.push_back(name);
+    ASSERT_EQ(want.size(), 16u);
+    EXPECT_EQ(spectra->spec().channelnames, want);
+    for (const auto& name : want)
+        EXPECT_EQ(spectra->spec().get_string_attribute(name), full->spec().get_string_attribute(name)) << name;
+    std::vector<float> a(static_cast<std::size_t>(full->spec().nchannels) * 40), b(16 * 40);
+    ASSERT_TRUE(full->read_image(0, 0, 0, full->spec().nchannels, OIIO::TypeDesc::FLOAT, a.data()));
+    ASSERT_TRUE(spectra->read_image(0, 0, 0, 16, OIIO::TypeDesc::FLOAT, b.data()));
+    double sum = 0;
+    for (std::size_t p = 0; p < 40; ++p)
+        for (std::size_t c = 0; c < 16; ++c) {
+            EXPECT_EQ(b[p * 16 + c], a[p * static_cast<std::size_t>(full->spec().nchannels) + 3 + c]);
+            sum += b[p * 16 + c];
+        }
+    EXPECT_GT(sum, 0);
+}
+
 TEST(Outputs, LaserLinesAgreeWithTheColourChannelsUnderJitteredSampling) {
     // Lines sit on their own wavelengths whatever the sampling: exact at 16 bins (spread over a
     // 25 nm bin they missed the XYZ by about 0.1 in xy at 532 nm).
@@ -181,6 +217,9 @@ TEST(Outputs, DisplayFilesCarryTheColourProfileOfTheirDisplay) {
                 // PNG's own sRGB chunk (with gAMA and cHRM), which OpenImageIO reads as "sRGB".
                 EXPECT_EQ(spec.get_string_attribute("oiio:ColorSpace"), "sRGB") << what;
                 EXPECT_FALSE(icc) << what << ": an sRGB chunk and an ICC profile must not both be present";
+                std::ifstream f(file, std::ios::binary);
+                const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+                EXPECT_EQ(png_srgb_intent(bytes), static_cast<int>(PngIntent::Perceptual)) << what;
                 continue;
             }
             ASSERT_TRUE(icc) << what << ": no ICC profile";
@@ -213,18 +252,31 @@ TEST(Outputs, ExrHeadersSayHowTheImageWasMadeAndItsPhotometricScale) {
     EXPECT_NEAR(spec.get_float_attribute("whiteLuminance"), 683.0 * cie::y_integral_full() / 2, 0.01);
 }
 
+namespace {
+
+// A square film looking straight down from height 2 at `shape` (its JSON, material "m": Lambert of
+// the given reflectance) under a D65 point light; written to `dir`/scene.json, its path returned.
+std::string scene_looking_down(const std::string& dir, double reflectance, const std::string& shape, int size, int fov, int spp) {
+    const std::string path = dir + "/scene.json";
+    std::ofstream(path) << fmt::format(R"({{
+      "camera": {{"position": [0, 2, 0], "look_at": [0, 0, 0], "up": [0, 0, -1], "fov": {}}},
+      "film": {{"width": {}, "height": {}}},
+      "render": {{"spp": {}}},
+      "materials": {{"m": {{"type": "lambert", "reflectance": {}}}}},
+      "shapes": [{}],
+      "lights": [{{"type": "point", "position": [0, 3, 0], "spectrum": {{"illuminant": "D65"}}}}]}})",
+                                       fov, size, size, spp, reflectance, shape);
+    return path;
+}
+
+}  // namespace
+
 TEST(Outputs, AovLayersGiveAlbedoNormalAndDepth) {
     // The camera looks straight down at a plane of reflectance 0.5 at distance 2; half the frame
     // (the top) misses it.
     const std::string dir = support::temp_folder("outputs_aov");
-    const std::string path = dir + "/scene.json";
-    std::ofstream(path) << R"({
-      "camera": {"position": [0, 2, 0], "look_at": [0, 0, 0], "up": [0, 0, -1], "fov": 40},
-      "film": {"width": 8, "height": 8},
-      "render": {"spp": 2},
-      "materials": {"grey": {"type": "lambert", "reflectance": 0.5}},
-      "shapes": [{"type": "rectangle", "corner": [-5, 0, 0], "edge_u": [10, 0, 0], "edge_v": [0, 0, 5], "material": "grey"}],
-      "lights": [{"type": "point", "position": [0, 3, 0], "spectrum": {"illuminant": "D65"}}]})";
+    const std::string path = scene_looking_down(
+        dir, 0.5, R"({"type": "rectangle", "corner": [-5, 0, 0], "edge_u": [10, 0, 0], "edge_v": [0, 0, 5], "material": "m"})", 8, 40, 2);
     const auto r = support::run_spectrace("render '" + path + "' -o '" + dir + "/a.exr' --aov --working-space CIE-XYZ-D65");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     auto in = OIIO::ImageInput::open(dir + "/a.exr");
@@ -252,6 +304,32 @@ TEST(Outputs, AovLayersGiveAlbedoNormalAndDepth) {
     const auto png = support::run_spectrace("render '" + path + "' -o '" + dir + "/a.png' --aov");
     EXPECT_EQ(png.exit_code, 2) << png.output;
     EXPECT_NE(png.output.find("--aov needs an .exr output"), std::string::npos) << png.output;
+}
+
+TEST(Outputs, TheAlbedoOfAWhiteSurfaceIsWhiteInEveryWorkingSpaceAndSeed) {
+    // A reflectance of 1 reads (1, 1, 1) in an RGB working space. Each pass's lanes sum the D65
+    // white to a different tint of it; divided by the sampled Y alone it read (1.028, 0.988, 1.033)
+    // in ACEScg, and moved with the seed.
+    const std::string dir = support::temp_folder("outputs_aov_white");
+    const std::string path =
+        scene_looking_down(dir, 1.0, R"({"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "m"})", 4, 20, 1);
+    for (const char* space : {"ACEScg", "Linear Rec.709 (sRGB)"})
+        for (int seed : {1, 2, 3}) {
+            const std::string out = dir + "/a.exr";
+            const auto r = support::run_spectrace(fmt::format("render '{}' -o '{}' --aov --seed {} --working-space '{}'", path,
+                                                              out, seed, space));
+            ASSERT_EQ(r.exit_code, 0) << r.output;
+            auto in = OIIO::ImageInput::open(out);
+            ASSERT_TRUE(in);
+            const OIIO::ImageSpec& spec = in->spec();
+            std::vector<float> px(static_cast<std::size_t>(spec.nchannels) * 16);
+            ASSERT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()));
+            for (const char* c : {"albedo.R", "albedo.G", "albedo.B"}) {
+                const int i = spec.channelindex(c);
+                ASSERT_GE(i, 0) << c;
+                EXPECT_NEAR(px[static_cast<std::size_t>(5 * spec.nchannels + i)], 1.0f, 2e-5f) << space << " seed " << seed << " " << c;
+            }
+        }
 }
 
 TEST(Outputs, ColorsListsTheConfigsSpacesDisplaysViewsAndLooks) {
