@@ -128,6 +128,15 @@ void add_aov_layers(ImageToWrite& image, const RenderResult& result, const std::
     image.pixels = std::move(out);
 }
 
+// The ICC profile of the choice's display, fitted to its own transform; nothing where none would
+// be right (*why_not says why).
+std::optional<DisplayProfile> profile_of_display(const ColorPipeline& color, const DisplayChoice& choice,
+                                                 std::string* why_not = nullptr) {
+    const auto xyz = color.display_encoding_to_xyz(display_profile_probes(), choice, why_not);
+    if (!xyz) return std::nullopt;
+    return fit_display_profile(*xyz, choice.display + ", spectrace", why_not);
+}
+
 }  // namespace
 
 double luminance_of_unit_y() { return 683.0 * cie::y_integral_full(); }
@@ -143,6 +152,11 @@ void validate_export(const std::string& path, const ColorPipeline& color, const 
         working_space_chromaticities(color, settings.working_space);
     } else {
         color.xyz_to_display({}, settings.display);
+        std::string why_not;
+        const DisplayChoice choice = color.resolve(settings.display);
+        if (!profile_of_display(color, choice, &why_not))
+            fmt::print(stderr, "spectrace: warning: {}: no colour profile for display \"{}\" (view \"{}\"): {}; viewers will "
+                       "assume sRGB\n", path, choice.display, choice.view, why_not);
         if (settings.spectral) throw InputError(fmt::format("{}: --spectral needs an .exr output", path));
         if (settings.aov) throw InputError(fmt::format("{}: --aov needs an .exr output", path));
     }
@@ -226,7 +240,7 @@ void fill_display(ImageToWrite& image, const std::string& path, const ColorPipel
     // Viewers are told the display: PNG's sRGB chunk for sRGB (OpenImageIO writes it, with
     // gAMA and cHRM, for the colour space "sRGB"), else the display's ICC profile. (Only for
     // PNG: OpenImageIO 2.4's TIFF writer given "sRGB" writes a directory readers reject.)
-    const auto profile = display_profile(choice.display);
+    const auto profile = profile_of_display(color, choice);
     const bool srgb_chunk = profile && profile->is_srgb && is_png_path(path);
     image.string_attributes.emplace_back("oiio:ColorSpace", srgb_chunk ? "sRGB" : choice.display);
     if (profile && !srgb_chunk) image.icc_profile = profile->icc;

@@ -156,6 +156,33 @@ std::vector<float> ColorPipeline::xyz_to_display_unclipped(const std::vector<flo
     return out;
 }
 
+std::optional<std::vector<float>> ColorPipeline::display_encoding_to_xyz(const std::vector<float>& encoded,
+                                                                          const DisplayChoice& choice,
+                                                                          std::string* why_not) const {
+    const DisplayChoice c = resolve(choice);
+    std::string name = config_->getDisplayViewColorSpaceName(c.display.c_str(), c.view.c_str());
+    if (name == OCIO::OCIO_VIEW_USE_DISPLAY_NAME) name = c.display;
+    const OCIO::ConstColorSpaceRcPtr space = config_->getColorSpace(name.c_str());
+    if (!space || space->getReferenceSpaceType() != OCIO::REFERENCE_SPACE_DISPLAY) {
+        if (why_not) *why_not = fmt::format("the view's colour space \"{}\" is not display-referred", name);
+        return std::nullopt;
+    }
+    // To the display reference (CIE XYZ D65 in ACES configs): the space's own transform to it, else
+    // its transform from it run backwards; a space with neither is the reference itself.
+    std::vector<float> out = encoded;
+    try {
+        if (auto to = space->getTransform(OCIO::COLORSPACE_DIR_TO_REFERENCE)) {
+            apply(config_->getProcessor(to), out);
+        } else if (auto from = space->getTransform(OCIO::COLORSPACE_DIR_FROM_REFERENCE)) {
+            apply(config_->getProcessor(from, OCIO::TRANSFORM_DIR_INVERSE), out);
+        }
+    } catch (const OCIO::Exception& e) {
+        if (why_not) *why_not = fmt::format("the display colour space \"{}\" cannot be inverted ({})", name, e.what());
+        return std::nullopt;
+    }
+    return out;
+}
+
 }  // namespace spectrace
 
 namespace spectrace {

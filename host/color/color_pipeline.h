@@ -4,6 +4,7 @@
 // config (embedded, see spectrace.ocio) and with any ACES-based config the user names.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,13 @@ public:
     std::vector<float> xyz_to_display(const std::vector<float>& xyz, const DisplayChoice& choice) const;
     // The same before the clip to [0, 1] (non-finite values kept): what a view leaves out of range.
     std::vector<float> xyz_to_display_unclipped(const std::vector<float>& xyz, const DisplayChoice& choice) const;
+
+    // Display-encoded values (3 per pixel, in [0, 1]) of the choice's display colour space back to
+    // display-referred CIE XYZ (D65, white Y = 1 for an SDR display): what an ICC profile of the
+    // display describes. Nothing (and *why_not says why) where the view's colour space is not
+    // display-referred or cannot be inverted.
+    std::optional<std::vector<float>> display_encoding_to_xyz(const std::vector<float>& encoded, const DisplayChoice& choice,
+                                                              std::string* why_not = nullptr) const;
 
     // The choice with defaults filled in; throws InputError naming what exists if a name is unknown.
     DisplayChoice resolve(const DisplayChoice& choice) const;

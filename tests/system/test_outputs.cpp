@@ -233,6 +233,74 @@ TEST(Outputs, DisplayFilesCarryTheColourProfileOfTheirDisplay) {
         }
 }
 
+TEST(Outputs, ColourProfilesComeFromTheDisplaysTransformNotItsName) {
+    // The profile was chosen by a substring of the display's name: a display called P3 that
+    // encodes sRGB was tagged P3, and PQ and HLG displays got an SDR tag, without a warning.
+    // Fitted to the transform: the true primaries and curve, and no tag (with a warning) where an
+    // ICC display profile cannot be right.
+    const std::string dir = support::temp_folder("outputs_profile_fit");
+    std::ifstream shipped(SPECTRACE_SOURCE_DIR "/host/color/spectrace.ocio");
+    std::string text((std::istreambuf_iterator<char>(shipped)), std::istreambuf_iterator<char>());
+    const std::vector<std::pair<std::string, std::string>> displays = {
+        {"Cinema P3 - Display", "DISPLAY - CIE-XYZ-D65_to_sRGB"},  // named P3, encodes sRGB
+        {"Gamma 2.6 P3 - Display", "DISPLAY - CIE-XYZ-D65_to_G2.6-P3-D65"},
+        {"PQ P3 - Display", "DISPLAY - CIE-XYZ-D65_to_ST2084-P3-D65"},
+        {"HLG Rec.2100 - Display", "DISPLAY - CIE-XYZ-D65_to_REC.2100-HLG-1000nit"},
+    };
+    std::string display_entries, spaces, names;
+    for (const auto& [name, builtin] : displays) {
+        display_entries += "  " + name + ":\n    - !<Views> [Un-tone-mapped]\n";
+        spaces += "  - !<ColorSpace>\n    name: " + name + "\n    from_display_reference: !<BuiltinTransform> {style: " + builtin + "}\n";
+        names += ", " + name;
+    }
+    for (const auto& [at, what] : std::vector<std::pair<std::string, std::string>>{
+             {"displays:\n", display_entries}, {"display_colorspaces:\n", spaces}}) {
+        ASSERT_NE(text.find(at), std::string::npos) << at;
+        text.insert(text.find(at) + at.size(), what);
+    }
+    const std::string active = "Display P3 - Display]";
+    ASSERT_NE(text.find("active_displays: ["), std::string::npos);
+    text.insert(text.find(active, text.find("active_displays: [")) + active.size() - 1, names);
+    const std::string config = dir + "/displays.ocio";
+    std::ofstream(config) << text;
+    const std::string scene = SPECTRACE_SOURCE_DIR "/scenes/phong-spheres.json";
+    auto render = [&](const std::string& display) {
+        return support::run_spectrace("render '" + scene + "' -o '" + dir + "/out.tif' --width 8 --height 5 --spp 1 --ocio-config '" +
+                                      config + "' --display '" + display + "'");
+    };
+    auto icc_of = [&]() {
+        std::vector<unsigned char> profile;
+        auto in = OIIO::ImageInput::open(dir + "/out.tif");
+        const OIIO::ParamValue* icc = in ? in->spec().find_attribute("ICCProfile") : nullptr;
+        if (icc) profile.assign(static_cast<const unsigned char*>(icc->data()), static_cast<const unsigned char*>(icc->data()) + icc->type().size());
+        return profile;
+    };
+    {
+        const auto r = render("Cinema P3 - Display");
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        const auto p = primaries_of(icc_of());
+        EXPECT_NEAR(p[0][0], 0.64, 2e-3);  // Rec.709 red, not P3's 0.680
+        EXPECT_NEAR(p[1][1], 0.60, 2e-3);
+        EXPECT_NEAR(decode_red(icc_of(), 0.5f), srgb_decode(0.5), 2e-3);
+    }
+    {
+        const auto r = render("Gamma 2.6 P3 - Display");
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+        const auto p = primaries_of(icc_of());
+        EXPECT_NEAR(p[0][0], 0.680, 2e-3);
+        EXPECT_NEAR(p[1][1], 0.690, 2e-3);
+        EXPECT_NEAR(decode_red(icc_of(), 0.5f), std::pow(0.5, 2.6), 2e-3);
+    }
+    for (const char* hdr : {"PQ P3 - Display", "HLG Rec.2100 - Display"}) {
+        const auto r = render(hdr);
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        EXPECT_NE(r.output.find("warning: " + dir + "/out.tif: no colour profile for display \"" + std::string(hdr)), std::string::npos)
+            << r.output;
+        EXPECT_TRUE(icc_of().empty()) << hdr << ": no tag is better than a wrong one";
+    }
+}
+
 TEST(Outputs, ExrHeadersSayHowTheImageWasMadeAndItsPhotometricScale) {
     const std::string dir = support::temp_folder("outputs_metadata");
     const std::string scene = SPECTRACE_SOURCE_DIR "/scenes/phong-spheres.json";
