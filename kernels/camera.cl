@@ -7,6 +7,7 @@
 
 typedef struct {
     uint pixel, group, lanes;
+    uint set; /* the pixel's wavelength set */
     bool active; /* false for the padding work-items past the last pixel, and for pixels that
                     adaptive sampling has stopped */
 } WorkItem;
@@ -20,7 +21,17 @@ inline WorkItem work_item(__constant const StFrame* frame, __global const uchar*
     w.group = id % groups;
     w.lanes = groups * ST_LANE_WIDTH;
     w.active = w.pixel < frame->width * frame->height && sampling[w.pixel] != 0;
+    /* A set per pixel by a hash: neighbouring pixels draw their wavelengths apart. */
+    w.set = hash_combine(hash_u32(w.pixel), frame->seed ^ 0x3c6ef372u) % frame->wavelength_sets;
     return w;
+}
+
+/* The work-item's wavelength set's spectrum table, and its colour weights. */
+inline __global const float* set_spectra(__constant const StFrame* frame, const WorkItem* w, __global const float* spectra) {
+    return spectra + (size_t)w->set * frame->spectrum_rows * w->lanes;
+}
+inline __global const float* set_xyz_rows(const WorkItem* w, __global const float* xyz_rows) {
+    return xyz_rows + (size_t)w->set * 3 * w->lanes;
 }
 
 /* The per-pixel, per-batch random pattern; the batches of the samples are independent. */
@@ -98,7 +109,7 @@ inline void accumulate(__constant const StFrame* frame, const WorkItem* w, uint 
     const uint nonfinite = drop_nonfinite(&radiance);
     __global float* dst = accum + (size_t)w->pixel * w->lanes + (size_t)w->group * ST_LANE_WIDTH;
     ST_STORE_LANES(ST_LOAD_LANES(dst) + ST_FLOAT_LANES(radiance), dst);
-    add_to_batch(frame, w->pixel, w->group, w->lanes, sample_index, radiance, batches, xyz_rows);
+    add_to_batch(frame, w->pixel, w->group, w->lanes, sample_index, radiance, batches, set_xyz_rows(w, xyz_rows));
     counter->rays += rays;
     counter->nonfinite += nonfinite;
 }

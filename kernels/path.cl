@@ -35,7 +35,7 @@ __kernel void render_path(ST_RENDER_PARAMS) {
     const WorkItem w = work_item(frame, sampling);
     if (!w.active) return;
     const uint group = w.group, lanes = w.lanes;
-    const SceneRefs sc = ST_SCENE_REFS(lanes);
+    const SceneRefs sc = ST_SCENE_REFS_WITH(lanes, set_spectra(frame, &w, spectra));
     __global StCounters* counter = counters + get_global_id(0);
     /* Independent streams per pixel, half and sample, shared by the lane groups (each group's
      * estimate is unbiased on its own; sharing makes a render independent of how lanes are grouped). */

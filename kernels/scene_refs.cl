@@ -18,6 +18,8 @@ typedef struct {
 } SceneRefs;
 
 /* The SceneRefs of a kernel whose parameters are ST_RENDER_PARAMS (kernels/shared/layout.h). */
-#define ST_SCENE_REFS(lane_count) {frame, shapes, planes, triangles, normals, nodes, materials, lights, spectra, lane_count}
+#define ST_SCENE_REFS_WITH(lane_count, spectrum_table) \
+    {frame, shapes, planes, triangles, normals, nodes, materials, lights, spectrum_table, lane_count}
+#define ST_SCENE_REFS(lane_count) ST_SCENE_REFS_WITH(lane_count, spectra) /* wavelength set 0 */
 
 #endif

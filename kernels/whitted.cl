@@ -56,7 +56,7 @@ __kernel void render_whitted(ST_RENDER_PARAMS) {
     const WorkItem w = work_item(frame, sampling);
     if (!w.active) return;
     const uint group = w.group, lanes = w.lanes;
-    const SceneRefs sc = ST_SCENE_REFS(lanes);
+    const SceneRefs sc = ST_SCENE_REFS_WITH(lanes, set_spectra(frame, &w, spectra));
     __global StCounters* counter = counters + get_global_id(0);
     const uint pattern = pixel_pattern(frame, w.pixel, sample_index); /* the hero baseline's only */
     const real min_weight = (real)frame->prune_throughput;

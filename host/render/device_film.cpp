@@ -9,18 +9,22 @@ namespace spectrace {
 
 namespace {
 
-// The kernels' layout of lane weights: rows X, Y, Z of one float per lane.
-std::vector<float> xyz_rows(const std::vector<std::array<float, 3>>& weights) {
-    std::vector<float> rows(3 * weights.size());
-    for (std::size_t l = 0; l < weights.size(); ++l)
-        for (std::size_t c = 0; c < 3; ++c) rows[c * weights.size() + l] = weights[l][c];
+// The kernels' layout of lane weights: per wavelength set, rows X, Y, Z of one float per lane.
+std::vector<float> xyz_rows(const std::vector<std::vector<std::array<float, 3>>>& per_set) {
+    std::vector<float> rows;
+    for (const auto& weights : per_set) {
+        const std::size_t first = rows.size();
+        rows.resize(first + 3 * weights.size());
+        for (std::size_t l = 0; l < weights.size(); ++l)
+            for (std::size_t c = 0; c < 3; ++c) rows[first + c * weights.size() + l] = weights[l][c];
+    }
     return rows;
 }
 
 }  // namespace
 
 DeviceFilm::DeviceFilm(DeviceSession& device, const WavelengthLanes& bins, std::size_t pixels, std::size_t work_items,
-           const cl::Program* light_program, std::uint32_t light_paths)
+           const cl::Program* light_program, std::uint32_t light_paths, int wavelength_sets)
     : queue_(device.queue()), bins_(bins), pixels_(pixels),
       accum_floats_(pixels * static_cast<std::size_t>(bins.lanes())), work_items_(work_items),
       splats_on_(light_program != nullptr) {
@@ -31,7 +35,8 @@ DeviceFilm::DeviceFilm(DeviceSession& device, const WavelengthLanes& bins, std::
     counters_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, work_items_ * sizeof(StCounters));
     // Only light tracing splats; the other kernels get a one-element placeholder.
     splats_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, splats_on_ ? accum_floats_ * sizeof(cl_long) : sizeof(cl_long));
-    xyz_rows_ = input_buffer(ctx, xyz_rows(bins.lane_xyz_weights()));
+    xyz_rows_ = input_buffer(ctx, xyz_rows(std::vector<std::vector<std::array<float, 3>>>(
+                                      static_cast<std::size_t>(std::max(1, wavelength_sets)), bins.lane_xyz_weights())));
     const std::vector<std::uint8_t> every_pixel(std::max<std::size_t>(1, pixels), 1);
     sampling_ = input_buffer(ctx, every_pixel);
     if (splats_on_) {
@@ -57,8 +62,8 @@ void DeviceFilm::bind(cl::Kernel& kernel, int sample) const {
     kernel.setArg(ST_ARG_sampling, sampling_);
 }
 
-void DeviceFilm::set_xyz_weights(const std::vector<std::array<float, 3>>& weights) {
-    const std::vector<float> rows = xyz_rows(weights);
+void DeviceFilm::set_xyz_weights(const std::vector<std::vector<std::array<float, 3>>>& per_set) {
+    const std::vector<float> rows = xyz_rows(per_set);
     queue_.enqueueWriteBuffer(xyz_rows_, CL_TRUE, 0, rows.size() * sizeof(float), rows.data());
 }
 

@@ -23,9 +23,10 @@ struct CounterTotals {
 class DeviceFilm {
 public:
     // `work_items`: the render kernels' global size (one counter each); `light_program`: the
-    // light part's, or null without light tracing; `light_paths`: particles per pass.
+    // light part's, or null without light tracing; `light_paths`: particles per pass;
+    // `wavelength_sets`: the sets of colour weights the camera kernels choose from (StFrame).
     DeviceFilm(DeviceSession& device, const WavelengthLanes& bins, std::size_t pixels, std::size_t work_items,
-         const cl::Program* light_program, std::uint32_t light_paths);
+         const cl::Program* light_program, std::uint32_t light_paths, int wavelength_sets);
 
     // Sets the film arguments of a render kernel for sample `sample`: its half, the batches, the
     // splats, the counters.
@@ -38,8 +39,9 @@ public:
     void warm_up();
     // The batches' XYZ sums: ST_BATCHES blocks of 3 floats per pixel.
     void read_batches(std::vector<float>& out);
-    // The lanes' colour weights for the passes that follow (WavelengthLanes::sampled_xyz_weights).
-    void set_xyz_weights(const std::vector<std::array<float, 3>>& weights);
+    // The lanes' colour weights of each wavelength set for the passes that follow
+    // (WavelengthLanes::sampled_xyz_weights); set 0's also convert the light tracer's splats.
+    void set_xyz_weights(const std::vector<std::vector<std::array<float, 3>>>& per_set);
     // Which pixels the camera kernels sample (adaptive sampling): 1 byte per pixel, all 1 at first.
     void set_sampling(const std::vector<std::uint8_t>& sampling);
     // Moves the device's float sums (halves and batches) into double sums on the host and zeroes

@@ -11,7 +11,8 @@ DeviceScene::DeviceScene(const cl::Context& ctx, const PackedScene& packed, int 
     b[ST_ARG_materials] = input_buffer(ctx, packed.materials);
     b[ST_ARG_lights] = input_buffer(ctx, packed.point_lights);
     const std::size_t rows = std::max<std::size_t>(1, packed.spectra.size());
-    b[ST_ARG_spectra] = cl::Buffer(ctx, CL_MEM_READ_ONLY, rows * static_cast<std::size_t>(lanes) * sizeof(float));
+    b[ST_ARG_spectra] = cl::Buffer(ctx, CL_MEM_READ_ONLY,
+                                   std::max<std::size_t>(1, packed.frame.wavelength_sets) * rows * static_cast<std::size_t>(lanes) * sizeof(float));
     b[ST_ARG_planes] = input_buffer(ctx, packed.planes);
     b[ST_ARG_triangles] = input_buffer(ctx, packed.triangles);
     b[ST_ARG_normals] = input_buffer(ctx, packed.normals);

@@ -289,6 +289,8 @@ PackedScene pack_scene(const Scene& scene, int lane_groups, int used_lanes) {
     f.background_spectrum = scene.background ? add_spectrum(p, *scene.background, true) : ST_NO_SPECTRUM;
     f.shape_count = static_cast<st_u32>(p.shapes.size());
     f.point_light_count = static_cast<st_u32>(p.point_lights.size());
+    f.spectrum_rows = static_cast<st_u32>(std::max<std::size_t>(1, p.spectra.size()));
+    f.wavelength_sets = 1;
     return p;
 }
 

@@ -77,6 +77,10 @@ int samples_in_batch(std::uint32_t first, int n, int b) {
     return static_cast<int>(below(static_cast<std::uint64_t>(first) + static_cast<std::uint64_t>(n)) - below(first));
 }
 
+std::uint32_t wavelength_set_seed(std::uint32_t seed, int set) {
+    return set == 0 ? seed : combine(combine(seed, 0x510e527fu), static_cast<std::uint32_t>(set));
+}
+
 std::vector<float> sample_wavelengths(const WavelengthLanes& lanes, std::uint32_t sample, std::uint32_t seed, bool jitter) {
     const std::vector<int>& active = lanes.active();
     const std::vector<double>& lines = lanes.lines();

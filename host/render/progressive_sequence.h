@@ -37,4 +37,7 @@ std::array<float, 2> subpixel_position(std::uint32_t sample, std::uint32_t seed)
 // the bin centre without jitter; line lanes on their lines; padding lanes at the last bin's centre.
 std::vector<float> sample_wavelengths(const WavelengthLanes& lanes, std::uint32_t sample, std::uint32_t seed, bool jitter);
 
+// The scramble seed of wavelength set `set` (StFrame.wavelength_sets): set 0 keeps the render's.
+std::uint32_t wavelength_set_seed(std::uint32_t seed, int set);
+
 }  // namespace spectrace

@@ -84,6 +84,8 @@ namespace {
 PackedScene pack_for_render(const Scene& scene, const RenderPlan& plan, std::size_t pixels) {
     const WavelengthLanes& bins = plan.kernels.bins;
     PackedScene packed = pack_scene(scene, bins.lane_groups(), bins.used_lanes());
+    // Jittered wavelengths in a set per pixel; bin centres are the same in every set.
+    packed.frame.wavelength_sets = scene.spectral.jitter ? ST_WAVELENGTH_SETS : 1;
     packed.frame.light_paths = static_cast<st_u32>(
         std::clamp<double>(std::llround(scene.render.light_paths_per_pixel * static_cast<double>(pixels)), 1.0,
                            static_cast<double>(pixels)));
@@ -163,7 +165,8 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderPlan&
                              light_selection_cdf(scene, packed, bins, plan.kernels.features.integrator == Integrator::Hybrid));
     const cl::Program* light_program = nullptr;
     std::vector<PassKernel> kernels = make_kernels(plan.kernels, built, dscene, &light_program);
-    DeviceFilm film(device, bins, pixels, global, light_program, packed.frame.light_paths);
+    DeviceFilm film(device, bins, pixels, global, light_program, packed.frame.light_paths,
+                    static_cast<int>(packed.frame.wavelength_sets));
 
     const auto warm = Clock::now();
     warm_up(device, kernels, global, dscene, packed, film, launches_in_slices(kernels, plan.stop));

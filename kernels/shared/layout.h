@@ -24,6 +24,12 @@ typedef std::int32_t st_i32;
  * make half A of the spectral accumulators, odd ones half B. */
 #define ST_BATCHES 8
 
+/* Each pass tabulates its spectra and colour weights at this many sets of wavelengths (each
+ * stratified per bin, with a scramble of its own), and every camera pixel takes one of them
+ * (kernels/camera.cl, work_item): neighbouring pixels draw apart, so the colour error of a
+ * frame is not one draw shared by all its pixels. */
+#define ST_WAVELENGTH_SETS 256
+
 /* Shape kinds. Triangles are not shapes: they live in their own buffer under a BVH. */
 #define ST_SHAPE_SPHERE 0u
 #define ST_SHAPE_PLANE 1u
@@ -198,9 +204,9 @@ typedef struct StFrame {
     st_u32 emitter_count;            /* surface emitters for next-event estimation */
     st_u32 max_diffuse_depth;        /* of them, scattering at non-specular surfaces */
     st_u32 used_lanes;               /* lanes that carry a wavelength; the rest of the last group pads */
+    st_u32 spectrum_rows;            /* rows of one set's spectrum table */
+    st_u32 wavelength_sets;          /* sets in the spectrum and colour-weight tables (ST_WAVELENGTH_SETS, or 1) */
     st_u32 pad0;
-    st_u32 pad1;
-    st_u32 pad2;
 } StFrame;
 ST_STATIC_ASSERT(sizeof(StFrame) == 144, "StFrame layout");
 
@@ -227,7 +233,7 @@ ST_STATIC_ASSERT(sizeof(StCounters) == 32, "StCounters layout");
     X(__global const StShape*, shapes) SEP                                               \
     X(__global const StMaterial*, materials) SEP                                         \
     X(__global const StPointLight*, lights) SEP                                          \
-    X(__global const float*, spectra) SEP        /* the pass's spectrum table */         \
+    X(__global const float*, spectra) SEP        /* the pass's spectrum tables, one per wavelength set */ \
     X(__global float*, accum) SEP                /* the pass's half-image (camera paths) */ \
     X(__global long*, splats) SEP                /* light tracing's fixed-point splats */ \
     X(__global StCounters*, counters) SEP                                                \
@@ -242,7 +248,7 @@ ST_STATIC_ASSERT(sizeof(StCounters) == 32, "StCounters layout");
     X(__global const StBeamLight*, beams) SEP                                            \
     X(__global const float*, light_cdf) SEP      /* light tracing: lights chosen by power */ \
     X(__global float*, batches) SEP              /* XYZ sums per batch and pixel (ST_BATCHES) */ \
-    X(__global const float*, xyz_rows) SEP       /* the lanes' XYZ weights: rows X, Y, Z of lanes floats */ \
+    X(__global const float*, xyz_rows) SEP       /* per wavelength set, the lanes' XYZ weights: rows X, Y, Z of lanes floats */ \
     X(__global const uchar*, sampling)           /* per pixel: 1 while it takes samples (adaptive sampling) */
 
 /* The AOV kernel's own arguments (render_aov, kernels/aov.cl), after ST_RENDER_ARGS. */
