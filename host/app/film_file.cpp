@@ -26,8 +26,9 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(FilmHeader, version, digest, scene, seed, min
 
 namespace {
 
-constexpr const char* kMagic = "spectrace film 2\n";
-constexpr const char* kOldMagic = "spectrace film 1\n";  // before the data checksum
+constexpr const char* kMagic = "spectrace film 3\n";
+constexpr const char* kOldMagic = "spectrace film 1\n";     // before the data checksum
+constexpr const char* kEightBatches = "spectrace film 2\n";  // before two batches
 constexpr const char* kTrailer = "end of film\n";
 
 template <typename T>
@@ -178,7 +179,9 @@ FilmFile read_film(const std::string& path) {
     if (!std::getline(in, magic) || magic + "\n" != kMagic) {
         if (magic + "\n" == kOldMagic)
             throw fail("a film of an older spectrace (format 1, without a data checksum): render its shard again");
-        throw fail("not a spectrace film file (it does not start with \"spectrace film 2\")");
+        if (magic + "\n" == kEightBatches)
+            throw fail("a film of an older spectrace (format 2, with 8 batches where there are now 2): render its shard again");
+        throw fail("not a spectrace film file (it does not start with \"spectrace film 3\")");
     }
     if (!std::getline(in, header) || in.eof()) throw fail("truncated: the header line does not end");
     FilmFile f;

@@ -108,7 +108,7 @@ void write_stats(const std::string& path, const RenderResult& r, const std::stri
     j["error_p95"] = s.error_p95;
     j["error_lit_fraction"] = s.lit_fraction;
     j["error_definition"] = "sqrt(mean over lit pixels of mean over X, Y, Z of Var / (f^2 + floor^2)), "
-                            "Var from 8 independent batches, f the mean of the 8 neighbours (scene-linear XYZ)";
+                            "Var from 2 independent batches, f the mean of the 8 neighbours (scene-linear XYZ)";
     j["stop_reason"] = s.stop_reason ? std::string(stop_reason_name(*s.stop_reason)) : std::string();
     j["interrupted"] = s.stop_reason == StopReason::Interrupted;
     for (const auto& p : s.error_curve)

@@ -64,9 +64,8 @@ ErrorEstimate summarise(const std::vector<double>& variance, const std::vector<d
         if (per_pixel) per_pixel->assign(pixels, 0.0);
         return e;
     }
-    std::vector<double> r;
+    std::vector<double> r, own(per_pixel ? pixels : 0);
     r.reserve(count);
-    if (per_pixel) per_pixel->assign(pixels, 0.0);
     for (std::size_t p = 0; p < pixels; ++p) {
         if (!lit[p] && !per_pixel) continue;
         double sum = 0;
@@ -75,8 +74,26 @@ ErrorEstimate summarise(const std::vector<double>& variance, const std::vector<d
             const double denom = f[p * 3 + c] * f[p * 3 + c] + floor * floor;
             sum += denom > 0 ? variance[p * 3 + c] / denom : 0.0;
         }
-        if (per_pixel) (*per_pixel)[p] = std::sqrt(sum / 3);
+        if (per_pixel) own[p] = sum / 3;
         if (lit[p]) r.push_back(sum / 3);
+    }
+    // Per pixel (adaptive sampling): pooled over the pixel and its 8 neighbours, since two
+    // batches give each pixel's own variance one degree of freedom.
+    if (per_pixel) {
+        per_pixel->assign(pixels, 0.0);
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x) {
+                double sum = 0;
+                int n = 0;
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const int u = x + dx, v = y + dy;
+                        if (u < 0 || v < 0 || u >= width || v >= height) continue;
+                        sum += own[static_cast<std::size_t>(v) * width + u];
+                        ++n;
+                    }
+                (*per_pixel)[static_cast<std::size_t>(y) * width + x] = std::sqrt(sum / n);
+            }
     }
     double total = 0;
     for (double x : r) total += x;

@@ -19,10 +19,12 @@ typedef std::int32_t st_i32;
 /* Wavelength lanes travel in groups of 16 (one float16 per group). */
 #define ST_LANES_PER_GROUP 16
 
-/* Samples are dealt round-robin to this many independent batches (sample s to batch s % 8), each
- * with XYZ sums per pixel, for the error estimate (host/render/error_estimate.h). Even batches
- * make half A of the spectral accumulators, odd ones half B. */
-#define ST_BATCHES 8
+/* Samples are dealt round-robin to this many independent batches (sample s to batch s % 2), each
+ * with XYZ sums per pixel, for the error estimate (host/render/error_estimate.h); batch 0 makes
+ * half A of the spectral accumulators, batch 1 half B. Each batch is one stratified sequence:
+ * more batches cost stratification (B independent batches are B stratified sets of n / B
+ * samples), and the estimate takes its degrees of freedom from the pixels it pools instead. */
+#define ST_BATCHES 2
 
 /* Each pass tabulates its spectra and colour weights at this many sets of wavelengths (each
  * stratified per bin, with a scramble of its own), and every camera pixel takes one of them

@@ -87,15 +87,18 @@ TEST(ErrorEstimate, TargetErrorKeepsItsWord) {
 }
 
 TEST(ErrorEstimate, AgreesWithItsDefinitionOnAKnownNoise) {
-    // Batches that differ by a known amount: 8 batches of one sample each, value 1 +- 0.1 in every
-    // pixel and channel (alternating), so the per-sample variance is 0.01 * 8/7 and the mean's is
-    // that over 8; the image is flat (its neighbourhood mean is 1), every pixel lit.
+    // Batches that differ by a known amount: B = ST_BATCHES batches of one sample each, value
+    // 1 +- 0.1 in every pixel and channel (alternating), so the per-sample variance is
+    // 0.01 B/(B - 1) and the mean's is that over B; the image is flat (its neighbourhood mean is
+    // 1), every pixel lit.
     const int w = 6, h = 4, pixels = w * h;
     std::vector<float> batches(static_cast<std::size_t>(ST_BATCHES * pixels * 3));
     for (int b = 0; b < ST_BATCHES; ++b)
         for (int i = 0; i < pixels * 3; ++i) batches[static_cast<std::size_t>(b * pixels * 3 + i)] = b % 2 ? 1.1f : 0.9f;
     const ErrorEstimate e = estimate_error(batches, ST_BATCHES, w, h);
-    const double expect = std::sqrt(0.01 * 8.0 / 7.0 / 8.0 / (1.0 + 0.01));  // floor: a tenth of the mean
+    static_assert(ST_BATCHES % 2 == 0, "the alternating values need an even count");
+    const double b = ST_BATCHES;
+    const double expect = std::sqrt(0.01 * b / (b - 1) / b / (1.0 + 0.01));  // floor: a tenth of the mean
     EXPECT_NEAR(e.relative, expect, 1e-6);
     EXPECT_NEAR(e.p95, expect, 1e-6);
     EXPECT_DOUBLE_EQ(e.lit_fraction, 1.0);

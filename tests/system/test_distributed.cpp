@@ -131,6 +131,12 @@ TEST(Distributed, MergeCommandRefusesPartsThatDoNotBelongAndWritesNothing) {
         other.header.version = "9.9.9";
         write_film(dir + "/version.film", other);
     }
+    {  // a film of the format before two batches: its first line says so
+        std::ifstream f(dir + "/b.film", std::ios::binary);
+        std::string t((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+        t.replace(0, std::strlen("spectrace film 3"), "spectrace film 2");
+        std::ofstream(dir + "/format2.film", std::ios::binary) << t;
+    }
     std::ofstream(dir + "/edited.film", std::ios::binary) << [&] {
         std::ifstream f(dir + "/b.film", std::ios::binary);
         std::string t((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
@@ -144,7 +150,8 @@ TEST(Distributed, MergeCommandRefusesPartsThatDoNotBelongAndWritesNothing) {
                          Bad{in("a.film") + " " + in("a.film"), "overlap"},
                          Bad{in("a.film") + " " + in("truncated.film"), "truncated"},
                          Bad{in("a.film") + " " + in("version.film"), "spectrace version is 9.9.9"},
-                         Bad{in("a.film") + " " + in("edited.film"), "do not match their checksum"}}) {
+                         Bad{in("a.film") + " " + in("edited.film"), "do not match their checksum"},
+                         Bad{in("a.film") + " " + in("format2.film"), "format 2, with 8 batches where there are now 2"}}) {
         const auto r = merge(b.parts, "bad.exr");
         EXPECT_EQ(r.exit_code, 2) << b.parts << "\n" << r.output;
         EXPECT_NE(r.output.find(b.says), std::string::npos) << r.output;

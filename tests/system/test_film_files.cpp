@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "shared/layout.h"
 #include "test_support.h"
 
 namespace fs = std::filesystem;
@@ -78,8 +79,8 @@ TEST(FilmFiles, EditedHeadersAreRefusedNamingTheField) {
         {"claims_4096", [](nlohmann::json& j) {
              j["width"] = 4096;
              j["height"] = 4096;
-             j["data_bytes"] = 4096ull * 4096 * (16 * 8 + 8 * 3 * 8 + 8 * 4);
-         }, "truncated or damaged"},  // allocated 5.4 GB first
+             j["data_bytes"] = 4096ull * 4096 * (16 * 8 + ST_BATCHES * 3 * 8 + ST_BATCHES * 4);
+         }, "truncated or damaged"},  // allocated gigabytes first
         {"range_nm", [](nlohmann::json& j) { j["min_nm"] = 900; }, "not a wavelength range"},
     };
     for (const Case& c : cases) {
