@@ -11,18 +11,11 @@
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-build}
-binaries=("$top/$build/spectrace")
-names=(after)
-if [ $# -ge 2 ]; then
-    binaries=("$2" "${binaries[0]}")
-    names=(before after)
-fi
+source "$top/bench/common.sh"
+choose_binaries "$top" "$build" "${@:2}"
 runs=${RUNS:-5}
 spp=${SPP:-8}
-work=$(mktemp -d /tmp/spectrace-packet-cost.XXXXXX)
-trap 'rm -rf "$work"' EXIT
-export POCL_CACHE_DIR="$work/pocl-cache"
-echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $(nproc) cores; $(date -u +%F)"
+start_bench packet-cost
 
 for glass in dispersed shared; do
     ior='{"catalogue": "N-SF11"}'
