@@ -23,15 +23,20 @@ MemoryEstimate estimate_memory(const Scene& scene, const KernelPlan& plan, int s
     const double geometry = static_cast<double>(scene.shapes.size()) * sizeof(StShape) +
                             triangles * (sizeof(StTriangle) + 12 * sizeof(float) + sizeof(StBvhNode));
     const double batches = ST_BATCHES * pixels * 3 * sizeof(float);
-    m.device_bytes = 2 * half + splats + counters + batches + geometry;
-    m.largest_buffer = std::max({half, splats, counters, batches, geometry});
+    // The spectrum table, one per wavelength set (packed_scene.cpp): at most four rows per
+    // material, two per medium, one per light and for the background and ambient terms.
+    const double rows = 4.0 * static_cast<double>(scene.materials.size()) + 2.0 * static_cast<double>(scene.media.size()) +
+                        static_cast<double>(scene.point_lights.size() + scene.beam_lights.size()) + 2;
+    const double spectra = (scene.spectral.jitter ? ST_WAVELENGTH_SETS : 1) * rows * lanes * sizeof(float);
+    m.device_bytes = 2 * half + splats + counters + batches + geometry + spectra;
+    m.largest_buffer = std::max({half, splats, counters, batches, geometry, spectra});
     // Host: the batches' read-back and the estimator's per-pixel doubles, the resolved spectral
     // and XYZ images, and the file's pixels with their encoded copy (spectral EXR: 3 + bins
     // channels). Nothing grows with the sample count: positions are made per pass.
     const double estimator = batches + pixels * 3 * 4 * sizeof(double);
     const double resolved = pixels * (bins + 3) * sizeof(float);
     const double file = 2 * pixels * (3 + bins) * sizeof(float);
-    m.host_bytes = estimator + resolved + file;
+    m.host_bytes = estimator + resolved + file + spectra;  // the table is made on the host each pass
     // Past kFoldSamplesPerHalf samples per half the halves are folded into double on the host. A
     // render without a sample cap (a time or error budget) allocates that only if it gets there.
     if (spp > 2 * kFoldSamplesPerHalf && spp != StopRules::kNoSampleCap) m.host_bytes += 2 * half + 2 * batches;

@@ -12,7 +12,7 @@
 namespace spectrace {
 
 struct MemoryEstimate {
-    double device_bytes = 0;   // every device buffer: half-images, batches, splats, counters, scene
+    double device_bytes = 0;   // every device buffer: half-images, batches, splats, counters, scene, spectra
     double largest_buffer = 0; // the largest single one (OpenCL limits each allocation)
     double host_bytes = 0;     // the host's own: the estimator, the resolved images, the file's pixels
 };

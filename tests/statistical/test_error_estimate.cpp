@@ -15,6 +15,7 @@
 #include "render/memory_estimate.h"
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
+#include "shared/layout.h"
 #include "test_support.h"
 
 using namespace spectrace;
@@ -119,6 +120,14 @@ TEST(ErrorEstimate, AnUncappedRenderNeedsNoMoreMemoryThanSixteenSamples) {
     const MemoryEstimate capped = estimate_memory(s, plan, 16), uncapped = estimate_memory(s, plan, StopRules::kNoSampleCap);
     EXPECT_EQ(uncapped.host_bytes, capped.host_bytes);
     EXPECT_EQ(uncapped.device_bytes, capped.device_bytes);
+    // The spectrum table is counted once per wavelength set, on the device and on the host: at
+    // least one row per material at every lane and set more than a render at bin centres (one set).
+    Scene centres = s;
+    centres.spectral.jitter = false;
+    const MemoryEstimate one_set = estimate_memory(centres, plan_kernels(centres, {}), 16);
+    const double least = (ST_WAVELENGTH_SETS - 1.0) * static_cast<double>(s.materials.size()) * plan.bins.lanes() * sizeof(float);
+    EXPECT_GE(capped.device_bytes - one_set.device_bytes, least);
+    EXPECT_GE(capped.host_bytes - one_set.host_bytes, least);
 }
 
 TEST(ErrorEstimate, ConvergenceWritesEstimatedAndTrueErrorsAtDoublingCounts) {
