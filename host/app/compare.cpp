@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "color/delta_e.h"
+#include "color/display_profile.h"
 #include "render/error_estimate.h"
 #include "io/image_output.h"
 #include "util/errors.h"
@@ -66,7 +67,7 @@ Lab srgb_to_lab(const float* v) {
     double lin[3];
     for (int k = 0; k < 3; ++k) {
         const double c = std::clamp(static_cast<double>(v[k]), 0.0, 1.0);
-        lin[k] = c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+        lin[k] = srgb_decode(c);
     }
     const std::array<double, 3> xyz = {0.4124 * lin[0] + 0.3576 * lin[1] + 0.1805 * lin[2],
                                        0.2126 * lin[0] + 0.7152 * lin[1] + 0.0722 * lin[2],

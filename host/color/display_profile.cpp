@@ -10,6 +10,8 @@
 #include <fmt/format.h>
 #include <lcms2.h>
 
+#include "spectral/cie.h"
+
 namespace spectrace {
 
 namespace {
@@ -30,11 +32,6 @@ Xyz probe_xyz(const std::vector<float>& xyz, int probe) {
     return {xyz[p], xyz[p + 1], xyz[p + 2]};
 }
 
-std::array<double, 2> xy_of(const Xyz& c) {
-    const double sum = c[0] + c[1] + c[2];
-    return {c[0] / sum, c[1] / sum};
-}
-
 void set_text(cmsHPROFILE profile, cmsTagSignature tag, const std::string& text) {
     cmsMLU* mlu = cmsMLUalloc(nullptr, 1);
     cmsMLUsetASCII(mlu, "en", "US", text.c_str());
@@ -42,9 +39,8 @@ void set_text(cmsHPROFILE profile, cmsTagSignature tag, const std::string& text)
     cmsMLUfree(mlu);
 }
 
-// The sRGB decoding (IEC 61966-2-1), Little CMS's parametric curve type 4.
+// The sRGB decoding (srgb_decode) as Little CMS's parametric curve type 4.
 constexpr double kSrgbParams[5] = {2.4, 1.0 / 1.055, 0.055 / 1.055, 1.0 / 12.92, 0.04045};
-double srgb_decode(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
 
 double max_error(const std::vector<double>& curve, double (*model)(double, double), double parameter) {
     double e = 0;
@@ -87,6 +83,8 @@ bool near(const std::array<double, 2>& a, const std::array<double, 2>& b) {
 }
 
 }  // namespace
+
+double srgb_decode(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
 
 const std::vector<float>& display_profile_probes() {
     static const std::vector<float> probes = [] {
@@ -151,7 +149,7 @@ std::optional<DisplayProfile> fit_display_profile(const std::vector<float>& xyz,
                                   worst));
     DisplayProfile out;
     out.description = description;
-    const auto w = xy_of(white);
+    const auto w = cie::chromaticity(white);
     const cmsCIExyY white_xyy{w[0], w[1], 1.0};
     cmsCIExyYTRIPLE primaries_xyy;
     cmsCIExyY* slots[3] = {&primaries_xyy.Red, &primaries_xyy.Green, &primaries_xyy.Blue};
@@ -159,14 +157,14 @@ std::optional<DisplayProfile> fit_display_profile(const std::vector<float>& xyz,
                                 Curve(nullptr, &cmsFreeToneCurve)};
     bool srgb_curves = true;
     for (std::size_t c = 0; c < 3; ++c) {
-        const auto xy = xy_of(primary[c]);
+        const auto xy = cie::chromaticity(primary[c]);
         *slots[c] = {xy[0], xy[1], 1.0};
         bool srgb = false;
         fitted[c] = fit_curve(curves[c], &srgb);
         srgb_curves = srgb_curves && srgb;
     }
-    out.is_srgb = srgb_curves && near(w, {0.3127, 0.3290}) && near(xy_of(primary[0]), {0.64, 0.33}) &&
-                  near(xy_of(primary[1]), {0.30, 0.60}) && near(xy_of(primary[2]), {0.15, 0.06});
+    out.is_srgb = srgb_curves && near(w, {0.3127, 0.3290}) && near(cie::chromaticity(primary[0]), {0.64, 0.33}) &&
+                  near(cie::chromaticity(primary[1]), {0.30, 0.60}) && near(cie::chromaticity(primary[2]), {0.15, 0.06});
     cmsToneCurve* trc[3] = {fitted[0].get(), fitted[1].get(), fitted[2].get()};
     Profile profile(cmsCreateRGBProfile(&white_xyy, &primaries_xyy, trc), &cmsCloseProfile);
     if (!profile) throw std::runtime_error("Little CMS could not build the " + description + " profile");

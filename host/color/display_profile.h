@@ -30,6 +30,9 @@ const std::vector<float>& display_profile_probes();
 std::optional<DisplayProfile> fit_display_profile(const std::vector<float>& xyz, const std::string& description,
                                                   std::string* why_not);
 
+// The sRGB decoding (IEC 61966-2-1): display-encoded v in [0, 1] to linear light.
+double srgb_decode(double v);
+
 // The description tag of an ICC profile held in memory ("" if it cannot be read).
 std::string icc_description(const std::vector<unsigned char>& icc);
 

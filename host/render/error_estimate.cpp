@@ -11,10 +11,11 @@ namespace spectrace {
 
 namespace {
 
-// The mean of each pixel's 8 neighbours (fewer at the edges), per channel: the pixel itself is
-// left out, so that its own noise (a firefly) is not in its denominator.
-std::vector<double> neighbourhood_mean(const std::vector<double>& v, int width, int height) {
+// The mean over each pixel's 3x3 window (fewer pixels at the edges), per channel of `channels`;
+// without `self` the pixel itself is left out (but for a one-pixel image).
+std::vector<double> window_mean(const std::vector<double>& v, int width, int height, int channels, bool self) {
     std::vector<double> out(v.size(), 0.0);
+    const auto k = static_cast<std::size_t>(channels);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
             double sum[3] = {0, 0, 0};
@@ -22,13 +23,20 @@ std::vector<double> neighbourhood_mean(const std::vector<double>& v, int width, 
             for (int dy = -1; dy <= 1; ++dy)
                 for (int dx = -1; dx <= 1; ++dx) {
                     const int u = x + dx, w = y + dy;
-                    if ((dx == 0 && dy == 0 && width * height > 1) || u < 0 || w < 0 || u >= width || w >= height) continue;
-                    for (int c = 0; c < 3; ++c) sum[c] += v[(static_cast<std::size_t>(w) * width + u) * 3 + c];
+                    if ((dx == 0 && dy == 0 && !self && width * height > 1) || u < 0 || w < 0 || u >= width || w >= height)
+                        continue;
+                    for (std::size_t c = 0; c < k; ++c) sum[c] += v[(static_cast<std::size_t>(w) * width + u) * k + c];
                     ++n;
                 }
-            for (int c = 0; c < 3; ++c) out[(static_cast<std::size_t>(y) * width + x) * 3 + c] = sum[c] / n;
+            for (std::size_t c = 0; c < k; ++c) out[(static_cast<std::size_t>(y) * width + x) * k + c] = sum[c] / n;
         }
     return out;
+}
+
+// The mean of each pixel's 8 neighbours, per XYZ channel: the pixel itself is left out, so that
+// its own noise (a firefly) is not in its denominator.
+std::vector<double> neighbourhood_mean(const std::vector<double>& v, int width, int height) {
+    return window_mean(v, width, height, 3, false);
 }
 
 double percentile(std::vector<double> v, double q) {
@@ -80,20 +88,8 @@ ErrorEstimate summarise(const std::vector<double>& variance, const std::vector<d
     // Per pixel (adaptive sampling): pooled over the pixel and its 8 neighbours, since two
     // batches give each pixel's own variance one degree of freedom.
     if (per_pixel) {
-        per_pixel->assign(pixels, 0.0);
-        for (int y = 0; y < height; ++y)
-            for (int x = 0; x < width; ++x) {
-                double sum = 0;
-                int n = 0;
-                for (int dy = -1; dy <= 1; ++dy)
-                    for (int dx = -1; dx <= 1; ++dx) {
-                        const int u = x + dx, v = y + dy;
-                        if (u < 0 || v < 0 || u >= width || v >= height) continue;
-                        sum += own[static_cast<std::size_t>(v) * width + u];
-                        ++n;
-                    }
-                (*per_pixel)[static_cast<std::size_t>(y) * width + x] = std::sqrt(sum / n);
-            }
+        *per_pixel = window_mean(own, width, height, 1, true);
+        for (double& v : *per_pixel) v = std::sqrt(v);
     }
     double total = 0;
     for (double x : r) total += x;

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include "render/packed_scene.h"
 #include "render/pass_loop.h"
 #include "shared/layout.h"
 #include "util/errors.h"
@@ -27,7 +28,7 @@ MemoryEstimate estimate_memory(const Scene& scene, const KernelPlan& plan, int s
     // material, two per medium, one per light and for the background and ambient terms.
     const double rows = 4.0 * static_cast<double>(scene.materials.size()) + 2.0 * static_cast<double>(scene.media.size()) +
                         static_cast<double>(scene.point_lights.size() + scene.beam_lights.size()) + 2;
-    const double spectra = (scene.spectral.jitter ? ST_WAVELENGTH_SETS : 1) * rows * lanes * sizeof(float);
+    const double spectra = wavelength_sets(scene) * rows * lanes * sizeof(float);
     m.device_bytes = 2 * half + splats + counters + batches + geometry + spectra;
     m.largest_buffer = std::max({half, splats, counters, batches, geometry, spectra});
     // Host: the batches' read-back and the estimator's per-pixel doubles, the resolved spectral

@@ -242,6 +242,8 @@ void pack_lights(const Scene& scene, PackedScene& p) {
 
 }  // namespace
 
+int wavelength_sets(const Scene& scene) { return scene.spectral.jitter ? ST_WAVELENGTH_SETS : 1; }
+
 PackedScene pack_scene(const Scene& scene, int lane_groups, int used_lanes) {
     PackedScene p;
     StFrame& f = p.frame;

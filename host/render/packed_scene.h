@@ -36,6 +36,10 @@ struct PackedScene {
 // `lane_groups` is the groups of wavelength lanes, `used_lanes` the lanes of them that carry a wavelength (the rest pad the last group).
 PackedScene pack_scene(const Scene& scene, int lane_groups, int used_lanes);
 
+// The wavelength sets a render of the scene tabulates per pass (StFrame.wavelength_sets):
+// ST_WAVELENGTH_SETS with jittered wavelengths, one at bin centres (every set would be the same).
+int wavelength_sets(const Scene& scene);
+
 // The light tracer's choice of lights, in proportion to their power over the traced bins (point
 // lights 4 pi I, spots 2 pi (1 - cos outer) I, beams their area times E, area lights 2 pi A Le),
 // as a CDF in the order kernels/light.cl expects: point lights, beams, then the emitting

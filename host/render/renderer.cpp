@@ -84,8 +84,7 @@ namespace {
 PackedScene pack_for_render(const Scene& scene, const RenderPlan& plan, std::size_t pixels) {
     const WavelengthLanes& bins = plan.kernels.bins;
     PackedScene packed = pack_scene(scene, bins.lane_groups(), bins.used_lanes());
-    // Jittered wavelengths in a set per pixel; bin centres are the same in every set.
-    packed.frame.wavelength_sets = scene.spectral.jitter ? ST_WAVELENGTH_SETS : 1;
+    packed.frame.wavelength_sets = static_cast<st_u32>(wavelength_sets(scene));
     packed.frame.light_paths = static_cast<st_u32>(
         std::clamp<double>(std::llround(scene.render.light_paths_per_pixel * static_cast<double>(pixels)), 1.0,
                            static_cast<double>(pixels)));

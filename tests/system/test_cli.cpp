@@ -264,7 +264,7 @@ TEST(Cli, AnExrDeclaresTheChromaticitiesOfItsWorkingSpacesTransformAndOnlyLinear
 
 TEST(Cli, OcioErrorsNameTheirSourceAndComeBeforeTheRender) {
     // $OCIO naming a missing file: the message says it came from $OCIO.
-    const std::string dir = support::temp_folder("cli_ocio");
+    const std::string dir = support::temp_folder("cli_ocio_errors");
     const auto env = support::run_spectrace("render '" + kScene + "' -o '" + dir + "/a.png'" + kSmall,
                                             "OCIO='" + dir + "/missing.ocio'");
     EXPECT_EQ(env.exit_code, 2) << env.output;

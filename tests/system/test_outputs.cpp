@@ -184,7 +184,8 @@ double decode_red(const std::vector<unsigned char>& icc, float v) {
     return out;
 }
 
-double srgb_decode(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
+// The sRGB decoding written out here, independent of the code under test.
+double srgb_decode_by_hand(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
 
 }  // namespace
 
@@ -196,8 +197,8 @@ TEST(Outputs, DisplayFilesCarryTheColourProfileOfTheirDisplay) {
         double half;  // linear light at encoded 0.5
     };
     const Case cases[] = {
-        {"sRGB - Display", "sRGB", {{{0.64, 0.33}, {0.30, 0.60}, {0.15, 0.06}}}, srgb_decode(0.5)},
-        {"Display P3 - Display", "Display P3", {{{0.680, 0.320}, {0.265, 0.690}, {0.150, 0.060}}}, srgb_decode(0.5)},
+        {"sRGB - Display", "sRGB", {{{0.64, 0.33}, {0.30, 0.60}, {0.15, 0.06}}}, srgb_decode_by_hand(0.5)},
+        {"Display P3 - Display", "Display P3", {{{0.680, 0.320}, {0.265, 0.690}, {0.150, 0.060}}}, srgb_decode_by_hand(0.5)},
         {"Rec.1886 Rec.709 - Display", "Rec.1886", {{{0.64, 0.33}, {0.30, 0.60}, {0.15, 0.06}}}, std::pow(0.5, 2.4)},
     };
     const std::string dir = support::temp_folder("outputs_profiles");
@@ -281,7 +282,7 @@ TEST(Outputs, ColourProfilesComeFromTheDisplaysTransformNotItsName) {
         const auto p = primaries_of(icc_of());
         EXPECT_NEAR(p[0][0], 0.64, 2e-3);  // Rec.709 red, not P3's 0.680
         EXPECT_NEAR(p[1][1], 0.60, 2e-3);
-        EXPECT_NEAR(decode_red(icc_of(), 0.5f), srgb_decode(0.5), 2e-3);
+        EXPECT_NEAR(decode_red(icc_of(), 0.5f), srgb_decode_by_hand(0.5), 2e-3);
     }
     {
         const auto r = render("Gamma 2.6 P3 - Display");
