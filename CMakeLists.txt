@@ -55,6 +55,7 @@ add_library(spectrace_core STATIC
   host/scene/shape_bounds.cpp
   host/geometry/bvh.cpp
   host/geometry/mesh.cpp
+  host/geometry/polygon_triangulation.cpp
   host/geometry/transform.cpp
   host/spectral/ior.cpp
   host/render/wavelength_lanes.cpp
@@ -86,6 +87,8 @@ add_library(spectrace_core STATIC
   host/color/color_pipeline.cpp
   host/color/delta_e.cpp
   host/color/display_profile.cpp
+  host/color/hue_keeping_view.cpp
+  host/color/oklab.cpp
   host/io/image_output.cpp
   host/io/png_chunks.cpp
   host/util/input_file.cpp

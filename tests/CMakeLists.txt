@@ -46,9 +46,10 @@ add_test(NAME slurm_loopback
 set_tests_properties(slurm_loopback PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 ENVIRONMENT "${test_env}" LABELS system)
 
 find_program(OCIOCHECK ociocheck REQUIRED)
+# The config as `spectrace colors --write-config` writes it, with its LUT files.
 add_test(NAME ocio_config_validates
-         COMMAND ${CMAKE_COMMAND} -DOCIOCHECK=${OCIOCHECK} -DCONFIG=${CMAKE_SOURCE_DIR}/host/color/spectrace.ocio
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_ociocheck.cmake)
+         COMMAND ${CMAKE_COMMAND} -DOCIOCHECK=${OCIOCHECK} -DSPECTRACE=$<TARGET_FILE:spectrace>
+                 -DDIR=${CMAKE_BINARY_DIR}/test-tmp/ociocheck -P ${CMAKE_CURRENT_SOURCE_DIR}/run_ociocheck.cmake)
 set_tests_properties(ocio_config_validates PROPERTIES LABELS unit)
 
 # libFuzzer on the scene loader and the OBJ reader, for 60 s, where clang is installed.

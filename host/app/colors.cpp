@@ -1,9 +1,14 @@
 #include "app/colors.h"
 
+#include <filesystem>
+#include <sstream>
+
 #include <fmt/format.h>
 
 #include "util/errors.h"
 #include "color/color_pipeline.h"
+#include "color/hue_keeping_view.h"
+#include "util/temporary_file.h"
 
 namespace OCIO = OCIO_NAMESPACE;
 
@@ -49,6 +54,22 @@ int run_colors(const std::string& config_path) {
     for (int i = 0; i < config->getNumLooks(); ++i) {
         const auto look = config->getLook(config->getLookNameByIndex(i));
         fmt::print("    {}{}\n", look->getName(), described(look->getDescription()));
+    }
+    return kExitOk;
+}
+
+int write_own_config(const std::string& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw InputError(fmt::format("--write-config {}: cannot make the folder: {}", dir, ec.message()));
+    std::istringstream text(ColorPipeline::embedded_config_text());
+    const auto config = OCIO::Config::CreateFromStream(text);
+    const std::filesystem::path folder(dir);
+    write_file_atomically((folder / "spectrace.ocio").string(), ColorPipeline::embedded_config_text());
+    fmt::print("wrote {}\n", (folder / "spectrace.ocio").string());
+    for (const HueKeepingLut& lut : hue_keeping_luts(config)) {
+        write_file_atomically((folder / lut.file).string(), cube_text(lut));
+        fmt::print("wrote {}\n", (folder / lut.file).string());
     }
     return kExitOk;
 }

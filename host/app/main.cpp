@@ -146,7 +146,11 @@ int main(int argc, char** argv) {
     CLI::App* compare = add_compare(app, cmp);
     std::string colors_ocio;
     CLI::App* colors = app.add_subcommand("colors", "list the colour spaces, displays, views and looks of an OpenColorIO config");
-    add_ocio_config_option(colors, colors_ocio);
+    auto* colors_ocio_option = add_ocio_config_option(colors, colors_ocio);
+    std::string colors_write_config;
+    colors->add_option("--write-config", colors_write_config,
+                       "write spectrace's own config into this folder, with its hue-keeping LUTs as .cube files")
+        ->excludes(colors_ocio_option);
 
     CLI::App* devices = app.add_subcommand("devices", "list OpenCL platforms and devices; * marks usable ones");
 
@@ -178,7 +182,7 @@ int main(int argc, char** argv) {
             return run_render(r);
         }
         if (*devices) return run_devices();
-        if (*colors) return run_colors(colors_ocio);
+        if (*colors) return colors_write_config.empty() ? run_colors(colors_ocio) : write_own_config(colors_write_config);
         if (*merge) {
             install_interrupt_handlers();
             return run_merge(m);

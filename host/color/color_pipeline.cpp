@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "color/hue_keeping_view.h"
 #include "util/embedded_file.h"
 #include "util/errors.h"
 
@@ -52,6 +53,7 @@ ColorPipeline::ColorPipeline(const std::string& config_path) {
             std::istringstream text(embedded_config_text());
             config_ = OCIO::Config::CreateFromStream(text);
             origin_ = "embedded spectrace.ocio";
+            embedded_ = true;
         }
         config_->validate();
     } catch (const OCIO::Exception& e) {
@@ -136,6 +138,9 @@ std::vector<float> ColorPipeline::xyz_to_display(const std::vector<float>& xyz, 
 
 std::vector<float> ColorPipeline::xyz_to_display_unclipped(const std::vector<float>& xyz, const DisplayChoice& choice) const {
     const DisplayChoice c = resolve(choice);
+    // spectrace's hue-keeping LUTs are computed when a view first needs one: always for the
+    // embedded config, and for a copy of spectrace.ocio whose folder lacks the .cube files.
+    config_ = with_hue_keeping_lut(config_, config_->getDisplayViewTransformName(c.display.c_str(), c.view.c_str()), !embedded_);
     auto dvt = OCIO::DisplayViewTransform::Create();
     dvt->setSrc(interchange_.c_str());
     dvt->setDisplay(c.display.c_str());

@@ -54,7 +54,8 @@ public:
 private:
     std::vector<float> xyz_to_aces(const std::vector<float>& xyz) const;
     void apply(OCIO_NAMESPACE::ConstProcessorRcPtr processor, std::vector<float>& rgb) const;
-    OCIO_NAMESPACE::ConstConfigRcPtr config_;
+    mutable OCIO_NAMESPACE::ConstConfigRcPtr config_;  // gains the embedded config's LUTs as views use them
+    bool embedded_ = false;
     std::string origin_;
     std::string interchange_;  // the colour space of the aces_interchange role
 };

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 #include <tiny_obj_loader.h>
 
+#include "geometry/polygon_triangulation.h"
 #include "util/errors.h"
 #include "util/checksum.h"
 #include "util/input_file.h"
@@ -107,15 +108,77 @@ void check_obj_text(const std::string& text, const std::string& where) {
     if (faces == 0) throw InputError(fmt::format("{}: expected an OBJ file with faces; it has no \"f\" lines", where));
 }
 
+namespace {
+
+// The 1-based position index an OBJ corner ("7", "7/2", "-1//3") names, given how many positions
+// precede its line (negative indices count back from there).
+long corner_position(const std::string& corner, long positions_before) {
+    const long index = std::strtol(corner.c_str(), nullptr, 10);  // checked by check_obj_text
+    return index < 0 ? positions_before + index + 1 : index;
+}
+
+}  // namespace
+
+std::string with_polygons_triangulated(const std::string& text, const std::string& where) {
+    std::vector<Vec3> positions;
+    {
+        std::istringstream in(text);
+        std::string line, tag;
+        while (std::getline(in, line)) {
+            std::istringstream fields(line);
+            if (fields >> tag && tag == "v") {
+                Vec3 v{0, 0, 0};
+                fields >> v.x >> v.y >> v.z;
+                positions.push_back(v);
+            }
+        }
+    }
+    std::string out;
+    out.reserve(text.size());
+    std::istringstream in(text);
+    std::string line;
+    long positions_before = 0;
+    for (int number = 1; std::getline(in, line); ++number) {
+        std::istringstream fields(line);
+        std::string tag;
+        fields >> tag;
+        positions_before += tag == "v";
+        std::vector<std::string> corners;
+        for (std::string c; tag == "f" && fields >> c;) corners.push_back(c);
+        if (corners.size() <= 4) {  // triangles and quads as tinyobjloader splits them
+            out += line;
+            out += '\n';
+            continue;
+        }
+        std::vector<Vec3> points;
+        for (const std::string& c : corners) {
+            const long p = corner_position(c, positions_before);
+            if (p < 1 || p > static_cast<long>(positions.size()))
+                throw InputError(fmt::format("{}:{}: face refers to a missing vertex (\"{}\")", where, number, c));
+            points.push_back(positions[static_cast<std::size_t>(p - 1)]);
+        }
+        std::string why_not;
+        const auto triangles = triangulate_polygon(points, &why_not);
+        if (!triangles) {
+            if (why_not == "it has no area") continue;  // nothing to see, as with a degenerate triangle
+            throw InputError(fmt::format("{}:{}: a face of {} corners cannot be triangulated: {}", where, number,
+                                         corners.size(), why_not));
+        }
+        for (const auto& t : *triangles) out += fmt::format("f {} {} {}\n", corners[t[0]], corners[t[1]], corners[t[2]]);
+    }
+    return out;
+}
+
 TriangleMesh load_obj(const std::string& path, const std::string& scene_file, const std::string& json_path) {
     const std::string text = read_input_file(path, "OBJ file", kMaxMeshBytes, fmt::format("{}: {}: ", scene_file, json_path));
     const std::string where = fmt::format("{}: {}: {}", scene_file, json_path, path);
     check_obj_text(text, where);
+    const std::string triangulated = with_polygons_triangulated(text, where);
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> materials;
     std::string warn, err;
-    std::istringstream stream(text);
+    std::istringstream stream(triangulated);
     NoMaterials no_materials;
     if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream, &no_materials, true))
         throw InputError(fmt::format("{}: expected a readable OBJ file: {}", where, err));

@@ -24,6 +24,12 @@ struct TriangleMesh {
 // missing or unreadable file, and for NaN or infinite vertex data.
 TriangleMesh load_obj(const std::string& path, const std::string& scene_file, const std::string& json_path);
 
+// The OBJ text with every face of more than four corners replaced by triangles (lines "f a b c"
+// reusing its corners' fields; host/geometry/polygon_triangulation.h), in linear time for convex
+// and star-shaped faces. Faces with no area are left out; others that cannot be cut are an
+// InputError naming `where` and the line. Expects text whose fields load_obj has checked.
+std::string with_polygons_triangulated(const std::string& text, const std::string& where);
+
 // Removes zero-area triangles (counted in skipped_degenerate).
 void drop_degenerate_triangles(TriangleMesh& mesh);
 

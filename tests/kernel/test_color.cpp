@@ -130,15 +130,15 @@ std::vector<float> line_xyz(double nm, double luminance) {
 
 }  // namespace
 
-TEST(Color, DefaultViewMapsSpectralLinesIntoEachDisplaysGamutWithoutClipping) {
+TEST(Color, AcesDisplayGamutViewMapsSpectralLinesIntoEachDisplaysGamutWithoutClipping) {
     const ColorPipeline color;  // $OCIO is unset in the tests: the embedded config
+    const char* view = "ACES 1.0 - SDR Video (display gamut)";
     for (const char* display : {"sRGB - Display", "Rec.1886 Rec.709 - Display", "Display P3 - Display"}) {
-        EXPECT_EQ(color.resolve({display, "", ""}).view, "ACES 1.0 - SDR Video (display gamut)");
         // A brightness ramp from 1 % to 100 % of a diffuse white's luminance: no channel reaches 0
         // or the maximum, and the hue stays (blue, green and red dominant).
         for (double nm : {470.0, 520.0, 620.0})
             for (double y = 0.01; y <= 1.0001; y *= 1.2) {
-                const auto v = color.xyz_to_display_unclipped(line_xyz(nm, y), {display, "", ""});
+                const auto v = color.xyz_to_display_unclipped(line_xyz(nm, y), {display, view, ""});
                 for (float c : v) {
                     EXPECT_GT(c, 0.f) << display << " " << nm << " nm, Y " << y;
                     EXPECT_LT(c, 1.f) << display << " " << nm << " nm, Y " << y;
@@ -156,12 +156,13 @@ TEST(Color, AcesGamutCompressionLookStillClipsSpectralColoursOnSrgb) {
     const ColorPipeline color;
     const auto v = color.xyz_to_display_unclipped(line_xyz(520, 0.3), {"sRGB - Display", "ACES 1.0 - SDR Video", ""});
     EXPECT_LT(std::min({v[0], v[1], v[2]}), 0.f);
-    const auto mapped = color.xyz_to_display_unclipped(line_xyz(520, 0.3), {"sRGB - Display", "", ""});
+    const DisplayChoice mapped_view{"sRGB - Display", "ACES 1.0 - SDR Video (display gamut)", ""};
+    const auto mapped = color.xyz_to_display_unclipped(line_xyz(520, 0.3), mapped_view);
     EXPECT_GT(std::min({mapped[0], mapped[1], mapped[2]}), 0.f);
     // Neutral colours are left alone: the compression moves only what is away from the grey axis.
     const auto grey = cie::linear_rec709_to_xyz({0.18, 0.18, 0.18});
     const std::vector<float> g{float(grey[0]), float(grey[1]), float(grey[2])};
-    const auto a = color.xyz_to_display_unclipped(g, {"sRGB - Display", "", ""});
+    const auto a = color.xyz_to_display_unclipped(g, mapped_view);
     const auto b = color.xyz_to_display_unclipped(g, {"sRGB - Display", "ACES 1.0 - SDR Video (no gamut compression)", ""});
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(a[k], b[k], 1e-4);
 }
@@ -178,7 +179,9 @@ TEST(Color, UnknownNamesAreInputErrorsThatListWhatExists) {
     EXPECT_THROW(color.resolve({"", "", "Nope"}), InputError);
     EXPECT_THROW(color.xyz_to_colorspace({0, 0, 0}, "Nope"), InputError);
     for (const char* display : {"sRGB - Display", "Rec.1886 Rec.709 - Display", "Display P3 - Display"})
-        for (const char* view : {"ACES 1.0 - SDR Video (display gamut)", "ACES 1.0 - SDR Video", "Un-tone-mapped"}) EXPECT_NO_THROW(color.resolve({display, view, ""}));
+        for (const char* view : {"Hue-keeping SDR (display gamut)", "ACES 1.0 - SDR Video (display gamut)", "ACES 1.0 - SDR Video",
+                                 "Un-tone-mapped"})
+            EXPECT_NO_THROW(color.resolve({display, view, ""}));
 }
 
 TEST(Color, UnTonemappedSrgbOfMidGreyIsTheSrgbCurve) {

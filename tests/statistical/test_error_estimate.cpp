@@ -1,7 +1,7 @@
 // The render's error estimate against the error it actually has (render/error_estimate.h: one
-// definition for both). Three kinds of scene, 16 seeds each, against a long reference render made
-// here: the estimate must be calibrated on average, and a render stopped by --target-error must
-// keep its word.
+// definition for both). Three kinds of scene at 16 seeds and eight at 8, against long reference
+// renders made here: the estimate must be calibrated on average, and a render stopped by
+// --target-error must keep its word.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -63,6 +63,36 @@ TEST(ErrorEstimate, IsCalibratedOnThreeKindsOfScene) {
         RecordProperty(c.scene, fmt::format("ratio {:.3f} estimated {:.4f} true {:.4f}", ratio, estimated, measured));
         EXPECT_GE(ratio, 0.8) << c.scene << ": estimated " << estimated << ", true " << measured;
         EXPECT_LE(ratio, 1.25) << c.scene << ": estimated " << estimated << ", true " << measured;
+    }
+}
+
+TEST(ErrorEstimate, IsCalibratedOnEightSceneKinds) {
+    // The calibration set of #23: a neutral diffuse scene, a laser through a prism (light
+    // tracer), Newton's prism and a lens caustic (hybrid), the Cornell box (path), glass spheres
+    // and a rainbow (whitted), a diamond's fire, at 16 spp over 8 seeds. The mean of estimated over
+    // true must lie within 3 standard errors of 1 (the seeds' own spread), or within 10 %; and on
+    // lambert-d65, whose pixels each draw their own wavelengths now, the per-seed spread must be
+    // well under the +-30 % it had when every pixel shared a pass's wavelengths.
+    const Case cases[] = {{"lambert-d65", 72, 48, 16, 512},        {"laser-prism", 96, 54, 16, 512},
+                          {"newton-prism", 96, 54, 16, 512},       {"cornell-spectral", 40, 40, 16, 1024},
+                          {"dispersion-spheres", 96, 54, 16, 512}, {"caustic", 96, 54, 16, 512},
+                          {"rainbow", 96, 54, 16, 512},            {"diamond", 64, 64, 16, 512}};
+    constexpr int seeds = 8;
+    for (const Case& c : cases) {
+        const RenderResult reference = support::reference_render(scene_for(c, c.reference_spp, 1000), c.scene);
+        std::vector<double> ratios;
+        for (int seed = 1; seed <= seeds; ++seed) {
+            const RenderResult r = render(support::device(), scene_for(c, c.spp, static_cast<std::uint32_t>(seed)));
+            ratios.push_back(r.stats.relative_error / true_error(r, reference));
+        }
+        double mean = 0, var = 0;
+        for (double x : ratios) mean += x / seeds;
+        for (double x : ratios) var += (x - mean) * (x - mean) / (seeds - 1);
+        const double spread = std::sqrt(var), standard_error = spread / std::sqrt(double(seeds));
+        fmt::print("{:<20} estimated/true {:.3f} (spread over seeds {:.3f})\n", c.scene, mean, spread);
+        RecordProperty(c.scene, fmt::format("ratio {:.3f} spread {:.3f}", mean, spread));
+        EXPECT_LE(std::fabs(mean - 1), std::max(0.1, 3 * standard_error)) << c.scene << ": spread " << spread;
+        if (std::string(c.scene) == "lambert-d65") EXPECT_LT(spread, 0.1) << "per-seed spread of the estimate";
     }
 }
 

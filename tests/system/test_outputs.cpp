@@ -405,7 +405,7 @@ TEST(Outputs, ColorsListsTheConfigsSpacesDisplaysViewsAndLooks) {
     const auto r = support::run_spectrace("colors");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     for (const char* s : {"embedded spectrace.ocio", "* ACEScg", "* sRGB - Display", "Display P3 - Display",
-                          "* ACES 1.0 - SDR Video (display gamut)", "Un-tone-mapped", "ACES 1.3 Reference Gamut Compression"})
+                          "* Hue-keeping SDR (display gamut)", "  ACES 1.0 - SDR Video (display gamut)", "Un-tone-mapped", "ACES 1.3 Reference Gamut Compression"})
         EXPECT_NE(r.output.find(s), std::string::npos) << s << "\n" << r.output;
     const auto bad = support::run_spectrace("colors --ocio-config /no/such.ocio");
     EXPECT_EQ(bad.exit_code, 2) << bad.output;

@@ -1,7 +1,12 @@
-// Time budgets, kept to 5 %: wall-clock assertions, run alone (RUN_SERIAL, tests/CMakeLists.txt)
+// Time budgets, kept to 5 %, and a mesh load that must not be quadratic: wall-clock assertions, run alone (RUN_SERIAL, tests/CMakeLists.txt)
 // so that no other test shares the machine's two cores with them.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cmath>
+#include <fstream>
+
+#include "geometry/mesh.h"
 #include "render/error_estimate.h"
 #include "render/renderer.h"
 #include "test_support.h"
@@ -60,4 +65,24 @@ TEST(TimeBudget, ATimeBudgetCutsLongPassesIntoSlices) {
     EXPECT_GE(r.stats.mean_samples, r.stats.samples);
     EXPECT_LT(r.stats.mean_samples, r.stats.samples + 1);
     EXPECT_LT(true_error(r, reference), 1.3 * r.stats.relative_error);
+}
+
+TEST(MeshLoading, AFaceOfAHundredThousandCornersLoadsInLinearTime) {
+    // The reported face (a disc with a thin wedge cut out, from its centre) took 26 s in
+    // tinyobjloader's quadratic ear clipping; a fan takes it in well under a second.
+    const std::string dir = support::temp_folder("hundred-thousand-corners");
+    {
+        std::ofstream f(dir + "/fan.obj");
+        const int n = 100000;
+        f << "v 0 0 0\n";
+        for (int i = 0; i < n; ++i) f << "v " << std::cos(2 * M_PI * i / n) << " " << std::sin(2 * M_PI * i / n) << " 0\n";
+        f << "f";
+        for (int i = 1; i <= n + 1; ++i) f << " " << i;
+        f << "\n";
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const TriangleMesh mesh = load_obj(dir + "/fan.obj", "scene.json", "shapes[0].file");
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(mesh.triangles.size() + mesh.skipped_degenerate, 99999u);
+    EXPECT_LT(seconds, 2.0);
 }
