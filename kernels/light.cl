@@ -101,12 +101,13 @@ inline Ray emit_particle(const SceneRefs* sc, __global const StBeamLight* beams,
         __global const StMaterial* em = sc->materials + shape->material;
         real3 y, ny;
         emitter_point(shape, light_random(pattern, 0, 1), light_random(pattern, 0, 2), &y, &ny);
+        const real y_scale = emitter_point_scale(shape);
         const lanes_t le = spectrum_lanes(sc->spectra, sc->lanes, e->radiance, group);
         const real3 toward = dot(ny, load_real3c(frame->origin) - y) > 0 ? ny : -ny;
-        const CameraLink link = connect_camera(sc, y, toward, group, true, rays);
+        const CameraLink link = connect_camera(sc, y, y_scale, toward, group, true, rays);
         if (link.visible) splat(splats, sc, &link, group, le * ((real)e->area * emission_cone(em, dot(link.wo, toward)) / pmf), counter);
         if (light_random(pattern, 0, 3) < REAL(0.5)) ny = -ny;
-        ray.origin = offset_ray_origin(y, ny);
+        ray.origin = offset_ray_origin(y, y_scale, ny);
         ray.direction = sample_cosine_about(ny, light_random(pattern, 0, 4), light_random(pattern, 0, 5));
         const real cone = emission_cone(em, dot(ray.direction, ny));
         power = le * (ST_PI * (real)e->area * REAL(2.0) * cone / pmf);

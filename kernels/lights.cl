@@ -67,6 +67,16 @@ inline real emit_from_beam(__global const StBeamLight* bl, real u1, real u2, Ray
 }
 #endif
 
+/* The magnitude whose float32 ulps bound how far emitter_point's y lies off its shape: the
+ * parameters it is made from (a sphere's centre and radius, a rectangle's corner and edges). */
+inline real emitter_point_scale(__global const StShape* shape) {
+    const real3 a = fabs(load_real3(shape->a));
+    const real m = fmax(fmax(a.x, a.y), a.z);
+    if (shape->kind == ST_SHAPE_SPHERE) return m + (real)shape->a[3];
+    const real3 e = fabs(load_real3(shape->u)) + fabs(load_real3(shape->v));
+    return m + fmax(fmax(e.x, e.y), e.z);
+}
+
 /* A point y of an area light's shape, uniform by area, and the shape's outward normal there. */
 inline void emitter_point(__global const StShape* shape, real u1, real u2, real3* y, real3* ny) {
     if (shape->kind == ST_SHAPE_SPHERE) {

@@ -38,7 +38,7 @@ inline Packet split_to_packet(const Branch* b, const Interface* it, const Surfac
     p.weight = select((lanes_t)(0), t, (it->c2 > 0) & (t > min_weight));
     p.ray.direction = refracted_direction_x16(lanes3_of(b->ray.direction), lanes3_of(s->n), (lanes_t)(it->cos_i), it->eta,
                                               sqrt(fmax(it->c2, (lanes_t)(0))));
-    p.ray.origin = lanes3_of(offset_ray_origin(s->p, -s->nf));
+    p.ray.origin = lanes3_of(offset_ray_origin(s->p, s->scale, -s->nf));
     p.depth = b->depth;
     p.lane = -1;
 #if defined(ST_CAMERA_PATH_STATE) || defined(ST_PARTICLE_STATE)

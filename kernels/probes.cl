@@ -22,7 +22,7 @@ __kernel void probe_shade_local(ST_RENDER_PARAMS, __global const float* points, 
     real3 n = geometric_normal(&sc, &hit, p, true);
     if (dot(n, v) < 0) n = -n;
     uint rays = 0;
-    const lanes_t r = shade_local(&sc, materials + shapes[shape_ids[i]].material, 0, p, n, n, v, true, &rays);
+    const lanes_t r = shade_local(&sc, materials + shapes[shape_ids[i]].material, 0, p, REAL(0.0), n, n, v, true, &rays);
     vstore16(convert_float16(r), i, out);
 }
 
@@ -88,7 +88,7 @@ __kernel void probe_transmitted(ST_RENDER_PARAMS, __global const float* origins,
             break;
         }
         ray.direction = refracted_direction(ray.direction, s.n, it.cos_i, lane_of(it.eta, lane), sqrt(c2));
-        ray.origin = offset_ray_origin(s.p, -s.nf);
+        ray.origin = offset_ray_origin(s.p, s.scale, -s.nf);
     }
     vstore4((float4)((float)ray.direction.x, (float)ray.direction.y, (float)ray.direction.z, status), i, out);
 }
@@ -156,7 +156,7 @@ __kernel void probe_widths(ST_RENDER_PARAMS, __global const float* origins, __gl
                                   refracted_direction_x16(rays.direction, s16.n, cos16, eta, sqrt(fmax(c2_16, (lanes_t)(0)))),
                                   c2_16 > 0);
     const lanes3 mir16 = mirror_direction_x16(rays.direction, s16.n);
-    const lanes3 off16 = offset_ray_origin_x16(s16.p, s16.nf);
+    const lanes3 off16 = offset_ray_origin_x16(s16.p, s16.scale, s16.nf);
     const lmask_t blocked16 = occluded_x16(&sc, &rays, h16.t * REAL(0.5), met);
     for (uint l = 0; l < 16; ++l) {
         __global float* o = out + (size_t)(16 * g + l) * 40;
@@ -174,7 +174,7 @@ __kernel void probe_widths(ST_RENDER_PARAMS, __global const float* origins, __gl
         const real c = -dot(r.direction, s.n), c2 = lane_of(cos_t_squared((lanes_t)(c), eta), 0);
         const real3 refr = c2 > 0 ? refracted_direction(r.direction, s.n, c, lane_of(eta, 0), sqrt(c2)) : (real3)(0);
         probe_width_record(o + 20, h.t, h.triangle >= 0 ? 1000 + h.triangle : h.shape, s.p, s.nf, s.n,
-                           offset_ray_origin(s.p, s.nf), mirror_direction(r.direction, s.n), refr,
+                           offset_ray_origin(s.p, s.scale, s.nf), mirror_direction(r.direction, s.n), refr,
                            occluded(&sc, &r, h.t * REAL(0.5), true));
     }
 }

@@ -33,7 +33,7 @@ inline void W(reflect_at_mirror)(const SceneRefs* sc, W(Branch)* b, const W(Surf
                                  rmask_t in) {
     const lanes_t r = spectrum_lanes(sc->spectra, sc->lanes, reflectance_row(mat), group);
     b->weight = r_select(b->weight, b->weight * r, in);
-    b->ray.origin = v3_select(b->ray.origin, W(offset_ray_origin)(s->p, s->nf), in);
+    b->ray.origin = v3_select(b->ray.origin, W(offset_ray_origin)(s->p, s->scale, s->nf), in);
     b->ray.direction = v3_select(b->ray.direction, W(mirror_direction)(b->ray.direction, s->n), in);
 }
 
@@ -76,8 +76,8 @@ inline void W(choose_fresnel)(W(Branch)* b, const W(Interface)* it, const W(Surf
 #ifdef ST_CAMERA_PATH_STATE
     if (radiance) b->cam.eta_scale = r_select(b->cam.eta_scale, b->cam.eta_scale / (e * e), refr);
 #endif
-    b->ray.origin = v3_select(v3_select(b->ray.origin, W(offset_ray_origin)(s->p, v3_neg(s->nf)), refr),
-                              W(offset_ray_origin)(s->p, s->nf), refl);
+    b->ray.origin = v3_select(v3_select(b->ray.origin, W(offset_ray_origin)(s->p, s->scale, v3_neg(s->nf)), refr),
+                              W(offset_ray_origin)(s->p, s->scale, s->nf), refl);
     b->ray.direction = v3_select(v3_select(b->ray.direction, W(refracted)(b, s, it), refr),
                                  W(mirror_direction)(b->ray.direction, s->n), refl);
 }
@@ -87,7 +87,7 @@ inline void W(choose_fresnel)(W(Branch)* b, const W(Interface)* it, const W(Surf
 inline rmask_t W(leave_surface)(W(Branch)* b, const W(Surface)* s, rvec3_t wo, rmask_t in) {
     const rreal_t side = v3_dot(wo, s->nf);
     const rmask_t ok = in & (fabs(side) > 0) & ((side > 0) == (v3_dot(wo, s->n) > 0)) & (r_carried(b->weight) > 0);
-    b->ray.origin = v3_select(b->ray.origin, W(offset_ray_origin)(s->p, v3_select(v3_neg(s->nf), s->nf, side > 0)), ok);
+    b->ray.origin = v3_select(b->ray.origin, W(offset_ray_origin)(s->p, s->scale, v3_select(v3_neg(s->nf), s->nf, side > 0)), ok);
     b->ray.direction = v3_select(b->ray.direction, wo, ok);
     b->weight = r_select(b->weight, (lanes_t)(0), in & m_not(ok));
     return ok;
@@ -98,7 +98,7 @@ inline rmask_t W(leave_surface)(W(Branch)* b, const W(Surface)* s, rvec3_t wo, r
 inline void W(take_reflection)(W(Branch)* refl, const W(Branch)* b, const W(Interface)* it, const W(Surface)* s,
                                rmask_t in) {
     refl->weight = r_select(refl->weight, b->weight * it->fr, in);
-    refl->ray.origin = v3_select(refl->ray.origin, W(offset_ray_origin)(s->p, s->nf), in);
+    refl->ray.origin = v3_select(refl->ray.origin, W(offset_ray_origin)(s->p, s->scale, s->nf), in);
     refl->ray.direction = v3_select(refl->ray.direction, W(mirror_direction)(b->ray.direction, s->n), in);
 }
 
@@ -108,5 +108,5 @@ inline void W(take_refraction)(W(Branch)* b, const W(Interface)* it, const W(Sur
     const rmask_t through = in & (r_own(it->c2, b->lane) > 0);
     b->weight = r_select(b->weight, r_select((lanes_t)(0), transmitted(b->weight, it->fr, it->eta, true), through), in);
     b->ray.direction = v3_select(b->ray.direction, W(refracted)(b, s, it), in);
-    b->ray.origin = v3_select(b->ray.origin, W(offset_ray_origin)(s->p, v3_neg(s->nf)), in);
+    b->ray.origin = v3_select(b->ray.origin, W(offset_ray_origin)(s->p, s->scale, v3_neg(s->nf)), in);
 }

@@ -12,7 +12,7 @@ typedef struct {
     rint_t pixel;    /* the pixel the point projects to */
 } W(CameraLink);
 
-inline W(CameraLink) W(connect_camera)(const SceneRefs* sc, rvec3_t p, rvec3_t nf, uint group, rmask_t in, uint* rays) {
+inline W(CameraLink) W(connect_camera)(const SceneRefs* sc, rvec3_t p, rreal_t scale, rvec3_t nf, uint group, rmask_t in, uint* rays) {
     __constant const StFrame* frame = sc->frame;
     W(CameraLink) link;
     const real3 cam = load_real3c(frame->origin);
@@ -28,7 +28,7 @@ inline W(CameraLink) W(connect_camera)(const SceneRefs* sc, rvec3_t p, rvec3_t n
     const rreal_t s = v3_dotr(q, h) / dot(h, h), t = v3_dotr(q, v) / dot(v, v);
     link.visible = in & (cos_x > 0) & (cos_c > 0) & (s >= 0) & (s < 1) & (t >= 0) & (t < 1);
     if (!m_any(link.visible)) return link;
-    const W(Segment) shadow = W(segment_to)(p, nf, RVEC3(cam));
+    const W(Segment) shadow = W(segment_to)(p, scale, nf, RVEC3(cam));
     link.through = W(connect)(sc, &shadow, shadow.dist, group, link.visible, rays);
     link.visible &= r_carried(link.through) > 0;
     const real pixel_area = length(h) * length(v) / (real)(frame->width * frame->height);
@@ -100,7 +100,7 @@ inline rmask_t W(particle_scatter)(const SceneRefs* sc, W(Branch)* b, const W(Su
     if (m_any(owned)) {
         /* Towards the camera from the side it is on (either side of a sheet that transmits). */
         const rmask_t behind = W(scatter_transmits)(&bs) & (v3_dot(v3_sub(RVEC3(load_real3c(frame->origin)), s->p), s->nf) < 0);
-        const W(CameraLink) link = W(connect_camera)(sc, s->p, v3_select(s->nf, v3_neg(s->nf), behind), group, owned, rays);
+        const W(CameraLink) link = W(connect_camera)(sc, s->p, s->scale, v3_select(s->nf, v3_neg(s->nf), behind), group, owned, rays);
         if (m_any(link.visible))
             W(splat)(splats, sc, &link, group, b->weight * (in_shading * W(scatter_f)(&bs, wi, link.wo, s->n)), counter);
     }

@@ -24,12 +24,12 @@ inline rreal_t W(spot_factor)(__global const StPointLight* light, rvec3_t l) {
 }
 
 #ifdef ST_HAS_POINT_LIGHT
-/* What point light i delivers at p, per lane: I cone through / d^2, the irradiance at normal
+/* What point light i delivers at p (error scale `scale`, surface_point's), per lane: I cone through / d^2, the irradiance at normal
  * incidence (the Ii of eq. 11), or zero when it lies below the surface (unless both_sides: a
  * surface that transmits), where the shading and geometric normals disagree, outside its cone,
  * or in shadow, for the rays in `in`. *l is the unit direction to it, *ln its cosine to n. Counts
  * the shadow rays. */
-inline lanes_t W(point_light_arriving)(const SceneRefs* sc, uint i, rvec3_t p, rvec3_t nf, rvec3_t n, rmask_t both_sides,
+inline lanes_t W(point_light_arriving)(const SceneRefs* sc, uint i, rvec3_t p, rreal_t scale, rvec3_t nf, rvec3_t n, rmask_t both_sides,
                                        uint group, rmask_t in, rvec3_t* l, rreal_t* ln, uint* rays) {
     const rvec3_t light = RVEC3(load_real3(sc->lights[i].position));
     /* Shading uses the true point; only the shadow ray starts from the offset origin. */
@@ -40,7 +40,7 @@ inline lanes_t W(point_light_arriving)(const SceneRefs* sc, uint i, rvec3_t p, r
     const rreal_t cone = W(spot_factor)(sc->lights + i, *l);
     const rmask_t ok = in & ((*ln > 0) | (both_sides & (*ln < 0))) & ((v3_dot(*l, nf) > 0) == (*ln > 0)) & (cone > 0);
     if (!m_any(ok)) return (lanes_t)(0);
-    const W(Segment) shadow = W(segment_to)(p, v3_select(v3_neg(nf), nf, *ln > 0), light);
+    const W(Segment) shadow = W(segment_to)(p, scale, v3_select(v3_neg(nf), nf, *ln > 0), light);
     const lanes_t through = W(connect)(sc, &shadow, shadow.dist, group, ok, rays);
     return r_select((lanes_t)(0), spectrum_lanes(sc->spectra, sc->lanes, sc->lights[i].spectrum, group) * through * (cone / dist2),
                     ok);

@@ -37,6 +37,11 @@ inline W(RayShear) W(ray_shear)(rvec3_t d) {
  * signed-area tests share their values). */
 inline void W(intersect_triangle)(const W(Ray)* ray, const W(RayShear)* sh, __global const StTriangle* tri, int index,
                                   rmask_t live, W(Hit)* hit) {
+    /* No fused multiply-adds here (OpenCL C contracts a * b - c * d by default): a shared edge's
+     * signed area must be the exact negative of its neighbour's, which fma(a, b, -c * d) is not;
+     * contracted, a ray along an edge could miss both triangles (seen: a quad's diagonal through
+     * the origin, seen from 1e-3, in float32). */
+#pragma OPENCL FP_CONTRACT OFF
     const rvec3_t a = v3_sub(RVEC3(((real3)(tri->v0[0], tri->v0[1], tri->v0[2]))), ray->origin);
     const rvec3_t b = v3_sub(RVEC3(((real3)(tri->v1[0], tri->v1[1], tri->v1[2]))), ray->origin);
     const rvec3_t c = v3_sub(RVEC3(((real3)(tri->v2[0], tri->v2[1], tri->v2[2]))), ray->origin);

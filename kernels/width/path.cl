@@ -14,7 +14,7 @@ inline lanes_t W(point_lights_direct)(const SceneRefs* sc, const W(Scatter)* bs,
     for (uint i = 0; i < sc->frame->point_light_count; ++i) {
         rvec3_t l;
         rreal_t ln;
-        const lanes_t ii = W(point_light_arriving)(sc, i, s->p, s->nf, s->n, both_sides, group, in, &l, &ln, rays);
+        const lanes_t ii = W(point_light_arriving)(sc, i, s->p, s->scale, s->nf, s->n, both_sides, group, in, &l, &ln, rays);
         const rmask_t lit = in & (r_carried(ii) > 0);
         ST_ADD_WHERE(out, lit, ii * W(scatter_f)(bs, wi, l, s->n), fabs(ln));
     }
@@ -75,7 +75,7 @@ inline lanes_t W(emitters_direct)(const SceneRefs* sc, __global const StEmitter*
         ST_PUT_VEC3(ny, nyl);
     }
     const rmask_t front = v3_dot(v3_sub(y, s->p), s->nf) > 0;
-    const W(Segment) shadow = W(segment_to)(s->p, v3_select(v3_neg(s->nf), s->nf, front), y);
+    const W(Segment) shadow = W(segment_to)(s->p, s->scale, v3_select(v3_neg(s->nf), s->nf, front), y);
     const rvec3_t l = shadow.ray.direction;
     const rreal_t cos_x = v3_dot(l, s->n), cos_l = v3_dot(ny, l);
     rmask_t ok = in & (front | W(scatter_transmits)(bs)) & (fabs(cos_x) > 0) & ((cos_x > 0) == (v3_dot(l, s->nf) > 0)) &

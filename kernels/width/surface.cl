@@ -6,6 +6,7 @@
 
 typedef struct {
     rvec3_t p;
+    rreal_t scale; /* p lies within a few float32 ulps of this size off its surface (surface_point) */
     rvec3_t nf;    /* geometric normal, turned to face the arriving ray */
     rvec3_t n;     /* shading normal, same side */
     rmask_t front; /* the ray arrived on the side the geometric normal points to */
@@ -22,14 +23,20 @@ typedef struct {
  * met the same surface again (a plane through the origin had a dark pixel there, a slab at the
  * origin lost 6 % of its light). Made again from the surface's own parameters, its error is of the
  * size of |p| and of those: a plane's or a face's point is moved along the normal onto it, a
- * sphere's to its radius, a triangle's is made from its barycentric coordinates. */
-inline rvec3_t W(surface_point)(const SceneRefs* sc, const W(Ray)* ray, const W(Hit)* hit, rmask_t met) {
+ * sphere's to its radius, a triangle's is made from its barycentric coordinates.
+ * What is left is a few ulps of the largest magnitude the point is made from, *scale: |p| for
+ * planes and faces (their offset d is no larger), but the centre and radius of a sphere, and the
+ * vertices of a triangle, which may be far larger than |p| (a point near the world origin on a
+ * sphere of radius 1000, or on a triangle 2000 across: tested in Origins.*). */
+inline rvec3_t W(surface_point)(const SceneRefs* sc, const W(Ray)* ray, const W(Hit)* hit, rmask_t met, rreal_t* scale) {
     rvec3_t p = v3_add(ray->origin, v3_scale(ray->direction, r_select((rreal_t)(0), hit->t, met)));
+    *scale = (rreal_t)(0);
     const rmask_t shape = met & m_int(hit->shape >= 0);
     const rmask_t sphere = shape & m_int(hit->sphere != 0);
     if (m_any(sphere)) {
         const rvec3_t c = hit->normal;
         p = v3_select(p, v3_add(c, v3_scale(v3_normalize(v3_sub(p, c)), hit->param)), sphere);
+        *scale = r_select(*scale, fmax(fmax(fabs(c.x), fabs(c.y)), fabs(c.z)) + hit->param, sphere);
     }
     const rmask_t flat = shape & m_not(sphere);
     if (m_any(flat)) {
@@ -40,8 +47,11 @@ inline rvec3_t W(surface_point)(const SceneRefs* sc, const W(Ray)* ray, const W(
     ST_EACH_RAY(met & m_int(hit->triangle >= 0)) {
         __global const StTriangle* t = sc->triangles + ST_RAY_INT(hit->triangle);
         const real u = ST_RAY_REAL(hit->u), v = ST_RAY_REAL(hit->v);
-        ST_PUT_VEC3(p, (REAL(1.0) - u - v) * (real3)(t->v0[0], t->v0[1], t->v0[2]) +
-                           u * (real3)(t->v1[0], t->v1[1], t->v1[2]) + v * (real3)(t->v2[0], t->v2[1], t->v2[2]));
+        const real3 a = (real3)(t->v0[0], t->v0[1], t->v0[2]), b = (real3)(t->v1[0], t->v1[1], t->v1[2]),
+                    c = (real3)(t->v2[0], t->v2[1], t->v2[2]);
+        ST_PUT_VEC3(p, (REAL(1.0) - u - v) * a + u * b + v * c);
+        const real3 m = fmax(fmax(fabs(a), fabs(b)), fabs(c));
+        ST_PUT_REAL(*scale, fmax(fmax(m.x, m.y), m.z));
     }
 #endif
     return p;
@@ -92,7 +102,7 @@ inline W(Surface) W(surface_at)(const SceneRefs* sc, const W(Ray)* ray, const W(
 #else
     s.material = i_select((rint_t)(-1), hit->material, met);
 #endif
-    s.p = W(surface_point)(sc, ray, hit, met);
+    s.p = W(surface_point)(sc, ray, hit, met, &s.scale);
     const rvec3_t ng = W(geometric_normal)(sc, hit, s.p, met);
     s.front = v3_dot(ng, ray->direction) < 0;
     s.nf = v3_select(v3_neg(ng), ng, s.front);
@@ -100,14 +110,14 @@ inline W(Surface) W(surface_at)(const SceneRefs* sc, const W(Ray)* ray, const W(
     return s;
 }
 
-/* Moves p off the surface along the geometric normal n by an amount proportional to p's largest
- * coordinate, so a ray leaving p cannot hit the same surface again at t ~ 0 at any scene scale.
- * A hit point's rounding error is a few ulps of its largest coordinate (it is put back on its
- * surface, above), in every component: per-component ulp offsets (Ray Tracing Gems ch. 6) fail on
+/* Moves p off the surface along the geometric normal n by an amount proportional to the larger of
+ * p's largest coordinate and `scale` (surface_point's), so a ray leaving p cannot hit the same
+ * surface again at t ~ 0 at any scene scale. A hit point's rounding error is a few ulps of that
+ * magnitude (it is put back on its surface, above), in every component: per-component ulp offsets (Ray Tracing Gems ch. 6) fail on
  * a plane through y = 0 far from the origin, where y is tiny but its error is not; and a fixed
  * offset near the origin fails for tiny scenes. The offset is 2^-17 of the magnitude, about 64
  * float32 ulps, in the fp64 build too: the scene's geometry is stored in float32 for both. */
-inline rvec3_t W(offset_ray_origin)(rvec3_t p, rvec3_t n) {
-    const rreal_t m = fmax(fmax(fabs(p.x), fabs(p.y)), fabs(p.z));
+inline rvec3_t W(offset_ray_origin)(rvec3_t p, rreal_t scale, rvec3_t n) {
+    const rreal_t m = fmax(fmax(fmax(fabs(p.x), fabs(p.y)), fabs(p.z)), scale);
     return v3_add(p, v3_scale(n, m * REAL(7.62939453125e-6) + REAL(1e-30)));
 }

@@ -2,16 +2,17 @@
  * camera connection: a segment from a surface point (its origin offset off the surface) to a
  * target, and what crosses it. No include guard: included once per width. */
 
-/* The ray from surface point p, offset to the side of normal `side`, towards `target`; dist is
- * the distance from that origin to the target, dist2 its square. */
+/* The ray from surface point p (its error scale from surface_point), offset to the side of
+ * normal `side`, towards `target`; dist is the distance from that origin to the target, dist2 its
+ * square. */
 typedef struct {
     W(Ray) ray;
     rreal_t dist, dist2;
 } W(Segment);
 
-inline W(Segment) W(segment_to)(rvec3_t p, rvec3_t side, rvec3_t target) {
+inline W(Segment) W(segment_to)(rvec3_t p, rreal_t scale, rvec3_t side, rvec3_t target) {
     W(Segment) seg;
-    seg.ray.origin = W(offset_ray_origin)(p, side);
+    seg.ray.origin = W(offset_ray_origin)(p, scale, side);
     const rvec3_t to = v3_sub(target, seg.ray.origin);
     seg.dist2 = v3_dot(to, to);
     seg.dist = v3_length(to);
@@ -43,9 +44,10 @@ inline lanes_t W(transmittance_along)(const SceneRefs* sc, const W(Ray)* ray, rr
         live &= m_not(opaque);
         if (k == ST_MAX_SHEETS || !m_any(live)) break;
         through = r_select(through, through * r_spectrum(sc, row, group, live), live);
-        const rvec3_t p = W(surface_point)(sc, &r, &h, live);
+        rreal_t scale;
+        const rvec3_t p = W(surface_point)(sc, &r, &h, live, &scale);
         const rvec3_t ng = W(geometric_normal)(sc, &h, p, live);
-        r.origin = v3_select(r.origin, W(offset_ray_origin)(p, v3_select(v3_neg(ng), ng, v3_dot(ng, r.direction) > 0)), live);
+        r.origin = v3_select(r.origin, W(offset_ray_origin)(p, scale, v3_select(v3_neg(ng), ng, v3_dot(ng, r.direction) > 0)), live);
         left = r_select(left, v3_dot(v3_sub(end, r.origin), r.direction), live);
         live &= left > 0;
     }

@@ -11,6 +11,8 @@
 #include <fmt/format.h>
 
 #include "render/renderer.h"
+#include "geometry/transform.h"
+#include "util/vec3.h"
 #include "test_support.h"
 
 using namespace spectrace;
@@ -66,4 +68,78 @@ TEST(Origins, ThePlaneOfLambertD65HasNoDarkPixelAtTheOrigin) {
         for (int dx = -1; dx <= 1; ++dx)
             if (dx || dy) around += y(240 + dx, 160 + dy) / 8;
     EXPECT_NEAR(y(240, 160) / around, 1.0, 0.01);
+}
+
+namespace {
+
+// A diffuse surface through `at`, much larger than the view, lit by a point light and seen from
+// `distance` through a 2 degree field (whitted, and a line spectrum: no noise at all). Over so
+// small a field the image is all but uniform, so any dark pixel is a shadow ray that met the
+// surface it left.
+Scene lit_surface(const std::string& shape, std::array<double, 3> at, double distance) {
+    const double a = 30 * M_PI / 180, d = distance;
+    return support::scene_from_json(fmt::format(R"({{
+      "camera": {{"position": [{0}, {1}, {2}], "look_at": [{3}, {4}, {5}], "fov": 2}},
+      "film": {{"width": 32, "height": 32}},
+      "render": {{"spp": 1, "integrator": "whitted"}},
+      "materials": {{"white": {{"type": "lambert", "reflectance": 0.8}}}},
+      "shapes": [{6}],
+      "lights": [{{"type": "point", "position": [{7}, {8}, {9}], "spectrum": {{"lines": [[550, 1]]}}, "scale": {10}}}]}})",
+        at[0], at[1] + d * std::sin(a), at[2] + d * std::cos(a), at[0], at[1], at[2], shape, at[0] + 0.3 * d,
+        at[1] + 2 * d, at[2] + d, d * d));
+}
+
+// The surfaces, all through `at` and tilted off the axes (an axis-aligned surface keeps its hit
+// points exact by luck): a sphere of radius 1000 d touching it, two triangles 2000 d across, a
+// plane, a box and a prism.
+std::vector<std::pair<std::string, std::string>> surfaces_through(std::array<double, 3> at, double d) {
+    const Vec3 p{at[0], at[1], at[2]}, n = normalize(Vec3{0.2, 1, 0.3});
+    const Vec3 u = normalize(cross(n, Vec3{0, 0, 1})), v = cross(n, u);
+    const double r = 1000 * d, x = at[0], y = at[1], z = at[2];
+    const Vec3 c = p - n * r;
+    const Vec3 box_shift = p - Transform::rotate(Vec3{1, 0, 0.4}, 20).point(Vec3{0, r, 0});
+    auto corner = [&](double a, double b) {
+        const Vec3 q = p + u * (a * r) + v * (b * r);
+        return fmt::format("[{:.17g}, {:.17g}, {:.17g}]", q.x, q.y, q.z);
+    };
+    return {{"sphere", fmt::format(R"({{"type": "sphere", "center": [{:.17g}, {:.17g}, {:.17g}], "radius": {}, "material": "white"}})",
+                                   c.x, c.y, c.z, r)},
+            {"mesh", fmt::format(R"({{"type": "mesh", "material": "white", "vertices": [{}, {}, {}, {}], "indices": [[0, 1, 2], [0, 2, 3]]}})",
+                                 corner(-1, -1), corner(1, -1), corner(1, 1), corner(-1, 1))},
+            {"plane", fmt::format(R"({{"type": "plane", "point": [{}, {}, {}], "normal": [{}, {}, {}], "material": "white"}})", p.x, p.y,
+                                  p.z, n.x, n.y, n.z)},
+            // A box 2000 d wide tilted by 20 degrees, its top face's centre at `at`, and a prism
+            // turned over (by 200 degrees) with its base's centre there.
+            {"box", fmt::format(R"({{"type": "box", "size": [{0}, {0}, {0}], "material": "white",
+                                  "transform": {{"rotate": {{"axis": [1, 0, 0.4], "angle": 20}}, "translate": [{1:.17g}, {2:.17g}, {3:.17g}]}}}})",
+                                2 * r, box_shift.x, box_shift.y, box_shift.z)},
+            {"prism", fmt::format(R"({{"type": "prism", "apex": 60, "side": {0}, "length": {0}, "material": "white",
+                                    "transform": {{"rotate": {{"axis": [1, 0, 0.4], "angle": 200}}, "translate": [{1}, {2}, {3}]}}}})",
+                                  2 * r, x, y, z)}};
+}
+
+}  // namespace
+
+TEST(Origins, SurfacesFarLargerThanTheirHitPointCastNoShadowOnThemselves) {
+    // A point near the world origin on a sphere of radius R, or on a triangle with vertices R
+    // away, carries rounding error of the size of R (from the centre, or the vertices it is made
+    // of), not of |p|: its offset must come from those too, at every scale (before, the sphere
+    // and the mesh were black here from 1e-3 to 1e3). The mesh's diagonal passes through `at`:
+    // seen from 1e-3 it also found a crack there, where contracted multiply-adds had made the
+    // two triangles' edge tests disagree (kernels/width/mesh.cl).
+    for (const bool fp64 : {false, true})
+    for (double distance : {1e-3, 1.0, 1e4})
+        for (std::array<double, 3> at : {std::array<double, 3>{0, 0, 0}, std::array<double, 3>{0.37 * distance, 0, 0.13 * distance}})
+            for (const auto& [name, shape] : surfaces_through(at, distance)) {
+                RenderControls controls;
+                controls.fp64 = fp64;
+                const RenderResult r = render(support::device(), lit_surface(shape, at, distance), controls);
+                double lo = 1e300, hi = 0;
+                for (std::size_t i = 1; i < r.xyz.size(); i += 3) lo = std::min(lo, double(r.xyz[i])), hi = std::max(hi, double(r.xyz[i]));
+                for (std::size_t i = 1; i < r.xyz.size(); i += 3)
+                    if (r.xyz[i] < 0.9 * hi) std::printf("dark pixel %zu: %g of %g\n", i / 3, r.xyz[i], hi);
+                EXPECT_GT(hi, 0) << name;
+                EXPECT_GT(lo / hi, 0.9) << name << " through (" << at[0] << ", " << at[1] << ", " << at[2] << ") seen from "
+                                        << distance << (fp64 ? " (fp64)" : "");
+            }
 }
