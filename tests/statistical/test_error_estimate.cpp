@@ -71,8 +71,8 @@ TEST(ErrorEstimate, IsCalibratedOnEightSceneKinds) {
     // tracer), Newton's prism and a lens caustic (hybrid), the Cornell box (path), glass spheres
     // and a rainbow (whitted), a diamond's fire, at 16 spp over 8 seeds. The mean of estimated over
     // true must lie within 3 standard errors of 1 (the seeds' own spread), or within 10 %; and on
-    // lambert-d65, whose pixels each draw their own wavelengths now, the per-seed spread must be
-    // well under the +-30 % it had when every pixel shared a pass's wavelengths.
+    // lambert-d65, whose noise is mostly colour, the per-seed spread must stay under 0.1, well
+    // under the +-30 % it had when every pixel shared a pass's wavelengths.
     const Case cases[] = {{"lambert-d65", 72, 48, 16, 512},        {"laser-prism", 96, 54, 16, 512},
                           {"newton-prism", 96, 54, 16, 512},       {"cornell-spectral", 40, 40, 16, 1024},
                           {"dispersion-spheres", 96, 54, 16, 512}, {"caustic", 96, 54, 16, 512},

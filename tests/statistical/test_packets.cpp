@@ -39,7 +39,8 @@ TEST(Packets, EveryDispersiveSceneGivesTheImageOfOneRayPerWavelength) {
     // The 1-lane kernel traces each wavelength from the camera (or the light) on a ray of its
     // own and never splits: the reference for what the packets must give. Whitted is
     // deterministic: the images agree to float rounding (vector and scalar arithmetic round
-    // differently in the last bit, so a few silhouette pixels may flip). The others are compared
+    // differently in the last bit, so a few pixels at silhouettes and critical angles may flip:
+    // at most 1 %; dispersion-spheres at 48x27 has 8 of 1296). The others are compared
     // block by block against the spread over seeds (support::same_image).
     RenderControls one_lane;
     one_lane.lane_width = 1;
@@ -54,12 +55,25 @@ TEST(Packets, EveryDispersiveSceneGivesTheImageOfOneRayPerWavelength) {
             const RenderResult a = render(support::device(), s), b = render(support::device(), s, one_lane);
             EXPECT_GT(a.stats.split_rays, 0u) << name;
             EXPECT_EQ(b.stats.lane_splits, 0u) << name;
+            // Pixels whose luminance differs by more than 0.1 % flipped (a ray on the other side
+            // of a silhouette or a critical angle); at most 1 % of them may, and the others agree
+            // to float rounding (prism-view and tir to 1e-14; dispersion-spheres, whose diamond
+            // sphere reflects internally many times, to 1e-7, where single lanes of a pixel flip).
             double num = 0, den = 0;
-            for (std::size_t i = 0; i < a.xyz.size(); ++i) {
-                num += (a.xyz[i] - b.xyz[i]) * (a.xyz[i] - b.xyz[i]);
-                den += b.xyz[i] * b.xyz[i];
+            int flipped = 0;
+            for (std::size_t i = 0; i < a.xyz.size(); i += 3) {
+                if (std::fabs(a.xyz[i + 1] - b.xyz[i + 1]) > 1e-3 * std::fabs(b.xyz[i + 1]) + 1e-9) {
+                    ++flipped;
+                    continue;
+                }
+                for (std::size_t k = i; k < i + 3; ++k) {
+                    num += (a.xyz[k] - b.xyz[k]) * (a.xyz[k] - b.xyz[k]);
+                    den += b.xyz[k] * b.xyz[k];
+                }
             }
-            EXPECT_LT(num / den, 1e-6) << name << ": relative squared difference";
+            RecordProperty(name, fmt::format("{} pixels flipped, relative squared difference {:.3g} elsewhere", flipped, num / den));
+            EXPECT_LE(flipped, static_cast<int>(a.xyz.size() / 3 / 100)) << name << ": pixels that flipped";
+            EXPECT_LT(num / den, 1e-6) << name << ": relative squared difference where no pixel flipped";
             continue;
         }
         EXPECT_TRUE(support::same_image(over_seeds(s, {}, 8), over_seeds(s, one_lane, 8))) << name;
