@@ -146,6 +146,15 @@ HueKeepingLut compute_lut(const OCIO::ConstConfigRcPtr& config, const HueKeeping
     return lut;
 }
 
+bool lut_file_found(const OCIO::ConstConfigRcPtr& config, const HueKeepingGroup& group) {
+    try {
+        config->getCurrentContext()->resolveFileLocation(group.file->getSrc());
+        return true;
+    } catch (const OCIO::Exception&) {
+        return false;
+    }
+}
+
 }  // namespace
 
 std::vector<HueKeepingLut> hue_keeping_luts(const OCIO::ConstConfigRcPtr& config) {
@@ -162,11 +171,7 @@ OCIO::ConstConfigRcPtr with_hue_keeping_lut(const OCIO::ConstConfigRcPtr& config
     const auto vt = config->getViewTransform(view_transform.c_str());
     const auto group = vt ? hue_keeping_group(vt) : std::nullopt;
     if (!group) return config;
-    if (only_where_missing) try {
-            config->getCurrentContext()->resolveFileLocation(group->file->getSrc());
-            return config;  // OpenColorIO reads the file itself
-        } catch (const OCIO::Exception&) {
-        }
+    if (only_where_missing && lut_file_found(config, *group)) return config;  // OpenColorIO reads the file itself
     const HueKeepingLut lut = compute_lut(config, *group, GreyToneCurve(config));
     auto lut3d = OCIO::Lut3DTransform::Create(lut.size);
     lut3d->setInterpolation(OCIO::INTERP_TETRAHEDRAL);
