@@ -117,9 +117,24 @@ long corner_position(const std::string& corner, long positions_before) {
     return index < 0 ? positions_before + index + 1 : index;
 }
 
+// Whether any face line has more than four corners (most meshes have none: they pass untouched).
+bool has_large_faces(const std::string& text) {
+    std::istringstream in(text);
+    std::string line, tag, corner;
+    while (std::getline(in, line)) {
+        std::istringstream fields(line);
+        if (!(fields >> tag) || tag != "f") continue;
+        int corners = 0;
+        while (corners <= 4 && fields >> corner) ++corners;
+        if (corners > 4) return true;
+    }
+    return false;
+}
+
 }  // namespace
 
 std::string with_polygons_triangulated(const std::string& text, const std::string& where) {
+    if (!has_large_faces(text)) return text;
     std::vector<Vec3> positions;
     {
         std::istringstream in(text);
