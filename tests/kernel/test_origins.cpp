@@ -143,3 +143,51 @@ TEST(Origins, SurfacesFarLargerThanTheirHitPointCastNoShadowOnThemselves) {
                                         << distance << (fp64 ? " (fp64)" : "");
             }
 }
+
+namespace {
+
+// A beam meets a glass slab (n = 1.5, 0.2 thick) whose front face passes through `at`, at
+// `incidence` degrees, and lights a diffuse screen 0.3 behind it, which the camera sees from above
+// the slab (light tracer: the image is what the screen receives, splatted).
+Scene beam_through_slab(std::array<double, 3> at, double incidence, std::uint32_t seed) {
+    const double a = incidence * M_PI / 180;
+    const double x = at[0], y = at[1], z = at[2];
+    return support::scene_from_json(fmt::format(R"({{
+      "camera": {{"position": [{0}, {1}, {2}], "look_at": [{3}, {4}, {2}], "fov": 70}},
+      "film": {{"width": 32, "height": 32}},
+      "spectral": {{"range": [500, 600], "bins": 4}},
+      "render": {{"spp": 64, "integrator": "light", "max_depth": 16, "seed": {5}}},
+      "materials": {{"glass": {{"type": "dielectric", "ior": 1.5}}, "screen": {{"type": "lambert", "reflectance": 0.8}}}},
+      "shapes": [{{"type": "box", "size": [0.2, 1, 4], "material": "glass", "transform": {{"translate": [{6}, {4}, {7}]}}}},
+        {{"type": "rectangle", "corner": [{3}, {8}, {9}], "edge_u": [0, 2, 0], "edge_v": [0, 0, 4], "material": "screen"}}],
+      "lights": [{{"type": "beam", "center": [{10}, {4}, {11}], "direction": [{12}, 0, {13}], "radius": 0.01, "spectrum": 1, "scale": 100}}]}})",
+        x + 0.35, y + 1.2, z - 0.7, x + 0.5, y, seed, x + 0.1, z - 1, y - 1, z - 3, x - std::cos(a), z + std::sin(a), std::cos(a),
+        -std::sin(a)));
+}
+
+}  // namespace
+
+TEST(Origins, ABeamThroughASlabAtTheOriginTransmitsAsOneShiftedAway) {
+    // The issue's case: a beam through a slab at the origin lost 6.0 % of its transmitted light at
+    // 30 degrees, 1.6 % at Brewster's angle and 0.3 % at 70. The screen's light must equal the
+    // same scene's shifted away from the origin, within 4 standard errors of the difference over
+    // 8 seeds (the seeds' own spread).
+    for (double incidence : {30.0, 56.31, 70.0}) {
+        std::vector<double> at_origin, shifted;
+        for (std::uint32_t seed = 1; seed <= 8; ++seed) {
+            at_origin.push_back(mean_y(render(support::device(), beam_through_slab({0, 0, 0}, incidence, seed))));
+            shifted.push_back(mean_y(render(support::device(), beam_through_slab({0.37, 0.21, 0.13}, incidence, seed + 100))));
+        }
+        auto mean_and_variance = [](const std::vector<double>& v) {
+            double m = 0, q = 0;
+            for (double x : v) m += x / v.size();
+            for (double x : v) q += (x - m) * (x - m) / (v.size() - 1);
+            return std::pair{m, q / v.size()};
+        };
+        const auto [a, va] = mean_and_variance(at_origin);
+        const auto [b, vb] = mean_and_variance(shifted);
+        ASSERT_GT(b, 0) << incidence << " degrees: the beam must reach the screen";
+        EXPECT_NEAR(a / b, 1.0, 4 * std::sqrt(va + vb) / b) << incidence << " degrees";
+        RecordProperty(fmt::format("incidence {}", incidence), fmt::format("{:.5f} +- {:.5f}", a / b, std::sqrt(va + vb) / b));
+    }
+}
