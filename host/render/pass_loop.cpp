@@ -67,8 +67,7 @@ void PassLoop::prepare(std::uint32_t sample) {
     std::vector<std::vector<std::array<float, 3>>> weights;
     table_.clear();
     for (int set = 0; set < static_cast<int>(in_.packed.frame.wavelength_sets); ++set) {
-        const std::vector<float> wavelengths =
-            sample_wavelengths(in_.bins, sample, in_.seed, in_.jitter, set, static_cast<int>(in_.packed.frame.wavelength_sets));
+        const std::vector<float> wavelengths = sample_wavelengths(in_.bins, sample, wavelength_set_seed(in_.seed, set), in_.jitter);
         in_.packed.tabulate_spectra(in_.bins, wavelengths.data(), set_table_);
         table_.insert(table_.end(), set_table_.begin(), set_table_.end());
         weights.push_back(in_.bins.sampled_xyz_weights(wavelengths));

@@ -51,9 +51,9 @@ std::uint32_t sobol_dimension_1(std::uint32_t index) {
 
 }  // namespace
 
-double scrambled_sobol_1d(std::uint32_t index, std::uint32_t seed, std::uint32_t flip) {
+double scrambled_sobol_1d(std::uint32_t index, std::uint32_t seed) {
     const std::uint32_t i = owen_scramble(index, combine(seed, 0x5851f42du));  // a shuffle that keeps prefixes nets
-    return to_unit(owen_scramble(reverse_bits(i), combine(seed, 0x2545f491u)) ^ flip);
+    return to_unit(owen_scramble(reverse_bits(i), combine(seed, 0x2545f491u)));
 }
 
 std::array<double, 2> scrambled_sobol_2d(std::uint32_t index, std::uint32_t seed) {
@@ -77,8 +77,11 @@ int samples_in_batch(std::uint32_t first, int n, int b) {
     return static_cast<int>(below(static_cast<std::uint64_t>(first) + static_cast<std::uint64_t>(n)) - below(first));
 }
 
-std::vector<float> sample_wavelengths(const WavelengthLanes& lanes, std::uint32_t sample, std::uint32_t seed, bool jitter,
-                                      int set, int sets) {
+std::uint32_t wavelength_set_seed(std::uint32_t seed, int set) {
+    return set == 0 ? seed : combine(combine(seed, 0x510e527fu), static_cast<std::uint32_t>(set));
+}
+
+std::vector<float> sample_wavelengths(const WavelengthLanes& lanes, std::uint32_t sample, std::uint32_t seed, bool jitter) {
     const std::vector<int>& active = lanes.active();
     const std::vector<double>& lines = lanes.lines();
     std::vector<float> out(static_cast<std::size_t>(lanes.lanes()),
@@ -87,23 +90,8 @@ std::vector<float> sample_wavelengths(const WavelengthLanes& lanes, std::uint32_
     const std::uint32_t batch = sample % kBatches, index = sample / kBatches;
     for (std::size_t lane = 0; lane < active.size(); ++lane) {
         const int b = active[lane];
-        // Set k's positions in bin b: the render's own with their top bits XORed by
-        // (k * odd_b mod sets), a permutation of the sets per bin for a power-of-two count (odd_b
-        // from the seed), so bins do not shift together. A digital shift maps each stratum of a
-        // power-of-two size onto another whole one, so each set stays exactly as stratified; a
-        // shift modulo 1 would split one stratum across the bin's two ends, where the integrand
-        // jumps (that tripled lambert-d65's per-pixel error at 16 spp).
-        std::uint32_t flip = 0;
-        if (set > 0) {
-            const std::uint32_t odd = 2 * combine(seed, 0x510e527fu + static_cast<std::uint32_t>(b)) + 1;
-            const std::uint32_t k = (static_cast<std::uint32_t>(set) * odd) % static_cast<std::uint32_t>(sets);
-            int bits = 0;
-            while ((1 << bits) < sets) ++bits;
-            flip = bits > 0 ? k << (32 - bits) : 0;
-        }
         const double stratified =
-            jitter ? scrambled_sobol_1d(index, combine(combine(combine(seed, 0xbb67ae85u), static_cast<std::uint32_t>(b)), batch), flip)
-                   : 0.5;
+            jitter ? scrambled_sobol_1d(index, combine(combine(combine(seed, 0xbb67ae85u), static_cast<std::uint32_t>(b)), batch)) : 0.5;
         const double u = lanes.warp(lane, stratified);
         const double lower = lanes.lower(b), upper = lower + lanes.width();
         out[lane] = static_cast<float>(std::min(lanes.min_nm() + (b + u) * lanes.width(), std::nextafter(upper, lower)));

@@ -21,9 +21,8 @@ namespace spectrace {
 
 constexpr int kBatches = ST_BATCHES;
 
-// Point `index` of the 1-D and 2-D Owen-scrambled Sobol sequences with scramble `seed`, in [0, 1);
-// the 1-D point's 32 bits XORed with `flip` (a digital shift: a net stays a net).
-double scrambled_sobol_1d(std::uint32_t index, std::uint32_t seed, std::uint32_t flip = 0);
+// Point `index` of the 1-D and 2-D Owen-scrambled Sobol sequences with scramble `seed`, in [0, 1).
+double scrambled_sobol_1d(std::uint32_t index, std::uint32_t seed);
 std::array<double, 2> scrambled_sobol_2d(std::uint32_t index, std::uint32_t seed);
 
 // How many of the samples first, first + 1, ..., first + n - 1 fall in batch b (s % kBatches).
@@ -36,14 +35,9 @@ std::array<float, 2> subpixel_position(std::uint32_t sample, std::uint32_t seed)
 // The wavelength of every lane of `lanes` for sample `sample` (lanes.lanes() values): a bin's
 // lane at its stratified position in the bin (warped through the sampling density, if any), or
 // the bin centre without jitter; line lanes on their lines; padding lanes at the last bin's centre.
-//
-// Wavelength set `set` of `sets` (StFrame.wavelength_sets, a power of two; each pixel reads one)
-// moves every bin's stratified position to another of the bin's `sets` equal strata (a digital
-// shift of its top bits, the shift permuted per bin): over passes each set's positions stay
-// exactly as stratified as the render's own (set 0, the light tracer's and the AOVs'), and within
-// one pass the sets take every one of a bin's `sets` strata once, so the frame as a whole
-// integrates every bin with evenly spread wavelengths where independent sets spread them at random.
-std::vector<float> sample_wavelengths(const WavelengthLanes& lanes, std::uint32_t sample, std::uint32_t seed, bool jitter,
-                                      int set = 0, int sets = 1);
+std::vector<float> sample_wavelengths(const WavelengthLanes& lanes, std::uint32_t sample, std::uint32_t seed, bool jitter);
+
+// The scramble seed of wavelength set `set` (StFrame.wavelength_sets): set 0 keeps the render's.
+std::uint32_t wavelength_set_seed(std::uint32_t seed, int set);
 
 }  // namespace spectrace

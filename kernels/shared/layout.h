@@ -26,14 +26,11 @@ typedef std::int32_t st_i32;
  * samples), and the estimate takes its degrees of freedom from the pixels it pools instead. */
 #define ST_BATCHES 2
 
-/* Each pass tabulates its spectra and colour weights at this many sets of wavelengths, and every
- * camera pixel takes one of them (kernels/camera.cl, work_item): neighbouring pixels draw apart,
- * so the colour error of a frame is not one draw shared by all its pixels. The sets are digital
- * shifts of one stratified sequence (host/render/progressive_sequence.h): within a pass they take
- * every one of a bin's 32 strata once, so 32 of them keep a neutral frame's white closer
- * (CIEDE2000 0.12 at 16 spp) than 256 independent sets did (0.13), with a table small enough to
- * stay in cache (256 sets cost phong-spheres 1.5x per sample). A power of two. */
-#define ST_WAVELENGTH_SETS 32
+/* Each pass tabulates its spectra and colour weights at this many sets of wavelengths (each
+ * stratified per bin, with a scramble of its own), and every camera pixel takes one of them
+ * (kernels/camera.cl, work_item): neighbouring pixels draw apart, so the colour error of a
+ * frame is not one draw shared by all its pixels. */
+#define ST_WAVELENGTH_SETS 256
 
 /* Shape kinds. Triangles are not shapes: they live in their own buffer under a BVH. */
 #define ST_SHAPE_SPHERE 0u

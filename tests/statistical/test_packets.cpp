@@ -40,7 +40,7 @@ TEST(Packets, EveryDispersiveSceneGivesTheImageOfOneRayPerWavelength) {
     // own and never splits: the reference for what the packets must give. Whitted is
     // deterministic: the images agree to float rounding (vector and scalar arithmetic round
     // differently in the last bit, so a few pixels at silhouettes and critical angles may flip:
-    // at most 1 %; dispersion-spheres at 48x27 has 8 of 1296). The others are compared
+    // at most 1 %; dispersion-spheres at 48x27 has 10 of 1296). The others are compared
     // block by block against the spread over seeds (support::same_image).
     RenderControls one_lane;
     one_lane.lane_width = 1;
@@ -57,7 +57,7 @@ TEST(Packets, EveryDispersiveSceneGivesTheImageOfOneRayPerWavelength) {
             EXPECT_EQ(b.stats.lane_splits, 0u) << name;
             // Pixels whose luminance differs by more than 0.1 % flipped (a ray on the other side
             // of a silhouette or a critical angle); at most 1 % of them may, and the others agree
-            // to float rounding (prism-view and tir to 1e-14; dispersion-spheres, whose diamond
+            // to float rounding (prism-view and tir to 1e-13; dispersion-spheres, whose diamond
             // sphere reflects internally many times, to 1e-7, where single lanes of a pixel flip).
             double num = 0, den = 0;
             int flipped = 0;

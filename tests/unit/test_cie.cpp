@@ -6,7 +6,6 @@
 
 #include "render/wavelength_lanes.h"
 #include "render/progressive_sequence.h"
-#include "shared/layout.h"
 #include "spectral/cie.h"
 #include "spectral/cie_tables.h"
 
@@ -119,37 +118,6 @@ TEST(Bins, EveryPowerOfTwoPrefixOfABatchIsStratifiedInsideEachBin) {
     const auto centres = sample_wavelengths(bins, 3, 9, false);
     EXPECT_FLOAT_EQ(centres[2], static_cast<float>(bins.centre(2)));
     EXPECT_NE(sample_wavelengths(bins, 3, 9, true), sample_wavelengths(bins, 3, 10, true));
-}
-
-TEST(Bins, WavelengthSetsAreShiftsThatSpreadEvenlyOverEveryBin) {
-    // Set k of ST_WAVELENGTH_SETS is set 0's sequence with the stratum of each position (its top
-    // bits) XORed by a number of the set's own, a permutation of the sets that differs from bin
-    // to bin, the position inside the stratum unchanged: so each set is exactly as stratified over
-    // the samples as set 0, and within one sample the sets take every one of a bin's strata once.
-    const WavelengthLanes bins(400, 700, 5);
-    const int sets = ST_WAVELENGTH_SETS;
-    auto position = [&](const std::vector<float>& s, int b) { return (s[static_cast<std::size_t>(b)] - 400 - b * bins.width()) / bins.width(); };
-    std::vector<std::vector<int>> flip_of(5, std::vector<int>(static_cast<std::size_t>(sets)));
-    for (std::uint32_t sample : {0u, 1u, 7u, 30u}) {
-        const auto base = sample_wavelengths(bins, sample, 9, true);
-        EXPECT_EQ(base, sample_wavelengths(bins, sample, 9, true, 0, sets));  // set 0 is the render's own
-        for (int b = 0; b < 5; ++b) {
-            const double u0 = position(base, b) * sets;
-            std::vector<int> strata(static_cast<std::size_t>(sets), 0);
-            for (int k = 0; k < sets; ++k) {
-                const double u = position(sample_wavelengths(bins, sample, 9, true, k, sets), b) * sets;
-                ASSERT_GE(u, 0.0);
-                ASSERT_LT(u, sets);
-                strata[static_cast<std::size_t>(u)]++;
-                EXPECT_NEAR(u - std::floor(u), u0 - std::floor(u0), 1e-3) << "set " << k << " bin " << b;
-                const int flip = static_cast<int>(u) ^ static_cast<int>(u0);
-                if (sample == 0) flip_of[static_cast<std::size_t>(b)][static_cast<std::size_t>(k)] = flip;
-                else EXPECT_EQ(flip, flip_of[static_cast<std::size_t>(b)][static_cast<std::size_t>(k)]) << "the flip is the set's own";
-            }
-            for (int n : strata) EXPECT_EQ(n, 1) << "sample " << sample << " bin " << b;
-        }
-    }
-    EXPECT_NE(flip_of[0], flip_of[1]) << "bins shift apart";
 }
 
 TEST(Bins, ImportanceSamplingKeepsEveryBinUnbiasedAndFindsANarrowPeak) {
