@@ -65,14 +65,15 @@ bool valid_index_field(const std::string& field) {
 
 // tinyobjloader reads a field it cannot parse ("nan", "inf", "1e999") as 0 and an index beyond int
 // range wrapped, without a word, which would turn bad data into a silently wrong mesh: check every
-// vertex, normal and face line first, and that the file is text.
-void check_obj_text(const std::string& text, const std::string& where) {
+// vertex, normal and face line first, and that the file is text. Returns the most corners a face
+// has.
+int check_obj_text(const std::string& text, const std::string& where) {
     if (text.empty()) throw InputError(fmt::format("{}: expected an OBJ file with faces; the file is empty", where));
     if (const auto nul = text.find('\0'); nul != std::string::npos)
         throw InputError(fmt::format("{}: expected a text OBJ file; byte {} is a NUL (a binary file?)", where, nul));
     std::istringstream in(text);
     std::string line;
-    int vertex = 0, normal = 0, faces = 0;
+    int vertex = 0, normal = 0, faces = 0, most_corners = 0;
     for (int number = 1; std::getline(in, line); ++number) {
         std::istringstream fields(line);
         std::string tag;
@@ -80,7 +81,8 @@ void check_obj_text(const std::string& text, const std::string& where) {
         if (tag == "f") {
             ++faces;
             std::string corner;
-            while (fields >> corner) {
+            int corners = 0;
+            for (; fields >> corner; ++corners) {
                 std::size_t start = 0;
                 for (;;) {
                     const std::size_t slash = corner.find('/', start);
@@ -92,6 +94,7 @@ void check_obj_text(const std::string& text, const std::string& where) {
                     start = slash + 1;
                 }
             }
+            most_corners = std::max(most_corners, corners);
             continue;
         }
         if (tag != "v" && tag != "vn") continue;
@@ -106,6 +109,7 @@ void check_obj_text(const std::string& text, const std::string& where) {
         }
     }
     if (faces == 0) throw InputError(fmt::format("{}: expected an OBJ file with faces; it has no \"f\" lines", where));
+    return most_corners;
 }
 
 namespace {
@@ -117,24 +121,9 @@ long corner_position(const std::string& corner, long positions_before) {
     return index < 0 ? positions_before + index + 1 : index;
 }
 
-// Whether any face line has more than four corners (most meshes have none: they pass untouched).
-bool has_large_faces(const std::string& text) {
-    std::istringstream in(text);
-    std::string line, tag, corner;
-    while (std::getline(in, line)) {
-        std::istringstream fields(line);
-        if (!(fields >> tag) || tag != "f") continue;
-        int corners = 0;
-        while (corners <= 4 && fields >> corner) ++corners;
-        if (corners > 4) return true;
-    }
-    return false;
-}
-
 }  // namespace
 
 std::string with_polygons_triangulated(const std::string& text, const std::string& where) {
-    if (!has_large_faces(text)) return text;
     std::vector<Vec3> positions;
     {
         std::istringstream in(text);
@@ -174,11 +163,9 @@ std::string with_polygons_triangulated(const std::string& text, const std::strin
         }
         std::string why_not;
         const auto triangles = triangulate_polygon(points, &why_not);
-        if (!triangles) {
-            if (why_not == "it has no area") continue;  // nothing to see, as with a degenerate triangle
+        if (!triangles)
             throw InputError(fmt::format("{}:{}: a face of {} corners cannot be triangulated: {}", where, number,
                                          corners.size(), why_not));
-        }
         for (const auto& t : *triangles) out += fmt::format("f {} {} {}\n", corners[t[0]], corners[t[1]], corners[t[2]]);
     }
     return out;
@@ -187,13 +174,14 @@ std::string with_polygons_triangulated(const std::string& text, const std::strin
 TriangleMesh load_obj(const std::string& path, const std::string& scene_file, const std::string& json_path) {
     const std::string text = read_input_file(path, "OBJ file", kMaxMeshBytes, fmt::format("{}: {}: ", scene_file, json_path));
     const std::string where = fmt::format("{}: {}: {}", scene_file, json_path, path);
-    check_obj_text(text, where);
-    const std::string triangulated = with_polygons_triangulated(text, where);
+    // Most meshes have no face of more than four corners and go to tinyobjloader as they are.
+    const bool large_faces = check_obj_text(text, where) > 4;
+    const std::string triangulated = large_faces ? with_polygons_triangulated(text, where) : std::string();
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> materials;
     std::string warn, err;
-    std::istringstream stream(triangulated);
+    std::istringstream stream(large_faces ? triangulated : text);
     NoMaterials no_materials;
     if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream, &no_materials, true))
         throw InputError(fmt::format("{}: expected a readable OBJ file: {}", where, err));

@@ -101,10 +101,7 @@ std::optional<std::vector<std::array<int, 3>>> triangulate_polygon(const std::ve
         return std::vector<std::array<int, 3>>{{0, 1, 3}, {1, 2, 3}};
     }
     const Vec3 normal = newell_normal(corners);
-    if (!(length(normal) > 0)) {
-        if (why_not) *why_not = "it has no area";
-        return std::nullopt;
-    }
+    if (!(length(normal) > 0)) return std::vector<std::array<int, 3>>{};  // nothing to draw
     const std::vector<Point2> q = projected(corners, normal);
     if (fan_covers(q)) return fan(n);
     if (n > kMaxEarClippedCorners) {

@@ -17,9 +17,10 @@ namespace spectrace {
 constexpr int kMaxEarClippedCorners = 5000;
 
 // Triangles as indices into `corners` (a simple planar polygon, in order), turning the polygon's
-// way. A quadrilateral is split along its shorter diagonal (as tinyobjloader does). Nothing, and
-// *why_not says why, for a polygon with no area, one that needs ear clipping and has more than
-// kMaxEarClippedCorners corners, or one where no ear can be cut (its edges cross; a crossing
+// way; none for a polygon with no area (skipped, as degenerate triangles are). A quadrilateral is
+// split along its shorter diagonal (as tinyobjloader does). Nothing, and *why_not says why, for a
+// polygon that needs ear clipping and has more than kMaxEarClippedCorners corners, or one where
+// no ear can be cut (its edges cross; a crossing
 // polygon whose ears can be cut is cut as if it were simple, as OBJ readers do).
 std::optional<std::vector<std::array<int, 3>>> triangulate_polygon(const std::vector<Vec3>& corners, std::string* why_not);
 

@@ -85,8 +85,9 @@ TEST(PolygonTriangulation, OtherFacesAreCutByEars) {
 
 TEST(PolygonTriangulation, FacesThatCannotBeCutSayWhy) {
     std::string why;
-    EXPECT_FALSE(triangulate_polygon({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}}, &why));
-    EXPECT_EQ(why, "it has no area");
+    const auto flat = triangulate_polygon({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}}, &why);
+    ASSERT_TRUE(flat) << "a face with no area is skipped, not an error";
+    EXPECT_TRUE(flat->empty());
     // Ear clipping is bounded: a large comb is refused, naming the limit.
     EXPECT_FALSE(triangulate_polygon(comb(kMaxEarClippedCorners / 4 + 1), &why));
     EXPECT_NE(why.find("split it into smaller faces"), std::string::npos) << why;
