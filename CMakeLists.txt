@@ -57,6 +57,7 @@ add_library(spectrace_core STATIC
   host/geometry/mesh.cpp
   host/geometry/polygon_triangulation.cpp
   host/geometry/transform.cpp
+  host/geometry/wide_bvh.cpp
   host/spectral/ior.cpp
   host/render/wavelength_lanes.cpp
   host/spectral/cie.cpp

@@ -26,7 +26,9 @@ typedef double8 real8;
 typedef double3 real3;
 typedef double16 lanes_t;
 typedef long16 lmask_t; /* what relational built-ins return for lanes_t */
+typedef long8 mask8_t;  /* ... and for real8 */
 #define convert_lanes convert_double16
+#define load_real8(p) convert_double8(vload8(0, p))
 #define REAL(x) ((double)(x))
 #else
 typedef float real;
@@ -34,6 +36,8 @@ typedef float2 real2;
 typedef float4 real4;
 typedef float8 real8;
 typedef float3 real3;
+typedef int8 mask8_t;
+#define load_real8(p) vload8(0, p)
 #if ST_LANE_WIDTH == 16
 typedef float16 lanes_t;
 typedef int16 lmask_t;

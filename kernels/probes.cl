@@ -138,15 +138,21 @@ inline void probe_width_record(__global float* o, real t, int id, real3 p, real3
     o[19] = blocked ? 1.f : 0.f;
 }
 
-__kernel void probe_widths(ST_RENDER_PARAMS, __global const float* origins, __global const float* directions,
-                           __global float* out) {
-    ST_PROBE_SCENE;
-    const uint g = get_global_id(0);
+/* Rays 16 g to 16 g + 15 of the probe's origins and directions, as one packet. */
+inline Ray_x16 probe_packet(__global const float* origins, __global const float* directions, uint g) {
     Ray_x16 rays;
     for (uint l = 0; l < 16; ++l) {
         set_lane3(&rays.origin, l, load_real3(origins + 4 * (16 * g + l)));
         set_lane3(&rays.direction, l, normalize(load_real3(directions + 4 * (16 * g + l))));
     }
+    return rays;
+}
+
+__kernel void probe_widths(ST_RENDER_PARAMS, __global const float* origins, __global const float* directions,
+                           __global float* out) {
+    ST_PROBE_SCENE;
+    const uint g = get_global_id(0);
+    const Ray_x16 rays = probe_packet(origins, directions, g);
     const lanes_t eta = (lanes_t)(REAL(1.0) / REAL(1.5));
     const Hit_x16 h16 = intersect_scene_x16(&sc, &rays, (lanes_t)(INFINITY), (lmask_t)(-1));
     const lmask_t met = hit_something_x16(&h16);
@@ -178,3 +184,44 @@ __kernel void probe_widths(ST_RENDER_PARAMS, __global const float* origins, __gl
                            occluded(&sc, &r, h.t * REAL(0.5), true));
     }
 }
+
+#ifdef ST_HAS_MESH
+/* The wide BVH against every leaf block in turn, on the same rays: 16 rays per work-item, traced
+ * as one packet, one by one, and one by one over all blocks with no tree. Per ray 8 floats: t
+ * (-1: a miss) and the triangle of each of the three, then whether the shadow-ray test finds a
+ * blocker before 1.0001 t (it must) and before 0.9999 t (it must not), at width 1 and 16 (the
+ * last two as 0/1 pairs packed: 1 + 2 * blocked early). */
+__kernel void probe_mesh_traversal(ST_RENDER_PARAMS, __global const float* origins, __global const float* directions,
+                                   const uint block_count, __global float* out) {
+    ST_PROBE_SCENE;
+    const uint g = get_global_id(0);
+    const Ray_x16 rays = probe_packet(origins, directions, g);
+    Hit_x16 h16 = no_hit_x16((lanes_t)(INFINITY));
+    intersect_mesh_x16(&sc, &rays, (lmask_t)(-1), &h16, false);
+    const lmask_t met16 = ST_LMASK(h16.triangle >= 0);
+    Hit_x16 near16 = no_hit_x16(h16.t * REAL(1.0001)), early16 = no_hit_x16(h16.t * REAL(0.9999));
+    intersect_mesh_x16(&sc, &rays, met16, &near16, true);
+    intersect_mesh_x16(&sc, &rays, met16, &early16, true);
+    for (uint l = 0; l < 16; ++l) {
+        __global float* o = out + (size_t)(16 * g + l) * 8;
+        const Ray r = ray_of_lane(&rays, l);
+        Hit h = no_hit(INFINITY), all = no_hit(INFINITY);
+        intersect_mesh(&sc, &r, 1, &h, false);
+        const RayShear sh = ray_shear(r.direction);
+        for (uint b = 0; b < block_count; ++b) intersect_block(&sc, &r, &sh, sc.blocks + b, 1, &all);
+        Hit near = no_hit(h.t * REAL(1.0001)), early = no_hit(h.t * REAL(0.9999));
+        if (h.triangle >= 0) {
+            intersect_mesh(&sc, &r, 1, &near, true);
+            intersect_mesh(&sc, &r, 1, &early, true);
+        }
+        o[0] = lint_of(h16.triangle, l) >= 0 ? (float)lane_of(h16.t, l) : -1.f;
+        o[1] = (float)lint_of(h16.triangle, l);
+        o[2] = h.triangle >= 0 ? (float)h.t : -1.f;
+        o[3] = (float)h.triangle;
+        o[4] = all.triangle >= 0 ? (float)all.t : -1.f;
+        o[5] = (float)all.triangle;
+        o[6] = (float)((near.triangle >= 0 ? 1 : 0) + 2 * (early.triangle >= 0 ? 1 : 0));
+        o[7] = (float)((lint_of(near16.triangle, l) >= 0 ? 1 : 0) + 2 * (lint_of(early16.triangle, l) >= 0 ? 1 : 0));
+    }
+}
+#endif

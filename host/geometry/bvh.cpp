@@ -35,12 +35,12 @@ struct Builder {
     std::vector<Box> boxes;
     std::vector<Vec3> centres;
     std::vector<int> index;
-    std::vector<StBvhNode> nodes;
+    std::vector<BvhNode> nodes;
     int max_leaf;
     int max_depth;
     int depth = 0;
 
-    void store(StBvhNode& n, const Box& b) {
+    void store(BvhNode& n, const Box& b) {
         // Round the bounds outwards so float32 boxes still contain the double-precision ones.
         const Vec3 lo = b.lo, hi = b.hi;
         n.lo[0] = std::nextafter(static_cast<float>(lo.x), -INFINITY);
@@ -60,11 +60,10 @@ struct Builder {
         }
         store(nodes[static_cast<std::size_t>(node)], bounds);
         auto make_leaf = [&] {
-            nodes[static_cast<std::size_t>(node)].left_first = static_cast<st_u32>(first);
-            nodes[static_cast<std::size_t>(node)].count = static_cast<st_u32>(count);
+            nodes[static_cast<std::size_t>(node)].left_first = static_cast<std::uint32_t>(first);
+            nodes[static_cast<std::size_t>(node)].count = static_cast<std::uint32_t>(count);
         };
-        // A traversal stack of ST_BVH_STACK nodes holds that many levels (nearer child first: one
-        // pending sibling per level); a deeper tree would lose nodes.
+        // The depth limit bounds the traversal stack (geometry/wide_bvh.cpp).
         if (count <= max_leaf || level >= max_depth) return make_leaf();
 
         constexpr int kBins = 16;
@@ -117,7 +116,7 @@ struct Builder {
         const int left = static_cast<int>(nodes.size());
         nodes.emplace_back();
         nodes.emplace_back();
-        nodes[static_cast<std::size_t>(node)].left_first = static_cast<st_u32>(left);
+        nodes[static_cast<std::size_t>(node)].left_first = static_cast<std::uint32_t>(left);
         nodes[static_cast<std::size_t>(node)].count = 0;
         build(left, first, left_count, level + 1);
         build(left + 1, first + left_count, count - left_count, level + 1);

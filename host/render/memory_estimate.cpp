@@ -12,6 +12,10 @@
 
 namespace spectrace {
 
+// The wide BVH per triangle: a block per leaf of up to eight (about five on average) and a node per
+// seven or so leaves.
+constexpr double wide_bvh_bytes_per_triangle = (sizeof(StTriangleBlock) + sizeof(StWideNode) / 6.0) / 5.0;
+
 MemoryEstimate estimate_memory(const Scene& scene, const KernelPlan& plan, int spp) {
     const double pixels = static_cast<double>(scene.film.width) * scene.film.height;
     const double lanes = plan.bins.lanes(), groups = plan.bins.lane_groups(), bins = plan.bins.count();
@@ -22,7 +26,7 @@ MemoryEstimate estimate_memory(const Scene& scene, const KernelPlan& plan, int s
     double triangles = 0;
     for (const Shape& s : scene.shapes) triangles += static_cast<double>(s.mesh.triangles.size());
     const double geometry = static_cast<double>(scene.shapes.size()) * sizeof(StShape) +
-                            triangles * (sizeof(StTriangle) + 12 * sizeof(float) + sizeof(StBvhNode));
+                            triangles * (sizeof(StTriangle) + 12 * sizeof(float) + wide_bvh_bytes_per_triangle);
     const double batches = ST_BATCHES * pixels * 3 * sizeof(float);
     // The spectrum table, one per wavelength set (packed_scene.cpp): at most four rows per
     // material, two per medium, one per light and for the background and ambient terms.

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "geometry/bvh.h"
+#include "geometry/wide_bvh.h"
 #include "render/features.h"
 #include "render/kernel_plan.h"
 #include "scene/shape_bounds.h"
@@ -44,7 +45,6 @@ void pack_triangles(const Scene& scene, PackedScene& p) {
     }
     if (sources.empty()) return;
     const Bvh bvh = build_bvh(input);
-    p.bvh_nodes = bvh.nodes;
     for (int i : bvh.order) {
         const Source& src = sources[static_cast<std::size_t>(i)];
         StTriangle t{};
@@ -65,6 +65,9 @@ void pack_triangles(const Scene& scene, PackedScene& p) {
         }
         p.triangles.push_back(t);
     }
+    WideBvh wide = collapse_bvh(bvh, p.triangles);
+    p.bvh_nodes = std::move(wide.nodes);
+    p.triangle_blocks = std::move(wide.blocks);
 }
 
 void pack_camera(const Scene& scene, StFrame& f) {

@@ -128,18 +128,42 @@ typedef struct StTriangle {
 ST_STATIC_ASSERT(sizeof(StTriangle) == 48, "StTriangle layout");
 #define ST_NO_NORMALS 0xffffffffu
 
-/* The BVH traversal stack's size (kernels/width/mesh.cl); the host builds no deeper tree. */
-#define ST_BVH_STACK 64
+/* The meshes' BVH is 8-wide (kernels/width/mesh.cl): one ray is tested against a node's eight
+ * child boxes, and against a leaf's eight triangles, in one vector operation. */
+#define ST_BVH_WIDTH 8
+/* The traversal stack's size: the host collapses the tree so that no path needs more entries
+ * (host/geometry/wide_bvh.cpp). */
+#define ST_BVH_STACK 128
+/* StWideNode.child: a leaf (the rest is its first triangle block), or an unused slot. */
+#define ST_BVH_LEAF 0x80000000u
+#define ST_BVH_EMPTY 0xffffffffu
 
-/* A BVH node. Interior (count == 0): children are nodes left_first and left_first + 1. Leaf:
- * triangles [left_first, left_first + count). Bounds are rounded outwards to float. */
-typedef struct StBvhNode {
-    float lo[3];
-    st_u32 left_first;
-    float hi[3];
+/* A node of the wide BVH: its children's boxes as rows of eight (lo[axis][child]), rounded
+ * outwards to float. child[i] is an interior node's index or ST_BVH_LEAF | a leaf's first
+ * triangle block, for i < count; the unused slots after them hold ST_BVH_EMPTY and the box
+ * lo = hi = +infinity (a ray whose t_max is infinite can still enter it: the kernels mask by
+ * count). */
+typedef struct StWideNode {
+    float lo[3][ST_BVH_WIDTH];
+    float hi[3][ST_BVH_WIDTH];
+    st_u32 child[ST_BVH_WIDTH];
     st_u32 count;
-} StBvhNode;
-ST_STATIC_ASSERT(sizeof(StBvhNode) == 32, "StBvhNode layout");
+    st_u32 pad[ST_BVH_WIDTH - 1];
+} StWideNode;
+ST_STATIC_ASSERT(sizeof(StWideNode) == 256, "StWideNode layout");
+
+/* Up to eight triangles of a leaf, vertex coordinates as rows of eight (v[3 * vertex + axis][k]),
+ * for one ray against all of them at once. Triangle k is StTriangle first + k of the triangle
+ * buffer (count of them are used); `more`: the next block belongs to the same leaf (a leaf the
+ * depth limit left larger than eight). */
+typedef struct StTriangleBlock {
+    float v[9][ST_BVH_WIDTH];
+    st_u32 first;
+    st_u32 count;
+    st_u32 more;
+    st_u32 pad[5];
+} StTriangleBlock;
+ST_STATIC_ASSERT(sizeof(StTriangleBlock) == 320, "StTriangleBlock layout");
 
 /* A point light: radiant intensity I(lambda) = spectrum row (scale folded in), W sr^-1 nm^-1, times
  * a spot light's cone factor (smoothstep from cos_outer to cos_inner about the axis). */
@@ -198,7 +222,7 @@ typedef struct StFrame {
     st_u32 background_spectrum; /* radiance of rays that escape, or ST_NO_SPECTRUM */
     st_u32 lane_groups;
     st_u32 seed;
-    st_u32 bvh_node_count;  /* 0: no triangles */
+    st_u32 bvh_node_count;  /* wide nodes; 0: no triangles */
     st_u32 scene_medium_attenuation; /* attenuation of the medium around everything, or ST_NO_SPECTRUM */
     float prune_throughput;          /* whitted: branches below this throughput are not traced */
     st_u32 beam_light_count;
@@ -244,7 +268,8 @@ ST_STATIC_ASSERT(sizeof(StCounters) == 32, "StCounters layout");
     X(__global const StPlane*, planes) SEP                                               \
     X(__global const StTriangle*, triangles) SEP                                         \
     X(__global const float*, normals) SEP                                                \
-    X(__global const StBvhNode*, nodes) SEP                                              \
+    X(__global const StWideNode*, nodes) SEP                                             \
+    X(__global const StTriangleBlock*, blocks) SEP                                       \
     X(__global const StEmitter*, emitters) SEP                                           \
     X(__global const uint*, shape_emitter) SEP   /* per shape: emitter index + 1, or 0 */ \
     X(__global const StBeamLight*, beams) SEP                                            \

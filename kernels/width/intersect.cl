@@ -1,5 +1,5 @@
 /* The nearest surface along each ray, and whether anything lies closer than a distance: the
- * shapes one by one, then the mesh's BVH, over a ray width (kernels/ray_width.cl). No include
+ * shapes one by one, then the meshes' wide BVH, over a ray width (kernels/ray_width.cl). No include
  * guard: included once per width. */
 
 /* Makes shape i the hit of the rays in `nearer`, at distance t, with what the surface record
@@ -42,7 +42,7 @@ inline W(Hit) W(intersect_scene)(const SceneRefs* sc, const W(Ray)* ray, rreal_t
         if (m_any(nearer)) W(take_shape_hit)(sc, i, t, face, nearer, &hit);
     }
 #ifdef ST_HAS_MESH
-    W(intersect_mesh)(sc, ray, live, &hit);
+    W(intersect_mesh)(sc, ray, live, &hit, false);
 #endif
     return hit;
 }
@@ -58,7 +58,7 @@ inline rmask_t W(occluded)(const SceneRefs* sc, const W(Ray)* ray, rreal_t t_max
 #ifdef ST_HAS_MESH
     if (!m_all(blocked)) {
         W(Hit) hit = W(no_hit)(t_max);
-        W(intersect_mesh)(sc, ray, m_not(blocked), &hit);
+        W(intersect_mesh)(sc, ray, m_not(blocked), &hit, true);
         blocked |= m_int(hit.triangle >= 0);
     }
 #endif

@@ -63,8 +63,8 @@ TEST(Bvh, BoundsContainTheirTrianglesAndEveryTriangleIsInOneLeaf) {
     }
     const Bvh bvh = build_bvh(in);
     std::vector<int> seen(in.triangles.size(), 0);
-    std::function<void(int, const StBvhNode*)> walk = [&](int n, const StBvhNode* parent) {
-        const StBvhNode& node = bvh.nodes[static_cast<std::size_t>(n)];
+    std::function<void(int, const BvhNode*)> walk = [&](int n, const BvhNode* parent) {
+        const BvhNode& node = bvh.nodes[static_cast<std::size_t>(n)];
         if (parent)
             for (int k = 0; k < 3; ++k) {
                 EXPECT_GE(node.lo[k], parent->lo[k]);
@@ -105,11 +105,11 @@ TEST(Bvh, NoTreeIsDeeperThanItsTraversalStack) {
         in.triangles.push_back({c, c + Vec3{0.1, 0, 0}, c + Vec3{0, 0.1, 0}});
     }
     EXPECT_GT(build_bvh(in).depth, 6);
-    EXPECT_LE(build_bvh(in).depth, ST_BVH_STACK);
+    EXPECT_LE(build_bvh(in).depth, kBvhMaxDepth);
     const Bvh bvh = build_bvh(in, 4, 6);
     EXPECT_EQ(bvh.depth, 6);
     std::vector<int> seen(in.triangles.size(), 0);
-    for (const StBvhNode& n : bvh.nodes)
+    for (const BvhNode& n : bvh.nodes)
         for (st_u32 k = n.left_first; n.count > 0 && k < n.left_first + n.count; ++k) ++seen[static_cast<std::size_t>(bvh.order[k])];
     for (int s : seen) ASSERT_EQ(s, 1);
 }
