@@ -2,7 +2,8 @@
  * width (kernels/ray_width.cl) and compiled for one ray (Ray, Hit, Surface, intersect_scene, ...)
  * and, where packets are built, for 16 (Ray_x16, Hit_x16, intersect_scene_x16, ...):
  *   width/shapes.cl     rays, hits, spheres, planes, rectangles, convex polyhedra
- *   width/mesh.cl       triangles under a BVH
+ *   width/shape_blocks.cl  one ray against eight spheres, planes or rectangles at once
+ *   width/mesh.cl       triangles under an 8-wide BVH
  *   width/intersect.cl  the nearest hit, occlusion
  *   width/surface.cl    the point put back on its surface, its normals and material */
 #ifndef SPECTRACE_GEOMETRY_CL
@@ -14,6 +15,7 @@
 #define ST_RAY_WIDTH 1
 #include "width/define.cl"
 #include "width/shapes.cl"
+#include "width/shape_blocks.cl"
 #include "width/mesh.cl"
 #include "width/intersect.cl"
 #include "width/surface.cl"
@@ -23,6 +25,7 @@
 #define ST_RAY_WIDTH 16
 #include "width/define.cl"
 #include "width/shapes.cl"
+#include "width/shape_blocks.cl"
 #include "width/mesh.cl"
 #include "width/intersect.cl"
 #include "width/surface.cl"

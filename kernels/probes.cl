@@ -225,3 +225,27 @@ __kernel void probe_mesh_traversal(ST_RENDER_PARAMS, __global const float* origi
     }
 }
 #endif
+
+/* The nearest shape by the blocks of eight (intersect_scene at width 1) and by every shape tested
+ * alone (intersect_shape), on the same rays: per ray (t, shape) of each, t = -1 for a miss. */
+__kernel void probe_shape_blocks(ST_RENDER_PARAMS, __global const float* origins, __global const float* directions,
+                                 __global float* out) {
+    ST_PROBE_SCENE;
+    const uint i = get_global_id(0);
+    const Ray ray = {load_real3(origins + 4 * i), normalize(load_real3(directions + 4 * i))};
+    const Hit h = intersect_scene(&sc, &ray, INFINITY, true);
+    real best = INFINITY;
+    int shape = -1;
+    for (uint k = 0; k < sc.frame->shape_count; ++k) {
+        int face = -1;
+        const real t = intersect_shape(&sc, sc.shapes + k, &ray, best, &face);
+        if (t > 0) {
+            best = t;
+            shape = (int)k;
+        }
+    }
+    out[4 * i] = h.shape >= 0 ? (float)h.t : -1.f;
+    out[4 * i + 1] = (float)h.shape;
+    out[4 * i + 2] = shape >= 0 ? (float)best : -1.f;
+    out[4 * i + 3] = (float)shape;
+}

@@ -30,6 +30,28 @@
 /* Lane l of a vector, and writing it (private memory: a cast, not a switch). */
 inline real lane_of(lanes_t v, uint l) { return ((const real*)&v)[l]; }
 
+/* Bit i set where lane i of m is. */
+inline uint bits8(mask8_t m) {
+    const mask8_t b = m & (mask8_t)(1, 2, 4, 8, 16, 32, 64, 128);
+    return (uint)(b.s0 | b.s1 | b.s2 | b.s3 | b.s4 | b.s5 | b.s6 | b.s7);
+}
+
+/* Lanes 0 to count - 1. */
+inline mask8_t first_lanes8(uint count) { return (mask8_t)(0, 1, 2, 3, 4, 5, 6, 7) < (mask8_t)((int)count); }
+
+/* The lane of the nearest positive distance in t (the first of equals), or -1. */
+inline int nearest_lane8(real8 t) {
+    uint bits = bits8(t > 0);
+    if (bits == 0) return -1;
+    const real* ts = (const real*)&t;
+    uint k = 31u - clz(bits & (0u - bits));
+    for (bits &= bits - 1u; bits != 0; bits &= bits - 1u) {
+        const uint j = 31u - clz(bits & (0u - bits));
+        if (ts[j] < ts[k]) k = j;
+    }
+    return (int)k;
+}
+
 #if ST_LANE_WIDTH == 16
 inline void set_lane(lanes_t* v, uint l, real x) { ((real*)v)[l] = x; }
 inline void set_lint(lint_t* v, uint l, int x) { ((int*)v)[l] = x; }

@@ -12,6 +12,7 @@ typedef struct {
     __global const float* normals; /* 3 float4 per triangle with vertex normals */
     __global const StWideNode* nodes;
     __global const StTriangleBlock* blocks;
+    __global const StShapeBlock* shape_blocks;
     __global const StMaterial* materials;
     __global const StPointLight* lights;
     __global const float* spectra;
@@ -20,7 +21,7 @@ typedef struct {
 
 /* The SceneRefs of a kernel whose parameters are ST_RENDER_PARAMS (kernels/shared/layout.h). */
 #define ST_SCENE_REFS_WITH(lane_count, spectrum_table) \
-    {frame, shapes, planes, triangles, normals, nodes, blocks, materials, lights, spectrum_table, lane_count}
+    {frame, shapes, planes, triangles, normals, nodes, blocks, shape_blocks, materials, lights, spectrum_table, lane_count}
 #define ST_SCENE_REFS(lane_count) ST_SCENE_REFS_WITH(lane_count, spectra) /* wavelength set 0 */
 
 #endif

@@ -18,6 +18,7 @@ DeviceScene::DeviceScene(const cl::Context& ctx, const PackedScene& packed, int 
     b[ST_ARG_normals] = input_buffer(ctx, packed.normals);
     b[ST_ARG_nodes] = input_buffer(ctx, packed.bvh_nodes);
     b[ST_ARG_blocks] = input_buffer(ctx, packed.triangle_blocks);
+    b[ST_ARG_shape_blocks] = input_buffer(ctx, packed.shape_blocks);
     b[ST_ARG_emitters] = input_buffer(ctx, packed.emitters);
     b[ST_ARG_shape_emitter] = input_buffer(ctx, packed.shape_emitter);
     b[ST_ARG_beams] = input_buffer(ctx, packed.beam_lights);

@@ -25,7 +25,7 @@ MemoryEstimate estimate_memory(const Scene& scene, const KernelPlan& plan, int s
     const double counters = pixels * groups * sizeof(StCounters);
     double triangles = 0;
     for (const Shape& s : scene.shapes) triangles += static_cast<double>(s.mesh.triangles.size());
-    const double geometry = static_cast<double>(scene.shapes.size()) * sizeof(StShape) +
+    const double geometry = static_cast<double>(scene.shapes.size()) * (sizeof(StShape) + sizeof(StShapeBlock)) +
                             triangles * (sizeof(StTriangle) + 12 * sizeof(float) + wide_bvh_bytes_per_triangle);
     const double batches = ST_BATCHES * pixels * 3 * sizeof(float);
     // The spectrum table, one per wavelength set (packed_scene.cpp): at most four rows per

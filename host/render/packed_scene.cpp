@@ -1,5 +1,6 @@
 #include "render/packed_scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -68,6 +69,37 @@ void pack_triangles(const Scene& scene, PackedScene& p) {
     WideBvh wide = collapse_bvh(bvh, p.triangles);
     p.bvh_nodes = std::move(wide.nodes);
     p.triangle_blocks = std::move(wide.blocks);
+}
+
+// The spheres, planes and rectangles by kind, in shape order, eight to a block (StShapeBlock),
+// for kinds of which the scene has at least kMinShapesToBlock. Below that a block's eight-lane test
+// costs what testing the few alone does, or more: measured on one core each, side by side, 4
+// spheres in a block cost phong-spheres 3 % (2 in a block: 17 %), 6 rectangles in one save
+// cornell-spectral 13 %, 24 spheres save 20 % (docs/performance.md, "Wide intersection").
+constexpr std::size_t kMinShapesToBlock = 5;
+
+void pack_shape_blocks(PackedScene& p) {
+    for (const st_u32 kind : {ST_SHAPE_SPHERE, ST_SHAPE_PLANE, ST_SHAPE_RECTANGLE}) {
+        const auto of_kind = static_cast<std::size_t>(
+            std::count_if(p.shapes.begin(), p.shapes.end(), [&](const StShape& s) { return s.kind == kind; }));
+        if (of_kind < kMinShapesToBlock) continue;
+        for (std::size_t i = 0; i < p.shapes.size(); ++i) {
+            StShape& s = p.shapes[i];
+            if (s.kind != kind) continue;
+            if (p.shape_blocks.empty() || p.shape_blocks.back().kind != kind || p.shape_blocks.back().count == 8) {
+                p.shape_blocks.emplace_back();
+                p.shape_blocks.back().kind = kind;
+            }
+            StShapeBlock& b = p.shape_blocks.back();
+            const std::uint32_t k = b.count++;
+            b.shape[k] = static_cast<st_u32>(i);
+            s.in_block = 1;
+            const float* rows[] = {s.a, s.a + 1, s.a + 2, kind == ST_SHAPE_SPHERE ? s.a + 3 : s.n, s.n + 1, s.n + 2,
+                                   s.u, s.u + 1, s.u + 2, s.u + 3, s.v, s.v + 1, s.v + 2, s.v + 3};
+            const int used = kind == ST_SHAPE_SPHERE ? 4 : kind == ST_SHAPE_PLANE ? 6 : ST_SHAPE_BLOCK_ROWS;
+            for (int r = 0; r < used; ++r) b.row[r][k] = *rows[r];
+        }
+    }
 }
 
 void pack_camera(const Scene& scene, StFrame& f) {
@@ -293,6 +325,8 @@ PackedScene pack_scene(const Scene& scene, int lane_groups, int used_lanes) {
     f.ambient_spectrum = scene.ambient ? add_spectrum(p, *scene.ambient, true) : ST_NO_SPECTRUM;
     f.background_spectrum = scene.background ? add_spectrum(p, *scene.background, true) : ST_NO_SPECTRUM;
     f.shape_count = static_cast<st_u32>(p.shapes.size());
+    pack_shape_blocks(p);
+    f.shape_block_count = static_cast<st_u32>(p.shape_blocks.size());
     f.point_light_count = static_cast<st_u32>(p.point_lights.size());
     f.spectrum_rows = static_cast<st_u32>(std::max<std::size_t>(1, p.spectra.size()));
     f.wavelength_sets = 1;

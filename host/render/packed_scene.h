@@ -21,6 +21,7 @@ struct PackedScene {
     std::vector<float> normals;           // 3 float4 per triangle with vertex normals
     std::vector<StWideNode> bvh_nodes;    // empty without triangles
     std::vector<StTriangleBlock> triangle_blocks; // the BVH's leaves (geometry/wide_bvh.h)
+    std::vector<StShapeBlock> shape_blocks;       // the spheres, planes and rectangles, eight a block
     std::vector<StEmitter> emitters;      // emitting rectangles and spheres (next-event estimation)
     std::vector<st_u32> shape_emitter;    // per shape: its emitter index + 1, or 0
     int skipped_triangles = 0;            // zero-area triangles removed on load

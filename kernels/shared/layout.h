@@ -62,18 +62,23 @@ typedef std::int32_t st_i32;
  *   plane:     a = (point on the plane, 0), n = (unit normal, 0)
  *   rectangle: a = (corner, 0), u = (edge u, 1/|u|^2), v = (edge v, 1/|v|^2), n = (unit normal, 0)
  *   convex:    planes [plane_first, plane_first + plane_count) of the plane buffer; a = bounding
- *              sphere (centre, radius) for an early out */
+ *              sphere (centre, radius) for an early out
+ * in_block: one ray meets the shape in a StShapeBlock, not alone (a packet always alone). */
 typedef struct StShape {
     st_u32 kind;
     st_u32 material;
     st_u32 plane_first;
     st_u32 plane_count;
+    st_u32 in_block;
+    st_u32 pad0;
+    st_u32 pad1;
+    st_u32 pad2;
     float a[4];
     float u[4];
     float v[4];
     float n[4];
 } StShape;
-ST_STATIC_ASSERT(sizeof(StShape) == 80, "StShape layout");
+ST_STATIC_ASSERT(sizeof(StShape) == 96, "StShape layout");
 
 /* One material. Spectra are rows of the per-pass spectrum table (ST_NO_SPECTRUM: none). Kernels
  * read the fields through the per-kind accessors of kernels/materials.cl.
@@ -107,6 +112,23 @@ ST_STATIC_ASSERT(sizeof(StMaterial) == 48, "StMaterial layout");
 
 /* StMaterial.flags: the dielectric's relative index varies with wavelength. */
 #define ST_MATERIAL_DISPERSIVE 1u
+
+/* Spheres, planes and rectangles grouped by kind in blocks of eight, for one ray against all of a
+ * block at once (kernels/width/shape_blocks.cl), where a scene has enough of a kind to fill them
+ * (host/render/packed_scene.cpp); convex shapes are tested one by one. Lane k is
+ * StShape shape[k] (count lanes are used), its parameters as rows of eight:
+ *   sphere:    centre x, y, z, radius
+ *   plane:     point x, y, z, normal x, y, z
+ *   rectangle: as a plane (the corner), then edge u x, y, z, 1/|u|^2, edge v x, y, z, 1/|v|^2 */
+#define ST_SHAPE_BLOCK_ROWS 14
+typedef struct StShapeBlock {
+    st_u32 kind;
+    st_u32 count;
+    st_u32 pad[6];
+    st_u32 shape[8];
+    float row[ST_SHAPE_BLOCK_ROWS][8];
+} StShapeBlock;
+ST_STATIC_ASSERT(sizeof(StShapeBlock) == 512, "StShapeBlock layout");
 
 /* A face plane of a convex shape: points x with dot(n, x) = d; n is the unit outward normal. */
 typedef struct StPlane {
@@ -216,6 +238,7 @@ typedef struct StFrame {
     st_u32 width;
     st_u32 height;
     st_u32 shape_count;
+    st_u32 shape_block_count; /* StShapeBlock: the spheres, planes and rectangles */
     st_u32 point_light_count;
     st_u32 max_depth;       /* interactions of any kind along a path (scene.h, RenderSettings) */
     st_u32 ambient_spectrum;    /* Ia(lambda): uniform ambient radiance, or ST_NO_SPECTRUM */
@@ -232,7 +255,6 @@ typedef struct StFrame {
     st_u32 used_lanes;               /* lanes that carry a wavelength; the rest of the last group pads */
     st_u32 spectrum_rows;            /* rows of one set's spectrum table */
     st_u32 wavelength_sets;          /* sets in the spectrum and colour-weight tables (ST_WAVELENGTH_SETS, or 1) */
-    st_u32 pad0;
 } StFrame;
 ST_STATIC_ASSERT(sizeof(StFrame) == 144, "StFrame layout");
 
@@ -270,6 +292,7 @@ ST_STATIC_ASSERT(sizeof(StCounters) == 32, "StCounters layout");
     X(__global const float*, normals) SEP                                                \
     X(__global const StWideNode*, nodes) SEP                                             \
     X(__global const StTriangleBlock*, blocks) SEP                                       \
+    X(__global const StShapeBlock*, shape_blocks) SEP                                    \
     X(__global const StEmitter*, emitters) SEP                                           \
     X(__global const uint*, shape_emitter) SEP   /* per shape: emitter index + 1, or 0 */ \
     X(__global const StBeamLight*, beams) SEP                                            \

@@ -18,7 +18,9 @@ inline rvec3_t W(sample_cosine_about)(rvec3_t axis, rreal_t u1, rreal_t u2) {
     rvec3_t t, b;
     W(onb)(axis, &t, &b);
     const rreal_t r = sqrt(u1), phi = REAL(2.0) * ST_PI * u2;
-    return v3_normalize(v3_add(v3_add(v3_scale(t, r * cos(phi)), v3_scale(b, r * sin(phi))),
+    rreal_t cos_phi;
+    const rreal_t sin_phi = sincos(phi, &cos_phi); /* one argument reduction for both */
+    return v3_normalize(v3_add(v3_add(v3_scale(t, r * cos_phi), v3_scale(b, r * sin_phi)),
                                v3_scale(axis, sqrt(fmax((rreal_t)(0), REAL(1.0) - u1)))));
 }
 
@@ -30,7 +32,9 @@ inline rvec3_t W(sample_phong_lobe)(rvec3_t axis, real exponent, rreal_t u1, rre
     const rreal_t cos_a = exp(l);
     const rreal_t sin_a = sqrt(fmax((rreal_t)(0), -expm1(REAL(2.0) * l)));
     const rreal_t phi = REAL(2.0) * ST_PI * u2;
-    return v3_normalize(v3_add(v3_add(v3_scale(t, sin_a * cos(phi)), v3_scale(b, sin_a * sin(phi))), v3_scale(axis, cos_a)));
+    rreal_t cos_phi;
+    const rreal_t sin_phi = sincos(phi, &cos_phi);
+    return v3_normalize(v3_add(v3_add(v3_scale(t, sin_a * cos_phi), v3_scale(b, sin_a * sin_phi)), v3_scale(axis, cos_a)));
 }
 
 /* The checkerboard's cell parity at p: cells of size 1/inv_size, counted from half a cell off the

@@ -1,5 +1,5 @@
 /* The nearest surface along each ray, and whether anything lies closer than a distance: the
- * shapes one by one, then the meshes' wide BVH, over a ray width (kernels/ray_width.cl). No include
+ * shapes (one ray: eight at a time, width/shape_blocks.cl), then the meshes' wide BVH, over a ray width (kernels/ray_width.cl). No include
  * guard: included once per width. */
 
 /* Makes shape i the hit of the rays in `nearer`, at distance t, with what the surface record
@@ -32,10 +32,27 @@ inline void W(take_shape_hit)(const SceneRefs* sc, uint i, rreal_t t, rint_t fac
 #endif
 }
 
+/* Whether one ray meets shape s in a block of eight (width/shape_blocks.cl) rather than alone. */
+inline bool W(in_shape_block)(__global const StShape* s) {
+#if ST_RAY_WIDTH == 1 && defined(ST_HAS_SHAPE_BLOCKS)
+    return s->in_block != 0;
+#else
+    return false;
+#endif
+}
+
 /* The nearest hit of each ray in `live` closer than t_max. */
 inline W(Hit) W(intersect_scene)(const SceneRefs* sc, const W(Ray)* ray, rreal_t t_max, rmask_t live) {
     W(Hit) hit = W(no_hit)(t_max);
+#if ST_RAY_WIDTH == 1 && defined(ST_HAS_SHAPE_BLOCKS)
+    for (uint k = 0; k < sc->frame->shape_block_count && live; ++k) {
+        const real8 t = block_distances(sc->shape_blocks + k, ray, hit.t);
+        const int lane = nearest_lane8(t);
+        if (lane >= 0) take_shape_hit(sc, sc->shape_blocks[k].shape[lane], ((const real*)&t)[lane], -1, 1, &hit);
+    }
+#endif
     for (uint i = 0; i < sc->frame->shape_count; ++i) {
+        if (W(in_shape_block)(sc->shapes + i)) continue;
         rint_t face = (rint_t)(-1);
         const rreal_t t = W(intersect_shape)(sc, sc->shapes + i, ray, hit.t, &face);
         const rmask_t nearer = live & (t > 0);
@@ -51,7 +68,12 @@ inline W(Hit) W(intersect_scene)(const SceneRefs* sc, const W(Ray)* ray, rreal_t
  * every one is blocked. */
 inline rmask_t W(occluded)(const SceneRefs* sc, const W(Ray)* ray, rreal_t t_max, rmask_t live) {
     rmask_t blocked = m_not(live);
+#if ST_RAY_WIDTH == 1 && defined(ST_HAS_SHAPE_BLOCKS)
+    for (uint k = 0; k < sc->frame->shape_block_count && !blocked; ++k)
+        blocked = any(block_distances(sc->shape_blocks + k, ray, t_max) > 0);
+#endif
     for (uint i = 0; i < sc->frame->shape_count && !m_all(blocked); ++i) {
+        if (W(in_shape_block)(sc->shapes + i)) continue;
         rint_t face;
         blocked |= W(intersect_shape)(sc, sc->shapes + i, ray, t_max, &face) > 0;
     }

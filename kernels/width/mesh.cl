@@ -32,12 +32,6 @@
     const T det = u + v + w;                                                                         \
     const T t = (u * ((sh)->sz * (a_z)) + v * ((sh)->sz * (b_z)) + w * ((sh)->sz * (c_z))) / det
 
-/* Bit i set where lane i of m is. */
-inline uint bits8(mask8_t m) {
-    const mask8_t b = m & (mask8_t)(1, 2, 4, 8, 16, 32, 64, 128);
-    return (uint)(b.s0 | b.s1 | b.s2 | b.s3 | b.s4 | b.s5 | b.s6 | b.s7);
-}
-
 /* Pushes the children in `bits` (references child[i], entered at t[i]) so that the nearest is
  * popped first: the pushed entries are sorted, farthest deepest. */
 inline void push_children(uint* stack, real* stack_t, int* top, __global const uint* child, uint bits, const real* t) {
@@ -94,18 +88,12 @@ inline void intersect_block(const SceneRefs* sc, const Ray* ray, const RayShear*
     ST_WATERTIGHT_AREAS(real8, sh, load_real8(b->v[sh->kx]) - ox, load_real8(b->v[sh->ky]) - oy, az,
                         load_real8(b->v[3 + sh->kx]) - ox, load_real8(b->v[3 + sh->ky]) - oy, bz,
                         load_real8(b->v[6 + sh->kx]) - ox, load_real8(b->v[6 + sh->ky]) - oy, cz);
-    const mask8_t used = (mask8_t)(0, 1, 2, 3, 4, 5, 6, 7) < (mask8_t)((int)b->count);
-    const mask8_t inside = used & ~(((u < 0) | (v < 0) | (w < 0)) & ((u > 0) | (v > 0) | (w > 0)));
+    const mask8_t inside = first_lanes8(b->count) & ~(((u < 0) | (v < 0) | (w < 0)) & ((u > 0) | (v > 0) | (w > 0)));
     if (!live || !any(inside)) return;
     ST_WATERTIGHT_DISTANCE(real8, sh, az, bz, cz);
-    uint found = bits8(inside & (det != 0) & (t > 0) & (t < hit->t));
-    if (found == 0) return;
+    const int k = nearest_lane8(select((real8)(-1), t, inside & (det != 0) & (t > 0) & (t < hit->t)));
+    if (k < 0) return;
     const real* ts = (const real*)&t;
-    uint k = 31u - clz(found & (0u - found));
-    for (uint rest = found & (found - 1u); rest != 0; rest &= rest - 1u) {
-        const uint j = 31u - clz(rest & (0u - rest));
-        if (ts[j] < ts[k]) k = j;
-    }
     const int index = (int)(b->first + k);
     hit->t = ts[k];
     hit->triangle = index;

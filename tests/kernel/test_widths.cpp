@@ -2,15 +2,20 @@
 // and compiled for one ray and for a packet of 16. The two forms must agree lane for lane: the
 // same surface met, at the same distance, with the same point, normals, offset origin, mirror and
 // refracted directions, and nothing found closer by the occlusion test. The widths differ only in
-// rounding (built-in dot and normalize against their lane forms), so values agree to 1e-4.
+// rounding (built-in dot and normalize against their lane forms), so values agree to 1e-4. One
+// ray's blocks of eight shapes agree with its shapes tested alone exactly.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <random>
+
+#include <nlohmann/json.hpp>
 
 #include "probe_scene.h"
 #include "scene/scene_loader.h"
+#include "test_support.h"
 
 using namespace spectrace;
 
@@ -90,3 +95,64 @@ TEST(RayWidths, ConvexPrismAgreesLaneForLane) { expect_widths_agree("prism-view.
 TEST(RayWidths, RectanglesAndSlabsAgreeLaneForLane) { expect_widths_agree("rear-projection.json", 3); }
 TEST(RayWidths, MeshWithVertexNormalsAgreesLaneForLane) { expect_widths_agree("caustic.json", 4); }
 TEST(RayWidths, FacetedMeshAgreesLaneForLane) { expect_widths_agree("diamond.json", 5); }
+
+namespace {
+
+// One ray against eight shapes at once (kernels/width/shape_blocks.cl) against each shape alone:
+// the same nearest shape at the same float distance, on rays from the camera and from inside. The
+// scene gets `copies` more of each of its spheres, planes and rectangles, moved and turned, so
+// that every kind fills blocks (a kind with few shapes is tested alone).
+void expect_blocks_match_shapes(const char* scene_file, unsigned seed, int copies) {
+    nlohmann::json j = nlohmann::json::parse(std::ifstream(std::string(SPECTRACE_SOURCE_DIR "/scenes/") + scene_file));
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1, 1);
+    const nlohmann::json originals = j["shapes"];
+    for (int c = 0; c < copies; ++c)
+        for (nlohmann::json s : originals) {
+            const std::string type = s["type"];
+            if (type == "sphere") {
+                for (auto& x : s["center"]) x = double(x) + 2 * u(rng);
+            } else if (type == "plane") {
+                s["normal"] = {u(rng), 1.0, u(rng)};
+                s["point"] = {u(rng), -3 + u(rng), u(rng)};
+            } else if (type == "rectangle") {
+                for (auto& x : s["corner"]) x = double(x) + u(rng);
+            } else {
+                continue;
+            }
+            j["shapes"].push_back(s);
+        }
+    const Scene scene = support::scene_from_json(j.dump());
+    support::ProbeScene probe(scene, support::centre_wavelengths(380, 780));
+    EXPECT_GE(probe.packed().shape_blocks.size(), 1u);
+    std::vector<float> o, d;
+    const Vec3 cam = scene.camera.position, ahead = normalize(scene.camera.look_at - scene.camera.position);
+    const double reach = length(scene.camera.look_at - scene.camera.position);
+    for (int i = 0; i < kRays; ++i) {
+        const Vec3 origin = i % 2 ? scene.camera.look_at + Vec3{u(rng), u(rng), u(rng)} * 0.5 * reach : cam;
+        const Vec3 dir = i % 2 ? Vec3{u(rng), u(rng), u(rng)} : ahead + Vec3{u(rng), u(rng), u(rng)} * 0.5;
+        o.insert(o.end(), {float(origin.x), float(origin.y), float(origin.z), 0.f});
+        d.insert(d.end(), {float(dir.x), float(dir.y), float(dir.z), 0.f});
+    }
+    cl::Kernel k = probe.kernel("probe_shape_blocks");
+    int a = probe.bind_scene(k);
+    k.setArg(a++, probe.input(o));
+    k.setArg(a++, probe.input(d));
+    const cl::Buffer out = probe.output(kRays * 4);
+    k.setArg(a++, out);
+    const auto got = probe.run(k, kRays, out, kRays * 4);
+    int hits = 0;
+    for (int i = 0; i < kRays; ++i) {
+        const float* r = got.data() + 4 * i;
+        EXPECT_EQ(r[0], r[2]) << scene_file << " ray " << i;
+        EXPECT_EQ(r[1], r[3]) << scene_file << " ray " << i;
+        hits += r[2] > 0;
+    }
+    EXPECT_GT(hits, kRays / 2) << scene_file;
+}
+
+}  // namespace
+
+TEST(ShapeBlocks, SpheresAndPlanesMatchTheOneShapeTests) { expect_blocks_match_shapes("dispersion-spheres.json", 6, 4); }
+TEST(ShapeBlocks, RectanglesAndSpheresMatchTheOneShapeTests) { expect_blocks_match_shapes("cornell-spectral.json", 7, 0); }
+TEST(ShapeBlocks, RectanglesBesideAPrismMatchTheOneShapeTests) { expect_blocks_match_shapes("rear-projection.json", 8, 6); }

@@ -94,9 +94,10 @@ TEST(Bvh, BoundsContainTheirTrianglesAndEveryTriangleIsInOneLeaf) {
     EXPECT_LT(bvh.depth, 40);
 }
 
-TEST(Bvh, NoTreeIsDeeperThanItsTraversalStack) {
-    // The kernels' stack holds ST_BVH_STACK levels, and the builder stops there: with the limit
-    // at 6 levels, a soup that needs about 12 keeps every triangle in the leaves of level 6.
+TEST(Bvh, NoTreeIsDeeperThanItsDepthLimit) {
+    // The builder stops at its depth limit (which keeps the collapsed wide tree within the kernels'
+    // stack, test_wide_bvh.cpp): with the limit at 6 levels, a soup that needs about 12 keeps
+    // every triangle in the leaves of level 6.
     std::mt19937 rng(9);
     std::uniform_real_distribution<double> u(-10, 10);
     BvhInput in;
