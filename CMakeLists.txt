@@ -59,6 +59,7 @@ add_library(spectrace_core STATIC
   host/geometry/transform.cpp
   host/geometry/wide_bvh.cpp
   host/spectral/ior.cpp
+  host/spectral/metals.cpp
   host/render/wavelength_lanes.cpp
   host/spectral/cie.cpp
   host/spectral/cie_tables.cpp

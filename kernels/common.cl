@@ -92,6 +92,14 @@ inline real max_lane(lanes_t v) {
     return fmax(c.x, c.y);
 }
 
+/* The mean of the lanes. */
+inline real mean_lane(lanes_t v) {
+    const real8 a = v.lo + v.hi;
+    const real4 b = a.lo + a.hi;
+    const real2 c = b.lo + b.hi;
+    return (c.x + c.y) * REAL(0.0625);
+}
+
 /* All ones in lane l, zero elsewhere (a select() mask). */
 inline lmask_t lane_mask(uint l) {
     const int16 idx = (int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
@@ -115,6 +123,7 @@ inline uint drop_nonfinite(lanes_t* v) {
 }
 #else
 inline real max_lane(lanes_t v) { return v; }
+inline real mean_lane(lanes_t v) { return v; }
 inline lmask_t lane_mask(uint l) { return l == 0 ? -1 : 0; }
 inline uint drop_nonfinite(lanes_t* v) {
     if (isfinite(*v)) return 0;

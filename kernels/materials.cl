@@ -43,6 +43,23 @@ inline float emissive_cone_inner(MaterialRef m) { return m->exponent; }
 inline uint checker_odd_row(MaterialRef m) { return m->spectrum_b; }
 inline float checker_inv_size(MaterialRef m) { return m->ks; }
 
+/* A conductor (a mirror flagged ST_MATERIAL_CONDUCTOR): its complex index eta + i k relative to
+ * air, and the index of the medium outside it. */
+inline bool is_conductor(MaterialRef m) { return (m->flags & ST_MATERIAL_CONDUCTOR) != 0u; }
+inline uint conductor_eta_row(MaterialRef m) { return m->spectrum_b; }
+inline uint conductor_k_row(MaterialRef m) { return m->spectrum_c; }
+inline uint conductor_index_outside_row(MaterialRef m) { return m->spectrum_d; }
+
+/* A thin film on a dielectric or a conductor: its index, 2 pi / wavelength, and its thickness (nm)
+ * at world height y, linear between two (y, nm) points and held beyond them. */
+inline bool has_coating(MaterialRef m) { return m->spectrum_e != ST_NO_SPECTRUM; }
+inline uint coating_index_row(MaterialRef m) { return m->spectrum_e; }
+inline uint coating_wavenumber_row(MaterialRef m) { return m->spectrum_f; }
+inline float coating_y0(MaterialRef m) { return m->ks; }
+inline float coating_nm0(MaterialRef m) { return m->exponent; }
+inline float coating_y1(MaterialRef m) { return m->param_c; }
+inline float coating_nm1(MaterialRef m) { return m->param_d; }
+
 /* Dielectric: the media on either side, relative to air, and their attenuation per scene unit. */
 inline uint dielectric_index_inside_row(MaterialRef m) { return m->spectrum_a; }
 inline uint dielectric_index_outside_row(MaterialRef m) { return m->spectrum_b; }

@@ -3,6 +3,7 @@
 #ifndef SPECTRACE_OPTICS_CL
 #define SPECTRACE_OPTICS_CL
 
+#include "complex_lanes.cl"
 #include "ray_width.cl"
 
 /* cos theta_t^2 = 1 - eta^2 (1 - cos_i^2), negative under total internal reflection. Evaluated
@@ -29,6 +30,67 @@ inline lanes_t fresnel_dielectric(lanes_t cos_i, lanes_t eta) {
     /* The ratios are finite for every eta > 0 (the host forbids eta = 0); eta = 1 reflects nothing. */
     r = select(r, (lanes_t)(0), eta == (lanes_t)(1));
     return select(r, (lanes_t)(1), tir);
+}
+
+/* Unpolarised reflectance (R_s + R_p) / 2 of a smooth conductor of relative complex index
+ * n + i k (the metal's over the incident medium's) for incidence cosine cos_i in [0, 1]. With
+ * a^2 - b^2 = n^2 - k^2 - sin^2 and 2ab = 2nk (a + ib the complex cosine of refraction times
+ * the index), R_s = ((a - cos)^2 + b^2) / ((a + cos)^2 + b^2) and R_p = R_s ((a cos - sin^2)^2 +
+ * b^2 cos^2) / ((a cos + sin^2)^2 + b^2 cos^2). a^2 and b^2 are taken from whichever of
+ * (|w| +- t) / 2 has no cancellation, the other as n^2 k^2 over it, so that k -> 0 leaves the
+ * dielectric's reflectance (total reflection where n < sin) and a tiny k keeps its digits.
+ * Grazing incidence gives 1. */
+inline lanes_t fresnel_conductor(lanes_t cos_i, lanes_t n, lanes_t k) {
+    const lanes_t c2 = cos_i * cos_i, s2 = (lanes_t)(1) - c2;
+    /* t = n^2 - k^2 - sin^2, as (n - 1)(n + 1) - k^2 + cos^2: no cancellation for n near 1 at grazing. */
+    const lanes_t t = (n - (lanes_t)(1)) * (n + (lanes_t)(1)) - k * k + c2, nk2 = (n * k) * (n * k);
+    const lanes_t w = hypot(t, (lanes_t)(2) * n * k);
+    const lanes_t big = REAL(0.5) * (w + fabs(t));
+    const lanes_t small = select(nk2 / big, (lanes_t)(0), big == (lanes_t)(0));
+    const lmask_t t_positive = t >= (lanes_t)(0);
+    const lanes_t a2 = select(small, big, t_positive), b2 = select(big, small, t_positive);
+    const lanes_t a = sqrt(a2);
+    /* Both quotients are 0 / 0 only for n = 1, k = 0 (no interface) met at grazing: 0 there. */
+    const lanes_t tiny = (lanes_t)(REAL(1e-30));
+    const lanes_t rs = ((a - cos_i) * (a - cos_i) + b2) / fmax((a + cos_i) * (a + cos_i) + b2, tiny);
+    const lanes_t ac = a * cos_i, bc2 = b2 * c2;
+    const lanes_t rp = rs * (((ac - s2) * (ac - s2) + bc2) / fmax((ac + s2) * (ac + s2) + bc2, tiny));
+    return REAL(0.5) * (rs + rp);
+}
+
+/* Fresnel amplitudes for s and p from medium i to medium j, in the form that needs no cosines:
+ * q = n cos(theta) = sqrt(n^2 - (n_1 sin theta_1)^2) in each medium (complex where the wave is
+ * evanescent or the medium absorbs), e = n^2. r_s = (q_i - q_j) / (q_i + q_j),
+ * r_p = (e_j q_i - e_i q_j) / (e_j q_i + e_i q_j): one sign convention for every interface. */
+inline clanes_t amplitude_s(clanes_t qi, clanes_t qj) { return c_div(c_sub(qi, qj), c_add(qi, qj)); }
+inline clanes_t amplitude_p(clanes_t qi, clanes_t ei, clanes_t qj, clanes_t ej) {
+    const clanes_t a = c_mul(ej, qi), b = c_mul(ei, qj);
+    return c_div(c_sub(a, b), c_add(a, b));
+}
+
+/* Airy's sum of a film's multiple reflections: r = (r12 + r23 z) / (1 + r12 r23 z), z = e^(2i beta). */
+inline clanes_t film_amplitude(clanes_t r12, clanes_t r23, clanes_t z) {
+    const clanes_t r23z = c_mul(r23, z);
+    return c_div(c_add(r12, r23z), c_add(c_make((lanes_t)(1), (lanes_t)(0)), c_mul(r12, r23z)));
+}
+
+/* Unpolarised reflectance (|r_s|^2 + |r_p|^2) / 2 of a thin film of index n2 and thickness d on a
+ * substrate of complex index n3 + i k3 (k3 = 0: a dielectric), seen from a medium of index n1 at
+ * incidence cosine cos_i; k0d = 2 pi d / wavelength (all indices relative to air, at air
+ * wavelengths: n / lambda is the same in vacuum). The film's phase is beta = k0d q2. Exact for
+ * every angle: total internal reflection at either face (q imaginary) and a film too thick or too
+ * thin to see included; d = 0 gives the bare substrate. */
+inline lanes_t film_reflectance(lanes_t cos_i, lanes_t n1, lanes_t n2, lanes_t n3, lanes_t k3, lanes_t k0d) {
+    const lanes_t sin2 = n1 * n1 * ((lanes_t)(1) - cos_i * cos_i); /* (n1 sin theta_1)^2 */
+    const clanes_t e1 = c_make(n1 * n1, (lanes_t)(0)), e2 = c_make(n2 * n2, (lanes_t)(0));
+    const clanes_t e3 = c_make((n3 - k3) * (n3 + k3), (lanes_t)(2) * n3 * k3);
+    const clanes_t q1 = c_make(n1 * cos_i, (lanes_t)(0));
+    const clanes_t q2 = c_sqrt(c_make(n2 * n2 - sin2, (lanes_t)(0)));
+    const clanes_t q3 = c_sqrt(c_sub(e3, c_make(sin2, (lanes_t)(0))));
+    const clanes_t z = c_exp_i(c_scale(q2, (lanes_t)(2) * k0d));
+    const clanes_t rs = film_amplitude(amplitude_s(q1, q2), amplitude_s(q2, q3), z);
+    const clanes_t rp = film_amplitude(amplitude_p(q1, e1, q2, e2), amplitude_p(q2, e2, q3, e3), z);
+    return fmin((lanes_t)(1), REAL(0.5) * (c_norm(rs) + c_norm(rp)));
 }
 
 #endif

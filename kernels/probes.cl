@@ -57,6 +57,22 @@ __kernel void probe_fresnel(__global const float* cos_i, __global const float* e
     out[2 * i + 1] = (float)c2.s0;
 }
 
+/* Conductor reflectance for (cos_i, n, k) triples: out = R per probe. */
+__kernel void probe_fresnel_conductor(__global const float* cos_i, __global const float* n, __global const float* k,
+                                      __global float* out) {
+    const uint i = get_global_id(0);
+    out[i] = (float)fresnel_conductor((lanes_t)((real)cos_i[i]), (lanes_t)((real)n[i]), (lanes_t)((real)k[i])).s0;
+}
+
+/* Thin-film reflectance for (cos_i, n1, n2, n3, k3, 2 pi d / lambda) per probe: out = R. */
+__kernel void probe_film(__global const float* in, __global float* out) {
+    const uint i = get_global_id(0);
+    __global const float* p = in + 6 * i;
+    const lanes_t r = film_reflectance((lanes_t)((real)p[0]), (lanes_t)((real)p[1]), (lanes_t)((real)p[2]),
+                                       (lanes_t)((real)p[3]), (lanes_t)((real)p[4]), (lanes_t)((real)p[5]));
+    out[i] = (float)r.s0;
+}
+
 /* Spectrum row `row` of the table at lane group 0 (16 floats). */
 __kernel void probe_spectrum_row(ST_RENDER_PARAMS, const uint row, __global float* out) {
     const uint lanes = frame->lane_groups * ST_LANE_WIDTH;

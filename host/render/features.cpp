@@ -26,6 +26,8 @@ constexpr Flag kFlags[] = {
     {"phong", "ST_HAS_PHONG", &Features::phong},
     {"lambert", "ST_HAS_LAMBERT", &Features::lambert},
     {"mirror", "ST_HAS_MIRROR", &Features::mirror},
+    {"conductor", "ST_HAS_CONDUCTOR", &Features::conductor},
+    {"coating", "ST_HAS_COATING", &Features::coating},
     {"dielectric", "ST_HAS_DIELECTRIC", &Features::dielectric},
     {"emissive", "ST_HAS_EMISSIVE", &Features::emissive},
     {"checker", "ST_HAS_CHECKER", &Features::checker},
@@ -100,7 +102,11 @@ Features analyse_features(const Scene& scene, bool fp64) {
         const Material& m = scene.materials[static_cast<std::size_t>(s.material)];
         f.phong |= m.is<PhongMaterial>();
         f.lambert |= m.is<LambertMaterial>();
-        f.mirror |= m.is<MirrorMaterial>();
+        if (const auto* mirror = m.as<MirrorMaterial>()) {
+            f.mirror = true;
+            f.conductor |= mirror->conductor.has_value();
+            f.coating |= mirror->conductor && mirror->conductor->coating;
+        }
         f.emissive |= m.is<EmissiveMaterial>();
         f.checker |= m.is<CheckerMaterial>();
         f.glossy |= m.is<GlossyMaterial>();
@@ -111,6 +117,7 @@ Features analyse_features(const Scene& scene, bool fp64) {
         }
         if (const auto* d = m.as<DielectricMaterial>()) {
             f.dielectric = true;
+            f.coating |= d->coating.has_value();
             f.dispersion |= is_dispersive(scene, m);
             for (int medium : {d->inside, d->outside})
                 f.attenuation |= scene.media[static_cast<std::size_t>(medium)].attenuation.has_value();

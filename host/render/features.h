@@ -13,6 +13,8 @@ namespace spectrace {
 struct Features {
     bool sphere = false, plane = false, rectangle = false, convex = false, mesh = false;
     bool phong = false, lambert = false, mirror = false, dielectric = false, emissive = false, checker = false;
+    bool conductor = false;  // a mirror whose reflectance is Fresnel of a complex index (a metal)
+    bool coating = false;    // a thin film on a dielectric or a conductor
     bool glossy = false;
     bool retroreflective = false;
     bool thin_sheet = false;  // diffuse and mixed transmission

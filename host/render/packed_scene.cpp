@@ -130,8 +130,18 @@ template <class MediumRows>
 StMaterial pack_material(const Material& m, const Scene& scene, PackedScene& p, MediumRows& medium_rows,
                          const std::vector<st_u32>& ior_row, const std::vector<st_u32>& att_row) {
     StMaterial d{};
-    d.spectrum_a = d.spectrum_b = d.spectrum_c = d.spectrum_d = ST_NO_SPECTRUM;
+    d.spectrum_a = d.spectrum_b = d.spectrum_c = d.spectrum_d = d.spectrum_e = d.spectrum_f = ST_NO_SPECTRUM;
     d.exponent = 1;
+    auto pack_coating = [&](const std::optional<Coating>& c) {
+        if (!c) return;
+        const IorModel ior = c->ior;
+        d.spectrum_e = add_spectrum(p, Spectrum(FunctionSpectrum{[ior](double nm) { return ior.at(nm); }, "film " + ior.name}));
+        d.spectrum_f = add_spectrum(p, Spectrum(FunctionSpectrum{[](double nm) { return 2 * M_PI / nm; }, "2 pi / wavelength"}));
+        d.ks = static_cast<float>(c->y0);
+        d.exponent = static_cast<float>(c->nm0);
+        d.param_c = static_cast<float>(c->y1);
+        d.param_d = static_cast<float>(c->nm1);
+    };
     auto pack_lobe = [&](st_u32 kind, const LobeMaterial& x) {
         d.kind = kind;
         d.spectrum_a = add_spectrum(p, x.diffuse);
@@ -154,6 +164,13 @@ StMaterial pack_material(const Material& m, const Scene& scene, PackedScene& p, 
                    [&](const MirrorMaterial& x) {
                        d.kind = ST_MATERIAL_MIRROR;
                        d.spectrum_a = add_spectrum(p, x.reflectance);
+                       if (!x.conductor) return;
+                       d.flags = ST_MATERIAL_CONDUCTOR;
+                       d.spectrum_b = add_spectrum(p, x.conductor->eta);
+                       d.spectrum_c = add_spectrum(p, x.conductor->k);
+                       medium_rows(x.conductor->outside);
+                       d.spectrum_d = ior_row[static_cast<std::size_t>(x.conductor->outside)];
+                       pack_coating(x.conductor->coating);
                    },
                    [&](const GlossyMaterial& x) { pack_lobe(ST_MATERIAL_GLOSSY, x); },
                    [&](const RetroreflectiveMaterial& x) { pack_lobe(ST_MATERIAL_RETROREFLECTIVE, x); },
@@ -184,6 +201,7 @@ StMaterial pack_material(const Material& m, const Scene& scene, PackedScene& p, 
                        d.spectrum_c = att_row[static_cast<std::size_t>(x.inside)];
                        d.spectrum_d = att_row[static_cast<std::size_t>(x.outside)];
                        d.flags = is_dispersive(scene, m) ? ST_MATERIAL_DISPERSIVE : 0u;
+                       pack_coating(x.coating);
                    },
                },
                m.model);

@@ -89,8 +89,27 @@ struct LambertMaterial {
     std::optional<Spectrum> emission;  // emitted radiance: a glowing diffuse surface
 };
 
+// A thin film on a dielectric or a conductor (a coating, a soap film): its index (real: the film
+// absorbs nothing) and its thickness in nm, linear in world height y from (y0, nm0) to (y1, nm1)
+// and held beyond (equal thicknesses: a uniform film).
+struct Coating {
+    IorModel ior;
+    double y0 = 0, nm0 = 0, y1 = 1, nm1 = 0;
+};
+
+// A smooth metal (the scene type "conductor"): a mirror whose reflectance is exact Fresnel of its
+// complex index eta + i k at each angle and wavelength, relative to the medium outside it.
+struct Conductor {
+    Spectrum eta, k;      // relative to air (the metal catalogue's are, metals.h)
+    int outside = -1;     // index into Scene::media
+    std::optional<Coating> coating;
+};
+
+// A perfect mirror of the given reflectance, or a conductor (then `reflectance` is its
+// reflectance at normal incidence in air, which the albedo image shows).
 struct MirrorMaterial {
     Spectrum reflectance = Spectrum::constant(1);
+    std::optional<Conductor> conductor;
 };
 
 // A Lambertian base and a normalised modified Phong lobe (kernels/bsdf.cl) of weight `lobe`,
@@ -125,6 +144,7 @@ struct CheckerMaterial {
 
 struct DielectricMaterial {
     int inside = -1, outside = -1;  // indices into Scene::media
+    std::optional<Coating> coating;  // on the face towards `outside`
 };
 
 using MaterialModel = std::variant<PhongMaterial, LambertMaterial, MirrorMaterial, GlossyMaterial, RetroreflectiveMaterial,

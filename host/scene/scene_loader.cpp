@@ -19,6 +19,7 @@
 #include "scene/shape_reader.h"
 #include "scene/spectrum_reader.h"
 #include "spectral/cie.h"
+#include "spectral/metals.h"
 #include "util/checksum.h"
 #include "util/input_file.h"
 
@@ -184,11 +185,39 @@ CheckerMaterial read_checker(const JsonReader& r) {
     return c;
 }
 
+// A thin film: {"ior": INDEX, "thickness": nm} or a thickness linear in world height,
+// {"from": [y, nm], "to": [y, nm]}. Thicknesses in [0, 1e5] nm (beyond a few micrometres the
+// fringes are finer than any bin and average out: the film is then just its two faces).
+Coating read_coating(const JsonReader& r, const SpectralSettings& range) {
+    r.expect_object({"ior", "thickness"});
+    Coating c;
+    c.ior = read_ior(r.at("ior"));
+    if (auto p = check_ior(c.ior, range.min_nm, range.max_nm))
+        r.at("ior").fail(fmt::format("a film index that is finite and >= 1 over the spectral range {}-{} nm: {}", range.min_nm,
+                                     range.max_nm, p->what));
+    const JsonReader t = r.at("thickness");
+    if (t.value().is_number()) {
+        c.nm0 = c.nm1 = t.number_in(0, 1e5);
+        return c;
+    }
+    if (!t.value().is_object()) t.fail("a thickness in nm, or {\"from\": [y, nm], \"to\": [y, nm]} (linear in height)");
+    t.expect_object({"from", "to"});
+    auto point = [](const JsonReader& p, double& y, double& nm) {
+        if (p.array_size() != 2) p.fail("[y, nm]: a height and the film's thickness there");
+        y = p.at(std::size_t{0}).number();
+        nm = p.at(std::size_t{1}).number_in(0, 1e5);
+    };
+    point(t.at("from"), c.y0, c.nm0);
+    point(t.at("to"), c.y1, c.nm1);
+    if (!(c.y1 != c.y0)) t.at("to").fail("a height other than \"from\"'s");
+    return c;
+}
+
 // A dielectric's inside is a named medium or its own (appended to scene.media); its outside a
 // named medium or the scene's.
 DielectricMaterial read_dielectric(const JsonReader& r, const std::string& name, Scene& scene,
                                    const std::map<std::string, int>& media, std::vector<std::string>& media_paths) {
-    r.expect_object({"type", "ior", "attenuation", "transmittance", "inside", "outside"});
+    r.expect_object({"type", "ior", "attenuation", "transmittance", "inside", "outside", "coating"});
     DielectricMaterial d;
     if (r.has("inside") == r.has("ior")) r.fail("a dielectric with either \"ior\" or \"inside\" (a medium name)");
     if (auto in = r.find("inside")) {
@@ -201,7 +230,55 @@ DielectricMaterial read_dielectric(const JsonReader& r, const std::string& name,
         d.inside = static_cast<int>(scene.media.size() - 1);
     }
     d.outside = r.has("outside") ? r.at("outside").name_in(media, "a medium") : scene.scene_medium;
+    if (auto f = r.find("coating")) d.coating = read_coating(*f, scene.spectral);
     return d;
+}
+
+// A conductor's eta (> 0) or k (>= 0): a number or a table, finite over the spectral range.
+Spectrum read_metal_coefficient(const JsonReader& r, const SpectralSettings& range, bool is_eta) {
+    Spectrum s = read_spectrum_value(r, SpectrumRole::Coefficient);  // lines are refused there
+    for (double nm = range.min_nm;; nm = std::min(nm + 1, range.max_nm)) {
+        const double x = s.at(nm);
+        if (!std::isfinite(x) || (is_eta && !(x > 0)))
+            r.fail(fmt::format("{} over the spectral range {}-{} nm; it is {} at {} nm",
+                               is_eta ? "a finite index above 0" : "a finite extinction coefficient >= 0", range.min_nm,
+                               range.max_nm, x, nm));
+        if (nm == range.max_nm) break;
+    }
+    return s;
+}
+
+// A conductor: a catalogue metal, or eta and k as spectra (numbers or tables); its outside a named
+// medium or the scene's. eta > 0 and k >= 0, finite, over the spectral range.
+MirrorMaterial read_conductor(const JsonReader& r, const Scene& scene, const std::map<std::string, int>& media) {
+    r.expect_object({"type", "metal", "eta", "k", "outside", "coating"});
+    Conductor c;
+    if (r.has("metal") == (r.has("eta") || r.has("k")))
+        r.fail("a conductor with either \"metal\" (a catalogue name) or both \"eta\" and \"k\"");
+    if (auto m = r.find("metal")) {
+        const auto metal = catalogue_metal(m->string());
+        if (!metal) {
+            std::string list;
+            for (const auto& n : catalogue_metal_names()) list += (list.empty() ? "\"" : ", \"") + n + "\"";
+            m->fail("a metal of the catalogue (" + list + ")");
+        }
+        c.eta = Spectrum(FunctionSpectrum{[metal](double nm) { return metal->n_at(nm); }, metal->name + " n"});
+        c.k = Spectrum(FunctionSpectrum{[metal](double nm) { return metal->k_at(nm); }, metal->name + " k"});
+    } else {
+        c.eta = read_metal_coefficient(r.at("eta"), scene.spectral, true);
+        c.k = read_metal_coefficient(r.at("k"), scene.spectral, false);
+    }
+    c.outside = r.has("outside") ? r.at("outside").name_in(media, "a medium") : scene.scene_medium;
+    if (auto f = r.find("coating")) c.coating = read_coating(*f, scene.spectral);
+    MirrorMaterial m;
+    const IorModel outside = scene.media[static_cast<std::size_t>(c.outside)].ior;
+    m.reflectance = Spectrum(FunctionSpectrum{[eta = c.eta, k = c.k, outside](double nm) {
+                                                  const double n_out = outside.at(nm);
+                                                  return normal_reflectance(eta.at(nm) / n_out, k.at(nm) / n_out);
+                                              },
+                                              "conductor reflectance at normal incidence"});
+    m.conductor = std::move(c);
+    return m;
 }
 
 // `media` maps medium names to indices in scene.media; inline dielectric media are appended.
@@ -214,7 +291,7 @@ Material read_material(const JsonReader& r, const std::string& name, Scene& scen
     else if (type == "lambert") m.model = read_lambert(r);
     else if (type == "mirror") {
         r.expect_object({"type", "reflectance"});
-        m.model = MirrorMaterial{spectrum_or(r, "reflectance", SpectrumRole::Reflectance, 1.0)};
+        m.model = MirrorMaterial{spectrum_or(r, "reflectance", SpectrumRole::Reflectance, 1.0), std::nullopt};
     } else if (type == "glossy") m.model = GlossyMaterial{read_lobe(r, scene, true)};
     else if (type == "retroreflective") m.model = RetroreflectiveMaterial{read_lobe(r, scene, false)};
     else if (type == "diffuse_transmission" || type == "mixed_transmission")
@@ -222,9 +299,10 @@ Material read_material(const JsonReader& r, const std::string& name, Scene& scen
     else if (type == "emissive") m.model = read_emissive(r);
     else if (type == "checker") m.model = read_checker(r);
     else if (type == "dielectric") m.model = read_dielectric(r, name, scene, media, media_paths);
+    else if (type == "conductor") m.model = read_conductor(r, scene, media);
     else
         r.at("type").fail("\"phong\", \"lambert\", \"glossy\", \"retroreflective\", \"diffuse_transmission\", "
-                          "\"mixed_transmission\", \"mirror\", \"dielectric\", \"emissive\" or \"checker\"");
+                          "\"mixed_transmission\", \"mirror\", \"conductor\", \"dielectric\", \"emissive\" or \"checker\"");
     return m;
 }
 
@@ -342,7 +420,7 @@ Scene parse_scene(const std::string& text, const std::string& source, const Load
         for (const auto& m : scene.materials)
             if (m.is<PhongMaterial>())
                 mats.at(m.name).at("type").fail("a material the path, light and hybrid integrators render (lambert, glossy, retroreflective, "
-                                                "diffuse_transmission, mixed_transmission, checker, mirror, dielectric, emissive); \"phong\" is the lecture's model for the whitted integrator");
+                                                "diffuse_transmission, mixed_transmission, checker, mirror, conductor, dielectric, emissive); \"phong\" is the lecture's model for the whitted integrator");
     return scene;
 }
 

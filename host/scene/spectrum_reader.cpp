@@ -59,7 +59,7 @@ Spectrum read_spectrum_value(const JsonReader& r, SpectrumRole role) {
         return Spectrum(table, scale);
     }
     if (auto l = r.find("lines")) {
-        if (role != SpectrumRole::Emission) l->fail("lines only for emitters (a reflectance is a continuous spectrum)");
+        if (role != SpectrumRole::Emission) l->fail("lines only for emitters (reflectances and indices are continuous spectra)");
         LineSpectrum lines;
         for (std::size_t i = 0; i < l->array_size(); ++i) {
             const JsonReader p = l->at(i);

@@ -10,6 +10,7 @@ namespace spectrace {
 enum class SpectrumRole {
     Reflectance,  // values in [0, 1]
     Emission,     // values >= 0, at most kMaxEmission
+    Coefficient,  // values >= 0, unbounded (a metal's n and k)
 };
 
 // The largest emitted value (radiance, intensity or irradiance per nm, scale included) a scene may

@@ -84,7 +84,9 @@ ST_STATIC_ASSERT(sizeof(StShape) == 96, "StShape layout");
  * read the fields through the per-kind accessors of kernels/materials.cl.
  *   phong:      spectrum_a = Ka, spectrum_b = Kd, ks, exponent (the lecture's eq. 11)
  *   lambert:    spectrum_a = reflectance, spectrum_b = emitted radiance or ST_NO_SPECTRUM
- *   mirror:     spectrum_a = reflectance
+ *   mirror:     spectrum_a = reflectance; a conductor (flags ST_MATERIAL_CONDUCTOR) reflects exact
+ *               Fresnel of the complex index instead: spectrum_b = eta, spectrum_c = k (relative to
+ *               air), spectrum_d = index outside, and spectrum_a is its reflectance at normal incidence
  *   dielectric: spectrum_a = index inside, spectrum_b = index outside (both relative to air),
  *               spectrum_c = attenuation inside, spectrum_d = attenuation outside (per scene unit)
  *   emissive:   spectrum_a = emitted radiance; ks = cos of the emission cone's outer half-angle
@@ -93,25 +95,31 @@ ST_STATIC_ASSERT(sizeof(StShape) == 96, "StShape layout");
  *   glossy:     spectrum_a = kd, ks, exponent (normalised modified Phong, kernels/bsdf.cl)
  *   thin sheet: spectrum_a = diffuse reflectance, spectrum_b = diffuse transmittance, spectrum_c =
  *               specular transmittance straight through, or ST_NO_SPECTRUM (kernels/bsdf.cl)
- *   retroreflective: as glossy, with the lobe about the direction back to the source */
+ *   retroreflective: as glossy, with the lobe about the direction back to the source
+ * A dielectric or a conductor may carry a thin film (a coating, kernels/optics.cl film_reflectance):
+ *   spectrum_e = the film's index, spectrum_f = 2 pi / wavelength (per nm); its thickness in nm is
+ *   linear in world height y from (ks, exponent) to (param_c, param_d) as (y, nm), held beyond;
+ *   spectrum_e = ST_NO_SPECTRUM: no film. */
 typedef struct StMaterial {
     st_u32 kind;
     st_u32 spectrum_a;
     st_u32 spectrum_b;
     st_u32 spectrum_c;
     st_u32 spectrum_d;
-    st_u32 flags; /* ST_MATERIAL_DISPERSIVE */
-    st_u32 pad0;
-    st_u32 pad1;
+    st_u32 flags; /* ST_MATERIAL_DISPERSIVE, ST_MATERIAL_CONDUCTOR */
+    st_u32 spectrum_e;
+    st_u32 spectrum_f;
     float ks;
     float exponent;
-    float pad2;
-    float pad3;
+    float param_c;
+    float param_d;
 } StMaterial;
 ST_STATIC_ASSERT(sizeof(StMaterial) == 48, "StMaterial layout");
 
-/* StMaterial.flags: the dielectric's relative index varies with wavelength. */
+/* StMaterial.flags: the dielectric's relative index varies with wavelength; the mirror is a
+ * conductor. */
 #define ST_MATERIAL_DISPERSIVE 1u
+#define ST_MATERIAL_CONDUCTOR 2u
 
 /* Spheres, planes and rectangles grouped by kind in blocks of eight, for one ray against all of a
  * block at once (kernels/width/shape_blocks.cl), where a scene has enough of a kind to fill them

@@ -30,6 +30,9 @@
 #define ST_ALL_RAYS 1
 #define r_carried(w) max_lane(w)  /* the largest weight the ray carries: all its wavelengths */
 #define r_own(v, lane) lane_of(v, (lane) >= 0 ? (uint)(lane) : 0u) /* a spectrum's value for the ray's index */
+/* A probability for choosing between two ways that weigh every lane (a film's reflectance): the
+ * ray's own lane's, or for a shared ray the lanes' mean, so that no lane's weight F / p grows large. */
+#define r_choice(v, lane) ((lane) >= 0 ? lane_of(v, (uint)(lane)) : mean_lane(v))
 #define r_hash_combine hash_combine
 #define r_unit(x) u32_to_unit(x)
 #define r_count(m) ((m) ? 1u : 0u)
@@ -80,6 +83,7 @@
 #define ST_ALL_RAYS ((lmask_t)(-1))
 #define r_carried(w) (w) /* ray l carries lane l alone */
 #define r_own(v, lane) (v)
+#define r_choice(v, lane) (v)
 #define r_hash_combine hash_combine_lanes
 #define r_unit(x) (convert_lanes((x) >> 8) * REAL(5.9604644775390625e-8))
 #define r_count(m) popcount_lanes(m)

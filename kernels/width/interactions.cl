@@ -28,10 +28,42 @@ inline rvec3_t W(refracted_direction)(rvec3_t d, rvec3_t n, rreal_t cos_i, rreal
     return v3_normalize(v3_add(v3_scale(d, eta), v3_scale(n, eta * cos_i - cos_t)));
 }
 
+#ifdef ST_HAS_COATING
+/* The reflectance of a material's thin film at the surface point, over a substrate of index
+ * n3 + i k3, seen from index n1 at incidence cosine cos_i (kernels/optics.cl, film_reflectance). */
+inline lanes_t W(coated_reflectance)(const SceneRefs* sc, MaterialRef mat, const W(Surface)* s, rreal_t cos_i, lanes_t n1,
+                                     lanes_t n3, lanes_t k3, uint group) {
+    const rreal_t t = clamp((s->p.y - coating_y0(mat)) / (coating_y1(mat) - coating_y0(mat)), (rreal_t)(0), (rreal_t)(1));
+    const rreal_t nm = coating_nm0(mat) + t * (coating_nm1(mat) - coating_nm0(mat));
+    const lanes_t n2 = spectrum_lanes(sc->spectra, sc->lanes, coating_index_row(mat), group);
+    const lanes_t k0 = spectrum_lanes(sc->spectra, sc->lanes, coating_wavenumber_row(mat), group);
+    return film_reflectance((lanes_t)(cos_i), n1, n2, n3, k3, k0 * nm);
+}
+#endif
+
+/* What a mirror reflects per lane: its reflectance, or for a conductor exact Fresnel of its
+ * complex index at the ray's angle to the shading normal (either side: a metal sheet reflects on both). */
+inline lanes_t W(mirror_reflectance)(const SceneRefs* sc, const W(Branch)* b, const W(Surface)* s, MaterialRef mat,
+                                     uint group) {
+#ifdef ST_HAS_CONDUCTOR
+    if (is_conductor(mat)) {
+        const lanes_t n_out = spectrum_lanes(sc->spectra, sc->lanes, conductor_index_outside_row(mat), group);
+        const lanes_t n = spectrum_lanes(sc->spectra, sc->lanes, conductor_eta_row(mat), group);
+        const lanes_t k = spectrum_lanes(sc->spectra, sc->lanes, conductor_k_row(mat), group);
+        const rreal_t cos_i = fmin((rreal_t)(1), fabs(v3_dot(b->ray.direction, s->n)));
+#ifdef ST_HAS_COATING
+        if (has_coating(mat)) return W(coated_reflectance)(sc, mat, s, cos_i, n_out, n, k, group);
+#endif
+        return fresnel_conductor((lanes_t)(cos_i), n / n_out, k / n_out);
+    }
+#endif
+    return spectrum_lanes(sc->spectra, sc->lanes, reflectance_row(mat), group);
+}
+
 /* A mirror: the reflectance per lane, the mirror direction of the shading normal. */
 inline void W(reflect_at_mirror)(const SceneRefs* sc, W(Branch)* b, const W(Surface)* s, MaterialRef mat, uint group,
                                  rmask_t in) {
-    const lanes_t r = spectrum_lanes(sc->spectra, sc->lanes, reflectance_row(mat), group);
+    const lanes_t r = W(mirror_reflectance)(sc, b, s, mat, group);
     b->weight = r_select(b->weight, b->weight * r, in);
     b->ray.origin = v3_select(b->ray.origin, W(offset_ray_origin)(s->p, s->scale, s->nf), in);
     b->ray.direction = v3_select(b->ray.direction, W(mirror_direction)(b->ray.direction, s->n), in);
@@ -42,6 +74,9 @@ inline void W(reflect_at_mirror)(const SceneRefs* sc, W(Branch)* b, const W(Surf
 typedef struct {
     lanes_t eta, fr, c2;
     rreal_t cos_i;
+#ifdef ST_HAS_COATING
+    bool coated; /* a thin film: fr swings across the lanes */
+#endif
 } W(Interface);
 
 inline W(Interface) W(dielectric_interface)(const SceneRefs* sc, MaterialRef mat, const W(Surface)* s, const W(Ray)* ray,
@@ -53,6 +88,16 @@ inline W(Interface) W(dielectric_interface)(const SceneRefs* sc, MaterialRef mat
     it.cos_i = fmin((rreal_t)(1), fmax((rreal_t)(0), -v3_dot(ray->direction, s->n)));
     it.fr = fresnel_dielectric((lanes_t)(it.cos_i), it.eta);
     it.c2 = cos_t_squared((lanes_t)(it.cos_i), it.eta);
+#ifdef ST_HAS_COATING
+    /* A film on the outside face, seen from either side; the refracted direction is the bare
+     * interface's (the film is parallel), total internal reflection stays total. */
+    it.coated = has_coating(mat);
+    if (it.coated) {
+        const lanes_t n_i = r_select(n_in, n_out, s->front), n_t = r_select(n_out, n_in, s->front);
+        const lanes_t film = W(coated_reflectance)(sc, mat, s, it.cos_i, n_i, n_t, (lanes_t)(0), group);
+        it.fr = select(film, (lanes_t)(1), it.c2 <= (lanes_t)(0));
+    }
+#endif
     return it;
 }
 
@@ -67,7 +112,11 @@ inline rvec3_t W(refracted)(const W(Branch)* b, const W(Surface)* s, const W(Int
  * stays unbiased; radiance (camera paths) crosses with the eta^2 factor, power (particles) without. */
 inline void W(choose_fresnel)(W(Branch)* b, const W(Interface)* it, const W(Surface)* s, rreal_t u, bool radiance,
                               rmask_t in) {
-    const rreal_t f = r_own(it->fr, b->lane), c2 = r_own(it->c2, b->lane), e = r_own(it->eta, b->lane);
+    rreal_t f = r_own(it->fr, b->lane);
+    const rreal_t c2 = r_own(it->c2, b->lane), e = r_own(it->eta, b->lane);
+#ifdef ST_HAS_COATING
+    if (it->coated) f = r_choice(it->fr, b->lane);
+#endif
     const rmask_t refl = in & ((c2 <= 0) | (u < f));
     const rmask_t refr = in & m_not(refl);
     const lanes_t w_refl = b->weight * (it->fr / fmax(f, (rreal_t)(1e-30))); /* = 1 in the ray's own lane */

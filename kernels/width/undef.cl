@@ -4,6 +4,7 @@
 #undef rint_t
 #undef ruint_t
 #undef r_own
+#undef r_choice
 #undef r_hash_combine
 #undef r_unit
 #undef r_count

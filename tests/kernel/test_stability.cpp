@@ -127,6 +127,32 @@ TEST(Stability, AGlassSphereInAWhiteFurnaceIsInvisible) {
     EXPECT_LT(std::abs(m.mean - 1), 4 * m.standard_error + 1e-5) << m.mean << " +- " << m.standard_error;
 }
 
+TEST(Stability, CoatedSpheresInAWhiteFurnaceAreInvisible) {
+    // A lossless film only moves light between reflection and transmission: a soap bubble (air
+    // inside, a water film 100-900 nm thick) and a coated flint sphere vanish in a uniform
+    // environment, also where the path tracer chooses between the two by the lanes' mean
+    // reflectance while each lane's own swings across the spectrum.
+    for (const char* material : {R"({"type": "dielectric", "ior": 1, "coating": {"ior": {"catalogue": "water"}, "thickness": {"from": [-1, 900], "to": [1, 100]}}})",
+                                 R"({"type": "dielectric", "ior": {"catalogue": "N-SF11"}, "coating": {"ior": 1.38, "thickness": 250}})"}) {
+        const Scene s = support::scene_from_json(fmt::format(R"({{
+          "camera": {{"position": [0, 0, 4], "look_at": [0, 0, 0], "fov": 30}},
+          "film": {{"width": 24, "height": 24}},
+          "spectral": {{"range": [400, 700], "bins": 16}},
+          "render": {{"integrator": "path", "spp": 16, "max_depth": 1000, "seed": 2}},
+          "background": 1,
+          "materials": {{"film": {}}},
+          "shapes": [{{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "film"}}]}})",
+                                                             material));
+        const RenderResult r = render(support::device(), s);
+        expect_clean(r, "coated furnace");
+        const support::MeanAndError m = support::pixel_mean(r);
+        EXPECT_LT(std::abs(m.mean - 1), 4 * m.standard_error + 1e-5) << material << ": " << m.mean << " +- " << m.standard_error;
+        // And no fireflies: every weight is F / p or (1 - F) / (1 - p) with p the lanes' mean F
+        // (measured spreads 1.6e-4 and 5.1e-4; a weight of F over its own lane's F gave 1.2e3).
+        EXPECT_LT(m.standard_error, 5e-3) << material;
+    }
+}
+
 TEST(Stability, SliverAndZeroAreaTrianglesRenderAsThePlaneTheyTile) {
     // A square of two triangles, with a zero-area triangle and a sliver 1e-7 wide along its
     // diagonal: the zero-area one is skipped and counted, the sliver changes nothing.

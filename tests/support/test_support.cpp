@@ -8,6 +8,8 @@
 #include <memory>
 #include <sys/wait.h>
 
+#include <fmt/format.h>
+
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
 #include "util/temporary_file.h"
@@ -213,6 +215,34 @@ bool refract(Vec3 d, Vec3 n, double eta, Vec3* out, double* transmittance) {
     }
     *out = normalize(d * eta + n * (eta * ci - ct));
     return true;
+}
+
+std::string plane_under_sky(double deg, const std::string& material, const std::string& integrator) {
+    const double a = deg * M_PI / 180;
+    return fmt::format(R"({{"camera": {{"position": [0, {}, {}], "look_at": [0, 0, 0], "up": [1, 0, 0], "fov": 0.0002}},
+        "film": {{"width": 4, "height": 4}}, "spectral": {{"range": [380, 780], "bins": 16, "sampling": "centres"}},
+        "render": {{"integrator": "{}", "spp": 4, "max_depth": 3}}, "background": 1,
+        "materials": {{"m": {}, "black": {{"type": "lambert", "reflectance": 0}}}},
+        "shapes": [{{"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "m"}},
+                   {{"type": "plane", "point": [0, -1, 0], "normal": [0, 1, 0], "material": "black"}}]}})",
+                       std::cos(a), -std::sin(a), integrator, material);
+}
+
+void expect_reflects_like_mirror(const std::string& material, double deg, const std::function<double(double)>& reflectance,
+                                 const std::string& integrator, double tolerance) {
+    std::string table;
+    for (int b = 0; b < 16; ++b) {
+        const double nm = 380 + 25 * (b + 0.5);
+        table += fmt::format("{}[{}, {:.17g}]", b ? ", " : "", nm, reflectance(nm));
+    }
+    const std::string mirror_material = fmt::format(R"({{"type": "mirror", "reflectance": {{"table": [{}]}}}})", table);
+    const RenderResult a = render(device(), scene_from_json(plane_under_sky(deg, material, integrator)));
+    const RenderResult b = render(device(), scene_from_json(plane_under_sky(deg, mirror_material, integrator)));
+    ASSERT_EQ(a.xyz.size(), b.xyz.size());
+    for (std::size_t i = 0; i < a.xyz.size(); ++i)
+        EXPECT_NEAR(a.xyz[i], b.xyz[i], tolerance * std::abs(b.xyz[i]) + 1e-7)
+            << material << ", " << integrator << ", " << deg << " degrees, value " << i;
+    EXPECT_GT(b.xyz[1], 0.005f);  // the sky is seen in it
 }
 
 }  // namespace spectrace::support

@@ -2,6 +2,7 @@
 // inline JSON, and running the spectrace command line.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -85,5 +86,16 @@ std::string temp_folder(const std::string& name);
 // against d, eta = n_i / n_t; false at total internal reflection. With `transmittance`, multiplies
 // it by the unpolarised Fresnel transmittance of the crossing.
 bool refract(Vec3 d, Vec3 n, double eta, Vec3* out, double* transmittance = nullptr);
+
+// A camera looking at the plane y = 0 made of `material` (JSON) at `deg` from its normal, through
+// a field of view so narrow that every ray meets it within 1e-4 degrees of that, under a sky of
+// radiance 1, over a black floor at y = -1 (what the plane lets through is lost); 16 bins at their
+// centres over 380-780 nm, 4x4 pixels.
+std::string plane_under_sky(double deg, const std::string& material, const std::string& integrator = "whitted");
+
+// The plane under `material` rendered against the plane as a mirror of reflectance(nm) at the bin
+// centres: every XYZ value within `tolerance` of the mirror's, relative (plus 1e-7).
+void expect_reflects_like_mirror(const std::string& material, double deg, const std::function<double(double)>& reflectance,
+                                 const std::string& integrator = "whitted", double tolerance = 3e-5);
 
 }  // namespace spectrace::support
