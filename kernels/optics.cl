@@ -80,8 +80,26 @@ inline clanes_t film_amplitude(clanes_t r12, clanes_t r23, clanes_t z) {
  * wavelengths: n / lambda is the same in vacuum). The film's phase is beta = k0d q2. Exact for
  * every angle: total internal reflection at either face (q imaginary) and a film too thick or too
  * thin to see included; d = 0 gives the bare substrate. */
+/* One polarisation's |r|^2 from real amplitudes a = r12 and b = r23 and the cosine of the phase
+ * 2 beta: (a^2 + b^2 + 2ab cos) / (1 + a^2 b^2 + 2ab cos), the denominator at least (1 - |ab|)^2. */
+inline lanes_t film_norm_real(lanes_t a, lanes_t b, lanes_t cos_phase) {
+    const lanes_t ab = REAL(2.0) * a * b * cos_phase;
+    return (a * a + b * b + ab) / ((lanes_t)(1) + a * a * b * b + ab);
+}
+
 inline lanes_t film_reflectance(lanes_t cos_i, lanes_t n1, lanes_t n2, lanes_t n3, lanes_t k3, lanes_t k0d) {
     const lanes_t sin2 = n1 * n1 * ((lanes_t)(1) - cos_i * cos_i); /* (n1 sin theta_1)^2 */
+    const lanes_t q2r = n2 * n2 - sin2, q3r = n3 * n3 - sin2;
+    if (max_lane(k3) == 0 && max_lane(-q2r) < 0 && max_lane(-q3r) < 0) {
+        /* Every amplitude real (a dielectric substrate, no total reflection in any lane): the
+         * classic form, a fifth of the complex one's work. */
+        const lanes_t q1 = n1 * cos_i, q2 = sqrt(q2r), q3 = sqrt(q3r);
+        const lanes_t e1 = n1 * n1, e2 = n2 * n2, e3 = n3 * n3;
+        const lanes_t c = cos(REAL(2.0) * k0d * q2);
+        const lanes_t rs = film_norm_real((q1 - q2) / (q1 + q2), (q2 - q3) / (q2 + q3), c);
+        const lanes_t rp = film_norm_real((e2 * q1 - e1 * q2) / (e2 * q1 + e1 * q2), (e3 * q2 - e2 * q3) / (e3 * q2 + e2 * q3), c);
+        return fmin((lanes_t)(1), REAL(0.5) * (rs + rp));
+    }
     const clanes_t e1 = c_make(n1 * n1, (lanes_t)(0)), e2 = c_make(n2 * n2, (lanes_t)(0));
     const clanes_t e3 = c_make((n3 - k3) * (n3 + k3), (lanes_t)(2) * n3 * k3);
     const clanes_t q1 = c_make(n1 * cos_i, (lanes_t)(0));
