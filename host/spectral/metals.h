@@ -1,5 +1,7 @@
 // Measured complex refractive indices n + i k of metals, for the conductor material: gold, silver
-// and copper from Johnson and Christy (1972), aluminium from Rakic (1995). Like every index in a
+// and copper from Johnson and Christy (1972), chromium, iron, nickel, titanium and palladium from
+// Johnson and Christy (1974), aluminium from Rakic (1995), platinum from Rakic et al. (1998, the
+// Lorentz-Drude model fitted to measurements). Like every index in a
 // scene, they are returned relative to air at air wavelengths (ior.h): the tables are absolute
 // indices at vacuum wavelengths, so a lookup at air wavelength l reads the table at l n_air(l)
 // and divides n and k by n_air(l).
@@ -12,7 +14,7 @@
 namespace spectrace {
 
 struct MetalIndex {
-    std::string name;    // the catalogue's name: "Au", "Ag", "Cu", "Al"
+    std::string name;    // the catalogue's name, the element's symbol: "Au", "Ag", "Cu", "Al", ...
     std::string source;  // the measurement, cited
     struct Row {
         double um, n, k;  // vacuum wavelength in micrometres, the absolute index's real and imaginary parts

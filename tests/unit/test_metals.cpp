@@ -46,7 +46,7 @@ std::string load_error(const std::string& json) {
 }  // namespace
 
 TEST(Metals, NormalReflectanceInVacuumIsTheClosedFormOfThePublishedRows) {
-    // Rows of Johnson and Christy (1972), table I, and Rakic (1995): (vacuum um, n, k).
+    // Rows of Johnson and Christy (1972 and 1974), Rakic (1995) and Rakic et al. (1998): (vacuum um, n, k).
     struct Row {
         const char* metal;
         double um, n, k;
@@ -54,7 +54,9 @@ TEST(Metals, NormalReflectanceInVacuumIsTheClosedFormOfThePublishedRows) {
     const Row rows[] = {{"Au", 0.4959, 1.04, 1.833}, {"Au", 0.5821, 0.29, 2.863}, {"Au", 0.6595, 0.14, 3.697},
                         {"Ag", 0.4133, 0.05, 2.275}, {"Ag", 0.5486, 0.06, 3.586}, {"Ag", 0.7045, 0.04, 4.838},
                         {"Cu", 0.5209, 1.18, 2.608}, {"Cu", 0.6168, 0.30, 3.205}, {"Cu", 0.7560, 0.24, 4.665},
-                        {"Al", 0.41328, 0.52135, 5.0008}, {"Al", 0.56357, 1.0728, 6.7839}, {"Al", 0.81569, 2.7668, 8.2573}};
+                        {"Al", 0.41328, 0.52135, 5.0008}, {"Al", 0.56357, 1.0728, 6.7839}, {"Al", 0.81569, 2.7668, 8.2573},
+                        {"Cr", 0.549, 3.18, 3.33}, {"Fe", 0.549, 2.95, 2.93}, {"Ni", 0.549, 1.92, 3.61},
+                        {"Ti", 0.549, 2.54, 3.43}, {"Pd", 0.549, 1.64, 3.84}, {"Pt", 0.54693, 2.0831, 3.6863}};
     for (const Row& r : rows) {
         const Scene s = parse_scene(conductor_scene(fmt::format(R"({{"type": "conductor", "metal": "{}", "outside": "vacuum"}})", r.metal)),
                                     "metal.json");
@@ -79,7 +81,13 @@ TEST(Metals, ColoursAgreeWithColourScience) {
     const std::pair<const char*, std::array<double, 3>> expected[] = {{"Au", {75.44188, 76.83883, 45.34335}},
                                                                       {"Ag", {93.63485, 98.46670, 106.56388}},
                                                                       {"Cu", {70.16042, 68.15171, 58.87120}},
-                                                                      {"Al", {86.81373, 91.45014, 100.31961}}};
+                                                                      {"Al", {86.81373, 91.45014, 100.31961}},
+                                                                      {"Cr", {52.55245, 55.45233, 60.36142}},
+                                                                      {"Fe", {49.11954, 51.53772, 54.11259}},
+                                                                      {"Ni", {61.82625, 64.70407, 62.51813}},
+                                                                      {"Ti", {56.02588, 58.51074, 59.66220}},
+                                                                      {"Pd", {66.91586, 70.13622, 71.72497}},
+                                                                      {"Pt", {61.29552, 64.23717, 64.38231}}};
     for (const auto& [metal, xyz] : expected) {
         const Scene s = parse_scene(conductor_scene(fmt::format(R"({{"type": "conductor", "metal": "{}", "outside": "vacuum"}})", metal)),
                                     "metal.json");
@@ -109,7 +117,7 @@ TEST(Metals, BadConductorsAreRefusedWithThePath) {
         const std::string e = load_error(conductor_scene(material));
         for (const char* p : parts) EXPECT_NE(e.find(p), std::string::npos) << e << "\nlacks: " << p;
     };
-    expect(R"({"type": "conductor", "metal": "Pt"})", {"metal.json", "/materials/metal/metal", "\"Au\", \"Ag\", \"Cu\", \"Al\""});
+    expect(R"({"type": "conductor", "metal": "gold"})", {"metal.json", "/materials/metal/metal", "\"Au\", \"Ag\", \"Cu\", \"Al\", \"Cr\""});
     expect(R"({"type": "conductor", "eta": 0.2, "k": -1})", {"/materials/metal/k", "a number in [0, inf]", "-1"});
     expect(R"({"type": "conductor", "eta": 0, "k": 3})", {"/materials/metal/eta", "above 0"});
     expect(R"({"type": "conductor", "eta": {"table": [[400, 0.5], [700, 0]]}, "k": 3})",
