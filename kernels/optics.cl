@@ -74,12 +74,6 @@ inline clanes_t film_amplitude(clanes_t r12, clanes_t r23, clanes_t z) {
     return c_div(c_add(r12, r23z), c_add(c_make((lanes_t)(1), (lanes_t)(0)), c_mul(r12, r23z)));
 }
 
-/* Unpolarised reflectance (|r_s|^2 + |r_p|^2) / 2 of a thin film of index n2 and thickness d on a
- * substrate of complex index n3 + i k3 (k3 = 0: a dielectric), seen from a medium of index n1 at
- * incidence cosine cos_i; k0d = 2 pi d / wavelength (all indices relative to air, at air
- * wavelengths: n / lambda is the same in vacuum). The film's phase is beta = k0d q2. Exact for
- * every angle: total internal reflection at either face (q imaginary) and a film too thick or too
- * thin to see included; d = 0 gives the bare substrate. */
 /* One polarisation's |r|^2 from real amplitudes a = r12 and b = r23 and the cosine of the phase
  * 2 beta: (a^2 + b^2 + 2ab cos) / (1 + a^2 b^2 + 2ab cos), the denominator at least (1 - |ab|)^2. */
 inline lanes_t film_norm_real(lanes_t a, lanes_t b, lanes_t cos_phase) {
@@ -87,12 +81,18 @@ inline lanes_t film_norm_real(lanes_t a, lanes_t b, lanes_t cos_phase) {
     return (a * a + b * b + ab) / ((lanes_t)(1) + a * a * b * b + ab);
 }
 
+/* Unpolarised reflectance (|r_s|^2 + |r_p|^2) / 2 of a thin film of index n2 and thickness d on a
+ * substrate of complex index n3 + i k3 (k3 = 0: a dielectric), seen from a medium of index n1 at
+ * incidence cosine cos_i; k0d = 2 pi d / wavelength (all indices relative to air, at air
+ * wavelengths: n / lambda is the same in vacuum). The film's phase is beta = k0d q2. Exact for
+ * every angle: total internal reflection at either face (q imaginary) and a film too thick or too
+ * thin to see included; d = 0 gives the bare substrate. */
 inline lanes_t film_reflectance(lanes_t cos_i, lanes_t n1, lanes_t n2, lanes_t n3, lanes_t k3, lanes_t k0d) {
     const lanes_t sin2 = n1 * n1 * ((lanes_t)(1) - cos_i * cos_i); /* (n1 sin theta_1)^2 */
     const lanes_t q2r = n2 * n2 - sin2, q3r = n3 * n3 - sin2;
     if (max_lane(k3) == 0 && max_lane(-q2r) < 0 && max_lane(-q3r) < 0) {
         /* Every amplitude real (a dielectric substrate, no total reflection in any lane): the
-         * classic form, a fifth of the complex one's work. */
+         * classic form: one cosine in place of complex roots, exponentials and quotients. */
         const lanes_t q1 = n1 * cos_i, q2 = sqrt(q2r), q3 = sqrt(q3r);
         const lanes_t e1 = n1 * n1, e2 = n2 * n2, e3 = n3 * n3;
         const lanes_t c = cos(REAL(2.0) * k0d * q2);
