@@ -47,7 +47,8 @@ inline Ray camera_ray(__constant const StFrame* frame, uint pixel, uint sample_i
     const uint pattern = pixel_pattern(frame, pixel, sample_index);
     const real2 shifted = (real2)((real)subpixel.x + u32_to_unit(hash_u32(pattern ^ 0x2545f491u)),
                                   (real)subpixel.y + u32_to_unit(hash_u32(pattern ^ 0x9e3779b9u)));
-    const real2 jitter = shifted - floor(shifted);
+    /* The fractional part of a sum in [0, 2): exactly shifted - floor(shifted), without floor. */
+    const real2 jitter = select(shifted, shifted - (real2)(1), shifted >= (real2)(1));
     const real s = ((real)px + jitter.x) / (real)frame->width;
     const real t = ((real)py + jitter.y) / (real)frame->height;
     Ray ray;
