@@ -74,11 +74,14 @@ inline clanes_t film_amplitude(clanes_t r12, clanes_t r23, clanes_t z) {
     return c_div(c_add(r12, r23z), c_add(c_make((lanes_t)(1), (lanes_t)(0)), c_mul(r12, r23z)));
 }
 
-/* One polarisation's |r|^2 from real amplitudes a = r12 and b = r23 and the cosine of the phase
- * 2 beta: (a^2 + b^2 + 2ab cos) / (1 + a^2 b^2 + 2ab cos), the denominator at least (1 - |ab|)^2. */
-inline lanes_t film_norm_real(lanes_t a, lanes_t b, lanes_t cos_phase) {
-    const lanes_t ab = REAL(2.0) * a * b * cos_phase;
-    return (a * a + b * b + ab) / ((lanes_t)(1) + a * a * b * b + ab);
+/* One polarisation's |r|^2 from real amplitudes a = r12, b = r23 and the film's phase 2 beta
+ * (its cosine and sine): |a + b e^(2i beta)|^2 / |1 + ab e^(2i beta)|^2, each a sum of squares, so
+ * that a ~ -b (a film between equal media) cannot cancel below 0. */
+inline lanes_t film_norm_real(lanes_t a, lanes_t b, lanes_t cos_phase, lanes_t sin_phase) {
+    const lanes_t ab = a * b;
+    const lanes_t num = (a + b * cos_phase) * (a + b * cos_phase) + (b * sin_phase) * (b * sin_phase);
+    const lanes_t den = ((lanes_t)(1) + ab * cos_phase) * ((lanes_t)(1) + ab * cos_phase) + (ab * sin_phase) * (ab * sin_phase);
+    return num / den;
 }
 
 /* Unpolarised reflectance (|r_s|^2 + |r_p|^2) / 2 of a thin film of index n2 and thickness d on a
@@ -86,28 +89,32 @@ inline lanes_t film_norm_real(lanes_t a, lanes_t b, lanes_t cos_phase) {
  * incidence cosine cos_i; k0d = 2 pi d / wavelength (all indices relative to air, at air
  * wavelengths: n / lambda is the same in vacuum). The film's phase is beta = k0d q2. Exact for
  * every angle: total internal reflection at either face (q imaginary) and a film too thick or too
- * thin to see included; d = 0 gives the bare substrate. */
+ * thin to see included; d = 0 gives the bare substrate. q^2 = n^2 - (n1 sin)^2 is evaluated as
+ * (n - n1)(n + n1) + (n1 cos)^2: exact where a medium's index equals the incident one's, and free
+ * of cancellation at grazing incidence. */
 inline lanes_t film_reflectance(lanes_t cos_i, lanes_t n1, lanes_t n2, lanes_t n3, lanes_t k3, lanes_t k0d) {
-    const lanes_t sin2 = n1 * n1 * ((lanes_t)(1) - cos_i * cos_i); /* (n1 sin theta_1)^2 */
-    const lanes_t q2r = n2 * n2 - sin2, q3r = n3 * n3 - sin2;
+    const lanes_t q1 = n1 * cos_i, q1sq = q1 * q1;
+    const lanes_t q2r = (n2 - n1) * (n2 + n1) + q1sq;
+    const lanes_t q3r = (n3 - n1) * (n3 + n1) - k3 * k3 + q1sq; /* the real part of q3^2 */
     if (max_lane(k3) == 0 && max_lane(-q2r) < 0 && max_lane(-q3r) < 0) {
         /* Every amplitude real (a dielectric substrate, no total reflection in any lane): the
-         * classic form: one cosine in place of complex roots, exponentials and quotients. */
-        const lanes_t q1 = n1 * cos_i, q2 = sqrt(q2r), q3 = sqrt(q3r);
+         * classic form, with a sine and a cosine in place of complex roots and quotients. */
+        const lanes_t q2 = sqrt(q2r), q3 = sqrt(q3r);
         const lanes_t e1 = n1 * n1, e2 = n2 * n2, e3 = n3 * n3;
-        const lanes_t c = cos(REAL(2.0) * k0d * q2);
-        const lanes_t rs = film_norm_real((q1 - q2) / (q1 + q2), (q2 - q3) / (q2 + q3), c);
-        const lanes_t rp = film_norm_real((e2 * q1 - e1 * q2) / (e2 * q1 + e1 * q2), (e3 * q2 - e2 * q3) / (e3 * q2 + e2 * q3), c);
+        lanes_t c;
+        const lanes_t sn = sincos(REAL(2.0) * k0d * q2, &c);
+        const lanes_t rs = film_norm_real((q1 - q2) / (q1 + q2), (q2 - q3) / (q2 + q3), c, sn);
+        const lanes_t rp = film_norm_real((e2 * q1 - e1 * q2) / (e2 * q1 + e1 * q2), (e3 * q2 - e2 * q3) / (e3 * q2 + e2 * q3), c, sn);
         return fmin((lanes_t)(1), REAL(0.5) * (rs + rp));
     }
     const clanes_t e1 = c_make(n1 * n1, (lanes_t)(0)), e2 = c_make(n2 * n2, (lanes_t)(0));
     const clanes_t e3 = c_make((n3 - k3) * (n3 + k3), (lanes_t)(2) * n3 * k3);
-    const clanes_t q1 = c_make(n1 * cos_i, (lanes_t)(0));
-    const clanes_t q2 = c_sqrt(c_make(n2 * n2 - sin2, (lanes_t)(0)));
-    const clanes_t q3 = c_sqrt(c_sub(e3, c_make(sin2, (lanes_t)(0))));
+    const clanes_t q2 = c_sqrt(c_make(q2r, (lanes_t)(0)));
+    const clanes_t q3 = c_sqrt(c_make(q3r, e3.im));
     const clanes_t z = c_exp_i(c_scale(q2, (lanes_t)(2) * k0d));
-    const clanes_t rs = film_amplitude(amplitude_s(q1, q2), amplitude_s(q2, q3), z);
-    const clanes_t rp = film_amplitude(amplitude_p(q1, e1, q2, e2), amplitude_p(q2, e2, q3, e3), z);
+    const clanes_t cq1 = c_make(q1, (lanes_t)(0));
+    const clanes_t rs = film_amplitude(amplitude_s(cq1, q2), amplitude_s(q2, q3), z);
+    const clanes_t rp = film_amplitude(amplitude_p(cq1, e1, q2, e2), amplitude_p(q2, e2, q3, e3), z);
     return fmin((lanes_t)(1), REAL(0.5) * (c_norm(rs) + c_norm(rp)));
 }
 

@@ -25,7 +25,8 @@ using cplx = std::complex<double>;
 // R of a film (n2, d nm) on a substrate n3 (complex) seen from n1 at angle cos_i, wavelength nm,
 // by the characteristic matrix: per polarisation the tilted admittances (s: n cos theta,
 // p: n / cos theta), M = [[cos b, -i sin b / y2], [-i y2 sin b, cos b]], b = 2 pi n2 d cos theta2 /
-// lambda, (B, C) = M (1, y3), r = (y1 B - C) / (y1 B + C).
+// lambda, (B, C) = M (1, y3), r = (y1 B - C) / (y1 B + C). M is used divided by cos b (r does not
+// change), so that a thick evanescent film (cos b overflowing) stays finite.
 double matrix_reflectance(double cos_i, double n1, double n2, cplx n3, double d, double nm) {
     const double s = n1 * std::sqrt(std::max(0.0, 1 - cos_i * cos_i));
     auto cos_in = [&](cplx n) { return std::sqrt(1.0 - (s / n) * (s / n)); };
@@ -35,8 +36,9 @@ double matrix_reflectance(double cos_i, double n1, double n2, cplx n3, double d,
     for (bool p : {false, true}) {
         const cplx y1 = p ? n1 / c1 : n1 * c1, y2 = p ? n2 / c2 : n2 * c2, y3 = p ? n3 / c3 : n3 * c3;
         const cplx i(0, 1);
-        const cplx B = std::cos(b) + (-i * std::sin(b) / y2) * y3;
-        const cplx C = -i * y2 * std::sin(b) + std::cos(b) * y3;
+        const cplx tb = std::tan(b);
+        const cplx B = 1.0 + (-i * tb / y2) * y3;
+        const cplx C = -i * y2 * tb + y3;
         r_total += 0.5 * std::norm((y1 * B - C) / (y1 * B + C));
     }
     return r_total;
@@ -88,6 +90,33 @@ TEST(Film, AirysSumEqualsTheCharacteristicMatrix) {
                 << (fp64 ? "fp64" : "fp32") << " cos " << c.cos_i << " n " << c.n1 << "/" << c.n2 << "/" << c.n3 << "+" << c.k3
                 << "i, 2 pi d / lambda " << c.k0d;
         }
+    }
+}
+
+TEST(Film, StiffCasesStayFiniteAndWithinZeroAndOne) {
+    // Grazing incidence to 89.999 degrees, films from 0 to 100 um (phases of thousands of radians),
+    // film indices near 1 and high, substrates near the film's index, inside total reflection and
+    // strongly absorbing: every reflectance finite and in [0, 1], and the complex and real forms
+    // agree with the matrix within float rounding of the phase (2 pi d / lambda up to 1.7e3).
+    std::vector<FilmCase> cases;
+    const double stacks[][4] = {{1, 1.0001, 1.0002, 0}, {1, 4, 1.5, 0}, {1.5, 1.38, 1, 0}, {1, 1.33, 1, 0},
+                                {1, 2.4, 2.9, 3.9}, {1, 1.5, 0.05, 4}, {2.4, 1.0001, 1, 0}};
+    for (const auto& st : stacks)
+        for (double d : {0.0, 1.0, 5000.0, 1e5})
+            for (double deg : {0.0, 60.0, 89.0, 89.9, 89.999})
+                for (double nm : {380.0, 830.0})
+                    cases.push_back({static_cast<float>(std::cos(deg * kDeg)), static_cast<float>(st[0]), static_cast<float>(st[1]),
+                                     static_cast<float>(st[2]), static_cast<float>(st[3]), static_cast<float>(2 * M_PI * d / nm)});
+    const auto r = kernel_film(cases, false);
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        const FilmCase& c = cases[i];
+        ASSERT_TRUE(std::isfinite(r[i])) << i;
+        EXPECT_GE(r[i], 0.0f) << i;
+        EXPECT_LE(r[i], 1.0f) << i;
+        // Float rounding of a phase of 2 k0d q2 radians moves cos by up to ~1e-7 times it.
+        const double exact = matrix_reflectance(c.cos_i, c.n1, c.n2, cplx(c.n3, c.k3), c.k0d / (2 * M_PI), 1.0);
+        EXPECT_NEAR(r[i], exact, 3e-5 + 4e-7 * 2 * c.k0d * c.n2) << "cos " << c.cos_i << " n " << c.n1 << "/" << c.n2 << "/" << c.n3
+                                                                  << "+" << c.k3 << "i, 2 pi d / lambda " << c.k0d;
     }
 }
 
