@@ -27,7 +27,7 @@ def air_index(nm):
 nm = np.arange(360, 831, 1.0)
 cmfs = colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
 d65 = colour.SDS_ILLUMINANTS["D65"]
-for name, body in re.findall(r'\{"([A-Z][a-z])",.*?\{(\{[^;]*?\}\})\}', source, re.S):
+for name, body in re.findall(r"k([A-Z][a-z])Rows = \{(.*?)\};", source, re.S):
     rows = np.array([[float(x) for x in r.split(",")] for r in re.findall(r"\{([-+0-9.eE, ]+)\}", body)])
     um = nm * air_index(nm) * 1e-3
     n = np.interp(um, rows[:, 0], rows[:, 1])
