@@ -132,7 +132,10 @@ TEST(Stability, CoatedSpheresInAWhiteFurnaceAreInvisible) {
     // inside, a water film 100-900 nm thick) and a coated flint sphere vanish in a uniform
     // environment, also where the path tracer chooses between the two by the lanes' mean
     // reflectance while each lane's own swings across the spectrum.
+    // A uniform film, whose lanes' reflectances differ alike at every pixel, keeps a wrong weight
+    // from averaging out over the frame.
     for (const char* material : {R"({"type": "dielectric", "ior": 1, "coating": {"ior": {"catalogue": "water"}, "thickness": {"from": [-1, 900], "to": [1, 100]}}})",
+                                 R"({"type": "dielectric", "ior": 1, "coating": {"ior": 1.6, "thickness": 320}})",
                                  R"({"type": "dielectric", "ior": {"catalogue": "N-SF11"}, "coating": {"ior": 1.38, "thickness": 250}})"}) {
         const Scene s = support::scene_from_json(fmt::format(R"({{
           "camera": {{"position": [0, 0, 4], "look_at": [0, 0, 0], "fov": 30}},
