@@ -136,7 +136,9 @@ StMaterial pack_material(const Material& m, const Scene& scene, PackedScene& p, 
         if (!c) return;
         const IorModel ior = c->ior;
         d.spectrum_e = add_spectrum(p, Spectrum(FunctionSpectrum{[ior](double nm) { return ior.at(nm); }, "film " + ior.name}));
-        d.spectrum_f = add_spectrum(p, Spectrum(FunctionSpectrum{[](double nm) { return 2 * M_PI / nm; }, "2 pi / wavelength"}));
+        if (p.wavenumber_row == ST_NO_SPECTRUM)
+            p.wavenumber_row = add_spectrum(p, Spectrum(FunctionSpectrum{[](double nm) { return 2 * M_PI / nm; }, "2 pi / wavelength"}));
+        d.spectrum_f = p.wavenumber_row;
         d.ks = static_cast<float>(c->y0);
         d.exponent = static_cast<float>(c->nm0);
         d.param_c = static_cast<float>(c->y1);

@@ -27,6 +27,7 @@ struct PackedScene {
     int skipped_triangles = 0;            // zero-area triangles removed on load
     std::vector<Spectrum> spectra;  // row i of the per-pass spectrum table
     std::vector<bool> emission;     // row i is emitted light (a line spectrum lights only its line lanes)
+    st_u32 wavenumber_row = ST_NO_SPECTRUM;  // 2 pi / wavelength: one row every film shares, made on first use
 
     // Fills `table` (spectra.size() rows of bins.lanes() floats) with every spectrum at the given
     // lane wavelengths. On a line lane an emission row takes its lines' integrated value there

@@ -33,9 +33,7 @@ double complex_fresnel(double cos_i, double n, double k) {
 
 std::vector<float> kernel_conductor(const std::vector<float>& c, const std::vector<float>& n, const std::vector<float>& k,
                                     bool fp64) {
-    const Scene empty = support::scene_from_json(R"({"camera": {"position": [0, 0, 1], "look_at": [0, 0, 0]},
-                                                     "materials": {}, "shapes": []})");
-    support::ProbeScene probe(empty, support::centre_wavelengths(380, 780), fp64);
+    support::ProbeScene probe(support::empty_scene(), support::centre_wavelengths(380, 780), fp64);
     cl::Kernel kernel = probe.kernel("probe_fresnel_conductor");
     kernel.setArg(0, probe.input(c));
     kernel.setArg(1, probe.input(n));

@@ -20,9 +20,7 @@ constexpr double kDeg = M_PI / 180.0;
 
 // R and cos^2(theta_t) from the kernel for (cos_i, eta) pairs.
 std::vector<float> kernel_fresnel(const std::vector<float>& cos_i, const std::vector<float>& eta) {
-    const Scene empty = support::scene_from_json(R"({"camera": {"position": [0, 0, 1], "look_at": [0, 0, 0]},
-                                                     "materials": {}, "shapes": []})");
-    support::ProbeScene probe(empty, support::centre_wavelengths(380, 780));
+    support::ProbeScene probe(support::empty_scene(), support::centre_wavelengths(380, 780));
     cl::Kernel k = probe.kernel("probe_fresnel");
     k.setArg(0, probe.input(cos_i));
     k.setArg(1, probe.input(eta));

@@ -49,9 +49,7 @@ struct FilmCase {
 };
 
 std::vector<float> kernel_film(const std::vector<FilmCase>& cases, bool fp64) {
-    const Scene empty = support::scene_from_json(R"({"camera": {"position": [0, 0, 1], "look_at": [0, 0, 0]},
-                                                     "materials": {}, "shapes": []})");
-    support::ProbeScene probe(empty, support::centre_wavelengths(380, 780), fp64);
+    support::ProbeScene probe(support::empty_scene(), support::centre_wavelengths(380, 780), fp64);
     std::vector<float> in;
     for (const FilmCase& c : cases) in.insert(in.end(), {c.cos_i, c.n1, c.n2, c.n3, c.k3, c.k0d});
     cl::Kernel k = probe.kernel("probe_film");

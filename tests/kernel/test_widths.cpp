@@ -44,8 +44,7 @@ Comparison compare_widths(const char* scene_file, unsigned seed) {
             origin = scene.camera.look_at + Vec3{u(rng), u(rng), u(rng)} * 0.5 * reach;
             dir = Vec3{u(rng), u(rng), u(rng)};
         }
-        o.insert(o.end(), {float(origin.x), float(origin.y), float(origin.z), 0.f});
-        d.insert(d.end(), {float(dir.x), float(dir.y), float(dir.z), 0.f});
+        support::push_ray(o, d, origin, dir);
     }
     cl::Kernel k = probe.kernel("probe_widths");
     int a = probe.bind_scene(k);
@@ -131,8 +130,7 @@ void expect_blocks_match_shapes(const char* scene_file, unsigned seed, int copie
     for (int i = 0; i < kRays; ++i) {
         const Vec3 origin = i % 2 ? scene.camera.look_at + Vec3{u(rng), u(rng), u(rng)} * 0.5 * reach : cam;
         const Vec3 dir = i % 2 ? Vec3{u(rng), u(rng), u(rng)} : ahead + Vec3{u(rng), u(rng), u(rng)} * 0.5;
-        o.insert(o.end(), {float(origin.x), float(origin.y), float(origin.z), 0.f});
-        d.insert(d.end(), {float(dir.x), float(dir.y), float(dir.z), 0.f});
+        support::push_ray(o, d, origin, dir);
     }
     cl::Kernel k = probe.kernel("probe_shape_blocks");
     int a = probe.bind_scene(k);

@@ -59,9 +59,7 @@ struct Samples {
 };
 
 Samples sample(const Case& c, Vec3 wi, int count) {
-    const Scene empty = support::scene_from_json(R"({"camera": {"position": [0, 0, 1], "look_at": [0, 0, 0]},
-                                                     "materials": {}, "shapes": []})");
-    support::ProbeScene probe(empty, support::centre_wavelengths(380, 780));
+    support::ProbeScene probe(support::empty_scene(), support::centre_wavelengths(380, 780));
     cl::Kernel k = probe.kernel("probe_scatter_sample");
     k.setArg(0, cl_uint{c.kind});
     k.setArg(1, cl_float4{{float(c.reflect), float(c.transmit), float(c.pass), float(c.lobe)}});

@@ -39,4 +39,13 @@ std::vector<float> centre_wavelengths(double min_nm, double max_nm) {
     return sample_wavelengths(WavelengthLanes(min_nm, max_nm, 16), 0, 1, false);
 }
 
+Scene empty_scene() {
+    return scene_from_json(R"({"camera": {"position": [0, 0, 1], "look_at": [0, 0, 0]}, "materials": {}, "shapes": []})");
+}
+
+void push_ray(std::vector<float>& origins, std::vector<float>& directions, Vec3 origin, Vec3 direction) {
+    origins.insert(origins.end(), {float(origin.x), float(origin.y), float(origin.z), 0.f});
+    directions.insert(directions.end(), {float(direction.x), float(direction.y), float(direction.z), 0.f});
+}
+
 }  // namespace spectrace::support

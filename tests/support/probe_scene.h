@@ -12,6 +12,7 @@
 #include "render/packed_scene.h"
 #include "render/wavelength_lanes.h"
 #include "test_support.h"
+#include "util/vec3.h"
 
 namespace spectrace::support {
 
@@ -41,6 +42,12 @@ private:
     std::unique_ptr<DeviceScene> scene_;
     cl::Buffer placeholder_;  // the film arguments, which no probe uses
 };
+
+// A scene with nothing in it, for probes of device functions that need no geometry.
+Scene empty_scene();
+
+// Appends one probe ray to the origin and direction inputs (float4 each, as the probes read them).
+void push_ray(std::vector<float>& origins, std::vector<float>& directions, Vec3 origin, Vec3 direction);
 
 // The 16 lane wavelengths of the bin centres of `bins` bins over [min_nm, max_nm] (16 bins).
 std::vector<float> centre_wavelengths(double min_nm, double max_nm);

@@ -144,8 +144,7 @@ TEST(Bvh, KernelTraversalFindsTheNearestTriangleLikeBruteForce) {
         const Vec3 dv = normalize(Vec3{u(rng), u(rng), u(rng)} - origin);  // towards the soup
         // The reference uses the float32 inputs the kernel sees.
         const Vec3 of{float(origin.x), float(origin.y), float(origin.z)}, df{float(dv.x), float(dv.y), float(dv.z)};
-        o.insert(o.end(), {float(of.x), float(of.y), float(of.z), 0.f});
-        d.insert(d.end(), {float(df.x), float(df.y), float(df.z), 0.f});
+        support::push_ray(o, d, of, df);
         double best = -1;
         const Vec3 dn = normalize(df);
         for (const auto& t : tris) {

@@ -150,8 +150,7 @@ TEST(WideBvh, TraversalAtBothWidthsFindsWhatASearchOfEveryBlockFinds) {
     for (int i = 0; i < kRays; ++i) {
         Vec3 origin{u(rng), u(rng), u(rng)}, dir = Vec3{u(rng), u(rng), u(rng)} * 0.3 - origin;
         if (i % 8 == 0) dir = Vec3{0, 0, origin.z > 0 ? -1.0 : 1.0};
-        o.insert(o.end(), {float(origin.x), float(origin.y), float(origin.z), 0.f});
-        d.insert(d.end(), {float(dir.x), float(dir.y), float(dir.z), 0.f});
+        support::push_ray(o, d, origin, dir);
     }
     cl::Kernel k = probe.kernel("probe_mesh_traversal");
     int a = probe.bind_scene(k);
