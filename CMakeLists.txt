@@ -83,6 +83,7 @@ add_library(spectrace_core STATIC
   host/render/adaptive_mask.cpp
   host/render/pass_loop.cpp
   host/render/pass_schedule.cpp
+  host/render/pass_tables.cpp
   host/render/stop_rule.cpp
   host/render/renderer.cpp
   host/render/progressive_sequence.cpp
@@ -111,6 +112,10 @@ target_compile_definitions(spectrace_core PUBLIC SPECTRACE_VERSION="${PROJECT_VE
 # spectrace convergence calls tools/plot_convergence.py from the source tree.
 set_source_files_properties(host/app/convergence.cpp PROPERTIES COMPILE_DEFINITIONS SPECTRACE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_compile_options(spectrace_core PRIVATE -Wall -Wextra)
+# Every pass evaluates each spectrum at 256 sets of lanes (Spectrum::at over many wavelengths):
+# without errno and traps, sqrt is one instruction and the sigmoid's select needs no branch, so
+# those loops vectorise. Neither flag changes a value.
+set_source_files_properties(host/spectral/spectrum.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 target_link_libraries(spectrace_core PUBLIC OpenCL::OpenCL OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
                       nlohmann_json::nlohmann_json fmt::fmt tinyobjloader::tinyobjloader PkgConfig::LCMS2 ZLIB::ZLIB)
 

@@ -24,6 +24,7 @@
 #include "device/device_session.h"
 #include "geometry/bvh.h"
 #include "geometry/mesh.h"
+#include "render/pass_tables.h"
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
 
@@ -161,6 +162,24 @@ void bvh_build(benchmark::State& state) {
         state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
     state.counters["triangles"] = double(in.triangles.size());
+}
+
+// The host's part of every pass: the spectra and colour weights of all wavelength sets at the
+// pass's wavelengths (render/pass_tables.h), which the device waits for.
+void pass_tables(benchmark::State& state, const std::string& name) {
+    const Scene s = scene_at(name, 240, 136, 16, 16);
+    const RenderPlan plan = plan_render(s, RenderControls{});
+    PackedScene packed = pack_scene(s, plan.kernels.bins.lane_groups(), plan.kernels.bins.used_lanes());
+    packed.frame.wavelength_sets = static_cast<st_u32>(wavelength_sets(s));
+    std::uint32_t sample = 0;
+    PassTables t;
+    for (auto _ : state) {
+        const auto t0 = std::chrono::steady_clock::now();
+        tabulate_pass(packed, plan.kernels.bins, s.render.seed, true, sample++, t);
+        benchmark::DoNotOptimize(t.spectra.data());
+        state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    state.counters["spectra"] = double(packed.spectra.size());
 }
 
 // Collects the median of every counter so the closing table can compare them.
@@ -304,6 +323,9 @@ void register_benchmarks() {
         render_built(s, glass_scene(true, 320, 180, 8));
     }));
     fixed(benchmark::RegisterBenchmark("bvh_build_100k", bvh_build));
+    for (const char* name : {"lambert-d65", "phong-spheres", "dispersion-spheres"})
+        benchmark::RegisterBenchmark((std::string("pass_tables_") + name).c_str(), [name](benchmark::State& s) { pass_tables(s, name); })
+            ->UseManualTime()->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->Iterations(50);
 }
 
 void print_summary_table(const MedianCollector& r);

@@ -59,35 +59,6 @@ PY
 echo
 echo "2. seconds per sample on the shipped scenes, both binaries side by side on one core each (swapped"
 echo "   every run, so that the machine's other load falls on both alike), medians of $runs runs"
-export POCL_MAX_PTHREAD_COUNT=1
-size=(--spp "${SPP:-16}" --width "${WIDTH:-240}" --height "${HEIGHT:-136}" --target-error 0 --time 0 -q)
-: > "$work/side"
-for scene in cornell-spectral phong-spheres lambert-d65 dispersion-spheres prism-view newton-prism caustic diamond; do
-    path="$top/scenes/$scene.json"
-    for side in before after; do  # build and cache the kernels
-        bin="$top/$build/spectrace"
-        [ "$side" = before ] && bin="$old_build/spectrace"
-        "$bin" render "$path" --spp 1 --width 32 --height 32 -q -o "$work/w.exr" --kernel-cache "$work/kc-$side" > /dev/null 2>&1
-    done
-    for run in $(seq "$runs"); do
-        core_before=$((run % 2))
-        taskset -c "$core_before" "$old_build/spectrace" render "$path" "${size[@]}" -o "$work/b.exr" \
-            --kernel-cache "$work/kc-before" --stats "$work/b.json" > /dev/null 2>&1 &
-        taskset -c $((1 - core_before)) "$top/$build/spectrace" render "$path" "${size[@]}" -o "$work/a.exr" \
-            --kernel-cache "$work/kc-after" --stats "$work/a.json" > /dev/null 2>&1 &
-        wait
-        python3 -c "import json,sys; b, a = (json.load(open(f)) for f in sys.argv[2:4]); print(sys.argv[1], b['render_seconds'] / b['samples_per_pixel'], a['render_seconds'] / a['samples_per_pixel'])" \
-            "$scene" "$work/b.json" "$work/a.json" >> "$work/side"
-    done
-done
-python3 - "$work/side" <<'PY'
-import statistics, sys
-rows = [l.split() for l in open(sys.argv[1])]
-print(f"{'scene':<20} {'before ms/spp':>14} {'after ms/spp':>13} {'after/before':>13} {'range':>14}")
-for scene in dict.fromkeys(r[0] for r in rows):
-    b = [float(r[1]) for r in rows if r[0] == scene]
-    a = [float(r[2]) for r in rows if r[0] == scene]
-    ratio = [y / x for x, y in zip(b, a)]
-    print(f"{scene:<20} {1e3 * statistics.median(b):>14.2f} {1e3 * statistics.median(a):>13.2f} "
-          f"{statistics.median(ratio):>13.3f} {min(ratio):>6.3f}-{max(ratio):.3f}")
-PY
+SIDE_BY_SIDE=1 RUNS=$runs SPP=${SPP:-16} \
+    SCENES="cornell-spectral phong-spheres lambert-d65 dispersion-spheres prism-view newton-prism caustic diamond" \
+    bash "$top/bench/sample_cost.sh" "$old_build/spectrace" "$build" | tail -n +2

@@ -383,22 +383,25 @@ std::vector<float> light_selection_cdf(const Scene& scene, const PackedScene& pa
 
 void PackedScene::tabulate_spectra(const WavelengthLanes& bins, const float* wavelengths, std::vector<float>& table) const {
     const std::size_t lanes = static_cast<std::size_t>(bins.lanes());
+    const std::size_t used = static_cast<std::size_t>(bins.used_lanes());
     table.assign(std::max<std::size_t>(1, spectra.size()) * lanes, 0.f);
-    for (std::size_t row = 0; row < spectra.size(); ++row)
-        for (int l = 0; l < bins.used_lanes(); ++l) {
-            const double nm = wavelengths[l];
-            const bool line = bins.is_line_lane(l);
-            // A line lane's emission is its line's, found by the line's own wavelength (a double):
-            // the float lane wavelength of 656.3 nm is not 656.3.
-            double v = (line && emission[row]) ? spectra[row].line_value(bins.lane_line_nm(l)) : spectra[row].at(nm);
-            // Radiance is linear in what the lights emit, so a lane's importance weight is folded
-            // into the emission rows.
-            if (emission[row]) v *= bins.lane_weight(l, nm);
-            table[row * lanes + static_cast<std::size_t>(l)] = static_cast<float>(v);
-        }
+    std::vector<double> nm(wavelengths, wavelengths + used), weight(used), v(used);
+    // Radiance is linear in what the lights emit, so a lane's importance weight is folded into
+    // the emission rows.
+    for (std::size_t l = 0; l < used; ++l) weight[l] = bins.lane_weight(static_cast<int>(l), nm[l]);
+    for (std::size_t row = 0; row < spectra.size(); ++row) {
+        spectra[row].at(nm, v);
+        if (emission[row])
+            for (std::size_t l = 0; l < used; ++l) {
+                // A line lane's emission is its line's, found by the line's own wavelength (a
+                // double): the float lane wavelength of 656.3 nm is not 656.3.
+                if (bins.is_line_lane(static_cast<int>(l))) v[l] = spectra[row].line_value(bins.lane_line_nm(static_cast<int>(l)));
+                v[l] *= weight[l];
+            }
+        for (std::size_t l = 0; l < used; ++l) table[row * lanes + l] = static_cast<float>(v[l]);
+    }
     // Padding lanes carry no light (emission 0) but must still see valid materials and indices
     // (an index of 0 would make 0/0 there): they repeat the last used lane.
-    const std::size_t used = static_cast<std::size_t>(bins.used_lanes());
     for (std::size_t row = 0; row < spectra.size(); ++row)
         if (!emission[row] && used > 0)
             for (std::size_t l = used; l < lanes; ++l) table[row * lanes + l] = table[row * lanes + used - 1];

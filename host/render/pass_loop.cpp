@@ -6,6 +6,7 @@
 #include "render/error_estimate.h"
 #include "render/interrupt.h"
 #include "render/pass_schedule.h"
+#include "render/pass_tables.h"
 #include "render/progressive_sequence.h"
 #include "util/clock.h"
 
@@ -56,25 +57,18 @@ private:
     Clock::time_point start_ = Clock::now(), last_checkpoint_ = start_;
     int samples_ = 0;                 // whole passes so far
     std::size_t partial_pixels_ = 0;  // a cut pass's sample reached the pixels below this
-    std::vector<float> table_, set_table_, batches_;
+    PassTables tables_;
+    std::vector<float> batches_;
     std::vector<double> per_pixel_;
 };
 
 // The global sample index is what every random stream, position and wavelength hangs on.
 void PassLoop::prepare(std::uint32_t sample) {
     cl::CommandQueue& queue = in_.device.queue();
-    // Every wavelength set's spectra and colour weights, one table after the other.
-    std::vector<std::vector<std::array<float, 3>>> weights;
-    table_.clear();
-    for (int set = 0; set < static_cast<int>(in_.packed.frame.wavelength_sets); ++set) {
-        const std::vector<float> wavelengths = sample_wavelengths(in_.bins, sample, wavelength_set_seed(in_.seed, set), in_.jitter);
-        in_.packed.tabulate_spectra(in_.bins, wavelengths.data(), set_table_);
-        table_.insert(table_.end(), set_table_.begin(), set_table_.end());
-        weights.push_back(in_.bins.sampled_xyz_weights(wavelengths));
-    }
-    in_.scene.upload_spectra(queue, table_);
+    tabulate_pass(in_.packed, in_.bins, in_.seed, in_.jitter, sample, tables_);
+    in_.scene.upload_spectra(queue, tables_.spectra);
     // Bin centres (no jitter) keep the bin-integrated CMFs: a midpoint rule for the spectrum alone.
-    if (in_.jitter) in_.film.set_xyz_weights(weights);
+    if (in_.jitter) in_.film.set_xyz_weights(tables_.xyz);
     const std::array<float, 2> position = subpixel_position(sample, in_.seed);
     const cl_float2 sub{{position[0], position[1]}};
     for (PassKernel& k : in_.kernels) {

@@ -9,12 +9,7 @@ namespace spectrace {
 
 namespace {
 
-constexpr double kMinNm = cie::kTableMinNm, kMaxNm = cie::kTableMaxNm;
-
-double sigmoid(double x) {
-    if (std::isinf(x)) return x > 0 ? 1.0 : 0.0;
-    return 0.5 + x / (2.0 * std::sqrt(1.0 + x * x));
-}
+constexpr double kMinNm = cie::kTableMinNm;
 
 // D65-weighted CMFs at 1 nm, normalised so a unit reflectance gives Y = 1.
 struct WeightedObserver {
@@ -68,11 +63,6 @@ bool solve3(const double J[3][3], const std::array<double, 3>& f, std::array<dou
 }
 
 }  // namespace
-
-double SigmoidPolynomial::at(double nm) const {
-    const double t = (nm - kMinNm) / (kMaxNm - kMinNm);
-    return sigmoid((c[0] * t + c[1]) * t + c[2]);
-}
 
 std::array<double, 3> reflectance_to_rgb(const SigmoidPolynomial& s) {
     const auto& o = observer();

@@ -6,12 +6,27 @@
 #pragma once
 
 #include <array>
+#include <cmath>
+
+#include "spectral/cie.h"
 
 namespace spectrace {
 
+// 1/2 + x / (2 sqrt(1 + x^2)): (0, 1) over the reals, 0 and 1 at the infinities.
+// Written as a select, so that a loop over many wavelengths vectorises (0.5 (x / s) is x / (2 s)
+// exactly: halving is exact).
+inline double sigmoid(double x) {
+    const double r = x / std::sqrt(1.0 + x * x);  // NaN at the infinities, where the select takes the sign
+    return 0.5 + 0.5 * (std::isinf(x) ? std::copysign(1.0, x) : r);
+}
+
 struct SigmoidPolynomial {
     std::array<double, 3> c{0, 0, 0};  // c0 t^2 + c1 t + c2
-    double at(double nm) const;
+    // Inline: a pass evaluates every set's lanes in one loop (Spectrum::at over many wavelengths).
+    double at(double nm) const {
+        const double t = (nm - cie::kTableMinNm) / (cie::kTableMaxNm - cie::kTableMinNm);
+        return sigmoid((c[0] * t + c[1]) * t + c[2]);
+    }
 };
 
 // Fits a reflectance in (0, 1)^3 (linear Rec.709, D65 white). Grey triples give an exact constant;

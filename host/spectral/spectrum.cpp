@@ -37,10 +37,7 @@ struct Evaluate {
         const double t = (nm - lo->first) / (hi->first - lo->first);
         return lo->second + t * (hi->second - lo->second);
     }
-    double operator()(const BlackbodySpectrum& s) const {
-        return planck_radiance_per_nm(nm, s.kelvin) /
-               planck_radiance_per_nm(planck_peak_nm(s.kelvin), s.kelvin);
-    }
+    double operator()(const BlackbodySpectrum& s) const { return planck_radiance_per_nm(nm, s.kelvin) / s.peak_radiance; }
     double operator()(const CieIlluminantSpectrum& s) const {
         return (s.which == CieIlluminantSpectrum::Which::D65 ? cie::d65_at(nm) : cie::illuminant_a_at(nm)) /
                100.0;
@@ -54,6 +51,9 @@ struct Evaluate {
 };
 
 }  // namespace
+
+BlackbodySpectrum::BlackbodySpectrum(double k)
+    : kelvin(k), peak_radiance(planck_radiance_per_nm(planck_peak_nm(k), k)) {}
 
 Spectrum Spectrum::from_rgb(const std::array<double, 3>& rgb, bool emitter, double scale) {
     RgbSpectrum s;
@@ -71,6 +71,24 @@ Spectrum Spectrum::from_rgb(const std::array<double, 3>& rgb, bool emitter, doub
 }
 
 double Spectrum::at(double nm) const { return scale_ * std::visit(Evaluate{nm}, kind_); }
+
+void Spectrum::at(std::span<const double> nm, std::span<double> out) const {
+    std::visit(
+        [&](const auto& kind) {
+            using K = std::decay_t<decltype(kind)>;
+            if constexpr (std::is_same_v<K, RgbSpectrum>) {
+                // The curve in a loop of its own (it vectorises), then the emitter's D65: the
+                // same products in the same order as at(nm).
+                for (std::size_t i = 0; i < nm.size(); ++i) out[i] = kind.curve_scale * kind.curve.at(nm[i]);
+                if (kind.emitter)
+                    for (std::size_t i = 0; i < nm.size(); ++i) out[i] *= d65_unit_luminance_at(nm[i]);
+                for (std::size_t i = 0; i < nm.size(); ++i) out[i] *= scale_;
+            } else {
+                for (std::size_t i = 0; i < nm.size(); ++i) out[i] = scale_ * Evaluate{nm[i]}(kind);
+            }
+        },
+        kind_);
+}
 
 double Spectrum::line_value(double nm) const {
     const auto* l = std::get_if<LineSpectrum>(&kind_);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <span>
 #include <string>
 #include <utility>
 #include <variant>
@@ -23,7 +24,9 @@ struct TabulatedSpectrum {
 
 // Planck's law at `kelvin`, normalised to 1 at its peak wavelength.
 struct BlackbodySpectrum {
-    double kelvin = 6500;
+    explicit BlackbodySpectrum(double k = 6500);
+    double kelvin;
+    double peak_radiance;  // at the peak wavelength, computed once: every pass evaluates the spectrum anew
 };
 
 // A CIE standard illuminant (D65 from its table; A from Planck at 2856 K), 1 at 560 nm.
@@ -67,6 +70,9 @@ public:
     static Spectrum from_rgb(const std::array<double, 3>& rgb, bool emitter, double scale = 1.0);
 
     double at(double nm) const;  // the continuous part (lines contribute nothing here)
+    // The same at many wavelengths (out[i] = at(nm[i]), bit for bit), with one dispatch on the
+    // kind: each pass tabulates every spectrum at 256 sets of 16 lanes.
+    void at(std::span<const double> nm, std::span<double> out) const;
     // The integrated value of the lines exactly at nm (0 for continuous spectra).
     double line_value(double nm) const;
     // The wavelengths of its lines (empty for continuous spectra).
