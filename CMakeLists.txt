@@ -53,6 +53,10 @@ add_library(spectrace_core STATIC
   host/scene/medium_reader.cpp
   host/scene/shape_reader.cpp
   host/scene/shape_bounds.cpp
+  host/scene/environment_map.cpp
+  host/scene/environment_reader.cpp
+  host/io/environment_image.cpp
+  host/scene/scene_files.cpp
   host/geometry/bvh.cpp
   host/geometry/mesh.cpp
   host/geometry/polygon_triangulation.cpp
@@ -63,6 +67,7 @@ add_library(spectrace_core STATIC
   host/render/wavelength_lanes.cpp
   host/spectral/cie.cpp
   host/spectral/cie_tables.cpp
+  host/spectral/emitter_table.cpp
   host/spectral/planck.cpp
   host/spectral/rgb_upsampling.cpp
   host/spectral/spectrum.cpp

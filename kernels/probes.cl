@@ -265,3 +265,20 @@ __kernel void probe_shape_blocks(ST_RENDER_PARAMS, __global const float* origins
     out[4 * i + 2] = shape >= 0 ? (float)best : -1.f;
     out[4 * i + 3] = (float)shape;
 }
+
+/* Directions drawn by the environment map's importance (environment_sample) for given (u1, u2):
+ * the direction, the density it was drawn with, and the density environment_pdf gives it back
+ * (6 floats per probe). */
+__kernel void probe_environment_sample(ST_RENDER_PARAMS, __global const float* u, __global float* out) {
+    ST_PROBE_SCENE;
+    const uint i = get_global_id(0);
+    real pdf;
+    const real3 d = environment_sample(frame, sc.environment, (real)u[2 * i], (real)u[2 * i + 1], &pdf);
+    const real back = environment_pdf(frame, sc.environment, d);
+    out[6 * i] = (float)d.x;
+    out[6 * i + 1] = (float)d.y;
+    out[6 * i + 2] = (float)d.z;
+    out[6 * i + 3] = (float)pdf;
+    out[6 * i + 4] = (float)back;
+    out[6 * i + 5] = 0.f;
+}

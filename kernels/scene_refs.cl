@@ -16,12 +16,13 @@ typedef struct {
     __global const StMaterial* materials;
     __global const StPointLight* lights;
     __global const float* spectra;
+    __global const float* environment; /* 4 floats per texel (kernels/environment.cl) */
     uint lanes;
 } SceneRefs;
 
 /* The SceneRefs of a kernel whose parameters are ST_RENDER_PARAMS (kernels/shared/layout.h). */
 #define ST_SCENE_REFS_WITH(lane_count, spectrum_table) \
-    {frame, shapes, planes, triangles, normals, nodes, blocks, shape_blocks, materials, lights, spectrum_table, lane_count}
+    {frame, shapes, planes, triangles, normals, nodes, blocks, shape_blocks, materials, lights, spectrum_table, environment, lane_count}
 #define ST_SCENE_REFS(lane_count) ST_SCENE_REFS_WITH(lane_count, spectra) /* wavelength set 0 */
 
 #endif

@@ -1,4 +1,5 @@
 /* The loop skeleton every integrator shares, written once over the ray width (kernels/ray_width.cl):
+ *   width/environment.cl   an environment map's radiance towards the rays (kernels/environment.cl)
  *   width/branch.cl        a branch (a ray and its lanes' weights, with the state only camera paths
  *                          or only particles keep), its random streams, one step to the next surface
  *                          (intersection, surface record, attenuation, a camera branch's background)
@@ -13,6 +14,9 @@
 
 #include "camera.cl"
 #include "optics.cl"
+#ifdef ST_HAS_ENVIRONMENT
+#include "environment.cl"
+#endif
 
 #ifndef ST_BRANCH_STACK
 #error "ST_BRANCH_STACK comes from the host's flag table (host/render/features.cpp)"
@@ -30,6 +34,9 @@ inline lanes_t transmitted(lanes_t w, lanes_t fr, lanes_t eta, bool radiance) {
 
 #define ST_RAY_WIDTH 1
 #include "width/define.cl"
+#ifdef ST_HAS_ENVIRONMENT
+#include "width/environment.cl"
+#endif
 #include "width/branch.cl"
 #include "width/interactions.cl"
 #include "width/undef.cl"
@@ -37,6 +44,9 @@ inline lanes_t transmitted(lanes_t w, lanes_t fr, lanes_t eta, bool radiance) {
 #ifdef ST_WIDTH_16
 #define ST_RAY_WIDTH 16
 #include "width/define.cl"
+#ifdef ST_HAS_ENVIRONMENT
+#include "width/environment.cl"
+#endif
 #include "width/branch.cl"
 #include "width/interactions.cl"
 #include "width/undef.cl"

@@ -133,6 +133,12 @@ void print_plan(const std::string& path, const RenderJob& job) {
     fmt::print("scene         {} (valid)\n", path);
     fmt::print("contents      {} shapes, {} materials, {} point lights\n", scene.shapes.size(), scene.materials.size(),
                scene.point_lights.size());
+    if (const auto& e = scene.environment)
+        fmt::print("environment   {}: {}x{} texels turned {} degrees, {} on the device (texels and sampling CDFs)\n", e->file,
+                   e->width, e->height, e->rotation_deg,
+                   format_bytes(static_cast<double>(ST_ENVIRONMENT_FLOATS(static_cast<std::uint32_t>(e->width),
+                                                                          static_cast<std::uint32_t>(e->height))) *
+                                sizeof(float)));
     fmt::print("image         {}x{}, {} spp, {} bins over {}-{} nm\n", scene.film.width, scene.film.height,
                scene.render.spp, scene.spectral.bins, scene.spectral.min_nm, scene.spectral.max_nm);
     fmt::print("bins traced   {} of {} and {} line lanes ({} lane groups; left out: bins where no emitter has power "

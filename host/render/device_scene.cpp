@@ -23,6 +23,7 @@ DeviceScene::DeviceScene(const cl::Context& ctx, const PackedScene& packed, int 
     b[ST_ARG_shape_emitter] = input_buffer(ctx, packed.shape_emitter);
     b[ST_ARG_beams] = input_buffer(ctx, packed.beam_lights);
     b[ST_ARG_light_cdf] = input_buffer(ctx, light_cdf);
+    b[ST_ARG_environment] = input_buffer(ctx, packed.environment);
 }
 
 void DeviceScene::bind(cl::Kernel& kernel) const { bind_frame(kernel, buffers_[ST_ARG_frame]); }

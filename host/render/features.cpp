@@ -41,6 +41,7 @@ constexpr Flag kFlags[] = {
     {"beam_light", "ST_HAS_BEAM_LIGHT", &Features::beam_light},
     {"ambient", "ST_HAS_AMBIENT", &Features::ambient},
     {"background", "ST_HAS_BACKGROUND", &Features::background},
+    {"environment", "ST_HAS_ENVIRONMENT", &Features::environment},
 };
 
 }  // namespace
@@ -134,6 +135,7 @@ Features analyse_features(const Scene& scene, bool fp64) {
     // The ambient term belongs to whitted's Phong model; the path integrator's environment is the background.
     f.ambient = shaded && scene.ambient && !scene.ambient->is_zero() && scene.render.integrator == Integrator::Whitted;
     f.background = scene.background && !scene.background->is_zero();
+    f.environment = f.background && scene.environment.has_value();
     f.integrator = scene.render.integrator;
     for (const auto& m : scene.materials) f.emissive |= m.emission() != nullptr;
     f.lane_groups = active_bins(scene).lane_groups();

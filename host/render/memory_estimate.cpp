@@ -33,15 +33,23 @@ MemoryEstimate estimate_memory(const Scene& scene, const KernelPlan& plan, int s
     const double rows = 4.0 * static_cast<double>(scene.materials.size()) + 2.0 * static_cast<double>(scene.media.size()) +
                         static_cast<double>(scene.point_lights.size() + scene.beam_lights.size()) + 2;
     const double spectra = wavelength_sets(scene) * rows * lanes * sizeof(float);
-    m.device_bytes = 2 * half + splats + counters + batches + geometry + spectra;
-    m.largest_buffer = std::max({half, splats, counters, batches, geometry, spectra});
+    // The environment map: its texels and sampling CDFs on the device (layout.h), and the scene's
+    // RGB copy plus the packed buffer on the host.
+    double environment = 0, environment_host = 0;
+    if (const auto& e = scene.environment) {
+        const auto w = static_cast<std::uint32_t>(e->width), h = static_cast<std::uint32_t>(e->height);
+        environment = static_cast<double>(ST_ENVIRONMENT_FLOATS(w, h)) * sizeof(float);
+        environment_host = environment + static_cast<double>(e->rgb.size()) * sizeof(float);
+    }
+    m.device_bytes = 2 * half + splats + counters + batches + geometry + spectra + environment;
+    m.largest_buffer = std::max({half, splats, counters, batches, geometry, spectra, environment});
     // Host: the batches' read-back and the estimator's per-pixel doubles, the resolved spectral
     // and XYZ images, and the file's pixels with their encoded copy (spectral EXR: 3 + bins
     // channels). Nothing grows with the sample count: positions are made per pass.
     const double estimator = batches + pixels * 3 * 4 * sizeof(double);
     const double resolved = pixels * (bins + 3) * sizeof(float);
     const double file = 2 * pixels * (3 + bins) * sizeof(float);
-    m.host_bytes = estimator + resolved + file + spectra;  // the table is made on the host each pass
+    m.host_bytes = estimator + resolved + file + spectra + environment_host;  // the table is made on the host each pass
     // Past kFoldSamplesPerHalf samples per half the halves are folded into double on the host. A
     // render without a sample cap (a time or error budget) allocates that only if it gets there.
     if (spp > 2 * kFoldSamplesPerHalf && spp != StopRules::kNoSampleCap) m.host_bytes += 2 * half + 2 * batches;

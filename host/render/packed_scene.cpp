@@ -9,6 +9,8 @@
 #include "render/features.h"
 #include "render/kernel_plan.h"
 #include "scene/shape_bounds.h"
+#include "spectral/cie.h"
+#include "spectral/emitter_table.h"
 
 namespace spectrace {
 
@@ -295,6 +297,60 @@ void pack_lights(const Scene& scene, PackedScene& p) {
     }
 }
 
+// The environment map's texels as RGB emitters, and the two rows their spectra need per lane.
+void pack_environment(const EnvironmentMap& map, PackedScene& p) {
+    StFrame& f = p.frame;
+    f.environment_width = static_cast<st_u32>(map.width);
+    f.environment_height = static_cast<st_u32>(map.height);
+    const double turn = map.rotation_deg * M_PI / 180;
+    f.environment_rotation[0] = static_cast<float>(std::cos(turn));
+    f.environment_rotation[1] = static_cast<float>(std::sin(turn));
+    f.environment_t_row = add_spectrum(p, Spectrum(FunctionSpectrum{[](double nm) {
+                                                                      return (nm - cie::kTableMinNm) / (cie::kTableMaxNm - cie::kTableMinNm);
+                                                                  },
+                                                                  "sigmoid wavelength"}));
+    f.environment_white_row = add_spectrum(p, Spectrum::from_rgb({1, 1, 1}, true), true);
+    const std::size_t texels = map.rgb.size() / 3;
+    const auto w = static_cast<std::uint32_t>(map.width), h = static_cast<std::uint32_t>(map.height);
+    p.environment.assign(ST_ENVIRONMENT_FLOATS(w, h), 0.f);
+    for (std::size_t t = 0; t < texels; ++t) {
+        const EmitterCoefficients e = emitter_coefficients({map.rgb[3 * t], map.rgb[3 * t + 1], map.rgb[3 * t + 2]});
+        p.environment[4 * t] = e.c0;
+        p.environment[4 * t + 1] = e.c1;
+        p.environment[4 * t + 2] = e.c2;
+        p.environment[4 * t + 3] = e.scale;
+    }
+    // Directions by luminance x sin theta (the solid angle a texel's row covers), texel by texel.
+    std::vector<double> weight(texels), row_sum(h, 0.0);
+    for (std::uint32_t y = 0; y < h; ++y) {
+        const double sin_theta = std::sin(M_PI * (y + 0.5) / h);
+        for (std::uint32_t x = 0; x < w; ++x) {
+            const std::size_t t = static_cast<std::size_t>(y) * w + x;
+            const double lum = 0.2126 * map.rgb[3 * t] + 0.7152 * map.rgb[3 * t + 1] + 0.0722 * map.rgb[3 * t + 2];
+            weight[t] = std::max(0.0, lum) * sin_theta;
+            row_sum[y] += weight[t];
+        }
+    }
+    double total = 0;
+    for (double r : row_sum) total += r;
+    float* row_cdf = p.environment.data() + ST_ENVIRONMENT_ROW_CDF(w, h);
+    float* texel_cdf = p.environment.data() + ST_ENVIRONMENT_TEXEL_CDF(w, h);
+    double running = 0;
+    for (std::uint32_t y = 0; y < h; ++y) {
+        row_cdf[y] = static_cast<float>(running / total);
+        running += row_sum[y];
+        double in_row = 0;
+        float* cdf = texel_cdf + static_cast<std::size_t>(y) * (w + 1);
+        for (std::uint32_t x = 0; x < w; ++x) {
+            const std::size_t t = static_cast<std::size_t>(y) * w + x;
+            cdf[x] = row_sum[y] > 0 ? static_cast<float>(in_row / row_sum[y]) : static_cast<float>(x) / w;
+            in_row += weight[t];
+        }
+        cdf[w] = 1.f;
+    }
+    row_cdf[h] = 1.f;
+}
+
 }  // namespace
 
 int wavelength_sets(const Scene& scene) { return scene.spectral.jitter ? ST_WAVELENGTH_SETS : 1; }
@@ -344,6 +400,7 @@ PackedScene pack_scene(const Scene& scene, int lane_groups, int used_lanes) {
     f.beam_light_count = static_cast<st_u32>(p.beam_lights.size());
     f.ambient_spectrum = scene.ambient ? add_spectrum(p, *scene.ambient, true) : ST_NO_SPECTRUM;
     f.background_spectrum = scene.background ? add_spectrum(p, *scene.background, true) : ST_NO_SPECTRUM;
+    if (scene.environment && !scene.background->is_zero()) pack_environment(*scene.environment, p);
     f.shape_count = static_cast<st_u32>(p.shapes.size());
     pack_shape_blocks(p);
     f.shape_block_count = static_cast<st_u32>(p.shape_blocks.size());

@@ -24,6 +24,7 @@ struct PackedScene {
     std::vector<StShapeBlock> shape_blocks;       // the spheres, planes and rectangles, eight a block
     std::vector<StEmitter> emitters;      // emitting rectangles and spheres (next-event estimation)
     std::vector<st_u32> shape_emitter;    // per shape: its emitter index + 1, or 0
+    std::vector<float> environment;       // the environment map: 4 floats per texel (kernels/environment.cl)
     int skipped_triangles = 0;            // zero-area triangles removed on load
     std::vector<Spectrum> spectra;  // row i of the per-pass spectrum table
     std::vector<bool> emission;     // row i is emitted light (a line spectrum lights only its line lanes)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "geometry/mesh.h"
+#include "scene/environment_map.h"
 #include "spectral/ior.h"
 #include "spectral/spectrum.h"
 #include "util/vec3.h"
@@ -220,7 +221,8 @@ struct Scene {
     std::vector<PointLight> point_lights;
     std::vector<BeamLight> beam_lights;
     std::optional<Spectrum> ambient;     // Ia(lambda), a uniform ambient radiance
-    std::optional<Spectrum> background;  // radiance of rays that leave the scene
+    std::optional<Spectrum> background;  // radiance of rays that leave the scene (a map's: its mean)
+    std::optional<EnvironmentMap> environment;  // the background as an image (environment_map.h)
     std::vector<std::string> warnings;   // found on load: what renders but not as the user may expect
 };
 

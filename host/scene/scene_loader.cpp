@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "scene/environment_reader.h"
 #include "scene/geometry_checks.h"
 #include "scene/json_reader.h"
 #include "scene/medium_reader.h"
@@ -365,7 +366,15 @@ Scene parse_scene(const std::string& text, const std::string& source, const Load
     if (auto r = root.find("render")) read_render(*r, scene.render);
     if (options.integrator) scene.render.integrator = *options.integrator;
     if (auto a = root.find("ambient")) scene.ambient = read_spectrum(*a, SpectrumRole::Emission);
-    if (auto b = root.find("background")) scene.background = read_spectrum(*b, SpectrumRole::Emission);
+    const std::string folder = std::filesystem::path(source).parent_path().string();
+    if (auto b = root.find("background")) {
+        if (is_environment_map(*b)) {
+            scene.environment = read_environment_map(*b, folder.empty() ? "." : folder, options.sandbox);
+            scene.background = mean_radiance(*scene.environment);
+        } else {
+            scene.background = read_spectrum(*b, SpectrumRole::Emission);
+        }
+    }
     if (auto d = root.find("description")) d->string();
 
     if (auto m = root.find("metres_per_unit")) scene.metres_per_unit = m->number_in(0, kInf, true);
@@ -405,7 +414,6 @@ Scene parse_scene(const std::string& text, const std::string& source, const Load
     }
     validate_media(scene, media_paths);
 
-    const std::string folder = std::filesystem::path(source).parent_path().string();
     const JsonReader shapes = root.at("shapes");
     for (std::size_t i = 0; i < shapes.array_size(); ++i)
         scene.shapes.push_back(read_shape(shapes.at(i), material_index, folder.empty() ? "." : folder, options.sandbox));

@@ -1,10 +1,11 @@
 #include "scene/shape_reader.h"
 
 #include <cmath>
-#include <filesystem>
 #include <limits>
 
 #include <fmt/format.h>
+
+#include "scene/scene_files.h"
 
 namespace spectrace {
 
@@ -111,18 +112,7 @@ Shape read_shape(const JsonReader& r, const std::map<std::string, int>& material
         s.kind = ShapeKind::Mesh;
         if (r.has("file") == r.has("vertices")) r.fail("a mesh with either \"file\" (OBJ) or \"vertices\" and \"indices\"");
         if (auto f = r.find("file")) {
-            std::filesystem::path p = f->string();
-            if (p.is_relative()) p = std::filesystem::path(folder) / p;
-            if (sandbox) {
-                std::error_code ec;
-                const auto inside = std::filesystem::weakly_canonical(folder, ec);
-                const auto target = std::filesystem::weakly_canonical(p, ec);
-                const auto rel = target.lexically_relative(inside);
-                if (ec || rel.empty() || *rel.begin() == "..")
-                    f->fail(fmt::format("a file inside the scene's folder \"{}\" (--sandbox); \"{}\" is outside it",
-                                        inside.string(), target.string()));
-            }
-            s.mesh = load_obj(p.string(), f->file(), f->path());
+            s.mesh = load_obj(scene_file_path(*f, folder, sandbox), f->file(), f->path());
         } else {
             s.mesh = read_inline_mesh(r);
         }

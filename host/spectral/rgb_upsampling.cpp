@@ -76,23 +76,23 @@ std::array<double, 3> reflectance_to_rgb(const SigmoidPolynomial& s) {
     return rgb;
 }
 
-SigmoidPolynomial fit_reflectance_rgb(const std::array<double, 3>& rgb_in) {
-    std::array<double, 3> rgb;
-    for (int k = 0; k < 3; ++k) rgb[k] = std::clamp(rgb_in[k], 1e-4, 1.0 - 1e-4);
-    // A grey has the exact solution s = const: sigmoid(c2) = g.
-    if (rgb[0] == rgb[1] && rgb[1] == rgb[2]) {
-        const double g = rgb[0], x = (2 * g - 1) / (2 * std::sqrt(g * (1 - g)));
-        return SigmoidPolynomial{{0, 0, x}};
-    }
-    // Continuation from mid-grey towards the target keeps Newton inside its basin for saturated
-    // colours (the same strategy as Jakob and Hanika's optimiser, along one path).
-    std::array<double, 3> c{0, 0, 0};
-    const std::array<double, 3> grey{0.5, 0.5, 0.5};
-    constexpr int kSteps = 16;
-    for (int step = 1; step <= kSteps; ++step) {
-        const double a = static_cast<double>(step) / kSteps;
+namespace {
+
+std::array<double, 3> clamped(const std::array<double, 3>& rgb) {
+    std::array<double, 3> c;
+    for (int k = 0; k < 3; ++k) c[k] = std::clamp(rgb[k], 1e-4, 1.0 - 1e-4);
+    return c;
+}
+
+// Newton's method along `steps` targets from `from` (whose solution c is) to `to` (clamped):
+// continuation keeps each step inside Newton's basin for saturated colours (the same strategy as
+// Jakob and Hanika's optimiser, along one path).
+SigmoidPolynomial continue_fit(std::array<double, 3> c, const std::array<double, 3>& from, const std::array<double, 3>& to,
+                               int steps) {
+    for (int step = 1; step <= steps; ++step) {
+        const double a = static_cast<double>(step) / steps;
         std::array<double, 3> target;
-        for (int k = 0; k < 3; ++k) target[k] = grey[k] + a * (rgb[k] - grey[k]);
+        for (int k = 0; k < 3; ++k) target[k] = from[k] + a * (to[k] - from[k]);
         for (int it = 0; it < 30; ++it) {
             const auto cur = rgb_of(c);
             std::array<double, 3> f{cur[0] - target[0], cur[1] - target[1], cur[2] - target[2]};
@@ -114,6 +114,23 @@ SigmoidPolynomial fit_reflectance_rgb(const std::array<double, 3>& rgb_in) {
         }
     }
     return SigmoidPolynomial{c};
+}
+
+}  // namespace
+
+SigmoidPolynomial fit_reflectance_rgb(const std::array<double, 3>& rgb_in) {
+    const std::array<double, 3> rgb = clamped(rgb_in);
+    // A grey has the exact solution s = const: sigmoid(c2) = g.
+    if (rgb[0] == rgb[1] && rgb[1] == rgb[2]) {
+        const double g = rgb[0], x = (2 * g - 1) / (2 * std::sqrt(g * (1 - g)));
+        return SigmoidPolynomial{{0, 0, x}};
+    }
+    return continue_fit({0, 0, 0}, {0.5, 0.5, 0.5}, rgb, 16);
+}
+
+SigmoidPolynomial fit_reflectance_rgb_near(const std::array<double, 3>& rgb, const SigmoidPolynomial& near,
+                                           const std::array<double, 3>& near_rgb) {
+    return continue_fit(near.c, clamped(near_rgb), clamped(rgb), 2);
 }
 
 }  // namespace spectrace

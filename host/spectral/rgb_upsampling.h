@@ -33,6 +33,11 @@ struct SigmoidPolynomial {
 // components are clamped into [1e-4, 1 - 1e-4] first (the sigmoid can reach neither end).
 SigmoidPolynomial fit_reflectance_rgb(const std::array<double, 3>& rgb);
 
+// The same, starting from the solution `near` of a nearby colour `near_rgb` (a table built node by
+// node): a few Newton steps where the fit from grey takes many.
+SigmoidPolynomial fit_reflectance_rgb_near(const std::array<double, 3>& rgb, const SigmoidPolynomial& near,
+                                           const std::array<double, 3>& near_rgb);
+
 // The linear Rec.709 colour of a reflectance spectrum under D65 (white = (1, 1, 1)).
 std::array<double, 3> reflectance_to_rgb(const SigmoidPolynomial& s);
 

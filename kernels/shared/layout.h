@@ -263,8 +263,23 @@ typedef struct StFrame {
     st_u32 used_lanes;               /* lanes that carry a wavelength; the rest of the last group pads */
     st_u32 spectrum_rows;            /* rows of one set's spectrum table */
     st_u32 wavelength_sets;          /* sets in the spectrum and colour-weight tables (ST_WAVELENGTH_SETS, or 1) */
+    st_u32 environment_width;        /* the environment map's texels (kernels/environment.cl), or 0 */
+    st_u32 environment_height;
+    st_u32 environment_t_row;        /* spectrum row of (wavelength - 360) / 470 nm */
+    st_u32 environment_white_row;    /* spectrum row of D65 of unit luminance (an emission row) */
+    float environment_rotation[2];   /* cos and sin of the map's turn about +y */
+    st_u32 pad_environment[2];
 } StFrame;
-ST_STATIC_ASSERT(sizeof(StFrame) == 144, "StFrame layout");
+ST_STATIC_ASSERT(sizeof(StFrame) == 176, "StFrame layout");
+
+/* The environment buffer (ST_ARG_environment) of a w x h map: 4 floats per texel (the RGB
+ * emitter's sigmoid coefficients and scale, kernels/environment.cl), then the importance sampling
+ * of directions by a 2-D piecewise-constant density over the texels (luminance x sin theta): the
+ * rows' CDF (h + 1 floats), then each row's CDF over its texels (h rows of w + 1). A texel's
+ * density is read from the CDFs' steps, so that it is exactly the density the sampling draws. */
+#define ST_ENVIRONMENT_ROW_CDF(w, h) (4u * (w) * (h))
+#define ST_ENVIRONMENT_TEXEL_CDF(w, h) (ST_ENVIRONMENT_ROW_CDF(w, h) + (h) + 1u)
+#define ST_ENVIRONMENT_FLOATS(w, h) (ST_ENVIRONMENT_TEXEL_CDF(w, h) + (h) * ((w) + 1u))
 
 /* Per-work-item counters, summed by the host after a render. */
 typedef struct StCounters {
@@ -307,7 +322,8 @@ ST_STATIC_ASSERT(sizeof(StCounters) == 32, "StCounters layout");
     X(__global const float*, light_cdf) SEP      /* light tracing: lights chosen by power */ \
     X(__global float*, batches) SEP              /* XYZ sums per batch and pixel (ST_BATCHES) */ \
     X(__global const float*, xyz_rows) SEP       /* per wavelength set, the lanes' XYZ weights: rows X, Y, Z of lanes floats */ \
-    X(__global const uchar*, sampling)           /* per pixel: 1 while it takes samples (adaptive sampling) */
+    X(__global const uchar*, sampling) SEP       /* per pixel: 1 while it takes samples (adaptive sampling) */ \
+    X(__global const float*, environment)        /* the environment map's texels, 4 floats each (kernels/environment.cl) */
 
 /* The AOV kernel's own arguments (render_aov, kernels/aov.cl), after ST_RENDER_ARGS. */
 #define ST_AOV_ARGS(X, SEP)                                                              \

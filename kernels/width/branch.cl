@@ -109,6 +109,29 @@ inline rmask_t W(next_surface)(const SceneRefs* sc, W(Branch)* b, uint group, W(
     return met;
 }
 
+/* The power heuristic (Veach 1995, beta = 2) for a sample of density a against b, computed from
+ * the ratio of the smaller density to the larger: squaring a density first overflows float for a
+ * grazing or distant emitter (a pdf beyond 1.8e19), and inf / inf is NaN. */
+inline rreal_t W(power_heuristic)(rreal_t a, rreal_t b) {
+    const rmask_t a_larger = a >= b;
+    const rreal_t r = r_select(a / b, b / a, a_larger);
+    const rreal_t h = r_select(r * r / (REAL(1.0) + r * r), REAL(1.0) / (REAL(1.0) + r * r), a_larger);
+    return r_select(r_select(h, (rreal_t)(1), m_not(b > 0)), (rreal_t)(0), m_not(a > 0));
+}
+
+#if defined(ST_HAS_ENVIRONMENT) && defined(ST_CAMERA_PATH_STATE)
+/* The MIS weight of the environment's light found by a path's own direction after a scattering
+ * vertex, against next-event estimation to the map there (environment_direct); 1 after the camera
+ * or a specular interaction. */
+inline rreal_t W(environment_escape_weight)(const SceneRefs* sc, const W(Branch)* b, rmask_t escaped) {
+    const rmask_t sampled = escaped & (b->cam.last_pdf > 0);
+    if (!m_any(sampled)) return (rreal_t)(1);
+    rreal_t light = (rreal_t)(0);
+    ST_EACH_RAY(sampled) { ST_PUT_REAL(light, environment_pdf(sc->frame, sc->environment, ST_RAY_VEC3(b->ray.direction))); }
+    return r_select((rreal_t)(1), W(power_heuristic)(b->cam.last_pdf, light), sampled);
+}
+#endif
+
 /* The same for a camera branch: the rays that leave the scene add the background's radiance and end. */
 inline rmask_t W(camera_next_surface)(const SceneRefs* sc, W(Branch)* b, uint group, W(Hit)* hit, W(Surface)* s,
                                       uint* rays, lanes_t* radiance) {
@@ -116,6 +139,16 @@ inline rmask_t W(camera_next_surface)(const SceneRefs* sc, W(Branch)* b, uint gr
     const rmask_t escaped = W(branch_live)(b) & m_not(met);
 #ifdef ST_HAS_BACKGROUND
     if (sc->frame->background_spectrum != ST_NO_SPECTRUM && m_any(escaped))
+#ifdef ST_HAS_ENVIRONMENT
+        if (sc->frame->environment_width > 0)
+#ifdef ST_CAMERA_PATH_STATE
+            *radiance += r_select((lanes_t)(0), b->weight * W(environment_escape_weight)(sc, b, escaped), escaped) *
+                         W(environment_radiance)(sc, b->ray.direction, group, escaped);
+#else
+            *radiance += r_select((lanes_t)(0), b->weight, escaped) * W(environment_radiance)(sc, b->ray.direction, group, escaped);
+#endif
+        else
+#endif
         *radiance += r_select((lanes_t)(0), b->weight, escaped) *
                      spectrum_lanes(sc->spectra, sc->lanes, sc->frame->background_spectrum, group);
 #endif

@@ -1,7 +1,7 @@
 /* The path tracer's vertices over a ray width (kernels/ray_width.cl): emission found by a path's
  * own direction (weighted by MIS against next-event estimation), and a scattering vertex with
- * next-event estimation to every point light and to one emitting surface, then the sampled
- * bounce. The rays in `in` met material mat; the others are left as they were. No include guard:
+ * next-event estimation to every point light, to one emitting surface and to the environment
+ * map, then the sampled bounce. The rays in `in` met material mat; the others are left as they were. No include guard:
  * included once per width. */
 
 /* Direct light from every point light at a scattering point: the sum over the unshadowed lights of
@@ -20,16 +20,6 @@ inline lanes_t W(point_lights_direct)(const SceneRefs* sc, const W(Scatter)* bs,
     }
 #endif
     return out;
-}
-
-/* The power heuristic (Veach 1995, beta = 2) for a sample of density a against b, computed from
- * the ratio of the smaller density to the larger: squaring a density first overflows float for a
- * grazing or distant emitter (a pdf beyond 1.8e19), and inf / inf is NaN. */
-inline rreal_t W(power_heuristic)(rreal_t a, rreal_t b) {
-    const rmask_t a_larger = a >= b;
-    const rreal_t r = r_select(a / b, b / a, a_larger);
-    const rreal_t h = r_select(r * r / (REAL(1.0) + r * r), REAL(1.0) / (REAL(1.0) + r * r), a_larger);
-    return r_select(r_select(h, (rreal_t)(1), m_not(b > 0)), (rreal_t)(0), m_not(a > 0));
 }
 
 /* The MIS weight of emission found by the path's own sampled direction: 1 after the camera or a
@@ -97,6 +87,42 @@ inline lanes_t W(emitters_direct)(const SceneRefs* sc, __global const StEmitter*
                     W(scatter_f)(bs, wi, l, s->n) * le * through * (fabs(cos_x) / light * W(power_heuristic)(light, bsdf)), ok);
 }
 
+#ifdef ST_HAS_ENVIRONMENT
+/* Next-event estimation to the environment map: a direction drawn by the map's importance
+ * (environment_sample; a stream of its own, so that scenes without a map keep their samples),
+ * weighted against the scattering's own sampling by the power heuristic. */
+inline lanes_t W(environment_direct)(const SceneRefs* sc, const W(Scatter)* bs, uint group, const W(Surface)* s, rvec3_t wi,
+                                     uint pattern, ruint_t stream, uint dim, rmask_t in, uint* rays) {
+    if (sc->frame->environment_width == 0) return (lanes_t)(0);
+    const ruint_t own = stream ^ ST_ENVIRONMENT_STREAM;
+    const rreal_t u1 = W(stream_random)(pattern, own, dim), u2 = W(stream_random)(pattern, own, dim + 1);
+    rvec3_t l = s->nf;
+    rreal_t light = (rreal_t)(0);
+    ST_EACH_RAY(in) {
+        real pdf;
+        const real3 d = environment_sample(sc->frame, sc->environment, ST_RAY_REAL(u1), ST_RAY_REAL(u2), &pdf);
+        ST_PUT_VEC3(l, d);
+        ST_PUT_REAL(light, pdf);
+    }
+    const rreal_t cos_x = v3_dot(l, s->n);
+    const rmask_t front = v3_dot(l, s->nf) > 0;
+    rmask_t ok = in & (light > 0) & (front | W(scatter_transmits)(bs)) & (fabs(cos_x) > 0) & ((cos_x > 0) == front);
+    if (!m_any(ok)) return (lanes_t)(0);
+    W(Segment) shadow;
+    shadow.ray.origin = W(offset_ray_origin)(s->p, s->scale, v3_select(v3_neg(s->nf), s->nf, front));
+    shadow.ray.direction = l;
+    shadow.dist = shadow.dist2 = (rreal_t)(INFINITY);
+    const lanes_t through = W(connect)(sc, &shadow, (rreal_t)(INFINITY), group, ok, rays);
+    ok &= r_carried(through) > 0;
+    if (!m_any(ok)) return (lanes_t)(0);
+    const rreal_t bsdf = W(scatter_pdf)(bs, wi, l, s->n);
+    return r_select((lanes_t)(0),
+                    W(scatter_f)(bs, wi, l, s->n) * W(environment_radiance)(sc, l, group, ok) * through *
+                        (fabs(cos_x) / light * W(power_heuristic)(light, bsdf)),
+                    ok);
+}
+#endif
+
 /* The light the rays in `in` find by their own direction at a surface of material mat, added to
  * *radiance: an emitter's (the rays returned end there) or a glowing Lambert surface's (found
  * before any bounce limit: next-event estimation at the vertex before counted its share of the
@@ -133,6 +159,9 @@ inline rmask_t W(path_scatter)(const SceneRefs* sc, __global const StEmitter* em
     const rvec3_t wi = b->ray.direction;
     ST_ADD_WHERE(*radiance, in, b->weight, W(point_lights_direct)(sc, &bs, group, s, wi, in, rays));
     ST_ADD_WHERE(*radiance, in, b->weight, W(emitters_direct)(sc, emitters, &bs, group, s, wi, pattern, stream, dim + 4, in, rays));
+#ifdef ST_HAS_ENVIRONMENT
+    ST_ADD_WHERE(*radiance, in, b->weight, W(environment_direct)(sc, &bs, group, s, wi, pattern, stream, dim, in, rays));
+#endif
     rvec3_t wo;
     rmask_t delta;
     const lanes_t w = W(scatter_sample)(&bs, wi, s->n, W(stream_random)(pattern, stream, dim + 2),

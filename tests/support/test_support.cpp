@@ -1,5 +1,7 @@
 #include "test_support.h"
 
+#include <OpenImageIO/imageio.h>
+
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -203,6 +205,22 @@ std::string temp_folder(const std::string& name) {
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir.string();
+}
+
+std::string write_environment_map(const std::string& name, int width, int height,
+                                  const std::function<std::array<float, 3>(int, int)>& texel) {
+    std::vector<float> px(static_cast<std::size_t>(width) * height * 3);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const std::array<float, 3> c = texel(x, y);
+            for (int k = 0; k < 3; ++k) px[3 * (static_cast<std::size_t>(y) * width + x) + k] = c[k];
+        }
+    const std::string path = temp_folder("environment-" + name) + "/map.exr";
+    auto out = OIIO::ImageOutput::create(path);
+    EXPECT_TRUE(out && out->open(path, OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::FLOAT)) &&
+                out->write_image(OIIO::TypeDesc::FLOAT, px.data()) && out->close())
+        << path;
+    return path;
 }
 
 bool refract(Vec3 d, Vec3 n, double eta, Vec3* out, double* transmittance) {

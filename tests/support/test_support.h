@@ -2,6 +2,7 @@
 // inline JSON, and running the spectrace command line.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <string>
 
@@ -81,6 +82,11 @@ RenderResult reference_render(const Scene& scene, const std::string& name);
 
 // A fresh empty folder under the build tree for one test's files.
 std::string temp_folder(const std::string& name);
+
+// An environment map of width x height texels (texel(x, y): its linear Rec.709 colour) written
+// as an EXR in temp_folder("environment-" + name); returns its path.
+std::string write_environment_map(const std::string& name, int width, int height,
+                                  const std::function<std::array<float, 3>(int, int)>& texel);
 
 // Snell's law for unit vectors, for the tests' analytic ray traces: d arriving, n the unit normal
 // against d, eta = n_i / n_t; false at total internal reflection. With `transmittance`, multiplies

@@ -1,0 +1,107 @@
+/* An environment map (StFrame.environment_*): an equirectangular image around the scene, each texel
+ * an RGB emitter upsampled on the host (host/spectral/emitter_table.h) to four floats: the
+ * coefficients c0, c1, c2 of sigmoid(c0 t^2 + c1 t + c2) over t = (wavelength - 360) / 470 nm, and
+ * a scale; its spectrum is scale x sigmoid x D65 of unit luminance. The image's centre looks along
+ * -z, its top is +y, u grows towards +x; the map turns about +y by StFrame.environment_rotation. */
+#ifndef SPECTRACE_ENVIRONMENT_CL
+#define SPECTRACE_ENVIRONMENT_CL
+
+#include "common.cl"
+
+/* Next-event estimation to the map draws from a random stream of its own (kernels/width/path.cl). */
+#define ST_ENVIRONMENT_STREAM 0x2f8b1d6du
+
+/* The four texels around direction d and their bilinear weights (u wraps, v is held at the poles). */
+typedef struct {
+    uint texel[4];
+    real weight[4];
+} EnvironmentTaps;
+
+/* The map's (u, v) in [0, 1]^2 of direction d: d turned back into the map's own frame. */
+inline real2 environment_uv(__constant const StFrame* f, real3 d) {
+    const real c = (real)f->environment_rotation[0], s = (real)f->environment_rotation[1];
+    const real x = c * d.x - s * d.z, z = s * d.x + c * d.z;
+    return (real2)(REAL(0.5) + atan2(x, -z) * (REAL(0.5) / ST_PI), acos(clamp(d.y, REAL(-1.0), REAL(1.0))) * (REAL(1.0) / ST_PI));
+}
+
+inline EnvironmentTaps environment_taps(__constant const StFrame* f, real3 d) {
+    const real2 uv = environment_uv(f, d);
+    const real w = (real)f->environment_width, h = (real)f->environment_height;
+    const real px = uv.x * w - REAL(0.5), py = uv.y * h - REAL(0.5);
+    const real fx = floor(px), fy = floor(py);
+    const real ax = px - fx, ay = py - fy;
+    const int width = (int)f->environment_width, height = (int)f->environment_height;
+    int x0 = (int)fx % width;
+    if (x0 < 0) x0 += width;
+    const int x1 = (x0 + 1) % width;
+    const int y0 = clamp((int)fy, 0, height - 1), y1 = clamp((int)fy + 1, 0, height - 1);
+    EnvironmentTaps t;
+    t.texel[0] = (uint)(y0 * width + x0);
+    t.texel[1] = (uint)(y0 * width + x1);
+    t.texel[2] = (uint)(y1 * width + x0);
+    t.texel[3] = (uint)(y1 * width + x1);
+    t.weight[0] = (REAL(1.0) - ax) * (REAL(1.0) - ay);
+    t.weight[1] = ax * (REAL(1.0) - ay);
+    t.weight[2] = (REAL(1.0) - ax) * ay;
+    t.weight[3] = ax * ay;
+    return t;
+}
+
+/* The texel of (u, v) in [0, 1)^2 (nearest, for densities), and the map's frame turned to the world's. */
+inline uint environment_texel(__constant const StFrame* f, real u, real v) {
+    const uint x = min((uint)(u * (real)f->environment_width), f->environment_width - 1u);
+    const uint y = min((uint)(v * (real)f->environment_height), f->environment_height - 1u);
+    return y * f->environment_width + x;
+}
+
+/* The density over the unit square of (u, v) that environment_sample draws texel t with: its row's
+ * step of the rows' CDF times its step of the row's CDF, times the texels. */
+inline real environment_texel_density(__constant const StFrame* f, __global const float* env, uint t) {
+    const uint w = f->environment_width, h = f->environment_height, y = t / w, x = t % w;
+    __global const float* rows = env + ST_ENVIRONMENT_ROW_CDF(w, h);
+    __global const float* cdf = env + ST_ENVIRONMENT_TEXEL_CDF(w, h) + (size_t)y * (w + 1u);
+    return (real)(rows[y + 1] - rows[y]) * (real)(cdf[x + 1] - cdf[x]) * (real)w * (real)h;
+}
+
+/* The largest index i < n with cdf[i] <= u (cdf[0] = 0 <= u < 1 = cdf[n]). */
+inline uint environment_search(__global const float* cdf, uint n, real u) {
+    uint lo = 0, hi = n;
+    while (hi - lo > 1) {
+        const uint mid = (lo + hi) / 2;
+        if ((real)cdf[mid] <= u) lo = mid;
+        else hi = mid;
+    }
+    return lo;
+}
+
+/* A direction drawn by the map's importance (rows by their share, a texel in the row by its
+ * share, uniformly inside the texel), with its density per solid angle (*pdf; 0 at the poles). */
+inline real3 environment_sample(__constant const StFrame* f, __global const float* env, real u1, real u2, real* pdf) {
+    const uint w = f->environment_width, h = f->environment_height;
+    __global const float* rows = env + ST_ENVIRONMENT_ROW_CDF(w, h);
+    const uint y = environment_search(rows, h, u1);
+    __global const float* cdf = env + ST_ENVIRONMENT_TEXEL_CDF(w, h) + (size_t)y * (w + 1u);
+    const uint x = environment_search(cdf, w, u2);
+    const real dy = (real)(rows[y + 1] - rows[y]), dx = (real)(cdf[x + 1] - cdf[x]);
+    const real v = ((real)y + clamp((u1 - (real)rows[y]) / dy, REAL(0.0), REAL(1.0))) / (real)h;
+    const real u = ((real)x + clamp((u2 - (real)cdf[x]) / dx, REAL(0.0), REAL(1.0))) / (real)w;
+    const real theta = v * ST_PI, phi = (u - REAL(0.5)) * (REAL(2.0) * ST_PI);
+    const real sin_theta = sin(theta);
+    const real xm = sin_theta * sin(phi), zm = -sin_theta * cos(phi);
+    const real c = (real)f->environment_rotation[0], s = (real)f->environment_rotation[1];
+    *pdf = sin_theta > 0 ? dy * dx * (real)w * (real)h / (REAL(2.0) * ST_PI * ST_PI * sin_theta) : REAL(0.0);
+    return (real3)(c * xm + s * zm, cos(theta), -s * xm + c * zm);
+}
+
+/* The density per solid angle with which environment_sample draws direction d. */
+inline real environment_pdf(__constant const StFrame* f, __global const float* env, real3 d) {
+    const real2 uv = environment_uv(f, d);
+    const real sin_theta = sqrt(fmax(REAL(0.0), REAL(1.0) - d.y * d.y));
+    if (!(sin_theta > 0)) return REAL(0.0);
+    return environment_texel_density(f, env, environment_texel(f, uv.x, uv.y)) / (REAL(2.0) * ST_PI * ST_PI * sin_theta);
+}
+
+/* 1/2 + x / (2 sqrt(1 + x^2)), as the host's sigmoid (rgb_upsampling.h). */
+inline lanes_t sigmoid_lanes(lanes_t x) { return REAL(0.5) + REAL(0.5) * x / sqrt((lanes_t)(1) + x * x); }
+
+#endif
