@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include <fstream>
+
 #include "color/color_pipeline.h"
 #include "spectral/cie.h"
 #include "test_support.h"
@@ -137,6 +139,19 @@ TEST(Environment, APlaneUnderABrightPatchReceivesItsIrradiance) {
     EXPECT_NEAR(y, e / M_PI, 4 * se + 2e-3 * e / M_PI);
 }
 
+TEST(Environment, AOneTexelMapIsAConstantBackground) {
+    // Documented (docs/scene-format.md): any size is taken as it is; one texel is the same light
+    // from every direction, as the constant background of its colour.
+    const std::string map = support::write_environment_map("one-texel", 1, 1, [](int, int) { return std::array<float, 3>{0.3f, 0.6f, 0.2f}; });
+    const std::string glass = R"({"type": "dielectric", "ior": 1.5})";
+    const RenderResult a = render(support::device(), support::scene_from_json(scene_json(fmt::format(R"({{"image": "{}"}})", map),
+                                                                                         "[0, 0, -1]", "path", glass)));
+    const RenderResult b = render(support::device(), support::scene_from_json(scene_json(R"({"rgb": [0.3, 0.6, 0.2]})", "[0, 0, -1]",
+                                                                                         "path", glass)));
+    const auto ra = mean_rgb(a), rb = mean_rgb(b);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(ra[k], rb[k], 2e-3 * 0.6) << "channel " << k;
+}
+
 TEST(Environment, BadMapsAreRefusedNamingThePath) {
     const std::string missing = support::temp_folder("environment-missing") + "/none.exr";
     try {
@@ -152,6 +167,14 @@ TEST(Environment, BadMapsAreRefusedNamingThePath) {
         ADD_FAILURE() << "a map with a NaN was accepted";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("NaN"), std::string::npos) << e.what();
+    }
+    const std::string corrupt = support::temp_folder("environment-corrupt") + "/map.exr";
+    std::ofstream(corrupt, std::ios::binary) << "v/1\x01 not an OpenEXR file at all";
+    try {
+        support::scene_from_json(scene_json(fmt::format(R"({{"image": "{}"}})", corrupt), "[0, 0, -1]"));
+        ADD_FAILURE() << "a corrupt map was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("/background/image"), std::string::npos) << e.what();
     }
     const std::string good = support::write_environment_map("space", 4, 2, [](int, int) { return std::array<float, 3>{1, 1, 1}; });
     try {

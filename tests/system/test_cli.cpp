@@ -61,6 +61,14 @@ TEST(Cli, CheckPrintsFeaturesAndOptions) {
     EXPECT_NE(g.output.find("-DST_HAS_RECTANGLE"), std::string::npos) << g.output;
 }
 
+TEST(Cli, CheckPrintsTheEnvironmentMapAndItsMemory) {
+    const auto r = support::run_spectrace("check '" SPECTRACE_SOURCE_DIR "/scenes/diamond-studio.json'");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    // studio.exr: 1024 x 512 texels, 16 bytes each and 4 for the CDFs (layout.h): 10.0 MiB.
+    EXPECT_NE(r.output.find("studio.exr: 1024x512 texels turned 0 degrees, 10.0 MiB on the device"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("-DST_HAS_ENVIRONMENT"), std::string::npos) << r.output;
+}
+
 TEST(Cli, RenderWritesDisplayAndSceneLinearImages) {
     const std::string dir = support::temp_folder("cli_render");
     const auto png = support::run_spectrace("render '" + kScene + "' -o '" + dir + "/a.png'" + kSmall + "--verbose");
