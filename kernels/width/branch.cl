@@ -119,16 +119,20 @@ inline rreal_t W(power_heuristic)(rreal_t a, rreal_t b) {
     return r_select(r_select(h, (rreal_t)(1), m_not(b > 0)), (rreal_t)(0), m_not(a > 0));
 }
 
-#if defined(ST_HAS_ENVIRONMENT) && defined(ST_CAMERA_PATH_STATE)
+#ifdef ST_HAS_ENVIRONMENT
 /* The MIS weight of the environment's light found by a path's own direction after a scattering
  * vertex, against next-event estimation to the map there (environment_direct); 1 after the camera
- * or a specular interaction. */
+ * or a specular interaction, and for integrators without next-event estimation to the map. */
 inline rreal_t W(environment_escape_weight)(const SceneRefs* sc, const W(Branch)* b, rmask_t escaped) {
+#ifdef ST_CAMERA_PATH_STATE
     const rmask_t sampled = escaped & (b->cam.last_pdf > 0);
     if (!m_any(sampled)) return (rreal_t)(1);
     rreal_t light = (rreal_t)(0);
     ST_EACH_RAY(sampled) { ST_PUT_REAL(light, environment_pdf(sc->frame, sc->environment, ST_RAY_VEC3(b->ray.direction))); }
     return r_select((rreal_t)(1), W(power_heuristic)(b->cam.last_pdf, light), sampled);
+#else
+    return (rreal_t)(1);
+#endif
 }
 #endif
 
@@ -141,12 +145,8 @@ inline rmask_t W(camera_next_surface)(const SceneRefs* sc, W(Branch)* b, uint gr
     if (sc->frame->background_spectrum != ST_NO_SPECTRUM && m_any(escaped))
 #ifdef ST_HAS_ENVIRONMENT
         if (sc->frame->environment_width > 0)
-#ifdef ST_CAMERA_PATH_STATE
             *radiance += r_select((lanes_t)(0), b->weight * W(environment_escape_weight)(sc, b, escaped), escaped) *
                          W(environment_radiance)(sc, b->ray.direction, group, escaped);
-#else
-            *radiance += r_select((lanes_t)(0), b->weight, escaped) * W(environment_radiance)(sc, b->ray.direction, group, escaped);
-#endif
         else
 #endif
         *radiance += r_select((lanes_t)(0), b->weight, escaped) *
