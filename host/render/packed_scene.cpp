@@ -125,6 +125,20 @@ struct Overloaded : Ts... {
 template <class... Ts>
 Overloaded(Ts...) -> Overloaded<Ts...>;
 
+// A thin-film coating's rows and thickness (kernels/shared/layout.h), where a material has one.
+void pack_coating(const std::optional<Coating>& c, PackedScene& p, StMaterial& d) {
+    if (!c) return;
+    const IorModel ior = c->ior;
+    d.spectrum_e = add_spectrum(p, Spectrum(FunctionSpectrum{[ior](double nm) { return ior.at(nm); }, "film " + ior.name}));
+    if (p.wavenumber_row == ST_NO_SPECTRUM)
+        p.wavenumber_row = add_spectrum(p, Spectrum(FunctionSpectrum{[](double nm) { return 2 * M_PI / nm; }, "2 pi / wavelength"}));
+    d.spectrum_f = p.wavenumber_row;
+    d.ks = static_cast<float>(c->y0);
+    d.exponent = static_cast<float>(c->nm0);
+    d.param_c = static_cast<float>(c->y1);
+    d.param_d = static_cast<float>(c->nm1);
+}
+
 // One material in the kernel's layout (kernels/shared/layout.h says which field holds what for
 // each kind; kernels/materials.cl reads them back by name). Dielectrics refer to their media's
 // index and attenuation rows, made on first use by `medium_rows`.
@@ -134,18 +148,6 @@ StMaterial pack_material(const Material& m, const Scene& scene, PackedScene& p, 
     StMaterial d{};
     d.spectrum_a = d.spectrum_b = d.spectrum_c = d.spectrum_d = d.spectrum_e = d.spectrum_f = ST_NO_SPECTRUM;
     d.exponent = 1;
-    auto pack_coating = [&](const std::optional<Coating>& c) {
-        if (!c) return;
-        const IorModel ior = c->ior;
-        d.spectrum_e = add_spectrum(p, Spectrum(FunctionSpectrum{[ior](double nm) { return ior.at(nm); }, "film " + ior.name}));
-        if (p.wavenumber_row == ST_NO_SPECTRUM)
-            p.wavenumber_row = add_spectrum(p, Spectrum(FunctionSpectrum{[](double nm) { return 2 * M_PI / nm; }, "2 pi / wavelength"}));
-        d.spectrum_f = p.wavenumber_row;
-        d.ks = static_cast<float>(c->y0);
-        d.exponent = static_cast<float>(c->nm0);
-        d.param_c = static_cast<float>(c->y1);
-        d.param_d = static_cast<float>(c->nm1);
-    };
     auto pack_lobe = [&](st_u32 kind, const LobeMaterial& x) {
         d.kind = kind;
         d.spectrum_a = add_spectrum(p, x.diffuse);
@@ -174,7 +176,7 @@ StMaterial pack_material(const Material& m, const Scene& scene, PackedScene& p, 
                        d.spectrum_c = add_spectrum(p, x.conductor->k);
                        medium_rows(x.conductor->outside);
                        d.spectrum_d = ior_row[static_cast<std::size_t>(x.conductor->outside)];
-                       pack_coating(x.conductor->coating);
+                       pack_coating(x.conductor->coating, p, d);
                    },
                    [&](const GlossyMaterial& x) { pack_lobe(ST_MATERIAL_GLOSSY, x); },
                    [&](const RetroreflectiveMaterial& x) { pack_lobe(ST_MATERIAL_RETROREFLECTIVE, x); },
@@ -205,7 +207,7 @@ StMaterial pack_material(const Material& m, const Scene& scene, PackedScene& p, 
                        d.spectrum_c = att_row[static_cast<std::size_t>(x.inside)];
                        d.spectrum_d = att_row[static_cast<std::size_t>(x.outside)];
                        d.flags = is_dispersive(scene, m) ? ST_MATERIAL_DISPERSIVE : 0u;
-                       pack_coating(x.coating);
+                       pack_coating(x.coating, p, d);
                    },
                },
                m.model);
