@@ -299,7 +299,35 @@ void pack_lights(const Scene& scene, PackedScene& p) {
     }
 }
 
-// The environment map's texels as RGB emitters, and the two rows their spectra need per lane.
+// Importance sampling of the map's directions (layout.h, ST_ENVIRONMENT_ROW_CDF): each texel by
+// its luminance times the solid angle its row covers; the rows' CDF, then each row's own.
+void pack_environment_cdfs(const EnvironmentMap& map, float* row_cdf, float* texel_cdf) {
+    const auto w = static_cast<std::size_t>(map.width), h = static_cast<std::size_t>(map.height);
+    std::vector<double> weight(w * h), row_sum(h, 0.0);
+    for (std::size_t t = 0; t < w * h; ++t) {
+        const double y = cie::linear_rec709_to_xyz({map.rgb[3 * t], map.rgb[3 * t + 1], map.rgb[3 * t + 2]})[1];
+        weight[t] = std::max(0.0, y) * environment_row_weight(map, static_cast<int>(t / w));
+        row_sum[t / w] += weight[t];
+    }
+    double total = 0;
+    for (double r : row_sum) total += r;
+    double running = 0;
+    for (std::size_t y = 0; y < h; ++y) {
+        row_cdf[y] = static_cast<float>(running / total);
+        running += row_sum[y];
+        double in_row = 0;
+        float* cdf = texel_cdf + y * (w + 1);
+        for (std::size_t x = 0; x < w; ++x) {
+            cdf[x] = row_sum[y] > 0 ? static_cast<float>(in_row / row_sum[y]) : static_cast<float>(x) / static_cast<float>(w);
+            in_row += weight[y * w + x];
+        }
+        cdf[w] = 1.f;
+    }
+    row_cdf[h] = 1.f;
+}
+
+// The environment map's texels as RGB emitters, the two rows their spectra need per lane, and
+// the sampling CDFs.
 void pack_environment(const EnvironmentMap& map, PackedScene& p) {
     StFrame& f = p.frame;
     f.environment_width = static_cast<st_u32>(map.width);
@@ -312,45 +340,16 @@ void pack_environment(const EnvironmentMap& map, PackedScene& p) {
                                                                   },
                                                                   "sigmoid wavelength"}));
     f.environment_white_row = add_spectrum(p, Spectrum::from_rgb({1, 1, 1}, true), true);
-    const std::size_t texels = map.rgb.size() / 3;
     const auto w = static_cast<std::uint32_t>(map.width), h = static_cast<std::uint32_t>(map.height);
     p.environment.assign(ST_ENVIRONMENT_FLOATS(w, h), 0.f);
-    for (std::size_t t = 0; t < texels; ++t) {
+    for (std::size_t t = 0; t < map.rgb.size() / 3; ++t) {
         const EmitterCoefficients e = emitter_coefficients({map.rgb[3 * t], map.rgb[3 * t + 1], map.rgb[3 * t + 2]});
         p.environment[4 * t] = e.c0;
         p.environment[4 * t + 1] = e.c1;
         p.environment[4 * t + 2] = e.c2;
         p.environment[4 * t + 3] = e.scale;
     }
-    // Directions by luminance x sin theta (the solid angle a texel's row covers), texel by texel.
-    std::vector<double> weight(texels), row_sum(h, 0.0);
-    for (std::uint32_t y = 0; y < h; ++y) {
-        const double sin_theta = std::sin(M_PI * (y + 0.5) / h);
-        for (std::uint32_t x = 0; x < w; ++x) {
-            const std::size_t t = static_cast<std::size_t>(y) * w + x;
-            const double lum = 0.2126 * map.rgb[3 * t] + 0.7152 * map.rgb[3 * t + 1] + 0.0722 * map.rgb[3 * t + 2];
-            weight[t] = std::max(0.0, lum) * sin_theta;
-            row_sum[y] += weight[t];
-        }
-    }
-    double total = 0;
-    for (double r : row_sum) total += r;
-    float* row_cdf = p.environment.data() + ST_ENVIRONMENT_ROW_CDF(w, h);
-    float* texel_cdf = p.environment.data() + ST_ENVIRONMENT_TEXEL_CDF(w, h);
-    double running = 0;
-    for (std::uint32_t y = 0; y < h; ++y) {
-        row_cdf[y] = static_cast<float>(running / total);
-        running += row_sum[y];
-        double in_row = 0;
-        float* cdf = texel_cdf + static_cast<std::size_t>(y) * (w + 1);
-        for (std::uint32_t x = 0; x < w; ++x) {
-            const std::size_t t = static_cast<std::size_t>(y) * w + x;
-            cdf[x] = row_sum[y] > 0 ? static_cast<float>(in_row / row_sum[y]) : static_cast<float>(x) / w;
-            in_row += weight[t];
-        }
-        cdf[w] = 1.f;
-    }
-    row_cdf[h] = 1.f;
+    pack_environment_cdfs(map, p.environment.data() + ST_ENVIRONMENT_ROW_CDF(w, h), p.environment.data() + ST_ENVIRONMENT_TEXEL_CDF(w, h));
 }
 
 }  // namespace

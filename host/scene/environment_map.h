@@ -21,6 +21,9 @@ struct EnvironmentMap {
     double rotation_deg = 0;
 };
 
+// The solid angle a texel of row y covers, up to a constant: sin theta at the row's centre.
+double environment_row_weight(const EnvironmentMap& map, int y);
+
 // The map's mean radiance over the sphere of directions, as an RGB emitter: what the host's
 // decisions about light take the background to be (which lanes carry light, the features).
 Spectrum mean_radiance(const EnvironmentMap& map);

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "probe_scene.h"
+#include "spectral/cie.h"
 #include "test_support.h"
 
 using namespace spectrace;
@@ -25,7 +26,7 @@ std::array<float, 3> texel(int x, int y) {
     return {base, 0.5f * base, 2 * base};
 }
 
-double luminance(const std::array<float, 3>& c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; }
+double luminance(const std::array<float, 3>& c) { return cie::linear_rec709_to_xyz({c[0], c[1], c[2]})[1]; }
 
 }  // namespace
 
