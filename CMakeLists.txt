@@ -45,6 +45,22 @@ spectrace_embed(${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp ${CMAKE_SOURC
 spectrace_embed(${CMAKE_BINARY_DIR}/generated/embedded_color.cpp ${CMAKE_SOURCE_DIR}/host/color
                 embedded_color_files "spectrace.ocio")
 
+# The reflectance table of host/spectral/reflectance_table.h, fitted at build time by a generator
+# built from the upsampling sources alone.
+find_package(Threads REQUIRED)
+add_library(spectrace_upsampling OBJECT host/spectral/cie.cpp host/spectral/cie_tables.cpp host/spectral/rgb_upsampling.cpp
+            host/spectral/sigmoid_grid.cpp)
+target_include_directories(spectrace_upsampling PUBLIC ${CMAKE_SOURCE_DIR}/host)
+target_compile_options(spectrace_upsampling PRIVATE -Wall -Wextra)
+add_executable(spectrace_make_reflectance_table host/spectral/generator/make_reflectance_table.cpp)
+target_link_libraries(spectrace_make_reflectance_table PRIVATE spectrace_upsampling Threads::Threads)
+add_custom_command(
+  OUTPUT ${CMAKE_BINARY_DIR}/generated/reflectance_table_data.cpp
+  COMMAND spectrace_make_reflectance_table ${CMAKE_BINARY_DIR}/generated/reflectance_table_data.cpp
+  DEPENDS spectrace_make_reflectance_table
+  COMMENT "Fitting the reflectance table"
+  VERBATIM)
+
 add_library(spectrace_core STATIC
   host/scene/geometry_checks.cpp
   host/scene/json_reader.cpp
@@ -65,11 +81,8 @@ add_library(spectrace_core STATIC
   host/spectral/ior.cpp
   host/spectral/metals.cpp
   host/render/wavelength_lanes.cpp
-  host/spectral/cie.cpp
-  host/spectral/cie_tables.cpp
   host/spectral/emitter_table.cpp
   host/spectral/planck.cpp
-  host/spectral/rgb_upsampling.cpp
   host/spectral/spectrum.cpp
   host/device/devices.cpp
   host/device/device_session.cpp
@@ -111,6 +124,9 @@ add_library(spectrace_core STATIC
   host/app/image_export.cpp
   host/app/film_file.cpp
   ${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp
+  host/spectral/reflectance_table.cpp
+  $<TARGET_OBJECTS:spectrace_upsampling>
+  ${CMAKE_BINARY_DIR}/generated/reflectance_table_data.cpp
   ${CMAKE_BINARY_DIR}/generated/embedded_color.cpp)
 target_include_directories(spectrace_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR}/kernels)
 target_compile_definitions(spectrace_core PUBLIC SPECTRACE_VERSION="${PROJECT_VERSION}")

@@ -3,8 +3,8 @@
 // coefficients read from a table instead of fitted one by one (a fit takes ~0.75 ms).
 //
 // rgb / 2m has its largest component at 1/2, so every colour lies on one of three faces of the
-// cube [0, 1/2]^3; a face is a 2-D grid of fitted nodes over its other two components, and a
-// colour's coefficients are the bilinear mix of its cell's four. Greys are exact (the face's far
+// cube [0, 1/2]^3; a face is a slice of fitted nodes over its other two components (sigmoid_grid.h,
+// fitted on first use: ~0.3 s), and a colour's coefficients are the bilinear mix of its cell's four. Greys are exact (the face's far
 // corner), and the error elsewhere is measured in tests/unit/test_emitter_table.cpp.
 #pragma once
 
