@@ -71,7 +71,8 @@ add_library(spectrace_core STATIC
   host/scene/shape_bounds.cpp
   host/scene/environment_map.cpp
   host/scene/environment_reader.cpp
-  host/io/environment_image.cpp
+  host/scene/texture_reader.cpp
+  host/io/scene_images.cpp
   host/scene/scene_files.cpp
   host/geometry/bvh.cpp
   host/geometry/mesh.cpp

@@ -21,3 +21,36 @@ start_bench() {
     export POCL_CACHE_DIR="$work/pocl-cache"
     echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $(nproc) cores; $(date -u +%F)"
 }
+
+# Renders $work/KIND.json for each KIND once to build its kernels, then RUNS rounds taking turns
+# (the machine's drift falls on every kind alike), at the size in the array `size`; then prints
+# each kind's median render seconds per sample and estimated error at equal samples, and the
+# first kind's cost over the second's. `label` names the column.
+#   compare_kinds LABEL KIND_A KIND_B
+compare_kinds() {
+    local label=$1 kind run
+    shift
+    : > "$work/rows"
+    for kind in "$@"; do
+        "$top/$build/spectrace" render "$work/$kind.json" "${size[@]}" -o "$work/o.exr" --kernel-cache "$work/kc" > /dev/null 2>&1
+    done
+    for run in $(seq "${RUNS:-5}"); do
+        for kind in "$@"; do
+            "$top/$build/spectrace" render "$work/$kind.json" "${size[@]}" -o "$work/o.exr" --kernel-cache "$work/kc" \
+                --stats "$work/s.json" > /dev/null 2>&1
+            python3 -c "import json,sys; s=json.load(open(sys.argv[1])); print(sys.argv[2], s['render_seconds'] / s['samples_per_pixel'], s['relative_error'])" \
+                "$work/s.json" "$kind" >> "$work/rows"
+        done
+    done
+    python3 - "$work/rows" "$label" "$@" <<'PY'
+import statistics, sys
+rows = [l.split() for l in open(sys.argv[1])]
+label, kinds = sys.argv[2], sys.argv[3:]
+med = {k: (statistics.median(float(r[1]) for r in rows if r[0] == k), statistics.median(float(r[2]) for r in rows if r[0] == k))
+       for k in kinds}
+print(f"{label:<12} {'ms/spp':>8} {'error':>8}")
+for k, (t, e) in med.items():
+    print(f"{k:<12} {1e3 * t:>8.2f} {100 * e:>7.2f}%")
+print(f"{kinds[0]} / {kinds[1]}: {med[kinds[0]][0] / med[kinds[1]][0]:.3f}x per sample")
+PY
+}

@@ -7,7 +7,7 @@
 #include "transport.cl"
 
 /* The spectrum table row of a material's albedo: its diffuse reflectance (Phong's Kd, a
- * checker's cell), a mirror's reflectance; ST_NO_SPECTRUM for dielectrics (albedo 1: a denoiser
+ * checker's cell), a mirror's reflectance (rows of textures too: surface_spectrum reads them); ST_NO_SPECTRUM for dielectrics (albedo 1: a denoiser
  * should see through them) and emitters (albedo 0). */
 inline uint albedo_row(__global const StMaterial* mat, real3 p, real3 nf, bool* white) {
     *white = mat->kind == ST_MATERIAL_DIELECTRIC;
@@ -38,7 +38,7 @@ __kernel void render_aov(ST_RENDER_PARAMS, ST_AOV_ARGS(ST_PARAM, ST_COMMA)) {
         float sum = 0;
         for (uint g = 0; g < frame->lane_groups; ++g) {
             const lanes_t w = convert_lanes(ST_LOAD_LANES(albedo_rows + (size_t)c * lanes + (size_t)g * ST_LANE_WIDTH));
-            sum += row == ST_NO_SPECTRUM ? (white ? sum_lanes(w) : 0.f) : sum_lanes(w * spectrum_lanes(spectra, lanes, row, g));
+            sum += row == ST_NO_SPECTRUM ? (white ? sum_lanes(w) : 0.f) : sum_lanes(w * surface_spectrum(&sc, row, g, &s));
         }
         out[c] += sum;
         out[3 + c] += (float)(c == 0 ? s.n.x : c == 1 ? s.n.y : s.n.z);

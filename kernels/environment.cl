@@ -1,21 +1,15 @@
 /* An environment map (StFrame.environment_*): an equirectangular image around the scene, each texel
- * an RGB emitter upsampled on the host (host/spectral/emitter_table.h) to four floats: the
- * coefficients c0, c1, c2 of sigmoid(c0 t^2 + c1 t + c2) over t = (wavelength - 360) / 470 nm, and
- * a scale; its spectrum is scale x sigmoid x D65 of unit luminance. The image's centre looks along
+ * an RGB emitter upsampled on the host (host/spectral/emitter_table.h) to four floats
+ * (kernels/texels.cl): the sigmoid's coefficients and a scale; its spectrum is scale x sigmoid x
+ * D65 of unit luminance. The image's centre looks along
  * -z, its top is +y, u grows towards +x; the map turns about +y by StFrame.environment_rotation. */
 #ifndef SPECTRACE_ENVIRONMENT_CL
 #define SPECTRACE_ENVIRONMENT_CL
 
-#include "common.cl"
+#include "texels.cl"
 
 /* Next-event estimation to the map draws from a random stream of its own (kernels/width/path.cl). */
 #define ST_ENVIRONMENT_STREAM 0x2f8b1d6du
-
-/* The four texels around direction d and their bilinear weights (u wraps, v is held at the poles). */
-typedef struct {
-    uint texel[4];
-    real weight[4];
-} EnvironmentTaps;
 
 /* The map's (u, v) in [0, 1]^2 of direction d: d turned back into the map's own frame. */
 inline real2 environment_uv(__constant const StFrame* f, real3 d) {
@@ -24,27 +18,11 @@ inline real2 environment_uv(__constant const StFrame* f, real3 d) {
     return (real2)(REAL(0.5) + atan2(x, -z) * (REAL(0.5) / ST_PI), acos(clamp(d.y, REAL(-1.0), REAL(1.0))) * (REAL(1.0) / ST_PI));
 }
 
-inline EnvironmentTaps environment_taps(__constant const StFrame* f, real3 d) {
+/* The four texels around direction d (u wraps, v is held at the poles). */
+inline TexelTaps environment_taps(__constant const StFrame* f, real3 d) {
     const real2 uv = environment_uv(f, d);
-    const real w = (real)f->environment_width, h = (real)f->environment_height;
-    const real px = uv.x * w - REAL(0.5), py = uv.y * h - REAL(0.5);
-    const real fx = floor(px), fy = floor(py);
-    const real ax = px - fx, ay = py - fy;
-    const int width = (int)f->environment_width, height = (int)f->environment_height;
-    int x0 = (int)fx % width;
-    if (x0 < 0) x0 += width;
-    const int x1 = (x0 + 1) % width;
-    const int y0 = clamp((int)fy, 0, height - 1), y1 = clamp((int)fy + 1, 0, height - 1);
-    EnvironmentTaps t;
-    t.texel[0] = (uint)(y0 * width + x0);
-    t.texel[1] = (uint)(y0 * width + x1);
-    t.texel[2] = (uint)(y1 * width + x0);
-    t.texel[3] = (uint)(y1 * width + x1);
-    t.weight[0] = (REAL(1.0) - ax) * (REAL(1.0) - ay);
-    t.weight[1] = ax * (REAL(1.0) - ay);
-    t.weight[2] = (REAL(1.0) - ax) * ay;
-    t.weight[3] = ax * ay;
-    return t;
+    return bilinear_taps(uv.x * (real)f->environment_width, uv.y * (real)f->environment_height, f->environment_width,
+                         f->environment_height, false);
 }
 
 /* The texel of (u, v) in [0, 1)^2 (nearest, for densities), and the map's frame turned to the world's. */
@@ -100,8 +78,5 @@ inline real environment_pdf(__constant const StFrame* f, __global const float* e
     if (!(sin_theta > 0)) return REAL(0.0);
     return environment_texel_density(f, env, environment_texel(f, uv.x, uv.y)) / (REAL(2.0) * ST_PI * ST_PI * sin_theta);
 }
-
-/* 1/2 + x / (2 sqrt(1 + x^2)), as the host's sigmoid (rgb_upsampling.h). */
-inline lanes_t sigmoid_lanes(lanes_t x) { return REAL(0.5) + REAL(0.5) * x / sqrt((lanes_t)(1) + x * x); }
 
 #endif

@@ -5,12 +5,21 @@
  *   width/shape_blocks.cl  one ray against eight spheres, planes or rectangles at once
  *   width/mesh.cl       triangles under an 8-wide BVH
  *   width/intersect.cl  the nearest hit, occlusion
- *   width/surface.cl    the point put back on its surface, its normals and material */
+ *   width/texels.cl     the spectra of images' texels (environment maps, textures)
+ *   width/surface.cl    the point put back on its surface, its normals, material and texture
+ *                       coordinates, and a material's spectra there */
 #ifndef SPECTRACE_GEOMETRY_CL
 #define SPECTRACE_GEOMETRY_CL
 
 #include "ray_width.cl"
 #include "scene_refs.cl"
+#if defined(ST_HAS_TEXTURES) || defined(ST_HAS_ENVIRONMENT)
+#define ST_HAS_TEXELS /* images of upsampled texels (kernels/texels.cl) */
+#include "texels.cl"
+#endif
+#ifdef ST_HAS_TEXTURES
+#include "texture.cl"
+#endif
 
 #define ST_RAY_WIDTH 1
 #include "width/define.cl"
@@ -18,6 +27,9 @@
 #include "width/shape_blocks.cl"
 #include "width/mesh.cl"
 #include "width/intersect.cl"
+#ifdef ST_HAS_TEXELS
+#include "width/texels.cl"
+#endif
 #include "width/surface.cl"
 #include "width/undef.cl"
 
@@ -28,6 +40,9 @@
 #include "width/shape_blocks.cl"
 #include "width/mesh.cl"
 #include "width/intersect.cl"
+#ifdef ST_HAS_TEXELS
+#include "width/texels.cl"
+#endif
 #include "width/surface.cl"
 #include "width/undef.cl"
 #endif

@@ -19,10 +19,19 @@ __kernel void probe_shade_local(ST_RENDER_PARAMS, __global const float* points, 
     const real3 v = normalize(load_real3(views + 4 * i));
     Hit hit = no_hit(0);
     take_shape_hit(&sc, shape_ids[i], 0, -1, true, &hit);
-    real3 n = geometric_normal(&sc, &hit, p, true);
-    if (dot(n, v) < 0) n = -n;
+    Surface s;
+    s.p = p;
+    s.scale = REAL(0.0);
+    s.nf = geometric_normal(&sc, &hit, p, true);
+    if (dot(s.nf, v) < 0) s.nf = -s.nf;
+    s.n = s.nf;
+    s.front = true;
+    s.mat = materials + shapes[shape_ids[i]].material;
+#ifdef ST_HAS_TEXTURES
+    surface_uv(&sc, &hit, p, true, &s.u, &s.v);
+#endif
     uint rays = 0;
-    const lanes_t r = shade_local(&sc, materials + shapes[shape_ids[i]].material, 0, p, REAL(0.0), n, n, v, true, &rays);
+    const lanes_t r = shade_local(&sc, s.mat, 0, &s, v, true, &rays);
     vstore16(convert_float16(r), i, out);
 }
 
@@ -136,13 +145,13 @@ __kernel void probe_scatter_sample(const uint kind, const float4 parts, const fl
 }
 
 /* Both ray widths on the same rays, lane for lane: 16 rays per work-item traced as one packet and
- * one by one. Per ray and width (20 floats each, width 16 first): t (-1: a miss), the shape or
+ * one by one. Per ray and width (22 floats each, width 16 first): t (-1: a miss), the shape or
  * 1000 + the triangle met, the surface point, the geometric and shading normals facing the ray,
  * the offset origin above the surface, the mirror direction, the refracted direction at eta 1/1.5
- * (0 under total internal reflection), and whether anything lies closer than half the hit's
- * distance (it must not). */
+ * (0 under total internal reflection), whether anything lies closer than half the hit's distance
+ * (it must not), and the texture coordinates. */
 inline void probe_width_record(__global float* o, real t, int id, real3 p, real3 nf, real3 n, real3 off, real3 mir,
-                               real3 refr, bool blocked) {
+                               real3 refr, bool blocked, real tex_u, real tex_v) {
     const real3 v[6] = {p, nf, n, off, mir, refr};
     o[0] = (float)t;
     o[1] = (float)id;
@@ -152,6 +161,8 @@ inline void probe_width_record(__global float* o, real t, int id, real3 p, real3
         o[4 + 3 * k] = (float)v[k].z;
     }
     o[19] = blocked ? 1.f : 0.f;
+    o[20] = (float)tex_u;
+    o[21] = (float)tex_v;
 }
 
 /* Rays 16 g to 16 g + 15 of the probe's origins and directions, as one packet. */
@@ -181,23 +192,24 @@ __kernel void probe_widths(ST_RENDER_PARAMS, __global const float* origins, __gl
     const lanes3 off16 = offset_ray_origin_x16(s16.p, s16.scale, s16.nf);
     const lmask_t blocked16 = occluded_x16(&sc, &rays, h16.t * REAL(0.5), met);
     for (uint l = 0; l < 16; ++l) {
-        __global float* o = out + (size_t)(16 * g + l) * 40;
+        __global float* o = out + (size_t)(16 * g + l) * 44;
         const bool m = mask_of(met, l);
         const int id = lint_of(h16.triangle, l) >= 0 ? 1000 + lint_of(h16.triangle, l) : lint_of(h16.shape, l);
         probe_width_record(o, m ? lane_of(h16.t, l) : REAL(-1.0), id, lane3_of(s16.p, l), lane3_of(s16.nf, l),
-                           lane3_of(s16.n, l), lane3_of(off16, l), lane3_of(mir16, l), lane3_of(refr16, l), mask_of(blocked16, l));
+                           lane3_of(s16.n, l), lane3_of(off16, l), lane3_of(mir16, l), lane3_of(refr16, l), mask_of(blocked16, l),
+                           lane_of(s16.u, l), lane_of(s16.v, l));
         const Ray r = ray_of_lane(&rays, l);
         const Hit h = intersect_scene(&sc, &r, INFINITY, true);
         if (!hit_something(&h)) {
-            probe_width_record(o + 20, REAL(-1.0), -1, (real3)(0), (real3)(0), (real3)(0), (real3)(0), (real3)(0), (real3)(0), false);
+            probe_width_record(o + 22, REAL(-1.0), -1, (real3)(0), (real3)(0), (real3)(0), (real3)(0), (real3)(0), (real3)(0), false, 0, 0);
             continue;
         }
         const Surface s = surface_at(&sc, &r, &h, true);
         const real c = -dot(r.direction, s.n), c2 = lane_of(cos_t_squared((lanes_t)(c), eta), 0);
         const real3 refr = c2 > 0 ? refracted_direction(r.direction, s.n, c, lane_of(eta, 0), sqrt(c2)) : (real3)(0);
-        probe_width_record(o + 20, h.t, h.triangle >= 0 ? 1000 + h.triangle : h.shape, s.p, s.nf, s.n,
+        probe_width_record(o + 22, h.t, h.triangle >= 0 ? 1000 + h.triangle : h.shape, s.p, s.nf, s.n,
                            offset_ray_origin(s.p, s.scale, s.nf), mirror_direction(r.direction, s.n), refr,
-                           occluded(&sc, &r, h.t * REAL(0.5), true));
+                           occluded(&sc, &r, h.t * REAL(0.5), true), s.u, s.v);
     }
 }
 

@@ -9,7 +9,7 @@ typedef struct {
     __global const StShape* shapes;
     __global const StPlane* planes;
     __global const StTriangle* triangles;
-    __global const float* normals; /* 3 float4 per triangle with vertex normals */
+    __global const float* attributes; /* triangles' vertex normals and texture coordinates (StTriangle) */
     __global const StWideNode* nodes;
     __global const StTriangleBlock* blocks;
     __global const StShapeBlock* shape_blocks;
@@ -17,12 +17,13 @@ typedef struct {
     __global const StPointLight* lights;
     __global const float* spectra;
     __global const float* environment; /* 4 floats per texel (kernels/environment.cl) */
+    __global const float* textures;    /* StTexture records, then texels (kernels/texture.cl) */
     uint lanes;
 } SceneRefs;
 
 /* The SceneRefs of a kernel whose parameters are ST_RENDER_PARAMS (kernels/shared/layout.h). */
 #define ST_SCENE_REFS_WITH(lane_count, spectrum_table) \
-    {frame, shapes, planes, triangles, normals, nodes, blocks, shape_blocks, materials, lights, spectrum_table, environment, lane_count}
+    {frame, shapes, planes, triangles, attributes, nodes, blocks, shape_blocks, materials, lights, spectrum_table, environment, textures, lane_count}
 #define ST_SCENE_REFS(lane_count) ST_SCENE_REFS_WITH(lane_count, spectra) /* wavelength set 0 */
 
 #endif

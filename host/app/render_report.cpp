@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <set>
 
 #include <unistd.h>
 
@@ -139,6 +140,17 @@ void print_plan(const std::string& path, const RenderJob& job) {
                    format_bytes(static_cast<double>(ST_ENVIRONMENT_FLOATS(static_cast<std::uint32_t>(e->width),
                                                                           static_cast<std::uint32_t>(e->height))) *
                                 sizeof(float)));
+    if (!scene.textures.empty()) {
+        std::string images;
+        std::set<const TextureImage*> seen;
+        for (const Texture& t : scene.textures)
+            if (seen.insert(t.image.get()).second)
+                images += fmt::format("{}{} ({}x{}, {})", images.empty() ? "" : ", ", t.image->file, t.image->width,
+                                      t.image->height, t.image->colour_space);
+        fmt::print("textures      {} {} of {} {}, {} on the device: {}\n", scene.textures.size(),
+                   scene.textures.size() == 1 ? "use" : "uses", seen.size(), seen.size() == 1 ? "image" : "images",
+                   format_bytes(texture_buffer_bytes(scene)), images);
+    }
     fmt::print("image         {}x{}, {} spp, {} bins over {}-{} nm\n", scene.film.width, scene.film.height,
                scene.render.spp, scene.spectral.bins, scene.spectral.min_nm, scene.spectral.max_nm);
     fmt::print("bins traced   {} of {} and {} line lanes ({} lane groups; left out: bins where no emitter has power "

@@ -73,7 +73,7 @@ int check_obj_text(const std::string& text, const std::string& where) {
         throw InputError(fmt::format("{}: expected a text OBJ file; byte {} is a NUL (a binary file?)", where, nul));
     std::istringstream in(text);
     std::string line;
-    int vertex = 0, normal = 0, faces = 0, most_corners = 0;
+    int vertex = 0, normal = 0, texcoord = 0, faces = 0, most_corners = 0;
     for (int number = 1; std::getline(in, line); ++number) {
         std::istringstream fields(line);
         std::string tag;
@@ -97,15 +97,15 @@ int check_obj_text(const std::string& text, const std::string& where) {
             most_corners = std::max(most_corners, corners);
             continue;
         }
-        if (tag != "v" && tag != "vn") continue;
-        const int index = tag == "v" ? ++vertex : ++normal;
+        if (tag != "v" && tag != "vn" && tag != "vt") continue;
+        const int index = tag == "v" ? ++vertex : (tag == "vn" ? ++normal : ++texcoord);
         std::string field;
-        for (int k = 0; k < 3 && fields >> field; ++k) {
+        for (int k = 0; k < (tag == "vt" ? 2 : 3) && fields >> field; ++k) {
             char* end = nullptr;
             const double value = std::strtod(field.c_str(), &end);
             if (end == field.c_str() || *end != '\0' || !std::isfinite(value))
                 throw InputError(fmt::format("{}:{}: {} {} is not finite (\"{}\")", where, number,
-                                             tag == "v" ? "vertex" : "normal", index, field));
+                                             tag == "v" ? "vertex" : (tag == "vn" ? "normal" : "texture coordinate"), index, field));
         }
     }
     if (faces == 0) throw InputError(fmt::format("{}: expected an OBJ file with faces; it has no \"f\" lines", where));
@@ -193,10 +193,10 @@ TriangleMesh load_obj(const std::string& path, const std::string& scene_file, co
         if (!finite(v)) throw InputError(fmt::format("{}: vertex {} is not finite ({}, {}, {})", where, i / 3 + 1, v.x, v.y, v.z));
         mesh.positions.push_back(v);
     }
-    // OBJ indexes positions and normals separately: give each distinct (position, normal) pair
-    // its own vertex when the file has normals.
-    const bool with_normals = !attrib.normals.empty();
-    const std::size_t normal_count = attrib.normals.size() / 3;
+    // OBJ indexes positions, normals and texture coordinates separately: each corner gets a
+    // vertex of its own when the file has normals or texture coordinates.
+    const bool with_normals = !attrib.normals.empty(), with_uvs = !attrib.texcoords.empty();
+    const std::size_t normal_count = attrib.normals.size() / 3, uv_count = attrib.texcoords.size() / 2;
     std::vector<Vec3> positions, normals;
     for (const auto& shape : shapes) {
         const auto& idx = shape.mesh.indices;
@@ -209,15 +209,28 @@ TriangleMesh load_obj(const std::string& path, const std::string& scene_file, co
                 if (ix.normal_index >= 0 && static_cast<std::size_t>(ix.normal_index) >= normal_count)
                     throw InputError(fmt::format("{}: face {} refers to a missing normal (vn {} of {})", where, f / 3 + 1,
                                                  ix.normal_index + 1, normal_count));
-                if (with_normals) {
+                if (ix.texcoord_index >= 0 && static_cast<std::size_t>(ix.texcoord_index) >= uv_count)
+                    throw InputError(fmt::format("{}: face {} refers to a missing texture coordinate (vt {} of {})", where,
+                                                 f / 3 + 1, ix.texcoord_index + 1, uv_count));
+                if (with_normals || with_uvs) {
                     positions.push_back(mesh.positions[static_cast<std::size_t>(ix.vertex_index)]);
-                    Vec3 n{0, 0, 0};
-                    if (ix.normal_index >= 0) {
-                        const auto* p = &attrib.normals[3 * static_cast<std::size_t>(ix.normal_index)];
-                        n = {p[0], p[1], p[2]};
+                    if (with_normals) {
+                        Vec3 n{0, 0, 0};
+                        if (ix.normal_index >= 0) {
+                            const auto* p = &attrib.normals[3 * static_cast<std::size_t>(ix.normal_index)];
+                            n = {p[0], p[1], p[2]};
+                        }
+                        if (!finite(n)) throw InputError(fmt::format("{}: a normal of face {} is not finite", where, f / 3 + 1));
+                        normals.push_back(n);
                     }
-                    if (!finite(n)) throw InputError(fmt::format("{}: a normal of face {} is not finite", where, f / 3 + 1));
-                    normals.push_back(n);
+                    if (with_uvs) {
+                        std::array<double, 2> uv{0, 0};  // a corner without vt: the image's top left
+                        if (ix.texcoord_index >= 0) {
+                            const auto* t = &attrib.texcoords[2 * static_cast<std::size_t>(ix.texcoord_index)];
+                            uv = {t[0], 1.0 - t[1]};  // OBJ's v grows up (mesh.h)
+                        }
+                        mesh.uvs.push_back(uv);
+                    }
                     tri[static_cast<std::size_t>(k)] = static_cast<int>(positions.size() - 1);
                 } else {
                     tri[static_cast<std::size_t>(k)] = ix.vertex_index;
@@ -226,6 +239,7 @@ TriangleMesh load_obj(const std::string& path, const std::string& scene_file, co
             mesh.triangles.push_back(tri);
         }
     }
+    if (with_normals || with_uvs) mesh.positions = positions;
     if (with_normals) {
         // Faces without a normal fall back to their geometric normal.
         for (const auto& tri : mesh.triangles) {
@@ -233,7 +247,6 @@ TriangleMesh load_obj(const std::string& path, const std::string& scene_file, co
             for (int k : tri)
                 if (length(normals[k]) == 0) normals[k] = g;
         }
-        mesh.positions = std::move(positions);
         mesh.normals.clear();
         for (const Vec3& n : normals) mesh.normals.push_back(length(n) > 0 ? normalize(n) : Vec3{0, 0, 1});
     }

@@ -14,6 +14,10 @@ namespace spectrace {
 struct TriangleMesh {
     std::vector<Vec3> positions;
     std::vector<Vec3> normals;  // empty, or one per position
+    // Texture coordinates (kernels/texture.cl): empty, or one per position. OBJ's vt has v growing
+    // up from the image's bottom row; stored as (u, 1 - v), so that v = 0 is the top row as
+    // everywhere else.
+    std::vector<std::array<double, 2>> uvs;
     std::vector<std::array<int, 3>> triangles;
     int skipped_degenerate = 0;  // zero-area triangles removed on load (counted, reported)
     std::string file;            // the OBJ file it was read from ("" for inline meshes)

@@ -15,7 +15,7 @@ DeviceScene::DeviceScene(const cl::Context& ctx, const PackedScene& packed, int 
                                    std::max<std::size_t>(1, packed.frame.wavelength_sets) * rows * static_cast<std::size_t>(lanes) * sizeof(float));
     b[ST_ARG_planes] = input_buffer(ctx, packed.planes);
     b[ST_ARG_triangles] = input_buffer(ctx, packed.triangles);
-    b[ST_ARG_normals] = input_buffer(ctx, packed.normals);
+    b[ST_ARG_attributes] = input_buffer(ctx, packed.attributes);
     b[ST_ARG_nodes] = input_buffer(ctx, packed.bvh_nodes);
     b[ST_ARG_blocks] = input_buffer(ctx, packed.triangle_blocks);
     b[ST_ARG_shape_blocks] = input_buffer(ctx, packed.shape_blocks);
@@ -24,6 +24,7 @@ DeviceScene::DeviceScene(const cl::Context& ctx, const PackedScene& packed, int 
     b[ST_ARG_beams] = input_buffer(ctx, packed.beam_lights);
     b[ST_ARG_light_cdf] = input_buffer(ctx, light_cdf);
     b[ST_ARG_environment] = input_buffer(ctx, packed.environment);
+    b[ST_ARG_textures] = input_buffer(ctx, packed.textures);
 }
 
 void DeviceScene::bind(cl::Kernel& kernel) const { bind_frame(kernel, buffers_[ST_ARG_frame]); }

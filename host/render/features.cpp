@@ -42,6 +42,7 @@ constexpr Flag kFlags[] = {
     {"ambient", "ST_HAS_AMBIENT", &Features::ambient},
     {"background", "ST_HAS_BACKGROUND", &Features::background},
     {"environment", "ST_HAS_ENVIRONMENT", &Features::environment},
+    {"textures", "ST_HAS_TEXTURES", &Features::textures},
 };
 
 }  // namespace
@@ -110,6 +111,7 @@ Features analyse_features(const Scene& scene, bool fp64) {
         }
         f.emissive |= m.is<EmissiveMaterial>();
         f.checker |= m.is<CheckerMaterial>();
+        f.textures |= uses_texture(m);
         f.glossy |= m.is<GlossyMaterial>();
         f.retroreflective |= m.is<RetroreflectiveMaterial>();
         if (const auto* t = m.as<ThinSheetMaterial>()) {

@@ -21,6 +21,7 @@ struct Features {
     bool specular_transmission = false;  // mixed transmission: shadow rays and camera links cross it
     bool point_light = false, beam_light = false, ambient = false, background = false;
     bool environment = false;  // the background is an image (kernels/environment.cl)
+    bool textures = false;     // a surface's reflectance or transmittance is an image (kernels/texture.cl)
     bool dispersion = false;   // some dielectric's relative index varies with wavelength
     bool attenuation = false;  // some medium absorbs
     Integrator integrator = Integrator::Whitted;

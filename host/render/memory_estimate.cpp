@@ -1,6 +1,7 @@
 #include "render/memory_estimate.h"
 
 #include <algorithm>
+#include <set>
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -41,15 +42,19 @@ MemoryEstimate estimate_memory(const Scene& scene, const KernelPlan& plan, int s
         environment = static_cast<double>(ST_ENVIRONMENT_FLOATS(w, h)) * sizeof(float);
         environment_host = environment + static_cast<double>(e->rgb.size()) * sizeof(float);
     }
-    m.device_bytes = 2 * half + splats + counters + batches + geometry + spectra + environment;
-    m.largest_buffer = std::max({half, splats, counters, batches, geometry, spectra, environment});
+    // Textures: the device buffer, and on the host their coefficients (12 bytes a texel) and the
+    // packed buffer.
+    const double textures = texture_buffer_bytes(scene);
+    const double textures_host = textures * (1 + 12.0 / 16);
+    m.device_bytes = 2 * half + splats + counters + batches + geometry + spectra + environment + textures;
+    m.largest_buffer = std::max({half, splats, counters, batches, geometry, spectra, environment, textures});
     // Host: the batches' read-back and the estimator's per-pixel doubles, the resolved spectral
     // and XYZ images, and the file's pixels with their encoded copy (spectral EXR: 3 + bins
     // channels). Nothing grows with the sample count: positions are made per pass.
     const double estimator = batches + pixels * 3 * 4 * sizeof(double);
     const double resolved = pixels * (bins + 3) * sizeof(float);
     const double file = 2 * pixels * (3 + bins) * sizeof(float);
-    m.host_bytes = estimator + resolved + file + spectra + environment_host;  // the table is made on the host each pass
+    m.host_bytes = estimator + resolved + file + spectra + environment_host + textures_host;  // the table is made on the host each pass
     // Past kFoldSamplesPerHalf samples per half the halves are folded into double on the host. A
     // render without a sample cap (a time or error budget) allocates that only if it gets there.
     if (spp > 2 * kFoldSamplesPerHalf && spp != StopRules::kNoSampleCap) m.host_bytes += 2 * half + 2 * batches;
@@ -59,6 +64,14 @@ MemoryEstimate estimate_memory(const Scene& scene, const KernelPlan& plan, int s
 double physical_memory_bytes() {
     const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
     return pages > 0 && size > 0 ? static_cast<double>(pages) * static_cast<double>(size) : 0;
+}
+
+double texture_buffer_bytes(const Scene& scene) {
+    std::set<const TextureImage*> images;
+    for (const Texture& t : scene.textures) images.insert(t.image.get());
+    double texels = 0;
+    for (const TextureImage* i : images) texels += static_cast<double>(i->width) * i->height;
+    return static_cast<double>(scene.textures.size()) * sizeof(StTexture) + texels * 4 * sizeof(float);
 }
 
 std::string format_bytes(double bytes) {

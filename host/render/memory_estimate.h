@@ -19,6 +19,10 @@ struct MemoryEstimate {
 
 MemoryEstimate estimate_memory(const Scene& scene, const KernelPlan& plan, int spp);
 
+// The image textures' device buffer (kernels/shared/layout.h): a record per use, 16 bytes a
+// texel of each image once.
+double texture_buffer_bytes(const Scene& scene);
+
 // The machine's physical memory in bytes (0 if unknown).
 double physical_memory_bytes();
 

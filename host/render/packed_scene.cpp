@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <optional>
 
 #include "geometry/bvh.h"
@@ -27,6 +28,49 @@ st_u32 add_spectrum(PackedScene& p, const Spectrum& s, bool emission = false) {
     p.spectra.push_back(s);
     p.emission.push_back(emission);
     return static_cast<st_u32>(p.spectra.size() - 1);
+}
+
+// The row of (wavelength - 360) / 470 nm, the argument of upsampled texels' sigmoids
+// (kernels/texels.cl), made on first use.
+st_u32 sigmoid_t_row(PackedScene& p) {
+    if (p.frame.sigmoid_t_row == ST_NO_SPECTRUM)
+        p.frame.sigmoid_t_row = add_spectrum(p, Spectrum(FunctionSpectrum{[](double nm) {
+                                                                             return (nm - cie::kTableMinNm) / (cie::kTableMaxNm - cie::kTableMinNm);
+                                                                         },
+                                                                         "sigmoid wavelength"}));
+    return p.frame.sigmoid_t_row;
+}
+
+// A reflectance's row: a spectrum's in the table, or the texture it names (ST_TEXTURE_ROW).
+st_u32 add_surface_spectrum(PackedScene& p, const SurfaceSpectrum& s) {
+    if (!s.textured()) return add_spectrum(p, s.spectrum);
+    sigmoid_t_row(p);
+    return ST_TEXTURE_ROW | static_cast<st_u32>(s.texture);
+}
+
+// The texture buffer (kernels/shared/layout.h): a StTexture per use, then each image's texels once.
+void pack_textures(const std::vector<Texture>& textures, PackedScene& p) {
+    if (textures.empty()) return;
+    p.textures.assign(textures.size() * ST_TEXTURE_RECORD_FLOATS, 0.f);
+    std::vector<std::pair<const TextureImage*, st_u32>> placed;  // each image's first texel
+    for (std::size_t i = 0; i < textures.size(); ++i) {
+        const TextureImage* image = textures[i].image.get();
+        auto at = std::find_if(placed.begin(), placed.end(), [&](const auto& e) { return e.first == image; });
+        if (at == placed.end()) {
+            placed.emplace_back(image, static_cast<st_u32>(p.textures.size()));
+            at = placed.end() - 1;
+            for (std::size_t t = 0; t < image->coefficients.size(); t += 3)
+                p.textures.insert(p.textures.end(), {image->coefficients[t], image->coefficients[t + 1], image->coefficients[t + 2], 1.f});
+        }
+        StTexture record{};
+        record.first = at->second;
+        record.width = static_cast<st_u32>(image->width);
+        record.height = static_cast<st_u32>(image->height);
+        record.scale[0] = static_cast<float>(textures[i].scale[0]);
+        record.scale[1] = static_cast<float>(textures[i].scale[1]);
+        std::memcpy(p.textures.data() + i * ST_TEXTURE_RECORD_FLOATS, &record, sizeof record);
+    }
+    p.frame.texture_count = static_cast<st_u32>(textures.size());
 }
 
 // Every mesh's triangles in one list under one BVH, in leaf order.
@@ -58,13 +102,21 @@ void pack_triangles(const Scene& scene, PackedScene& p) {
             t.v2[k] = static_cast<float>(k == 0 ? v[2].x : (k == 1 ? v[2].y : v[2].z));
         }
         t.material = src.material;
-        t.normals = ST_NO_NORMALS;
+        t.normals = t.uvs = ST_NO_NORMALS;
         if (!src.mesh->normals.empty()) {
-            t.normals = static_cast<st_u32>(p.normals.size() / 12);
+            t.normals = static_cast<st_u32>(p.attributes.size() / 4);
             for (int k : src.tri) {
                 const Vec3 n = src.mesh->normals[static_cast<std::size_t>(k)];
-                p.normals.insert(p.normals.end(), {static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z), 0.f});
+                p.attributes.insert(p.attributes.end(), {static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z), 0.f});
             }
+        }
+        if (!src.mesh->uvs.empty()) {
+            t.uvs = static_cast<st_u32>(p.attributes.size() / 4);
+            for (int k : src.tri) {
+                const auto& uv = src.mesh->uvs[static_cast<std::size_t>(k)];
+                p.attributes.insert(p.attributes.end(), {static_cast<float>(uv[0]), static_cast<float>(uv[1])});
+            }
+            p.attributes.insert(p.attributes.end(), {0.f, 0.f});
         }
         p.triangles.push_back(t);
     }
@@ -150,26 +202,26 @@ StMaterial pack_material(const Material& m, const Scene& scene, PackedScene& p, 
     d.exponent = 1;
     auto pack_lobe = [&](st_u32 kind, const LobeMaterial& x) {
         d.kind = kind;
-        d.spectrum_a = add_spectrum(p, x.diffuse);
+        d.spectrum_a = add_surface_spectrum(p, x.diffuse);
         d.ks = static_cast<float>(x.lobe);
         d.exponent = static_cast<float>(x.exponent);
     };
     std::visit(Overloaded{
                    [&](const PhongMaterial& x) {
                        d.kind = ST_MATERIAL_PHONG;
-                       d.spectrum_a = add_spectrum(p, x.ka);
-                       d.spectrum_b = add_spectrum(p, x.kd);
+                       d.spectrum_a = add_surface_spectrum(p, x.ka);
+                       d.spectrum_b = add_surface_spectrum(p, x.kd);
                        d.ks = static_cast<float>(x.ks);
                        d.exponent = static_cast<float>(x.exponent);
                    },
                    [&](const LambertMaterial& x) {
                        d.kind = ST_MATERIAL_LAMBERT;
-                       d.spectrum_a = add_spectrum(p, x.reflectance);
+                       d.spectrum_a = add_surface_spectrum(p, x.reflectance);
                        if (x.emission) d.spectrum_b = add_spectrum(p, *x.emission, true);
                    },
                    [&](const MirrorMaterial& x) {
                        d.kind = ST_MATERIAL_MIRROR;
-                       d.spectrum_a = add_spectrum(p, x.reflectance);
+                       d.spectrum_a = add_surface_spectrum(p, x.reflectance);
                        if (!x.conductor) return;
                        d.flags = ST_MATERIAL_CONDUCTOR;
                        d.spectrum_b = add_spectrum(p, x.conductor->eta);
@@ -182,9 +234,9 @@ StMaterial pack_material(const Material& m, const Scene& scene, PackedScene& p, 
                    [&](const RetroreflectiveMaterial& x) { pack_lobe(ST_MATERIAL_RETROREFLECTIVE, x); },
                    [&](const ThinSheetMaterial& x) {
                        d.kind = ST_MATERIAL_THIN_SHEET;
-                       d.spectrum_a = add_spectrum(p, x.reflectance);
-                       d.spectrum_b = add_spectrum(p, x.diffuse_transmittance);
-                       if (x.specular_transmittance) d.spectrum_c = add_spectrum(p, *x.specular_transmittance);
+                       d.spectrum_a = add_surface_spectrum(p, x.reflectance);
+                       d.spectrum_b = add_surface_spectrum(p, x.diffuse_transmittance);
+                       if (x.specular_transmittance) d.spectrum_c = add_surface_spectrum(p, *x.specular_transmittance);
                    },
                    [&](const EmissiveMaterial& x) {
                        d.kind = ST_MATERIAL_EMISSIVE;
@@ -335,10 +387,7 @@ void pack_environment(const EnvironmentMap& map, PackedScene& p) {
     const double turn = map.rotation_deg * M_PI / 180;
     f.environment_rotation[0] = static_cast<float>(std::cos(turn));
     f.environment_rotation[1] = static_cast<float>(std::sin(turn));
-    f.environment_t_row = add_spectrum(p, Spectrum(FunctionSpectrum{[](double nm) {
-                                                                      return (nm - cie::kTableMinNm) / (cie::kTableMaxNm - cie::kTableMinNm);
-                                                                  },
-                                                                  "sigmoid wavelength"}));
+    sigmoid_t_row(p);
     f.environment_white_row = add_spectrum(p, Spectrum::from_rgb({1, 1, 1}, true), true);
     const auto w = static_cast<std::uint32_t>(map.width), h = static_cast<std::uint32_t>(map.height);
     p.environment.assign(ST_ENVIRONMENT_FLOATS(w, h), 0.f);
@@ -367,6 +416,7 @@ PackedScene pack_scene(const Scene& scene, int lane_groups, int used_lanes) {
     f.seed = scene.render.seed;
     f.lane_groups = static_cast<st_u32>(lane_groups);
     f.used_lanes = static_cast<st_u32>(used_lanes);
+    f.sigmoid_t_row = ST_NO_SPECTRUM;
 
     // One index row and one attenuation row per medium that a dielectric uses.
     std::vector<st_u32> ior_row(scene.media.size(), ST_NO_SPECTRUM), att_row(scene.media.size(), ST_NO_SPECTRUM);
@@ -402,6 +452,7 @@ PackedScene pack_scene(const Scene& scene, int lane_groups, int used_lanes) {
     f.ambient_spectrum = scene.ambient ? add_spectrum(p, *scene.ambient, true) : ST_NO_SPECTRUM;
     f.background_spectrum = scene.background ? add_spectrum(p, *scene.background, true) : ST_NO_SPECTRUM;
     if (scene.environment && !scene.background->is_zero()) pack_environment(*scene.environment, p);
+    pack_textures(scene.textures, p);
     f.shape_count = static_cast<st_u32>(p.shapes.size());
     pack_shape_blocks(p);
     f.shape_block_count = static_cast<st_u32>(p.shape_blocks.size());

@@ -18,13 +18,14 @@ struct PackedScene {
     std::vector<StBeamLight> beam_lights;
     std::vector<StPlane> planes;          // faces of convex shapes
     std::vector<StTriangle> triangles;    // every mesh's triangles, in BVH leaf order
-    std::vector<float> normals;           // 3 float4 per triangle with vertex normals
+    std::vector<float> attributes;        // triangles' vertex normals and texture coordinates (StTriangle)
     std::vector<StWideNode> bvh_nodes;    // empty without triangles
     std::vector<StTriangleBlock> triangle_blocks; // the BVH's leaves (geometry/wide_bvh.h)
     std::vector<StShapeBlock> shape_blocks;       // the spheres, planes and rectangles, eight a block
     std::vector<StEmitter> emitters;      // emitting rectangles and spheres (next-event estimation)
     std::vector<st_u32> shape_emitter;    // per shape: its emitter index + 1, or 0
     std::vector<float> environment;       // the environment map: 4 floats per texel (kernels/environment.cl)
+    std::vector<float> textures;          // StTexture records, then the images' texels (kernels/texture.cl)
     int skipped_triangles = 0;            // zero-area triangles removed on load
     std::vector<Spectrum> spectra;  // row i of the per-pass spectrum table
     std::vector<bool> emission;     // row i is emitted light (a line spectrum lights only its line lanes)

@@ -19,6 +19,7 @@ struct EnvironmentMap {
     int width = 0, height = 0;
     std::vector<float> rgb;  // linear Rec.709, 3 per texel from the top row down, times the scale
     double rotation_deg = 0;
+    std::string file_digest;  // checksum of the file's bytes (Scene::input_digest)
 };
 
 // The solid angle a texel of row y covers, up to a constant: sin theta at the row's centre.

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "io/environment_image.h"
+#include "io/scene_images.h"
 #include "scene/scene_files.h"
 
 namespace spectrace {

@@ -10,6 +10,7 @@
 
 #include "geometry/mesh.h"
 #include "scene/environment_map.h"
+#include "scene/texture.h"
 #include "spectral/ior.h"
 #include "spectral/spectrum.h"
 #include "util/vec3.h"
@@ -80,13 +81,13 @@ struct Medium {
 
 // The lecture's Phong model (eq. 11), for the whitted integrator only.
 struct PhongMaterial {
-    Spectrum ka = Spectrum::constant(0);  // ambient reflectance
-    Spectrum kd = Spectrum::constant(0.5);
+    SurfaceSpectrum ka{Spectrum::constant(0)};  // ambient reflectance
+    SurfaceSpectrum kd{Spectrum::constant(0.5)};
     double ks = 0, exponent = 1;
 };
 
 struct LambertMaterial {
-    Spectrum reflectance = Spectrum::constant(0.5);
+    SurfaceSpectrum reflectance{Spectrum::constant(0.5)};
     std::optional<Spectrum> emission;  // emitted radiance: a glowing diffuse surface
 };
 
@@ -109,14 +110,14 @@ struct Conductor {
 // A perfect mirror of the given reflectance, or a conductor (then `reflectance` is its
 // reflectance at normal incidence in air, which the albedo image shows).
 struct MirrorMaterial {
-    Spectrum reflectance = Spectrum::constant(1);
+    SurfaceSpectrum reflectance{Spectrum::constant(1)};
     std::optional<Conductor> conductor;
 };
 
 // A Lambertian base and a normalised modified Phong lobe (kernels/bsdf.cl) of weight `lobe`,
 // about the mirror direction (glossy) or back towards the source (retroreflective).
 struct LobeMaterial {
-    Spectrum diffuse = Spectrum::constant(0);
+    SurfaceSpectrum diffuse{Spectrum::constant(0)};
     double lobe = 0;
     double exponent = 1;
 };
@@ -126,9 +127,9 @@ struct RetroreflectiveMaterial : LobeMaterial {};
 // A thin two-sided sheet (the scene types diffuse_transmission and mixed_transmission): diffuse
 // reflection and transmission, and for mixed transmission a specular part straight through.
 struct ThinSheetMaterial {
-    Spectrum reflectance = Spectrum::constant(0);
-    Spectrum diffuse_transmittance = Spectrum::constant(0.5);
-    std::optional<Spectrum> specular_transmittance;  // mixed transmission only
+    SurfaceSpectrum reflectance{Spectrum::constant(0)};
+    SurfaceSpectrum diffuse_transmittance{Spectrum::constant(0.5)};
+    std::optional<SurfaceSpectrum> specular_transmittance;  // mixed transmission only
 };
 
 struct EmissiveMaterial {
@@ -168,6 +169,19 @@ struct Material {
         return nullptr;
     }
 };
+
+// Whether any of a material's reflectances or transmittances is an image texture.
+inline bool uses_texture(const Material& m) {
+    if (const auto* p = m.as<PhongMaterial>()) return p->ka.textured() || p->kd.textured();
+    if (const auto* l = m.as<LambertMaterial>()) return l->reflectance.textured();
+    if (const auto* r = m.as<MirrorMaterial>()) return r->reflectance.textured();
+    if (const auto* g = m.as<GlossyMaterial>()) return g->diffuse.textured();
+    if (const auto* g = m.as<RetroreflectiveMaterial>()) return g->diffuse.textured();
+    if (const auto* t = m.as<ThinSheetMaterial>())
+        return t->reflectance.textured() || t->diffuse_transmittance.textured() ||
+               (t->specular_transmittance && t->specular_transmittance->textured());
+    return false;
+}
 
 enum class ShapeKind { Sphere, Plane, Rectangle, Convex, Mesh };
 
@@ -223,6 +237,7 @@ struct Scene {
     std::optional<Spectrum> ambient;     // Ia(lambda), a uniform ambient radiance
     std::optional<Spectrum> background;  // radiance of rays that leave the scene (a map's: its mean)
     std::optional<EnvironmentMap> environment;  // the background as an image (environment_map.h)
+    std::vector<Texture> textures;       // images on surfaces, named by SurfaceSpectrum::texture
     std::vector<std::string> warnings;   // found on load: what renders but not as the user may expect
 };
 

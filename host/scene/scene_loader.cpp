@@ -19,6 +19,7 @@
 #include "scene/medium_reader.h"
 #include "scene/shape_reader.h"
 #include "scene/spectrum_reader.h"
+#include "scene/texture_reader.h"
 #include "spectral/cie.h"
 #include "spectral/metals.h"
 #include "util/checksum.h"
@@ -116,52 +117,49 @@ void check_energy(const JsonReader& r, const Scene& scene, std::initializer_list
     }
 }
 
-Spectrum spectrum_or(const JsonReader& r, const char* key, SpectrumRole role, double fallback) {
-    return r.has(key) ? read_spectrum(r.at(key), role) : Spectrum::constant(fallback);
-}
-
-PhongMaterial read_phong(const JsonReader& r) {
+PhongMaterial read_phong(const JsonReader& r, SurfaceSpectrumReader& surface) {
     r.expect_object({"type", "ka", "kd", "ks", "exponent"});
     PhongMaterial p;
-    p.ka = spectrum_or(r, "ka", SpectrumRole::Reflectance, 0.0);
-    p.kd = spectrum_or(r, "kd", SpectrumRole::Reflectance, 0.5);
+    p.ka = surface.read_or(r, "ka", 0.0);
+    p.kd = surface.read_or(r, "kd", 0.5);
     p.ks = r.number_or("ks", 0.0, 0, 1);
     p.exponent = r.number_or("exponent", 1.0, 0, 1e7);
     return p;
 }
 
-LambertMaterial read_lambert(const JsonReader& r) {
+LambertMaterial read_lambert(const JsonReader& r, SurfaceSpectrumReader& surface) {
     r.expect_object({"type", "reflectance", "emission"});
     LambertMaterial l;
-    l.reflectance = spectrum_or(r, "reflectance", SpectrumRole::Reflectance, 0.5);
+    l.reflectance = surface.read_or(r, "reflectance", 0.5);
     if (auto e = r.find("emission")) l.emission = read_spectrum(*e, SpectrumRole::Emission);
     return l;
 }
 
 // glossy (a lobe about the mirror direction) or retroreflective (about the way back).
-LobeMaterial read_lobe(const JsonReader& r, const Scene& scene, bool glossy) {
+LobeMaterial read_lobe(const JsonReader& r, const Scene& scene, SurfaceSpectrumReader& surface, bool glossy) {
     const char* lobe = glossy ? "specular" : "retro";
     r.expect_object({"type", "diffuse", lobe, "exponent"});
     LobeMaterial g;
-    g.diffuse = spectrum_or(r, "diffuse", SpectrumRole::Reflectance, 0.0);
+    g.diffuse = surface.read_or(r, "diffuse", 0.0);
     g.lobe = r.number_or(lobe, glossy ? 0.5 : 0.8, 0, 1);
     g.exponent = r.number_or("exponent", glossy ? 100.0 : 30.0, 0, 1e7);
-    check_energy(r, scene, {"diffuse", lobe}, [&](double nm) { return g.diffuse.at(nm) + g.lobe; });
+    check_energy(r, scene, {"diffuse", lobe}, [&](double nm) { return g.diffuse.spectrum.at(nm) + g.lobe; });
     return g;
 }
 
 // diffuse_transmission, or mixed_transmission (with a specular part straight through).
-ThinSheetMaterial read_thin_sheet(const JsonReader& r, const Scene& scene, bool mixed) {
+ThinSheetMaterial read_thin_sheet(const JsonReader& r, const Scene& scene, SurfaceSpectrumReader& surface, bool mixed) {
     const char* diffuse_t = mixed ? "diffuse_transmittance" : "transmittance";
     if (mixed) r.expect_object({"type", "reflectance", diffuse_t, "specular_transmittance"});
     else r.expect_object({"type", "reflectance", diffuse_t});
     ThinSheetMaterial t;
-    t.reflectance = spectrum_or(r, "reflectance", SpectrumRole::Reflectance, 0.0);
-    t.diffuse_transmittance = spectrum_or(r, diffuse_t, SpectrumRole::Reflectance, mixed ? 0.2 : 0.5);
-    if (mixed) t.specular_transmittance = spectrum_or(r, "specular_transmittance", SpectrumRole::Reflectance, 0.5);
+    t.reflectance = surface.read_or(r, "reflectance", 0.0);
+    t.diffuse_transmittance = surface.read_or(r, diffuse_t, mixed ? 0.2 : 0.5);
+    if (mixed) t.specular_transmittance = surface.read_or(r, "specular_transmittance", 0.5);
+    // A texture counts with its largest value at each wavelength (scene/texture.h).
     check_energy(r, scene, {"reflectance", diffuse_t, "specular_transmittance"}, [&](double nm) {
-        return t.reflectance.at(nm) + t.diffuse_transmittance.at(nm) +
-               (t.specular_transmittance ? t.specular_transmittance->at(nm) : 0.0);
+        return t.reflectance.spectrum.at(nm) + t.diffuse_transmittance.spectrum.at(nm) +
+               (t.specular_transmittance ? t.specular_transmittance->spectrum.at(nm) : 0.0);
     });
     return t;
 }
@@ -273,30 +271,30 @@ MirrorMaterial read_conductor(const JsonReader& r, const Scene& scene, const std
     if (auto f = r.find("coating")) c.coating = read_coating(*f, scene.spectral);
     MirrorMaterial m;
     const IorModel outside = scene.media[static_cast<std::size_t>(c.outside)].ior;
-    m.reflectance = Spectrum(FunctionSpectrum{[eta = c.eta, k = c.k, outside](double nm) {
-                                                  const double n_out = outside.at(nm);
-                                                  return normal_reflectance(eta.at(nm) / n_out, k.at(nm) / n_out);
-                                              },
-                                              "conductor reflectance at normal incidence"});
+    m.reflectance.spectrum = Spectrum(FunctionSpectrum{[eta = c.eta, k = c.k, outside](double nm) {
+                                                           const double n_out = outside.at(nm);
+                                                           return normal_reflectance(eta.at(nm) / n_out, k.at(nm) / n_out);
+                                                       },
+                                                       "conductor reflectance at normal incidence"});
     m.conductor = std::move(c);
     return m;
 }
 
 // `media` maps medium names to indices in scene.media; inline dielectric media are appended.
-Material read_material(const JsonReader& r, const std::string& name, Scene& scene,
+Material read_material(const JsonReader& r, const std::string& name, Scene& scene, SurfaceSpectrumReader& surface,
                        const std::map<std::string, int>& media, std::vector<std::string>& media_paths) {
     Material m;
     m.name = name;
     const std::string type = r.at("type").string();
-    if (type == "phong") m.model = read_phong(r);
-    else if (type == "lambert") m.model = read_lambert(r);
+    if (type == "phong") m.model = read_phong(r, surface);
+    else if (type == "lambert") m.model = read_lambert(r, surface);
     else if (type == "mirror") {
         r.expect_object({"type", "reflectance"});
-        m.model = MirrorMaterial{spectrum_or(r, "reflectance", SpectrumRole::Reflectance, 1.0), std::nullopt};
-    } else if (type == "glossy") m.model = GlossyMaterial{read_lobe(r, scene, true)};
-    else if (type == "retroreflective") m.model = RetroreflectiveMaterial{read_lobe(r, scene, false)};
+        m.model = MirrorMaterial{surface.read_or(r, "reflectance", 1.0), std::nullopt};
+    } else if (type == "glossy") m.model = GlossyMaterial{read_lobe(r, scene, surface, true)};
+    else if (type == "retroreflective") m.model = RetroreflectiveMaterial{read_lobe(r, scene, surface, false)};
     else if (type == "diffuse_transmission" || type == "mixed_transmission")
-        m.model = read_thin_sheet(r, scene, type == "mixed_transmission");
+        m.model = read_thin_sheet(r, scene, surface, type == "mixed_transmission");
     else if (type == "emissive") m.model = read_emissive(r);
     else if (type == "checker") m.model = read_checker(r);
     else if (type == "dielectric") m.model = read_dielectric(r, name, scene, media, media_paths);
@@ -407,10 +405,11 @@ Scene parse_scene(const std::string& text, const std::string& source, const Load
     std::map<std::string, int> material_index;
     const JsonReader mats = root.at("materials");
     if (!mats.value().is_object()) mats.fail("an object of named materials");
+    SurfaceSpectrumReader surface(scene, folder.empty() ? "." : folder, options.sandbox);
     for (const auto& item : mats.value().items()) {
         const JsonReader m = mats.at(item.key());
         material_index[item.key()] = static_cast<int>(scene.materials.size());
-        scene.materials.push_back(read_material(m, item.key(), scene, media, media_paths));
+        scene.materials.push_back(read_material(m, item.key(), scene, surface, media, media_paths));
     }
     validate_media(scene, media_paths);
 
@@ -418,6 +417,12 @@ Scene parse_scene(const std::string& text, const std::string& source, const Load
     for (std::size_t i = 0; i < shapes.array_size(); ++i)
         scene.shapes.push_back(read_shape(shapes.at(i), material_index, folder.empty() ? "." : folder, options.sandbox));
     check_geometry(scene, shapes);
+    for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
+        const Shape& s = scene.shapes[i];
+        const Material& m = scene.materials[static_cast<std::size_t>(s.material)];
+        if (s.kind == ShapeKind::Mesh && uses_texture(m) && s.mesh.uvs.empty())
+            shapes.at(i).fail(fmt::format("a mesh with texture coordinates (OBJ \"vt\") for the texture of material \"{}\"", m.name));
+    }
     if (auto lights = root.find("lights"))
         for (std::size_t i = 0; i < lights->array_size(); ++i) {
             const JsonReader l = lights->at(i);
@@ -444,10 +449,12 @@ Scene with_fixed_sampling(Scene scene, int width, int height, int spp) {
 Scene load_scene(const std::string& path, const LoadOptions& options) {
     const std::string text = read_input_file(path, "scene file", kMaxSceneBytes, path + ": /: ");
     Scene scene = parse_scene(text, path, options);
-    std::string meshes;
+    std::string files;  // the meshes, map and textures it reads
     for (const Shape& s : scene.shapes)
-        if (!s.mesh.file_digest.empty()) meshes += s.mesh.file_digest + "\n";
-    scene.input_digest = checksum64_hex({text, meshes});
+        if (!s.mesh.file_digest.empty()) files += s.mesh.file_digest + "\n";
+    if (scene.environment) files += scene.environment->file_digest + "\n";
+    for (const Texture& t : scene.textures) files += t.image->file_digest + "\n";
+    scene.input_digest = checksum64_hex({text, files});
     return scene;
 }
 

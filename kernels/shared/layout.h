@@ -145,18 +145,21 @@ typedef struct StPlane {
 } StPlane;
 ST_STATIC_ASSERT(sizeof(StPlane) == 16, "StPlane layout");
 
-/* A triangle of a mesh, with its material and, when the mesh has vertex normals, the index of its
- * three normals (3 float4 each) in the normal buffer (ST_NO_NORMALS otherwise). */
+/* A triangle of a mesh, with its material and, when the mesh has them, where its vertex normals
+ * and texture coordinates lie in the vertex attribute buffer (ST_ARG_attributes), in float4s:
+ * normals: three float4 (x, y, z, 0) from float4 `normals` on (ST_NO_NORMALS: none);
+ * uvs: two float4 (u0, v0, u1, v1), (u2, v2, 0, 0) from float4 `uvs` on (ST_NO_UVS: none). */
 typedef struct StTriangle {
     float v0[3];
     st_u32 material;
     float v1[3];
     st_u32 normals;
     float v2[3];
-    st_u32 pad0;
+    st_u32 uvs;
 } StTriangle;
 ST_STATIC_ASSERT(sizeof(StTriangle) == 48, "StTriangle layout");
 #define ST_NO_NORMALS 0xffffffffu
+#define ST_NO_UVS 0xffffffffu
 
 /* The meshes' BVH is 8-wide (kernels/width/mesh.cl): one ray is tested against a node's eight
  * child boxes, and against a leaf's eight triangles, in one vector operation. */
@@ -265,10 +268,12 @@ typedef struct StFrame {
     st_u32 wavelength_sets;          /* sets in the spectrum and colour-weight tables (ST_WAVELENGTH_SETS, or 1) */
     st_u32 environment_width;        /* the environment map's texels (kernels/environment.cl), or 0 */
     st_u32 environment_height;
-    st_u32 environment_t_row;        /* spectrum row of (wavelength - 360) / 470 nm */
+    st_u32 sigmoid_t_row;            /* spectrum row of (wavelength - 360) / 470 nm, the argument of
+                                      * upsampled texels' sigmoids (maps and textures) */
     st_u32 environment_white_row;    /* spectrum row of D65 of unit luminance (an emission row) */
     float environment_rotation[2];   /* cos and sin of the map's turn about +y */
-    st_u32 pad_environment[2];
+    st_u32 texture_count;            /* StTexture records at the start of ST_ARG_textures */
+    st_u32 pad_textures;
 } StFrame;
 ST_STATIC_ASSERT(sizeof(StFrame) == 176, "StFrame layout");
 
@@ -280,6 +285,23 @@ ST_STATIC_ASSERT(sizeof(StFrame) == 176, "StFrame layout");
 #define ST_ENVIRONMENT_ROW_CDF(w, h) (4u * (w) * (h))
 #define ST_ENVIRONMENT_TEXEL_CDF(w, h) (ST_ENVIRONMENT_ROW_CDF(w, h) + (h) + 1u)
 #define ST_ENVIRONMENT_FLOATS(w, h) (ST_ENVIRONMENT_TEXEL_CDF(w, h) + (h) * ((w) + 1u))
+
+/* An image texture (kernels/texture.cl): StFrame.texture_count of these open the texture buffer
+ * (ST_ARG_textures), the texels of every image follow, 4 floats each: the sigmoid coefficients c0,
+ * c1, c2 of the texel's reflectance (host/spectral/reflectance_table.h) and 1. A material's
+ * spectrum row with ST_TEXTURE_ROW set names texture (row & ~ST_TEXTURE_ROW) instead of a row of
+ * the spectrum table. */
+typedef struct StTexture {
+    st_u32 first; /* its first texel, in floats from the start of the buffer */
+    st_u32 width;
+    st_u32 height;
+    st_u32 pad0;
+    float scale[2]; /* texture coordinates are multiplied by these: repeats across the surface */
+    float pad1[2];
+} StTexture;
+ST_STATIC_ASSERT(sizeof(StTexture) == 32, "StTexture layout");
+#define ST_TEXTURE_ROW 0x80000000u
+#define ST_TEXTURE_RECORD_FLOATS 8u /* sizeof(StTexture) / 4 */
 
 /* Per-work-item counters, summed by the host after a render. */
 typedef struct StCounters {
@@ -312,7 +334,7 @@ ST_STATIC_ASSERT(sizeof(StCounters) == 32, "StCounters layout");
     X(const float2, subpixel) SEP                                                        \
     X(__global const StPlane*, planes) SEP                                               \
     X(__global const StTriangle*, triangles) SEP                                         \
-    X(__global const float*, normals) SEP                                                \
+    X(__global const float*, attributes) SEP                                                \
     X(__global const StWideNode*, nodes) SEP                                             \
     X(__global const StTriangleBlock*, blocks) SEP                                       \
     X(__global const StShapeBlock*, shape_blocks) SEP                                    \
@@ -323,7 +345,8 @@ ST_STATIC_ASSERT(sizeof(StCounters) == 32, "StCounters layout");
     X(__global float*, batches) SEP              /* XYZ sums per batch and pixel (ST_BATCHES) */ \
     X(__global const float*, xyz_rows) SEP       /* per wavelength set, the lanes' XYZ weights: rows X, Y, Z of lanes floats */ \
     X(__global const uchar*, sampling) SEP       /* per pixel: 1 while it takes samples (adaptive sampling) */ \
-    X(__global const float*, environment)        /* the environment map's texels, 4 floats each (kernels/environment.cl) */
+    X(__global const float*, environment) SEP    /* the environment map's texels, 4 floats each (kernels/environment.cl) */ \
+    X(__global const float*, textures)           /* image textures: StTexture records, then texels (kernels/texture.cl) */
 
 /* The AOV kernel's own arguments (render_aov, kernels/aov.cl), after ST_RENDER_ARGS. */
 #define ST_AOV_ARGS(X, SEP)                                                              \

@@ -67,13 +67,13 @@ inline void W(scatter_choose_by_weight)(W(Scatter)* s) {
     s->p_lobe = s->lobe * inv;
 }
 
-/* The scattering of material mat at point p (geometric normal nf on the arriving side). */
-inline W(Scatter) W(material_scatter)(const SceneRefs* sc, MaterialRef mat, rvec3_t p, rvec3_t nf, uint group) {
+/* The scattering of material mat at surface sf. */
+inline W(Scatter) W(material_scatter)(const SceneRefs* sc, MaterialRef mat, const W(Surface)* sf, uint group) {
     W(Scatter) s;
-    s.reflect = spectrum_lanes(sc->spectra, sc->lanes, reflectance_row(mat), group);
+    s.reflect = W(surface_spectrum)(sc, reflectance_row(mat), group, sf);
 #ifdef ST_HAS_CHECKER
     if (mat->kind == ST_MATERIAL_CHECKER) {
-        const rmask_t odd = W(checker_odd)(p, nf, (real)checker_inv_size(mat));
+        const rmask_t odd = W(checker_odd)(sf->p, sf->nf, (real)checker_inv_size(mat));
         if (m_any(odd)) s.reflect = r_select(s.reflect, spectrum_lanes(sc->spectra, sc->lanes, checker_odd_row(mat), group), odd);
     }
 #endif
@@ -91,9 +91,8 @@ inline W(Scatter) W(material_scatter)(const SceneRefs* sc, MaterialRef mat, rvec
 #endif
 #ifdef ST_HAS_THIN_SHEET
     if (mat->kind == ST_MATERIAL_THIN_SHEET) {
-        s.transmit = spectrum_lanes(sc->spectra, sc->lanes, sheet_diffuse_transmittance_row(mat), group);
-        if (has_specular_transmission(mat))
-            s.specular_transmittance = spectrum_lanes(sc->spectra, sc->lanes, sheet_specular_transmittance_row(mat), group);
+        s.transmit = W(surface_spectrum)(sc, sheet_diffuse_transmittance_row(mat), group, sf);
+        if (has_specular_transmission(mat)) s.specular_transmittance = W(surface_spectrum)(sc, sheet_specular_transmittance_row(mat), group, sf);
     }
 #endif
     W(scatter_choose_by_weight)(&s);

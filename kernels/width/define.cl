@@ -54,6 +54,9 @@
 #define ST_PUT_REAL(dst, x) ((dst) = (x))
 #define ST_PUT_INT(dst, x) ((dst) = (x))
 #define ST_PUT_VEC3(dst, x) ((dst) = (x))
+/* The ray ST_EACH_RAY's body is at, for a function called from it, and writing that ray's value. */
+#define ST_LANE 0u
+#define ST_PUT_REAL_AT(dst, lane, x) ((void)(lane), (dst) = (x))
 #elif ST_RAY_WIDTH == 16
 #define W(name) name##_x16
 #define rreal_t lanes_t
@@ -99,6 +102,8 @@
 #define ST_PUT_REAL(dst, x) set_lane(&(dst), l_, x)
 #define ST_PUT_INT(dst, x) set_lint(&(dst), l_, x)
 #define ST_PUT_VEC3(dst, x) set_lane3(&(dst), l_, x)
+#define ST_LANE l_
+#define ST_PUT_REAL_AT(dst, lane, x) set_lane(&(dst), lane, x)
 #else
 #error "ST_RAY_WIDTH must be 1 or 16"
 #endif

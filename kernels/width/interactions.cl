@@ -57,7 +57,7 @@ inline lanes_t W(mirror_reflectance)(const SceneRefs* sc, const W(Branch)* b, co
         return fresnel_conductor((lanes_t)(cos_i), n / n_out, k / n_out);
     }
 #endif
-    return spectrum_lanes(sc->spectra, sc->lanes, reflectance_row(mat), group);
+    return W(surface_spectrum)(sc, reflectance_row(mat), group, s);
 }
 
 /* A mirror: the reflectance per lane, the mirror direction of the shading normal. */

@@ -85,7 +85,7 @@ inline rmask_t W(particle_scatter)(const SceneRefs* sc, W(Branch)* b, const W(Su
 #else
     const rmask_t owned = in;
 #endif
-    const W(Scatter) bs = W(material_scatter)(sc, mat, s->p, s->nf, group);
+    const W(Scatter) bs = W(material_scatter)(sc, mat, s, group);
     const rvec3_t wi = b->ray.direction;
     /* Shading normals: particles arrive with the geometric cosine in their density, while the
      * scattering integral wants the shading one (and leave with the geometric one, below): the

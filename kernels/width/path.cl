@@ -155,7 +155,7 @@ inline rmask_t W(path_scatter)(const SceneRefs* sc, __global const StEmitter* em
     b->weight = r_select(b->weight, (lanes_t)(0), deep);
     in &= m_not(deep);
     if (!m_any(in)) return in;
-    const W(Scatter) bs = W(material_scatter)(sc, mat, s->p, s->nf, group);
+    const W(Scatter) bs = W(material_scatter)(sc, mat, s, group);
     const rvec3_t wi = b->ray.direction;
     ST_ADD_WHERE(*radiance, in, b->weight, W(point_lights_direct)(sc, &bs, group, s, wi, in, rays));
     ST_ADD_WHERE(*radiance, in, b->weight, W(emitters_direct)(sc, emitters, &bs, group, s, wi, pattern, stream, dim + 4, in, rays));

@@ -15,23 +15,24 @@ inline lanes_t W(phong_direct)(lanes_t ii, lanes_t kd, real ks, real exponent, r
     return r_select((lanes_t)(0), ii * (kd * ln + spec), ln > 0);
 }
 
-/* Radiance leaving point p (error scale `scale`) towards the viewer (v towards the viewer; nf the geometric and n the
- * shading normal, both on the viewer's side) for the rays in `in`: the ambient term plus every
- * unshadowed point light, on either side of a surface that transmits. Counts the shadow rays. */
-inline lanes_t W(shade_local)(const SceneRefs* sc, MaterialRef mat, uint group, rvec3_t p, rreal_t scale, rvec3_t nf, rvec3_t n, rvec3_t v,
-                              rmask_t in, uint* rays) {
+/* Radiance leaving surface s towards the viewer (v towards the viewer; the surface's normals are
+ * on the viewer's side) for the rays in `in`: the ambient term plus every unshadowed point light,
+ * on either side of a surface that transmits. Counts the shadow rays. */
+inline lanes_t W(shade_local)(const SceneRefs* sc, MaterialRef mat, uint group, const W(Surface)* s, rvec3_t v, rmask_t in,
+                              uint* rays) {
     __constant const StFrame* frame = sc->frame;
+    const rvec3_t p = s->p, nf = s->nf, n = s->n;
     const bool phong = mat->kind == ST_MATERIAL_PHONG;
     lanes_t ka = (lanes_t)(0), kd = (lanes_t)(0);
     W(Scatter) bs;
 #ifdef ST_HAS_PHONG
     if (phong) {
-        ka = spectrum_lanes(sc->spectra, sc->lanes, phong_ambient_row(mat), group);
-        kd = spectrum_lanes(sc->spectra, sc->lanes, phong_diffuse_row(mat), group);
+        ka = W(surface_spectrum)(sc, phong_ambient_row(mat), group, s);
+        kd = W(surface_spectrum)(sc, phong_diffuse_row(mat), group, s);
     } else
 #endif
     {
-        bs = W(material_scatter)(sc, mat, p, nf, group);
+        bs = W(material_scatter)(sc, mat, s, group);
         /* Under a uniform ambient radiance Ia, a diffuse surface returns (rho + tau_d) Ia. */
         ka = bs.reflect + bs.transmit;
     }
@@ -48,7 +49,7 @@ inline lanes_t W(shade_local)(const SceneRefs* sc, MaterialRef mat, uint group, 
     for (uint i = 0; i < frame->point_light_count; ++i) {
         rvec3_t l;
         rreal_t ln;
-        const lanes_t ii = W(point_light_arriving)(sc, i, p, scale, nf, n, both_sides, group, in, &l, &ln, rays);
+        const lanes_t ii = W(point_light_arriving)(sc, i, p, s->scale, nf, n, both_sides, group, in, &l, &ln, rays);
         const rmask_t lit = in & (r_carried(ii) > 0);
         if (!m_any(lit)) continue;
 #ifdef ST_HAS_PHONG

@@ -1,5 +1,6 @@
 /* The surface record of a hit, over a ray width (kernels/ray_width.cl): the point put back on its
- * surface, the geometric and shading normals turned towards the arriving ray, the material. A
+ * surface, the geometric and shading normals turned towards the arriving ray, the material, the
+ * texture coordinates where textures are used, and a material's spectra there. A
  * packet's rays that met triangles gather their vertices lane by lane (the one-ray formulas below,
  * run per lane); everything else is computed across the lanes. No include guard: included once
  * per width. */
@@ -10,6 +11,9 @@ typedef struct {
     rvec3_t nf;    /* geometric normal, turned to face the arriving ray */
     rvec3_t n;     /* shading normal, same side */
     rmask_t front; /* the ray arrived on the side the geometric normal points to */
+#ifdef ST_HAS_TEXTURES
+    rreal_t u, v; /* texture coordinates (kernels/texture.cl) */
+#endif
 #if ST_RAY_WIDTH == 1
     MaterialRef mat;
 #else
@@ -84,7 +88,7 @@ inline rvec3_t W(shading_normal)(const SceneRefs* sc, const W(Hit)* hit, rvec3_t
     ST_EACH_RAY(met & m_int(hit->triangle >= 0)) {
         __global const StTriangle* t = sc->triangles + ST_RAY_INT(hit->triangle);
         if (t->normals != ST_NO_NORMALS) {
-            __global const float* nn = sc->normals + (size_t)t->normals * 12;
+            __global const float* nn = sc->attributes + (size_t)t->normals * 4;
             const real u = ST_RAY_REAL(hit->u), v = ST_RAY_REAL(hit->v);
             const real3 s = normalize((REAL(1.0) - u - v) * load_real3(nn) + u * load_real3(nn + 4) + v * load_real3(nn + 8));
             ST_PUT_VEC3(n, dot(s, ST_RAY_VEC3(nf)) < 0 ? -s : s);
@@ -92,6 +96,65 @@ inline rvec3_t W(shading_normal)(const SceneRefs* sc, const W(Hit)* hit, rvec3_t
     }
 #endif
     return n;
+}
+
+#ifdef ST_HAS_TEXTURES
+/* The texture coordinates at p of each ray's hit in `met` (kernels/texture.cl); 0 elsewhere. */
+inline void W(surface_uv)(const SceneRefs* sc, const W(Hit)* hit, rvec3_t p, rmask_t met, rreal_t* u, rreal_t* v) {
+    *u = *v = (rreal_t)(0);
+    ST_EACH_RAY(met) {
+        real2 uv = (real2)(0, 0);
+        const int shape = ST_RAY_INT(hit->shape);
+        const real3 q = ST_RAY_VEC3(p);
+        if (shape >= 0) {
+            __global const StShape* s = sc->shapes + shape;
+            if (s->kind == ST_SHAPE_SPHERE) uv = sphere_uv(normalize(q - load_real3(s->a)));
+            else if (s->kind == ST_SHAPE_RECTANGLE) uv = rectangle_uv(s, q);
+            else uv = planar_uv(q, ST_RAY_VEC3(hit->normal)); /* a plane's or a face's normal */
+        }
+#ifdef ST_HAS_MESH
+        else if (ST_RAY_INT(hit->triangle) >= 0) {
+            uv = triangle_uv(sc->triangles + ST_RAY_INT(hit->triangle), sc->attributes, ST_RAY_REAL(hit->u), ST_RAY_REAL(hit->v));
+        }
+#endif
+        ST_PUT_REAL(*u, uv.x);
+        ST_PUT_REAL(*v, uv.y);
+    }
+}
+
+/* Ray `lane`'s four taps of texture `row` at (u, v), into t (within ST_EACH_RAY: ST_LANE). */
+inline void W(put_texture_taps)(const SceneRefs* sc, W(TexelSpectra)* t, uint lane, uint row, real u, real v) {
+    const TexelTaps taps = texture_taps(sc->textures, row, (real2)(u, v));
+    W(put_taps)(t, lane, sc->textures + texture_of(sc->textures, row)->first, &taps);
+}
+#endif
+
+/* A material's reflectance or transmittance at each ray's surface: its spectrum row, or the
+ * texture a row with ST_TEXTURE_ROW names, at the surface's coordinates. */
+inline lanes_t W(surface_spectrum)(const SceneRefs* sc, uint row, uint group, const W(Surface)* s) {
+#ifdef ST_HAS_TEXTURES
+    if (row != ST_NO_SPECTRUM && (row & ST_TEXTURE_ROW) != 0u) {
+        W(TexelSpectra) t = W(no_texel_spectra)();
+        ST_EACH_RAY(ST_ALL_RAYS) { W(put_texture_taps)(sc, &t, ST_LANE, row, ST_RAY_REAL(s->u), ST_RAY_REAL(s->v)); }
+        return W(texel_spectra_sum)(sc, &t, group);
+    }
+#endif
+    return spectrum_lanes(sc->spectra, sc->lanes, row, group);
+}
+
+/* The same with a row per ray (rows of ST_NO_SPECTRUM left out of mask), at (u, v). */
+inline lanes_t W(surface_spectrum_per_ray)(const SceneRefs* sc, rint_t rows, uint group, rreal_t u, rreal_t v, rmask_t mask) {
+#ifdef ST_HAS_TEXTURES
+    const rmask_t textured = mask & m_int((rows & (int)ST_TEXTURE_ROW) != 0);
+    if (m_any(textured)) {
+        W(TexelSpectra) t = W(no_texel_spectra)();
+        ST_EACH_RAY(textured) { W(put_texture_taps)(sc, &t, ST_LANE, (uint)ST_RAY_INT(rows), ST_RAY_REAL(u), ST_RAY_REAL(v)); }
+        const rmask_t plain = mask & m_not(textured);
+        const lanes_t from_rows = r_spectrum(sc, i_select(rows, (rint_t)(0), textured), group, plain);
+        return r_select(from_rows, W(texel_spectra_sum)(sc, &t, group), textured);
+    }
+#endif
+    return r_spectrum(sc, rows, group, mask);
 }
 
 /* The surface each ray in `met` met. */
@@ -107,6 +170,9 @@ inline W(Surface) W(surface_at)(const SceneRefs* sc, const W(Ray)* ray, const W(
     s.front = v3_dot(ng, ray->direction) < 0;
     s.nf = v3_select(v3_neg(ng), ng, s.front);
     s.n = W(shading_normal)(sc, hit, s.nf, met);
+#ifdef ST_HAS_TEXTURES
+    W(surface_uv)(sc, hit, s.p, met, &s.u, &s.v);
+#endif
     return s;
 }
 

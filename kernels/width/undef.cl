@@ -42,4 +42,6 @@
 #undef ST_PUT_REAL
 #undef ST_PUT_INT
 #undef ST_PUT_VEC3
+#undef ST_LANE
+#undef ST_PUT_REAL_AT
 #undef ST_RAY_WIDTH

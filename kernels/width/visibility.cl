@@ -43,9 +43,15 @@ inline lanes_t W(transmittance_along)(const SceneRefs* sc, const W(Ray)* ray, rr
         through = r_select(through, (lanes_t)(0), k == ST_MAX_SHEETS ? live : opaque);
         live &= m_not(opaque);
         if (k == ST_MAX_SHEETS || !m_any(live)) break;
-        through = r_select(through, through * r_spectrum(sc, row, group, live), live);
         rreal_t scale;
         const rvec3_t p = W(surface_point)(sc, &r, &h, live, &scale);
+#ifdef ST_HAS_TEXTURES
+        rreal_t u, v;
+        W(surface_uv)(sc, &h, p, live, &u, &v);
+        through = r_select(through, through * W(surface_spectrum_per_ray)(sc, row, group, u, v, live), live);
+#else
+        through = r_select(through, through * r_spectrum(sc, row, group, live), live);
+#endif
         const rvec3_t ng = W(geometric_normal)(sc, &h, p, live);
         r.origin = v3_select(r.origin, W(offset_ray_origin)(p, scale, v3_select(v3_neg(ng), ng, v3_dot(ng, r.direction) > 0)), live);
         left = r_select(left, v3_dot(v3_sub(end, r.origin), r.direction), live);

@@ -20,11 +20,10 @@ inline rmask_t W(whitted_emission)(const SceneRefs* sc, const W(Branch)* b, cons
  * interaction, counted by the caller). */
 inline rmask_t W(whitted_shade)(const SceneRefs* sc, W(Branch)* b, const W(Surface)* s, MaterialRef mat, uint group,
                                 real min_weight, rmask_t in, lanes_t* radiance, uint* rays) {
-    ST_ADD_WHERE(*radiance, in, b->weight, W(shade_local)(sc, mat, group, s->p, s->scale, s->nf, s->n, v3_neg(b->ray.direction), in, rays));
+    ST_ADD_WHERE(*radiance, in, b->weight, W(shade_local)(sc, mat, group, s, v3_neg(b->ray.direction), in, rays));
 #ifdef ST_HAS_SPECULAR_TRANSMISSION
     if (has_specular_transmission(mat) && b->depth < sc->frame->max_depth) {
-        b->weight = r_select(b->weight, b->weight * spectrum_lanes(sc->spectra, sc->lanes, sheet_specular_transmittance_row(mat), group),
-                             in);
+        b->weight = r_select(b->weight, b->weight * W(surface_spectrum)(sc, sheet_specular_transmittance_row(mat), group, s), in);
         b->ray.origin = v3_select(b->ray.origin, W(offset_ray_origin)(s->p, s->scale, v3_neg(s->nf)), in);
         return in & (r_carried(b->weight) > min_weight);
     }

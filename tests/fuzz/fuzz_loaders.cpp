@@ -10,16 +10,19 @@
 
 #include <unistd.h>
 
-#include "io/environment_image.h"
+#include "io/scene_images.h"
 #include "scene/scene_loader.h"
 #include "util/errors.h"
 
 namespace spectrace {
 
-// The loader's JSON is fuzzed without OpenImageIO and OpenColorIO (host/io/environment_image.h):
-// an environment map named by a fuzzed scene is refused as an unreadable image.
+// The loader's JSON is fuzzed without OpenImageIO and OpenColorIO (host/io/scene_images.h): an
+// environment map or a texture named by a fuzzed scene is refused as an unreadable image.
 void read_environment_image(const JsonReader& image, const std::optional<JsonReader>&, EnvironmentMap& map) {
     image.fail("an image file OpenImageIO can read; \"" + map.file + "\": not read by the fuzzer");
+}
+void read_texture_image(const JsonReader& image, const std::optional<JsonReader>&, TextureImage& t) {
+    image.fail("an image file OpenImageIO can read; \"" + t.file + "\": not read by the fuzzer");
 }
 
 }  // namespace spectrace

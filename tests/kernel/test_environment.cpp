@@ -32,21 +32,13 @@ std::string scene_json(const std::string& background, const std::string& look, c
                        shapes);
 }
 
-std::array<double, 3> mean_rgb(const RenderResult& r) {
-    std::array<double, 3> xyz{0, 0, 0};
-    const std::size_t pixels = r.xyz.size() / 3;
-    for (std::size_t p = 0; p < pixels; ++p)
-        for (int k = 0; k < 3; ++k) xyz[k] += r.xyz[3 * p + k] / static_cast<double>(pixels);
-    return cie::xyz_to_linear_rec709(xyz);
-}
-
 }  // namespace
 
 TEST(Environment, AConstantMapSeenDirectlyGivesItsColourBack) {
     const std::string map = support::write_environment_map("constant", 8, 4, [](int, int) { return std::array<float, 3>{0.2f, 0.5f, 1.0f}; });
     const RenderResult r = render(support::device(), support::scene_from_json(scene_json(
                                                           fmt::format(R"({{"image": "{}", "scale": 3}})", map), "[0, 0, -1]")));
-    const auto rgb = mean_rgb(r);
+    const auto rgb = support::image_mean_rgb(r);
     const std::array<double, 3> want{0.6, 1.5, 3.0};
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(rgb[k], want[k], 2e-3 * 3.0) << "channel " << k;
     EXPECT_EQ(r.stats.nonfinite, 0u);
@@ -60,7 +52,7 @@ TEST(Environment, AMapInAnotherColourSpaceKeepsItsColour) {
                                                           "[0, 0, -1]")));
     const std::vector<float> xyz = ColorPipeline().colorspace_to_xyz({0.7f, 0.3f, 0.1f}, "ACEScg");
     const auto want = cie::xyz_to_linear_rec709({xyz[0], xyz[1], xyz[2]});
-    const auto got = mean_rgb(r);
+    const auto got = support::image_mean_rgb(r);
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], want[k], 2e-3 * 0.7) << "channel " << k;
 }
 
@@ -148,7 +140,7 @@ TEST(Environment, AOneTexelMapIsAConstantBackground) {
                                                                                          "[0, 0, -1]", "path", glass)));
     const RenderResult b = render(support::device(), support::scene_from_json(scene_json(R"({"rgb": [0.3, 0.6, 0.2]})", "[0, 0, -1]",
                                                                                          "path", glass)));
-    const auto ra = mean_rgb(a), rb = mean_rgb(b);
+    const auto ra = support::image_mean_rgb(a), rb = support::image_mean_rgb(b);
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(ra[k], rb[k], 2e-3 * 0.6) << "channel " << k;
 }
 

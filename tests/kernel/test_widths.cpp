@@ -1,7 +1,7 @@
 // Geometry and the interactions along a ray are written once over the ray width (kernels/width/)
 // and compiled for one ray and for a packet of 16. The two forms must agree lane for lane: the
 // same surface met, at the same distance, with the same point, normals, offset origin, mirror and
-// refracted directions, and nothing found closer by the occlusion test. The widths differ only in
+// refracted directions and texture coordinates, and nothing found closer by the occlusion test. The widths differ only in
 // rounding (built-in dot and normalize against their lane forms), so values agree to 1e-4. One
 // ray's blocks of eight shapes agree with its shapes tested alone exactly.
 #include <gtest/gtest.h>
@@ -22,7 +22,7 @@ using namespace spectrace;
 namespace {
 
 constexpr int kRays = 512;
-constexpr int kFloats = 20;  // per ray and width (kernels/probes.cl, probe_widths)
+constexpr int kFloats = 22;  // per ray and width (kernels/probes.cl, probe_widths)
 
 struct Comparison {
     int hits = 0, same_surface = 0, disagreeing_values = 0, blocked = 0;
@@ -71,6 +71,10 @@ Comparison compare_widths(const char* scene_file, unsigned seed) {
         for (int j = 5; j < 11; ++j) close &= std::abs(packet[j] - one[j]) <= 1e-4;          // normals
         for (int j = 11; j < 14; ++j) close &= std::abs(packet[j] - one[j]) <= 1e-4 * scale; // offset origin
         for (int j = 14; j < 19; ++j) close &= std::abs(packet[j] - one[j]) <= 1e-3;         // directions
+        for (int j = 20; j < 22; ++j) {  // texture coordinates (a sphere's u may wrap at its seam)
+            const double du = std::abs(packet[j] - one[j]);
+            close &= du <= 1e-4 * scale || std::abs(du - 1) <= 1e-4;
+        }
         // The offset origin lies off the surface, above it, in both forms.
         close &= (packet[11] - packet[2]) * packet[5] + (packet[12] - packet[3]) * packet[6] + (packet[13] - packet[4]) * packet[7] > 0;
         c.disagreeing_values += !close;

@@ -48,7 +48,7 @@ TEST(Scattering, WhittedAndPathAgreeOnDirectLightThroughASheetAndOffARetroreflec
     const RenderResult w = render(support::device(), s);
     Scene shut = s;  // the window without its straight pass: the light behind it is gone
     for (auto& m : shut.materials)
-        if (m.name == "window") m.as<ThinSheetMaterial>()->specular_transmittance = Spectrum::constant(0);
+        if (m.name == "window") m.as<ThinSheetMaterial>()->specular_transmittance = SurfaceSpectrum{Spectrum::constant(0)};
     EXPECT_LT(support::image_mean_luminance(render(support::device(), shut).xyz), 0.9 * support::image_mean_luminance(w.xyz));
     Scene p = s;
     p.render.integrator = Integrator::Path;

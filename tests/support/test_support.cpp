@@ -14,6 +14,7 @@
 
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
+#include "spectral/cie.h"
 #include "util/temporary_file.h"
 
 namespace spectrace::support {
@@ -61,6 +62,14 @@ double image_mean_luminance(const std::vector<float>& xyz) {
     double m = 0;
     for (std::size_t i = 1; i < xyz.size(); i += 3) m += xyz[i];
     return m / double(xyz.size() / 3);
+}
+
+std::array<double, 3> image_mean_rgb(const RenderResult& r) {
+    std::array<double, 3> xyz{0, 0, 0};
+    const std::size_t pixels = r.xyz.size() / 3;
+    for (std::size_t p = 0; p < pixels; ++p)
+        for (int k = 0; k < 3; ++k) xyz[k] += r.xyz[3 * p + k] / static_cast<double>(pixels);
+    return cie::xyz_to_linear_rec709(xyz);
 }
 
 std::vector<double> block_sums(const RenderResult& r) {
@@ -207,20 +216,26 @@ std::string temp_folder(const std::string& name) {
     return dir.string();
 }
 
-std::string write_environment_map(const std::string& name, int width, int height,
-                                  const std::function<std::array<float, 3>(int, int)>& texel) {
+std::string write_image(const std::string& name, const std::string& file, int width, int height,
+                        const std::function<std::array<float, 3>(int, int)>& texel) {
     std::vector<float> px(static_cast<std::size_t>(width) * height * 3);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
             const std::array<float, 3> c = texel(x, y);
             for (int k = 0; k < 3; ++k) px[3 * (static_cast<std::size_t>(y) * width + x) + k] = c[k];
         }
-    const std::string path = temp_folder("environment-" + name) + "/map.exr";
+    const std::string path = temp_folder(name) + "/" + file;
+    const bool png = file.size() > 4 && file.substr(file.size() - 4) == ".png";
     auto out = OIIO::ImageOutput::create(path);
-    EXPECT_TRUE(out && out->open(path, OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::FLOAT)) &&
+    EXPECT_TRUE(out && out->open(path, OIIO::ImageSpec(width, height, 3, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT)) &&
                 out->write_image(OIIO::TypeDesc::FLOAT, px.data()) && out->close())
         << path;
     return path;
+}
+
+std::string write_environment_map(const std::string& name, int width, int height,
+                                  const std::function<std::array<float, 3>(int, int)>& texel) {
+    return write_image("environment-" + name, "map.exr", width, height, texel);
 }
 
 bool refract(Vec3 d, Vec3 n, double eta, Vec3* out, double* transmittance) {

@@ -41,6 +41,9 @@ MeanAndError pixel_mean(const RenderResult& r);
 // The luminance (Y) of a render averaged over its pixels.
 double image_mean_luminance(const std::vector<float>& xyz);
 
+// A render's colour averaged over its pixels, in linear Rec.709.
+std::array<double, 3> image_mean_rgb(const RenderResult& r);
+
 // XYZ summed over each of kBlocks x kBlocks blocks of the image, 3 numbers per block: they move if
 // light is lost, added, put in the wrong place or given the wrong colour.
 constexpr int kBlocks = 4;
@@ -82,6 +85,12 @@ RenderResult reference_render(const Scene& scene, const std::string& name);
 
 // A fresh empty folder under the build tree for one test's files.
 std::string temp_folder(const std::string& name);
+
+// An image of width x height texels (texel(x, y): its values, from the top row) written to
+// temp_folder(name) + "/" + file in the file's format (by its extension: float EXR, 8-bit PNG
+// with values in [0, 1] rounded to codes); returns its path.
+std::string write_image(const std::string& name, const std::string& file, int width, int height,
+                        const std::function<std::array<float, 3>(int, int)>& texel);
 
 // An environment map of width x height texels (texel(x, y): its linear Rec.709 colour) written
 // as an EXR in temp_folder("environment-" + name); returns its path.

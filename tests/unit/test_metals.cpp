@@ -62,7 +62,7 @@ TEST(Metals, NormalReflectanceInVacuumIsTheClosedFormOfThePublishedRows) {
                                     "metal.json");
         const double nm = air_wavelength(r.um * 1e3);
         const double closed = ((r.n - 1) * (r.n - 1) + r.k * r.k) / ((r.n + 1) * (r.n + 1) + r.k * r.k);
-        EXPECT_NEAR(metal_of(s).reflectance.at(nm), closed, 1e-9) << r.metal << " " << r.um;
+        EXPECT_NEAR(metal_of(s).reflectance.spectrum.at(nm), closed, 1e-9) << r.metal << " " << r.um;
         // Relative to air, as every index in a scene: the absolute index over n_air.
         EXPECT_NEAR(metal_of(s).conductor->eta.at(nm) * air_index(nm), r.n, 1e-9) << r.metal;
         EXPECT_NEAR(metal_of(s).conductor->k.at(nm) * air_index(nm), r.k, 1e-9) << r.metal;
@@ -70,7 +70,7 @@ TEST(Metals, NormalReflectanceInVacuumIsTheClosedFormOfThePublishedRows) {
     // In air the metal's index is seen relative to air's, a change of 3e-4 in the indices.
     const Scene in_air = parse_scene(conductor_scene(R"({"type": "conductor", "metal": "Au"})"), "metal.json");
     const double nm = air_wavelength(582.1), na = air_index(nm);
-    EXPECT_NEAR(metal_of(in_air).reflectance.at(nm), normal_reflectance(0.29 / na, 2.863 / na), 1e-12);
+    EXPECT_NEAR(metal_of(in_air).reflectance.spectrum.at(nm), normal_reflectance(0.29 / na, 2.863 / na), 1e-12);
 }
 
 TEST(Metals, ColoursAgreeWithColourScience) {
@@ -96,7 +96,7 @@ TEST(Metals, ColoursAgreeWithColourScience) {
         for (int nm = 360; nm <= 830; ++nm) {
             const auto c = cie::cmf_at(nm);
             const double e = cie::d65_at(nm);
-            for (int i = 0; i < 3; ++i) sum[i] += metal_of(s).reflectance.at(nm) * e * c[i];
+            for (int i = 0; i < 3; ++i) sum[i] += metal_of(s).reflectance.spectrum.at(nm) * e * c[i];
             white += e * c[1];
         }
         for (int i = 0; i < 3; ++i) EXPECT_NEAR(100 * sum[i] / white, xyz[i], 1e-3 * xyz[i]) << metal << " channel " << i;
@@ -107,9 +107,9 @@ TEST(Metals, GoldIsYellowAndSilverNeutral) {
     // Gold absorbs blue (R ~ 0.38 at 450 nm, ~0.96 at 700 nm); silver reflects > 0.9 from 420 nm up.
     const Scene au = parse_scene(conductor_scene(R"({"type": "conductor", "metal": "Au"})"), "metal.json");
     const Scene ag = parse_scene(conductor_scene(R"({"type": "conductor", "metal": "Ag"})"), "metal.json");
-    EXPECT_LT(metal_of(au).reflectance.at(450), 0.42);
-    EXPECT_GT(metal_of(au).reflectance.at(700), 0.95);
-    for (double nm = 420; nm <= 780; nm += 20) EXPECT_GT(metal_of(ag).reflectance.at(nm), 0.9) << nm;
+    EXPECT_LT(metal_of(au).reflectance.spectrum.at(450), 0.42);
+    EXPECT_GT(metal_of(au).reflectance.spectrum.at(700), 0.95);
+    for (double nm = 420; nm <= 780; nm += 20) EXPECT_GT(metal_of(ag).reflectance.spectrum.at(nm), 0.9) << nm;
 }
 
 TEST(Metals, BadConductorsAreRefusedWithThePath) {
@@ -133,7 +133,7 @@ TEST(Metals, ATableOfEtaAndKIsAMetalToo) {
     const Scene s = parse_scene(conductor_scene(R"({"type": "conductor", "eta": {"table": [[400, 1.5], [700, 0.2]]},
                                                    "k": {"table": [[400, 1.9], [700, 4.0]]}})"),
                                 "metal.json");
-    EXPECT_NEAR(metal_of(s).reflectance.at(550), normal_reflectance(0.85, 2.95), 1e-12);
+    EXPECT_NEAR(metal_of(s).reflectance.spectrum.at(550), normal_reflectance(0.85, 2.95), 1e-12);
 }
 
 TEST(Coating, BadFilmsAreRefusedWithThePath) {

@@ -1,0 +1,119 @@
+#include "io/scene_images.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+
+#include <OpenImageIO/imageio.h>
+#include <fmt/format.h>
+
+#include "color/color_pipeline.h"
+#include "spectral/cie.h"
+#include "spectral/reflectance_table.h"
+#include "util/checksum.h"
+
+namespace spectrace {
+
+namespace {
+
+constexpr const char* kLinearRec709 = "Linear Rec.709 (sRGB)";
+constexpr const char* kSrgbTexture = "sRGB - Texture";
+
+struct RgbImage {
+    int width = 0, height = 0;
+    std::vector<float> rgb;  // 3 per texel, from the top row down
+    bool integer = false;    // stored as integers (display-encoded, as a rule), not floats
+};
+
+// The image's first three channels (a one-channel image as grey), as floats; every one finite.
+RgbImage read_rgb(const JsonReader& at, const std::string& path) {
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) at.fail(fmt::format("an image file OpenImageIO can read; \"{}\": {}", path, OIIO::geterror()));
+    const OIIO::ImageSpec spec = in->spec();
+    RgbImage image;
+    image.width = spec.width;
+    image.height = spec.height;
+    image.integer = !spec.format.is_floating_point();
+    const int channels = spec.nchannels;
+    if (channels != 1 && channels < 3) at.fail(fmt::format("an image with one channel or at least three (RGB); \"{}\" has {}", path, channels));
+    if (image.width < 1 || image.height < 1)
+        at.fail(fmt::format("an image of at least one texel; \"{}\" is {}x{}", path, image.width, image.height));
+    std::vector<float> all(static_cast<std::size_t>(image.width) * image.height * channels);
+    if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, all.data()))
+        at.fail(fmt::format("an image file OpenImageIO can read; \"{}\": {}", path, in->geterror()));
+    image.rgb.resize(static_cast<std::size_t>(image.width) * image.height * 3);
+    for (std::size_t t = 0; t < image.rgb.size() / 3; ++t)
+        for (int k = 0; k < 3; ++k) image.rgb[3 * t + k] = all[t * channels + (channels == 1 ? 0 : k)];
+    const auto bad = std::count_if(image.rgb.begin(), image.rgb.end(), [](float v) { return !std::isfinite(v); });
+    if (bad > 0) at.fail(fmt::format("an image of finite values; \"{}\" has {} components that are NaN or infinite", path, bad));
+    return image;
+}
+
+// The texels converted to linear Rec.709 from `colour_space`, or from the default for the file.
+void to_linear_rec709(RgbImage& image, const JsonReader& at, const std::optional<JsonReader>& colour_space) {
+    const std::string from = colour_space ? colour_space->string() : (image.integer ? kSrgbTexture : kLinearRec709);
+    if (from == kLinearRec709) return;
+    // Through the config's interchange to CIE XYZ (D65), then to linear Rec.709.
+    std::vector<float> xyz;
+    try {
+        xyz = ColorPipeline().colorspace_to_xyz(image.rgb, from);
+    } catch (const std::exception& e) {
+        (colour_space ? *colour_space : at).fail(fmt::format("a colour space of spectrace's OCIO config (`spectrace colors`): {}", e.what()));
+    }
+    for (std::size_t t = 0; t < image.rgb.size() / 3; ++t) {
+        const auto rgb = cie::xyz_to_linear_rec709({xyz[3 * t], xyz[3 * t + 1], xyz[3 * t + 2]});
+        for (int k = 0; k < 3; ++k) image.rgb[3 * t + k] = static_cast<float>(rgb[k]);
+    }
+}
+
+// A checksum of the file's bytes (Scene::input_digest covers the files a scene reads).
+std::string file_digest(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return checksum64_hex({bytes});
+}
+
+// The largest reflectance of any texel per wavelength, every 5 nm: a sigmoid grows with its
+// argument, so the largest argument c0 t^2 + c1 t + c2 over the texels gives it.
+Spectrum texture_bound(const std::vector<float>& coefficients) {
+    TabulatedSpectrum bound;
+    for (double nm = cie::kTableMinNm; nm <= cie::kTableMaxNm; nm += 5) {
+        const double t = (nm - cie::kTableMinNm) / (cie::kTableMaxNm - cie::kTableMinNm);
+        double most = -INFINITY;
+        for (std::size_t i = 0; i + 2 < coefficients.size(); i += 3)
+            most = std::max(most, (coefficients[i] * t + coefficients[i + 1]) * t + coefficients[i + 2]);
+        bound.points.emplace_back(nm, sigmoid(most));
+    }
+    return Spectrum(std::move(bound));
+}
+
+}  // namespace
+
+void read_environment_image(const JsonReader& image, const std::optional<JsonReader>& colour_space, EnvironmentMap& map) {
+    RgbImage rgb = read_rgb(image, map.file);
+    to_linear_rec709(rgb, image, colour_space);
+    map.width = rgb.width;
+    map.height = rgb.height;
+    map.rgb = std::move(rgb.rgb);
+    map.file_digest = file_digest(map.file);
+}
+
+void read_texture_image(const JsonReader& image, const std::optional<JsonReader>& colour_space, TextureImage& t) {
+    RgbImage rgb = read_rgb(image, t.file);
+    to_linear_rec709(rgb, image, colour_space);
+    t.colour_space = colour_space ? colour_space->string() : (rgb.integer ? kSrgbTexture : kLinearRec709);
+    t.width = rgb.width;
+    t.height = rgb.height;
+    t.coefficients.resize(rgb.rgb.size());
+    for (std::size_t i = 0; i < rgb.rgb.size(); i += 3) {
+        const ReflectanceCoefficients c = reflectance_coefficients({rgb.rgb[i], rgb.rgb[i + 1], rgb.rgb[i + 2]});
+        t.coefficients[i] = c.c0;
+        t.coefficients[i + 1] = c.c1;
+        t.coefficients[i + 2] = c.c2;
+    }
+    t.bound = texture_bound(t.coefficients);
+    t.file_digest = file_digest(t.file);
+}
+
+}  // namespace spectrace
