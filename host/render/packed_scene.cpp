@@ -263,6 +263,7 @@ StMaterial pack_material(const Material& m, const Scene& scene, PackedScene& p, 
                    },
                },
                m.model);
+    if (uses_texture(m)) d.flags |= ST_MATERIAL_TEXTURED;
     return d;
 }
 

@@ -117,9 +117,11 @@ typedef struct StMaterial {
 ST_STATIC_ASSERT(sizeof(StMaterial) == 48, "StMaterial layout");
 
 /* StMaterial.flags: the dielectric's relative index varies with wavelength; the mirror is a
- * conductor. */
+ * conductor; a spectrum row names a texture (ST_TEXTURE_ROW), so a hit needs its texture
+ * coordinates. */
 #define ST_MATERIAL_DISPERSIVE 1u
 #define ST_MATERIAL_CONDUCTOR 2u
+#define ST_MATERIAL_TEXTURED 4u
 
 /* Spheres, planes and rectangles grouped by kind in blocks of eight, for one ray against all of a
  * block at once (kernels/width/shape_blocks.cl), where a scene has enough of a kind to fill them

@@ -99,14 +99,17 @@ inline rvec3_t W(shading_normal)(const SceneRefs* sc, const W(Hit)* hit, rvec3_t
 }
 
 #ifdef ST_HAS_TEXTURES
-/* The texture coordinates at p of each ray's hit in `met` (kernels/texture.cl); 0 elsewhere. */
+/* The texture coordinates at p of each ray's hit in `met` whose material has a texture
+ * (kernels/texture.cl); 0 elsewhere (the rest never read them). */
 inline void W(surface_uv)(const SceneRefs* sc, const W(Hit)* hit, rvec3_t p, rmask_t met, rreal_t* u, rreal_t* v) {
     *u = *v = (rreal_t)(0);
     ST_EACH_RAY(met) {
         real2 uv = (real2)(0, 0);
         const int shape = ST_RAY_INT(hit->shape);
         const real3 q = ST_RAY_VEC3(p);
-        if (shape >= 0) {
+        if ((sc->materials[ST_RAY_INT(hit->material)].flags & ST_MATERIAL_TEXTURED) == 0u) {
+            /* nothing to look up */
+        } else if (shape >= 0) {
             __global const StShape* s = sc->shapes + shape;
             if (s->kind == ST_SHAPE_SPHERE) uv = sphere_uv(normalize(q - load_real3(s->a)));
             else if (s->kind == ST_SHAPE_RECTANGLE) uv = rectangle_uv(s, q);

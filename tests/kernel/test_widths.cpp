@@ -98,6 +98,7 @@ TEST(RayWidths, ConvexPrismAgreesLaneForLane) { expect_widths_agree("prism-view.
 TEST(RayWidths, RectanglesAndSlabsAgreeLaneForLane) { expect_widths_agree("rear-projection.json", 3); }
 TEST(RayWidths, MeshWithVertexNormalsAgreesLaneForLane) { expect_widths_agree("caustic.json", 4); }
 TEST(RayWidths, FacetedMeshAgreesLaneForLane) { expect_widths_agree("diamond.json", 5); }
+TEST(RayWidths, TexturedBoardAgreesLaneForLane) { expect_widths_agree("glass-chessboard.json", 6); }
 
 namespace {
 
