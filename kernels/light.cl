@@ -15,8 +15,11 @@
  * paths, since it reaches a delta light only by a shadow ray from a diffuse vertex. Straight
  * passes through thin sheets decide nothing, since shadow rays and camera links cross them.
  * Particles whose first bend is diffuse stop there: their light is the path tracer's (L D ... E by
- * next-event estimation), and emissive surfaces and the background are the path tracer's too.
- * Beams are ours whole: the path tracer has no next-event estimation to a beam. So every path is
+ * next-event estimation), and emissive surfaces and a constant background are the path tracer's
+ * too. An environment map's particles follow the point lights' rule: what meets a mirror or
+ * dielectric first is ours (its caustics, which the path tracer finds only by chance through the
+ * glass), the path tracer drops those paths (environment_escape_weight) and keeps the rest. Beams
+ * are ours whole: the path tracer has no next-event estimation to a beam. So every path is
  * counted once. */
 #pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable
 
@@ -60,6 +63,22 @@ inline uint add_splat(volatile __global long* dst, real x) {
 #include "width/light.cl"
 #include "width/undef.cl"
 #endif
+
+/* How many lights particles start at (light_cdf's entries): the environment map last, where
+ * particles start from it. */
+inline uint particle_lights(__constant const StFrame* frame) {
+#ifdef ST_HAS_ENVIRONMENT
+    const uint map = frame->environment_target[3] > 0 ? 1u : 0u;
+#else
+    const uint map = 0;
+#endif
+#ifdef ST_HYBRID
+    /* Area lights are the path tracer's in hybrid: it finds all their light. */
+    return frame->point_light_count + frame->beam_light_count + map;
+#else
+    return frame->point_light_count + frame->beam_light_count + frame->emitter_count + map;
+#endif
+}
 
 /* A particle's start: a light chosen by power (light_cdf: point lights, beams, area lights), then a
  * position and a direction on it (kernels/lights.cl). An area light first sends its own light
@@ -113,6 +132,24 @@ inline Ray emit_particle(const SceneRefs* sc, __global const StBeamLight* beams,
         power = le * (ST_PI * (real)e->area * REAL(2.0) * cone / pmf);
     }
 #endif
+#ifdef ST_HAS_ENVIRONMENT
+    if (li + 1 == particle_lights(frame) && frame->environment_target[3] > 0) {
+        /* The map, last: a direction d towards it by its importance, and a point uniform on the
+         * disk across d through the target (host/scene/shape_bounds.h); the particle comes in
+         * along -d from beyond every shape, carrying L(d) pi r^2 / pdf(d). */
+        real pdf;
+        const real3 d = environment_sample(frame, sc->environment, light_random(pattern, 0, 1), light_random(pattern, 0, 2), &pdf);
+        real3 t, b;
+        onb(d, &t, &b);
+        const real r = (real)frame->environment_target[3], rho = r * sqrt(light_random(pattern, 0, 3));
+        real cos_phi;
+        const real sin_phi = sincos(REAL(2.0) * ST_PI * light_random(pattern, 0, 4), &cos_phi);
+        const real3 on_disk = load_real3c(frame->environment_target) + rho * (cos_phi * t + sin_phi * b);
+        ray.origin = on_disk + (real)frame->environment_start * d;
+        ray.direction = -d;
+        if (pdf > 0) power = environment_radiance(sc, d, group, true) * (ST_PI * r * r / (pdf * pmf));
+    }
+#endif
     *power_out = power;
     *via_specular_out = via_specular;
     return ray;
@@ -129,16 +166,6 @@ inline bool particle_of_slot(__constant const StFrame* frame, uint slot, uint* p
     if (scaled % slots >= frame->light_paths) return false;
     *particle = (uint)(scaled / slots);
     return true;
-}
-
-/* How many lights particles start at (light_cdf's entries). */
-inline uint particle_lights(__constant const StFrame* frame) {
-#ifdef ST_HYBRID
-    /* Area lights are the path tracer's in hybrid: it finds all their light. */
-    return frame->point_light_count + frame->beam_light_count;
-#else
-    return frame->point_light_count + frame->beam_light_count + frame->emitter_count;
-#endif
 }
 
 __kernel void render_light(ST_RENDER_PARAMS) {

@@ -46,7 +46,7 @@ bool light_part_owns_light_of(const Scene& scene, const PointLight& light) {
 }
 
 bool light_tracer_owns_light(const Scene& scene) {
-    if (!scene.beam_lights.empty()) return true;
+    if (!scene.beam_lights.empty() || environment_particles(scene)) return true;
     return std::any_of(scene.point_lights.begin(), scene.point_lights.end(),
                        [&](const PointLight& l) { return light_part_owns_light_of(scene, l); });
 }
@@ -62,9 +62,13 @@ std::string unseen_light_warning(const Scene& scene) {
                                  "so the image will be black; render with --integrator hybrid (or light)", name);
     }
     const bool sky = (scene.background && !scene.background->is_zero()) || (scene.ambient && !scene.ambient->is_zero());
+    if (i == Integrator::Light && environment_particles(scene))
+        return "the light integrator starts the environment map's particles towards the sphere around the bounded shapes: the "
+               "map seen directly, and its light on planes outside that sphere, are missing from the image; render with "
+               "--integrator hybrid (or path)";
     if (i == Integrator::Light && sky)
-        return "the light integrator starts particles at lights and emitting surfaces only: the background and ambient "
-               "light are missing from the image; render with --integrator hybrid (or path)";
+        return "the light integrator starts particles at lights, emitting surfaces and environment maps only: the background "
+               "and ambient light are missing from the image; render with --integrator hybrid (or path)";
     return "";
 }
 

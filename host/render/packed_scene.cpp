@@ -453,6 +453,10 @@ PackedScene pack_scene(const Scene& scene, int lane_groups, int used_lanes) {
     f.ambient_spectrum = scene.ambient ? add_spectrum(p, *scene.ambient, true) : ST_NO_SPECTRUM;
     f.background_spectrum = scene.background ? add_spectrum(p, *scene.background, true) : ST_NO_SPECTRUM;
     if (scene.environment && !scene.background->is_zero()) pack_environment(*scene.environment, p);
+    if (const auto e = environment_particles(scene)) {
+        store(f.environment_target, e->target.centre, e->target.radius);
+        f.environment_start = static_cast<float>(e->start);
+    }
     pack_textures(scene.textures, p);
     f.shape_count = static_cast<st_u32>(p.shapes.size());
     pack_shape_blocks(p);
@@ -479,6 +483,9 @@ std::vector<float> light_selection_cdf(const Scene& scene, const PackedScene& pa
     for (const auto& l : scene.beam_lights) power.push_back(l.area() * band(l.irradiance));
     if (!hybrid)  // both sides of every emitting rectangle and sphere: 2 pi A Le
         for (const auto& e : packed.emitters) power.push_back(2 * M_PI * e.area * band(packed.spectra[e.radiance]));
+    // The environment map, last: its mean radiance over the sphere of directions, through the
+    // target's cross-section (shape_bounds.h).
+    if (const double r = packed.frame.environment_target[3]; r > 0) power.push_back(4 * M_PI * M_PI * r * r * band(*scene.background));
     double total = 0;
     for (double p : power) total += p;
     std::vector<float> cdf;

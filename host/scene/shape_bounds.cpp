@@ -26,6 +26,44 @@ std::optional<BoundingSphere> bounding_sphere(const Shape& s) {
     return std::nullopt;
 }
 
+namespace {
+
+// A sphere around spheres: about their bounding box's centre.
+BoundingSphere enclosing(const std::vector<BoundingSphere>& spheres) {
+    Vec3 lo = spheres[0].centre, hi = lo;
+    for (const auto& s : spheres) {
+        const Vec3 r{s.radius, s.radius, s.radius};
+        const Vec3 a = s.centre - r, c = s.centre + r;
+        lo = {std::min(lo.x, a.x), std::min(lo.y, a.y), std::min(lo.z, a.z)};
+        hi = {std::max(hi.x, c.x), std::max(hi.y, c.y), std::max(hi.z, c.z)};
+    }
+    BoundingSphere b{(lo + hi) * 0.5, 0};
+    for (const auto& s : spheres) b.radius = std::max(b.radius, length(s.centre - b.centre) + s.radius);
+    return b;
+}
+
+}  // namespace
+
+std::optional<EnvironmentParticles> environment_particles(const Scene& scene) {
+    const Integrator i = scene.render.integrator;
+    if (!scene.environment || !scene.background || scene.background->is_zero() || (i != Integrator::Light && i != Integrator::Hybrid))
+        return std::nullopt;
+    std::vector<BoundingSphere> all, aimed;
+    for (const Shape& s : scene.shapes) {
+        const auto b = bounding_sphere(s);
+        if (!b) continue;
+        all.push_back(*b);
+        const Material& m = scene.materials[static_cast<std::size_t>(s.material)];
+        if (i == Integrator::Light || m.is<MirrorMaterial>() || m.is<DielectricMaterial>()) aimed.push_back(*b);
+    }
+    if (aimed.empty()) return std::nullopt;
+    EnvironmentParticles p{enclosing(aimed), 0};
+    const BoundingSphere everything = enclosing(all);
+    // Past every bounded shape, with room for rounding.
+    p.start = 1.01 * (length(everything.centre - p.target.centre) + everything.radius) + 1e-6 * (1 + length(p.target.centre));
+    return p;
+}
+
 bool light_can_reach(const PointLight& light, const Shape& shape) {
     if (light.cos_outer < -1) return true;  // a point light shines everywhere
     const double cone = std::acos(std::clamp(light.cos_outer, -1.0, 1.0));

@@ -27,4 +27,16 @@ std::optional<BoundingSphere> bounding_sphere(const Shape& shape);
 // light can reach the shape at all.
 bool light_can_reach(const PointLight& light, const Shape& shape);
 
+// Where the light tracer's particles from the environment map go (kernels/light.cl): each crosses
+// a disk across its direction through `target`'s centre, of its radius, and starts `start` out
+// from that centre, past every bounded shape (a plane in the way still blocks it). `light`
+// aims at every bounded shape; `hybrid`'s light part owns only the map's light that meets a
+// mirror or dielectric first, so it aims at those. None without a map, for the other
+// integrators, and where there is nothing to aim at.
+struct EnvironmentParticles {
+    BoundingSphere target;
+    double start = 0;
+};
+std::optional<EnvironmentParticles> environment_particles(const Scene& scene);
+
 }  // namespace spectrace

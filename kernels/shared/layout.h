@@ -276,8 +276,12 @@ typedef struct StFrame {
     float environment_rotation[2];   /* cos and sin of the map's turn about +y */
     st_u32 texture_count;            /* StTexture records at the start of ST_ARG_textures */
     st_u32 pad_textures;
+    float environment_target[4];     /* light tracing: the sphere (centre, radius) particles from the
+                                      * map cross, or radius 0: none (host/scene/shape_bounds.h) */
+    float environment_start;         /* their start, this far out from its centre: past every shape */
+    float pad_environment[3];
 } StFrame;
-ST_STATIC_ASSERT(sizeof(StFrame) == 176, "StFrame layout");
+ST_STATIC_ASSERT(sizeof(StFrame) == 208, "StFrame layout");
 
 /* The environment buffer (ST_ARG_environment) of a w x h map: 4 floats per texel (the RGB
  * emitter's sigmoid coefficients and scale, kernels/environment.cl), then the importance sampling

@@ -122,14 +122,23 @@ inline rreal_t W(power_heuristic)(rreal_t a, rreal_t b) {
 #ifdef ST_HAS_ENVIRONMENT
 /* The MIS weight of the environment's light found by a path's own direction after a scattering
  * vertex, against next-event estimation to the map there (environment_direct); 1 after the camera
- * or a specular interaction, and for integrators without next-event estimation to the map. */
+ * or a specular interaction, and for integrators without next-event estimation to the map. In
+ * hybrid, 0 where a mirror or dielectric came after the last scattering vertex, if the light part
+ * starts particles from the map: that light (L S+ D ... E) is its (kernels/light.cl). */
 inline rreal_t W(environment_escape_weight)(const SceneRefs* sc, const W(Branch)* b, rmask_t escaped) {
 #ifdef ST_CAMERA_PATH_STATE
     const rmask_t sampled = escaped & (b->cam.last_pdf > 0);
-    if (!m_any(sampled)) return (rreal_t)(1);
-    rreal_t light = (rreal_t)(0);
-    ST_EACH_RAY(sampled) { ST_PUT_REAL(light, environment_pdf(sc->frame, sc->environment, ST_RAY_VEC3(b->ray.direction))); }
-    return r_select((rreal_t)(1), W(power_heuristic)(b->cam.last_pdf, light), sampled);
+    rreal_t weight = (rreal_t)(1);
+    if (m_any(sampled)) {
+        rreal_t light = (rreal_t)(0);
+        ST_EACH_RAY(sampled) { ST_PUT_REAL(light, environment_pdf(sc->frame, sc->environment, ST_RAY_VEC3(b->ray.direction))); }
+        weight = r_select(weight, W(power_heuristic)(b->cam.last_pdf, light), sampled);
+    }
+#ifdef ST_HYBRID
+    if (sc->frame->environment_target[3] > 0)
+        weight = r_select(weight, (rreal_t)(0), escaped & m_not(sampled) & m_int(b->diffuse_depth > 0));
+#endif
+    return weight;
 #else
     return (rreal_t)(1);
 #endif

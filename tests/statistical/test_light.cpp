@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "geometry/mesh.h"
 #include "render/kernel_plan.h"
 #include "render/packed_scene.h"
@@ -526,4 +528,75 @@ TEST(Light, CountsSplatsThatFloatOrTheFixedPointCannotHold) {
     const RenderResult r = render(support::device(), s);
     EXPECT_GT(r.stats.nonfinite, 0u);
     for (float v : r.xyz) ASSERT_TRUE(std::isfinite(v));
+}
+
+namespace {
+
+// A glass sphere above a Lambert floor under an environment map of a dim sky with a bright patch
+// high in front (a small sun), seen from a camera that looks at the floor under the sphere: the
+// map's direct light (the path tracer's in hybrid) and its caustic through the sphere (the light
+// part's, from particles started at the map towards the sphere).
+Scene sun_caustic_scene(Integrator integrator) {
+    const std::string map = support::write_environment_map("sun-caustic", 64, 32, [](int x, int y) {
+        const bool sun = x >= 30 && x < 34 && y >= 4 && y < 7;
+        return sun ? std::array<float, 3>{300, 290, 270} : std::array<float, 3>{0.2f, 0.25f, 0.3f};
+    });
+    Scene s = support::scene_from_json(fmt::format(R"({{
+      "camera": {{"position": [0, 0.04, 2.5], "look_at": [0, 0, -0.3], "fov": 4}},
+      "film": {{"width": 48, "height": 32}},
+      "render": {{"spp": 32, "max_depth": 16, "seed": 4}},
+      "background": {{"image": "{}"}},
+      "materials": {{"glass": {{"type": "dielectric", "ior": 1.5}}, "floor": {{"type": "lambert", "reflectance": 0.8}}}},
+      "shapes": [{{"type": "sphere", "center": [0, 0.6, -0.3], "radius": 0.5, "material": "glass"}},
+                 {{"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "floor"}}]}})",
+                                                   map));
+    s.render.integrator = integrator;
+    return s;
+}
+
+}  // namespace
+
+TEST(Hybrid, CountsEveryPathFromAnEnvironmentMapOnce) {
+    // The path tracer alone is unbiased here (it finds the caustic through the glass by chance, the
+    // sun being a patch of the map, not a delta); hybrid gives the caustic to its light part and
+    // drops those paths from its path part, so both agree in the mean, and hybrid's error is the
+    // smaller (heavy-tailed: standard errors over 8 seeds).
+    const auto path = support::over_seeds(sun_caustic_scene(Integrator::Path));
+    const auto hybrid = support::over_seeds(sun_caustic_scene(Integrator::Hybrid));
+    const double se = std::hypot(path.standard_error, hybrid.standard_error);
+    std::printf("environment caustic: path %.5f +- %.5f, hybrid %.5f +- %.5f\n", path.mean, path.standard_error, hybrid.mean,
+                hybrid.standard_error);
+    EXPECT_LT(std::abs(hybrid.mean - path.mean), 4 * se + 1e-3 * path.mean);
+    EXPECT_LT(hybrid.standard_error, path.standard_error);
+    const KernelPlan plan = plan_kernels(sun_caustic_scene(Integrator::Hybrid));
+    ASSERT_EQ(plan.parts.size(), 2u);
+    EXPECT_EQ(plan.parts[1].kernel_name(), "render_light");
+}
+
+TEST(LightTracer, StartsParticlesFromAnEnvironmentMap) {
+    // A Lambert sphere alone under a map, filling the view: its radiance is what the map gives it,
+    // found by the path tracer from the sphere and by the light tracer from the map (particles
+    // towards the sphere's bound, carrying L pi r^2 / pdf).
+    const std::string map = support::write_environment_map("light-from-map", 32, 16, [](int x, int y) {
+        return std::array<float, 3>{0.5f + 0.5f * float(x) / 32, 1.5f - float(y) / 16, 0.7f};
+    });
+    auto scene = [&](Integrator integrator) {
+        Scene s = support::scene_from_json(fmt::format(R"({{
+          "camera": {{"position": [0, 0, 4], "look_at": [0, 0, 0], "fov": 10}},
+          "film": {{"width": 24, "height": 24}},
+          "render": {{"spp": 16, "max_depth": 8, "seed": 2}},
+          "background": {{"image": "{}"}},
+          "materials": {{"m": {{"type": "lambert", "reflectance": 0.6}}}},
+          "shapes": [{{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}}]}})",
+                                                       map));
+        s.render.integrator = integrator;
+        return s;
+    };
+    // What it cannot do is said: the map seen directly is missing.
+    EXPECT_NE(unseen_light_warning(scene(Integrator::Light)).find("the map seen directly"), std::string::npos);
+    const auto path = support::over_seeds(scene(Integrator::Path));
+    const auto light = support::over_seeds(scene(Integrator::Light));
+    EXPECT_GT(light.mean, 0.0);
+    EXPECT_LT(std::abs(light.mean - path.mean), 4 * std::hypot(path.standard_error, light.standard_error) + 1e-3 * path.mean)
+        << light.mean << " vs " << path.mean;
 }
