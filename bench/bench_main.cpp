@@ -65,6 +65,43 @@ void fma_peak(benchmark::State& state) {
     state.counters["GFLOP/s"] = benchmark::Counter(flop / 1e9, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// A texture's bilinear lookups (kernels/bench/texel_fetch.cl): from a buffer as the renderer
+// does, from an OpenCL image read four times, or once with the image's linear filter. Reports
+// nanoseconds per lookup on the whole device.
+void texel_fetch(benchmark::State& state, const char* kernel_name, bool image) {
+    auto& dev = device();
+    const auto built = dev.build("bench/texel_fetch.cl", "-cl-std=CL1.2");
+    cl::Kernel k(built.program, kernel_name);
+    constexpr cl_uint w = 1024, h = 1024, lookups = 64;
+    constexpr std::size_t global = 256 * 1024;
+    std::vector<float> texels(std::size_t{w} * h * 4);
+    for (std::size_t i = 0; i < texels.size(); ++i) texels[i] = static_cast<float>((i * 2654435761u) % 1000) * 1e-3f;
+    cl::Buffer buffer(dev.context(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, texels.size() * sizeof(float), texels.data());
+    cl::Image2D picture;
+    if (image) {
+        picture = cl::Image2D(dev.context(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, cl::ImageFormat(CL_RGBA, CL_FLOAT), w, h, 0,
+                              texels.data());
+        k.setArg(0, picture);
+    } else {
+        k.setArg(0, buffer);
+    }
+    cl::Buffer out(dev.context(), CL_MEM_WRITE_ONLY, global * sizeof(float));
+    k.setArg(1, w);
+    k.setArg(2, h);
+    k.setArg(3, lookups);
+    k.setArg(4, out);
+    dev.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(global), cl::NDRange(kLocalSize));
+    dev.queue().finish();
+    for (auto _ : state) {
+        const auto t0 = std::chrono::steady_clock::now();
+        dev.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(global), cl::NDRange(kLocalSize));
+        dev.queue().finish();
+        state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    state.counters["ns/lookup"] = benchmark::Counter(double(global) * lookups * 1e-9,
+                                                     benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 // Renders a scene and reports rays/s, samples/s and wavelength-samples/s of the render loop
 // (kernel build excluded).
 void render_scene(benchmark::State& state, const std::string& name, int width, int height, int spp, int bins,
@@ -323,6 +360,10 @@ void register_benchmarks() {
         render_built(s, glass_scene(true, 320, 180, 8));
     }));
     fixed(benchmark::RegisterBenchmark("bvh_build_100k", bvh_build));
+    fixed(benchmark::RegisterBenchmark("texel_fetch_buffer", [](benchmark::State& s) { texel_fetch(s, "texel_fetch_buffer", false); }));
+    fixed(benchmark::RegisterBenchmark("texel_fetch_image", [](benchmark::State& s) { texel_fetch(s, "texel_fetch_image", true); }));
+    fixed(benchmark::RegisterBenchmark("texel_fetch_image_linear",
+                                       [](benchmark::State& s) { texel_fetch(s, "texel_fetch_image_linear", true); }));
     for (const char* name : {"lambert-d65", "phong-spheres", "dispersion-spheres"})
         benchmark::RegisterBenchmark((std::string("pass_tables_") + name).c_str(), [name](benchmark::State& s) { pass_tables(s, name); })
             ->UseManualTime()->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->Iterations(50);
