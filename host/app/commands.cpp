@@ -98,10 +98,13 @@ int run_devices() {
     return kExitNoDevice;
 }
 
-int run_check(const std::string& path, bool generic, bool sandbox) {
+int run_check(const std::string& path, bool generic, bool sandbox, const std::string& ocio_config) {
     RenderControls controls;
     controls.generic = generic;
-    const RenderJob job = plan_job(load_scene(path, LoadOptions{sandbox, std::nullopt}), controls);
+    LoadOptions load;
+    load.sandbox = sandbox;
+    load.ocio_config = ocio_config;
+    const RenderJob job = plan_job(load_scene(path, load), controls);
     print_warnings(job.scene);
     print_plan(path, job);
     return kExitOk;

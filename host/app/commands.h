@@ -52,6 +52,7 @@ int run_merge(const MergeCommand& cmd);
 
 int run_render(const RenderCommand& cmd);
 int run_devices();
-int run_check(const std::string& scene, bool generic, bool sandbox);
+// `ocio_config`: the config the scene's images name colour spaces of (LoadOptions::ocio_config).
+int run_check(const std::string& scene, bool generic, bool sandbox, const std::string& ocio_config);
 
 }  // namespace spectrace

@@ -160,7 +160,9 @@ int main(int argc, char** argv) {
     check->add_option("scene", check_scene, "scene file (JSON)")->required();
     check->add_flag("--generic", check_generic, "show the generic kernel's options instead");
     bool check_sandbox = false;
-    check->add_flag("--sandbox", check_sandbox, "refuse files (OBJ meshes) outside the scene's folder");
+    check->add_flag("--sandbox", check_sandbox, "refuse files (OBJ meshes, images) outside the scene's folder");
+    std::string check_ocio;
+    add_ocio_config_option(check, check_ocio);
 
     try {
         app.parse(argc, argv);
@@ -189,7 +191,7 @@ int main(int argc, char** argv) {
         }
         if (*convergence) return run_convergence(conv);
         if (*compare) return run_compare(cmp.image, cmp.reference, cmp.json, cmp.ocio, cmp.mask);
-        if (*check) return run_check(check_scene, check_generic, check_sandbox);
+        if (*check) return run_check(check_scene, check_generic, check_sandbox, check_ocio);
     } catch (const InputError& e) {
         fmt::print(stderr, "spectrace: error: {}\n", e.what());
         return kExitBadInput;

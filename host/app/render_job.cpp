@@ -21,6 +21,7 @@ namespace {
 Scene load_with_overrides(const RenderCommand& cmd) {
     LoadOptions load;
     load.sandbox = cmd.sandbox;
+    load.ocio_config = cmd.ocio_config;
     if (!cmd.integrator.empty()) load.integrator = integrator_named(cmd.integrator);
     Scene scene = load_scene(cmd.scene, load);
     if (cmd.bins > 0) scene.spectral.bins = cmd.bins;

@@ -38,8 +38,12 @@ void refuse_builtin_config_name(const std::string& name, const std::string& orig
 
 }  // namespace
 
-ColorPipeline::ColorPipeline(const std::string& config_path) {
-    const char* env = std::getenv("OCIO");
+ColorPipeline::ColorPipeline(const std::string& config_path) : ColorPipeline(config_path, true) {}
+
+ColorPipeline ColorPipeline::embedded() { return ColorPipeline("", false); }
+
+ColorPipeline::ColorPipeline(const std::string& config_path, bool environment) {
+    const char* env = environment ? std::getenv("OCIO") : nullptr;
     if (!config_path.empty()) refuse_builtin_config_name(config_path, config_path);
     else if (env && *env) refuse_builtin_config_name(env, fmt::format("$OCIO ({})", env));
     try {

@@ -19,9 +19,15 @@ struct DisplayChoice {
 };
 
 class ColorPipeline {
+    // `environment`: whether $OCIO counts when config_path is "".
+    ColorPipeline(const std::string& config_path, bool environment);
+
 public:
     // config_path "" = $OCIO when set, else spectrace's embedded config.
     explicit ColorPipeline(const std::string& config_path = "");
+    // Spectrace's embedded config whatever $OCIO says: what defaults that name its own colour
+    // spaces convert through (an 8-bit texture's "sRGB - Texture").
+    static ColorPipeline embedded();
 
     // Where the config came from, e.g. "embedded spectrace.ocio" or a path.
     const std::string& origin() const { return origin_; }

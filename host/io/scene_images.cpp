@@ -50,16 +50,21 @@ RgbImage read_rgb(const JsonReader& at, const std::string& path) {
     return image;
 }
 
-// The texels converted to linear Rec.709 from `colour_space`, or from the default for the file.
-void to_linear_rec709(RgbImage& image, const JsonReader& at, const std::optional<JsonReader>& colour_space) {
+// The texels converted to linear Rec.709 from `colour_space` (of the config at `ocio_config`), or
+// from the default for the file (of spectrace's own config).
+void to_linear_rec709(RgbImage& image, const JsonReader& at, const std::optional<JsonReader>& colour_space,
+                      const std::string& ocio_config) {
     const std::string from = colour_space ? colour_space->string() : (image.integer ? kSrgbTexture : kLinearRec709);
-    if (from == kLinearRec709) return;
+    if (from == kLinearRec709) return;  // already there (spectrace's name for it)
     // Through the config's interchange to CIE XYZ (D65), then to linear Rec.709.
     std::vector<float> xyz;
+    std::string origin = colour_space && !ocio_config.empty() ? ocio_config : "spectrace's own";
     try {
-        xyz = ColorPipeline().colorspace_to_xyz(image.rgb, from);
+        const ColorPipeline config = colour_space ? ColorPipeline(ocio_config) : ColorPipeline::embedded();
+        origin = config.origin();
+        xyz = config.colorspace_to_xyz(image.rgb, from);
     } catch (const std::exception& e) {
-        (colour_space ? *colour_space : at).fail(fmt::format("a colour space of spectrace's OCIO config (`spectrace colors`): {}", e.what()));
+        (colour_space ? *colour_space : at).fail(fmt::format("a colour space of the OCIO config {} (`spectrace colors`): {}", origin, e.what()));
     }
     for (std::size_t t = 0; t < image.rgb.size() / 3; ++t) {
         const auto rgb = cie::xyz_to_linear_rec709({xyz[3 * t], xyz[3 * t + 1], xyz[3 * t + 2]});
@@ -90,18 +95,20 @@ Spectrum texture_bound(const std::vector<float>& coefficients) {
 
 }  // namespace
 
-void read_environment_image(const JsonReader& image, const std::optional<JsonReader>& colour_space, EnvironmentMap& map) {
+void read_environment_image(const JsonReader& image, const std::optional<JsonReader>& colour_space, const std::string& ocio_config,
+                            EnvironmentMap& map) {
     RgbImage rgb = read_rgb(image, map.file);
-    to_linear_rec709(rgb, image, colour_space);
+    to_linear_rec709(rgb, image, colour_space, ocio_config);
     map.width = rgb.width;
     map.height = rgb.height;
     map.rgb = std::move(rgb.rgb);
     map.file_digest = file_digest(map.file);
 }
 
-void read_texture_image(const JsonReader& image, const std::optional<JsonReader>& colour_space, TextureImage& t) {
+void read_texture_image(const JsonReader& image, const std::optional<JsonReader>& colour_space, const std::string& ocio_config,
+                        TextureImage& t) {
     RgbImage rgb = read_rgb(image, t.file);
-    to_linear_rec709(rgb, image, colour_space);
+    to_linear_rec709(rgb, image, colour_space, ocio_config);
     t.colour_space = colour_space ? colour_space->string() : (rgb.integer ? kSrgbTexture : kLinearRec709);
     t.width = rgb.width;
     t.height = rgb.height;

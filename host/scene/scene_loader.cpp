@@ -367,7 +367,7 @@ Scene parse_scene(const std::string& text, const std::string& source, const Load
     const std::string folder = std::filesystem::path(source).parent_path().string();
     if (auto b = root.find("background")) {
         if (is_environment_map(*b)) {
-            scene.environment = read_environment_map(*b, folder.empty() ? "." : folder, options.sandbox);
+            scene.environment = read_environment_map(*b, folder.empty() ? "." : folder, options.sandbox, options.ocio_config);
             scene.background = mean_radiance(*scene.environment);
         } else {
             scene.background = read_spectrum(*b, SpectrumRole::Emission);
@@ -405,7 +405,7 @@ Scene parse_scene(const std::string& text, const std::string& source, const Load
     std::map<std::string, int> material_index;
     const JsonReader mats = root.at("materials");
     if (!mats.value().is_object()) mats.fail("an object of named materials");
-    SurfaceSpectrumReader surface(scene, folder.empty() ? "." : folder, options.sandbox);
+    SurfaceSpectrumReader surface(scene, folder.empty() ? "." : folder, options.sandbox, options.ocio_config);
     for (const auto& item : mats.value().items()) {
         const JsonReader m = mats.at(item.key());
         material_index[item.key()] = static_cast<int>(scene.materials.size());

@@ -16,6 +16,10 @@ struct LoadOptions {
     // Replaces /render/integrator (spectrace render --integrator), before the materials are
     // checked against the integrator.
     std::optional<Integrator> integrator;
+    // The OpenColorIO config whose colour spaces a map's or texture's `colour_space` names
+    // (--ocio-config; "" = $OCIO when set, else spectrace's own). Defaults for files that name
+    // none are spectrace's own spaces, read through its own config.
+    std::string ocio_config;
 };
 
 Scene load_scene(const std::string& path, const LoadOptions& options = {});

@@ -23,7 +23,7 @@ SurfaceSpectrum SurfaceSpectrumReader::read(const JsonReader& value) {
     if (!image) {
         auto read = std::make_shared<TextureImage>();
         read->file = path;
-        read_texture_image(file, colour_space, *read);
+        read_texture_image(file, colour_space, ocio_config_, *read);
         image = std::move(read);
     }
     t.image = image;

@@ -15,9 +15,9 @@ namespace spectrace {
 class SurfaceSpectrumReader {
 public:
     // Textures go to scene.textures; `folder`: the scene's, for relative names; `sandbox`: refuse
-    // files outside it (--sandbox).
-    SurfaceSpectrumReader(Scene& scene, std::string folder, bool sandbox)
-        : scene_(scene), folder_(std::move(folder)), sandbox_(sandbox) {}
+    // files outside it (--sandbox); `ocio_config`: the config a `colour_space` names a space of.
+    SurfaceSpectrumReader(Scene& scene, std::string folder, bool sandbox, std::string ocio_config)
+        : scene_(scene), folder_(std::move(folder)), sandbox_(sandbox), ocio_config_(std::move(ocio_config)) {}
 
     SurfaceSpectrum read(const JsonReader& value);
     // r's `key`, or the constant `fallback` where r has none.
@@ -27,6 +27,7 @@ private:
     Scene& scene_;
     std::string folder_;
     bool sandbox_;
+    std::string ocio_config_;
     // Each (file, colour space) is read once, however many materials use it.
     std::map<std::pair<std::string, std::string>, std::shared_ptr<const TextureImage>> images_;
 };

@@ -18,10 +18,10 @@ namespace spectrace {
 
 // The loader's JSON is fuzzed without OpenImageIO and OpenColorIO (host/io/scene_images.h): an
 // environment map or a texture named by a fuzzed scene is refused as an unreadable image.
-void read_environment_image(const JsonReader& image, const std::optional<JsonReader>&, EnvironmentMap& map) {
+void read_environment_image(const JsonReader& image, const std::optional<JsonReader>&, const std::string&, EnvironmentMap& map) {
     image.fail("an image file OpenImageIO can read; \"" + map.file + "\": not read by the fuzzer");
 }
-void read_texture_image(const JsonReader& image, const std::optional<JsonReader>&, TextureImage& t) {
+void read_texture_image(const JsonReader& image, const std::optional<JsonReader>&, const std::string&, TextureImage& t) {
     image.fail("an image file OpenImageIO can read; \"" + t.file + "\": not read by the fuzzer");
 }
 

@@ -13,6 +13,8 @@
 #include <cmath>
 #include <fstream>
 
+#include "color/color_pipeline.h"
+#include "scene/scene_loader.h"
 #include "test_support.h"
 #include "util/errors.h"
 
@@ -174,4 +176,35 @@ TEST(Textures, AOneTexelTextureIsAConstant) {
     const std::string one = support::write_image("texture-one", "one.exr", 1, 1, [](int, int) { return std::array<float, 3>{0.3f, 0.3f, 0.6f}; });
     const std::string sphere = R"({"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"})";
     expect_colour(render_rgb(scene_json("[0, 0, 3]", "[0.2, 0.3, 0.9]", textured_lambert(one), sphere)), {0.3f, 0.3f, 0.6f}, "1x1");
+}
+
+// A `colour_space` names a space of the render's config (--ocio-config, $OCIO); a file without one
+// is decoded by spectrace's own defaults whatever that config holds.
+TEST(Textures, ColourSpacesAreTheRendersConfigsAndDefaultsSpectracesOwn) {
+    // A user's config: spectrace's own with its sRGB texture space under another name.
+    std::string text = ColorPipeline::embedded_config_text();
+    const std::string ours = "name: sRGB - Texture";
+    ASSERT_NE(text.find(ours), std::string::npos);
+    text.replace(text.find(ours), ours.size(), "name: Their sRGB");
+    const std::string config = support::temp_folder("texture-their-config") + "/theirs.ocio";
+    std::ofstream(config) << text;
+    const std::string png = support::write_image("texture-config", "grey.png", 2, 2, [](int, int) { return std::array<float, 3>{0.5f, 0.5f, 0.5f}; });
+    const std::string rect = R"({"type": "rectangle", "corner": [-1, 1, 0], "edge_u": [2, 0, 0], "edge_v": [0, -2, 0], "material": "m"})";
+    LoadOptions options;
+    options.ocio_config = config;
+    auto load = [&](const std::string& extra) {
+        return parse_scene(scene_json("[0, 0, 3]", "[0, 0, 0]", textured_lambert(png, extra), rect), "<test>", options);
+    };
+    const double decoded = std::pow((128.0 / 255.0 + 0.055) / 1.055, 2.4);
+    for (const std::string extra : {std::string(), std::string(R"(, "colour_space": "Their sRGB")")}) {
+        const RenderResult r = render(support::device(), load(extra));
+        expect_colour(support::image_mean_rgb(r), {float(decoded), float(decoded), float(decoded)}, "colour space '" + extra + "'");
+    }
+    try {
+        load(R"(, "colour_space": "sRGB - Texture")");
+        ADD_FAILURE() << "a space the render's config lacks was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("/materials/m/reflectance/colour_space"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("theirs.ocio"), std::string::npos) << e.what();
+    }
 }
