@@ -18,12 +18,14 @@ inline real2 environment_uv(__constant const StFrame* f, real3 d) {
     return (real2)(REAL(0.5) + atan2(x, -z) * (REAL(0.5) / ST_PI), acos(clamp(d.y, REAL(-1.0), REAL(1.0))) * (REAL(1.0) / ST_PI));
 }
 
-/* The four texels around direction d (u wraps, v is held at the poles). */
-inline TexelTaps environment_taps(__constant const StFrame* f, real3 d) {
-    const real2 uv = environment_uv(f, d);
+/* The four texels around the map's (u, v) (u wraps, v is held at the poles). */
+inline TexelTaps environment_taps_at(__constant const StFrame* f, real2 uv) {
     return bilinear_taps(uv.x * (real)f->environment_width, uv.y * (real)f->environment_height, f->environment_width,
                          f->environment_height, false);
 }
+
+/* The same around direction d. */
+inline TexelTaps environment_taps(__constant const StFrame* f, real3 d) { return environment_taps_at(f, environment_uv(f, d)); }
 
 /* The texel of (u, v) in [0, 1)^2 (nearest, for densities), and the map's frame turned to the world's. */
 inline uint environment_texel(__constant const StFrame* f, real u, real v) {
@@ -71,12 +73,16 @@ inline real3 environment_sample(__constant const StFrame* f, __global const floa
     return (real3)(c * xm + s * zm, cos(theta), -s * xm + c * zm);
 }
 
-/* The density per solid angle with which environment_sample draws direction d. */
-inline real environment_pdf(__constant const StFrame* f, __global const float* env, real3 d) {
-    const real2 uv = environment_uv(f, d);
+/* The density per solid angle with which environment_sample draws direction d, at the map's (u, v) of d. */
+inline real environment_pdf_at(__constant const StFrame* f, __global const float* env, real2 uv, real3 d) {
     const real sin_theta = sqrt(fmax(REAL(0.0), REAL(1.0) - d.y * d.y));
     if (!(sin_theta > 0)) return REAL(0.0);
     return environment_texel_density(f, env, environment_texel(f, uv.x, uv.y)) / (REAL(2.0) * ST_PI * ST_PI * sin_theta);
+}
+
+/* The same for direction d. */
+inline real environment_pdf(__constant const StFrame* f, __global const float* env, real3 d) {
+    return environment_pdf_at(f, env, environment_uv(f, d), d);
 }
 
 #endif

@@ -18,7 +18,7 @@
  * next-event estimation), and emissive surfaces and a constant background are the path tracer's
  * too. An environment map's particles follow the point lights' rule: what meets a mirror or
  * dielectric first is ours (its caustics, which the path tracer finds only by chance through the
- * glass), the path tracer drops those paths (environment_escape_weight) and keeps the rest. Beams
+ * glass), the path tracer drops those paths (environment_escape) and keeps the rest. Beams
  * are ours whole: the path tracer has no next-event estimation to a beam. So every path is
  * counted once. */
 #pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable

@@ -120,28 +120,38 @@ inline rreal_t W(power_heuristic)(rreal_t a, rreal_t b) {
 }
 
 #ifdef ST_HAS_ENVIRONMENT
-/* The MIS weight of the environment's light found by a path's own direction after a scattering
- * vertex, against next-event estimation to the map there (environment_direct); 1 after the camera
- * or a specular interaction, and for integrators without next-event estimation to the map. In
- * hybrid, 0 where a mirror or dielectric came after the last scattering vertex, if the light part
- * starts particles from the map: that light (L S+ D ... E) is its (kernels/light.cl). */
-inline rreal_t W(environment_escape_weight)(const SceneRefs* sc, const W(Branch)* b, rmask_t escaped) {
+/* Adds the environment's light that the rays in `escaped` bring, times their weight: the map's
+ * radiance towards them, with the MIS weight of light found by a path's own direction after a
+ * scattering vertex against next-event estimation to the map there (environment_direct); 1 after
+ * the camera or a specular interaction, and for integrators without next-event estimation to the
+ * map. In hybrid, 0 where a mirror or dielectric came after the last scattering vertex, if the
+ * light part starts particles from the map: that light (L S+ D ... E) is its (kernels/light.cl).
+ * Each ray's (u, v) on the map is found once for both the lookup and the density. */
+inline void W(environment_escape)(const SceneRefs* sc, const W(Branch)* b, uint group, rmask_t escaped, lanes_t* radiance) {
+    __constant const StFrame* f = sc->frame;
+    W(TexelSpectra) texels = W(no_texel_spectra)();
+    rreal_t weight = (rreal_t)(1);
 #ifdef ST_CAMERA_PATH_STATE
     const rmask_t sampled = escaped & (b->cam.last_pdf > 0);
-    rreal_t weight = (rreal_t)(1);
-    if (m_any(sampled)) {
-        rreal_t light = (rreal_t)(0);
-        ST_EACH_RAY(sampled) { ST_PUT_REAL(light, environment_pdf(sc->frame, sc->environment, ST_RAY_VEC3(b->ray.direction))); }
-        weight = r_select(weight, W(power_heuristic)(b->cam.last_pdf, light), sampled);
+    rreal_t light = (rreal_t)(0);
+#endif
+    ST_EACH_RAY(escaped) {
+        const real3 d = ST_RAY_VEC3(b->ray.direction);
+        const real2 uv = environment_uv(f, d);
+        const TexelTaps taps = environment_taps_at(f, uv);
+        W(put_taps)(&texels, ST_LANE, sc->environment, &taps);
+#ifdef ST_CAMERA_PATH_STATE
+        if (ST_RAY_MASK(sampled)) ST_PUT_REAL(light, environment_pdf_at(f, sc->environment, uv, d));
+#endif
     }
+#ifdef ST_CAMERA_PATH_STATE
+    if (m_any(sampled)) weight = r_select(weight, W(power_heuristic)(b->cam.last_pdf, light), sampled);
 #ifdef ST_HYBRID
-    if (sc->frame->environment_target[3] > 0)
-        weight = r_select(weight, (rreal_t)(0), escaped & m_not(sampled) & m_int(b->diffuse_depth > 0));
+    if (f->environment_target[3] > 0) weight = r_select(weight, (rreal_t)(0), escaped & m_not(sampled) & m_int(b->diffuse_depth > 0));
 #endif
-    return weight;
-#else
-    return (rreal_t)(1);
 #endif
+    const lanes_t l = W(texel_spectra_sum)(sc, &texels, group) * spectrum_lanes(sc->spectra, sc->lanes, f->environment_white_row, group);
+    *radiance += r_select((lanes_t)(0), b->weight * weight, escaped) * l; /* one expression: the fused multiply-add as before */
 }
 #endif
 
@@ -154,8 +164,7 @@ inline rmask_t W(camera_next_surface)(const SceneRefs* sc, W(Branch)* b, uint gr
     if (sc->frame->background_spectrum != ST_NO_SPECTRUM && m_any(escaped))
 #ifdef ST_HAS_ENVIRONMENT
         if (sc->frame->environment_width > 0)
-            *radiance += r_select((lanes_t)(0), b->weight * W(environment_escape_weight)(sc, b, escaped), escaped) *
-                         W(environment_radiance)(sc, b->ray.direction, group, escaped);
+            W(environment_escape)(sc, b, group, escaped, radiance);
         else
 #endif
         *radiance += r_select((lanes_t)(0), b->weight, escaped) *
