@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 
 #include "color/color_pipeline.h"
 #include "scene/scene_loader.h"
@@ -206,5 +207,39 @@ TEST(Textures, ColourSpacesAreTheRendersConfigsAndDefaultsSpectracesOwn) {
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("/materials/m/reflectance/colour_space"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("theirs.ocio"), std::string::npos) << e.what();
+    }
+}
+
+// A uniform texture renders as the reflectance of its colour wherever a texture is read: Phong's
+// Kd under whitted, and a window's straight-through transmittance crossed by shadow rays (a point
+// light behind a mixed transmitter lights the floor through it).
+TEST(Textures, AUniformTextureMatchesItsColourInPhongAndThroughAWindow) {
+    const std::string file = support::write_image("texture-uniform", "flat.exr", 2, 2, [](int, int) { return std::array<float, 3>{0.6f, 0.3f, 0.15f}; });
+    const std::string tex = fmt::format(R"({{"texture": "{}"}})", file), rgb = R"({"rgb": [0.6, 0.3, 0.15]})";
+    auto phong = [&](const std::string& kd) {
+        return fmt::format(R"({{"camera": {{"position": [0, 0, 3], "look_at": [0, 0, 0], "fov": 30}},
+            "film": {{"width": 16, "height": 16}}, "render": {{"integrator": "whitted", "spp": 4}},
+            "materials": {{"m": {{"type": "phong", "kd": {}, "ks": 0.2, "exponent": 20}}}},
+            "shapes": [{{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}}],
+            "lights": [{{"type": "point", "position": [2, 2, 3], "spectrum": {{"illuminant": "D65"}}, "scale": 10}}]}})",
+                           kd);
+    };
+    auto window = [&](const std::string& straight) {
+        return fmt::format(R"({{"camera": {{"position": [0, 0.5, 3], "look_at": [0, 0, 0], "fov": 30}},
+            "film": {{"width": 16, "height": 16}}, "render": {{"integrator": "path", "spp": 8, "max_depth": 2}},
+            "materials": {{"floor": {{"type": "lambert", "reflectance": 0.8}},
+                           "window": {{"type": "mixed_transmission", "reflectance": 0, "diffuse_transmittance": 0,
+                                       "specular_transmittance": {}}}}},
+            "shapes": [{{"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "floor"}},
+                       {{"type": "rectangle", "corner": [-5, 1, -5], "edge_u": [10, 0, 0], "edge_v": [0, 0, 10], "material": "window"}}],
+            "lights": [{{"type": "point", "position": [0, 2, 0], "spectrum": {{"illuminant": "D65"}}, "scale": 10}}]}})",
+                           straight);
+    };
+    const std::vector<std::pair<std::string, std::function<std::string(const std::string&)>>> scenes{{"phong", phong},
+                                                                                                     {"window", window}};
+    for (const auto& [what, scene] : scenes) {
+        const auto textured = render_rgb(scene(tex)), plain = render_rgb(scene(rgb));
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(textured[k], plain[k], 3e-3 * std::max(1.0, plain[k])) << what << ", channel " << k;
+        EXPECT_GT(plain[0], 0.0) << what;
     }
 }
