@@ -171,6 +171,41 @@ std::string with_polygons_triangulated(const std::string& text, const std::strin
     return out;
 }
 
+namespace {
+
+// A face corner's indices name vertices, normals and texture coordinates the file has.
+void check_corner(const tinyobj::index_t& ix, std::size_t positions, std::size_t normals, std::size_t uvs,
+                  const std::string& where, std::size_t face) {
+    if (ix.vertex_index < 0 || static_cast<std::size_t>(ix.vertex_index) >= positions)
+        throw InputError(fmt::format("{}: face {} refers to a missing vertex", where, face));
+    if (ix.normal_index >= 0 && static_cast<std::size_t>(ix.normal_index) >= normals)
+        throw InputError(fmt::format("{}: face {} refers to a missing normal (vn {} of {})", where, face, ix.normal_index + 1, normals));
+    if (ix.texcoord_index >= 0 && static_cast<std::size_t>(ix.texcoord_index) >= uvs)
+        throw InputError(fmt::format("{}: face {} refers to a missing texture coordinate (vt {} of {})", where, face,
+                                     ix.texcoord_index + 1, uvs));
+}
+
+// A corner's normal as the file has it; (0, 0, 0) where it names none.
+Vec3 corner_normal(const tinyobj::attrib_t& attrib, const tinyobj::index_t& ix, const std::string& where, std::size_t face) {
+    Vec3 n{0, 0, 0};
+    if (ix.normal_index >= 0) {
+        const auto* p = &attrib.normals[3 * static_cast<std::size_t>(ix.normal_index)];
+        n = {p[0], p[1], p[2]};
+    }
+    if (!finite(n)) throw InputError(fmt::format("{}: a normal of face {} is not finite", where, face));
+    return n;
+}
+
+// A corner's texture coordinates as (u, 1 - v): OBJ's v grows up (mesh.h); the image's top left
+// where it names none.
+std::array<double, 2> corner_uv(const tinyobj::attrib_t& attrib, const tinyobj::index_t& ix) {
+    if (ix.texcoord_index < 0) return {0, 0};
+    const auto* t = &attrib.texcoords[2 * static_cast<std::size_t>(ix.texcoord_index)];
+    return {t[0], 1.0 - t[1]};
+}
+
+}  // namespace
+
 TriangleMesh load_obj(const std::string& path, const std::string& scene_file, const std::string& json_path) {
     const std::string text = read_input_file(path, "OBJ file", kMaxMeshBytes, fmt::format("{}: {}: ", scene_file, json_path));
     const std::string where = fmt::format("{}: {}: {}", scene_file, json_path, path);
@@ -204,33 +239,11 @@ TriangleMesh load_obj(const std::string& path, const std::string& scene_file, co
             std::array<int, 3> tri{};
             for (int k = 0; k < 3; ++k) {
                 const auto& ix = idx[f + static_cast<std::size_t>(k)];
-                if (ix.vertex_index < 0 || static_cast<std::size_t>(ix.vertex_index) >= mesh.positions.size())
-                    throw InputError(fmt::format("{}: face {} refers to a missing vertex", where, f / 3 + 1));
-                if (ix.normal_index >= 0 && static_cast<std::size_t>(ix.normal_index) >= normal_count)
-                    throw InputError(fmt::format("{}: face {} refers to a missing normal (vn {} of {})", where, f / 3 + 1,
-                                                 ix.normal_index + 1, normal_count));
-                if (ix.texcoord_index >= 0 && static_cast<std::size_t>(ix.texcoord_index) >= uv_count)
-                    throw InputError(fmt::format("{}: face {} refers to a missing texture coordinate (vt {} of {})", where,
-                                                 f / 3 + 1, ix.texcoord_index + 1, uv_count));
+                check_corner(ix, mesh.positions.size(), normal_count, uv_count, where, f / 3 + 1);
                 if (with_normals || with_uvs) {
                     positions.push_back(mesh.positions[static_cast<std::size_t>(ix.vertex_index)]);
-                    if (with_normals) {
-                        Vec3 n{0, 0, 0};
-                        if (ix.normal_index >= 0) {
-                            const auto* p = &attrib.normals[3 * static_cast<std::size_t>(ix.normal_index)];
-                            n = {p[0], p[1], p[2]};
-                        }
-                        if (!finite(n)) throw InputError(fmt::format("{}: a normal of face {} is not finite", where, f / 3 + 1));
-                        normals.push_back(n);
-                    }
-                    if (with_uvs) {
-                        std::array<double, 2> uv{0, 0};  // a corner without vt: the image's top left
-                        if (ix.texcoord_index >= 0) {
-                            const auto* t = &attrib.texcoords[2 * static_cast<std::size_t>(ix.texcoord_index)];
-                            uv = {t[0], 1.0 - t[1]};  // OBJ's v grows up (mesh.h)
-                        }
-                        mesh.uvs.push_back(uv);
-                    }
+                    if (with_normals) normals.push_back(corner_normal(attrib, ix, where, f / 3 + 1));
+                    if (with_uvs) mesh.uvs.push_back(corner_uv(attrib, ix));
                     tri[static_cast<std::size_t>(k)] = static_cast<int>(positions.size() - 1);
                 } else {
                     tri[static_cast<std::size_t>(k)] = ix.vertex_index;

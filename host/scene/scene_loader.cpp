@@ -349,6 +349,25 @@ PointLight read_light(const JsonReader& r) {
     return l;
 }
 
+// A textured mesh needs its texture coordinates (kernels/texture.cl).
+void check_textured_meshes(const Scene& scene, const JsonReader& shapes) {
+    for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
+        const Shape& s = scene.shapes[i];
+        const Material& m = scene.materials[static_cast<std::size_t>(s.material)];
+        if (s.kind == ShapeKind::Mesh && uses_texture(m) && s.mesh.uvs.empty())
+            shapes.at(i).fail(fmt::format("a mesh with texture coordinates (OBJ \"vt\") for the texture of material \"{}\"", m.name));
+    }
+}
+
+// Phong is the lecture's model for whitted; the sampling integrators refuse it.
+void check_integrator_materials(const Scene& scene, const JsonReader& mats) {
+    if (scene.render.integrator == Integrator::Whitted) return;
+    for (const auto& m : scene.materials)
+        if (m.is<PhongMaterial>())
+            mats.at(m.name).at("type").fail("a material the path, light and hybrid integrators render (lambert, glossy, retroreflective, "
+                                            "diffuse_transmission, mixed_transmission, checker, mirror, conductor, dielectric, emissive); \"phong\" is the lecture's model for the whitted integrator");
+}
+
 }  // namespace
 
 Scene parse_scene(const std::string& text, const std::string& source, const LoadOptions& options) {
@@ -417,23 +436,14 @@ Scene parse_scene(const std::string& text, const std::string& source, const Load
     for (std::size_t i = 0; i < shapes.array_size(); ++i)
         scene.shapes.push_back(read_shape(shapes.at(i), material_index, folder.empty() ? "." : folder, options.sandbox));
     check_geometry(scene, shapes);
-    for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
-        const Shape& s = scene.shapes[i];
-        const Material& m = scene.materials[static_cast<std::size_t>(s.material)];
-        if (s.kind == ShapeKind::Mesh && uses_texture(m) && s.mesh.uvs.empty())
-            shapes.at(i).fail(fmt::format("a mesh with texture coordinates (OBJ \"vt\") for the texture of material \"{}\"", m.name));
-    }
+    check_textured_meshes(scene, shapes);
     if (auto lights = root.find("lights"))
         for (std::size_t i = 0; i < lights->array_size(); ++i) {
             const JsonReader l = lights->at(i);
             if (l.at("type").string() == "beam") scene.beam_lights.push_back(read_beam(l));
             else scene.point_lights.push_back(read_light(l));
         }
-    if (scene.render.integrator != Integrator::Whitted)
-        for (const auto& m : scene.materials)
-            if (m.is<PhongMaterial>())
-                mats.at(m.name).at("type").fail("a material the path, light and hybrid integrators render (lambert, glossy, retroreflective, "
-                                                "diffuse_transmission, mixed_transmission, checker, mirror, conductor, dielectric, emissive); \"phong\" is the lecture's model for the whitted integrator");
+    check_integrator_materials(scene, mats);
     return scene;
 }
 
