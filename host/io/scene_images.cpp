@@ -1,8 +1,10 @@
 #include "io/scene_images.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
+#include <future>
 #include <iterator>
 
 #include <OpenImageIO/imageio.h>
@@ -80,17 +82,37 @@ std::string file_digest(const std::string& path) {
 }
 
 // The largest reflectance of any texel per wavelength, every 5 nm: a sigmoid grows with its
-// argument, so the largest argument c0 t^2 + c1 t + c2 over the texels gives it.
+// argument, so the largest argument c0 t^2 + c1 t + c2 over the texels gives it. One pass over
+// the texels, every wavelength's maximum kept at once.
 Spectrum texture_bound(const std::vector<float>& coefficients) {
-    TabulatedSpectrum bound;
-    for (double nm = cie::kTableMinNm; nm <= cie::kTableMaxNm; nm += 5) {
-        const double t = (nm - cie::kTableMinNm) / (cie::kTableMaxNm - cie::kTableMinNm);
-        double most = -INFINITY;
-        for (std::size_t i = 0; i + 2 < coefficients.size(); i += 3)
-            most = std::max(most, (coefficients[i] * t + coefficients[i + 1]) * t + coefficients[i + 2]);
-        bound.points.emplace_back(nm, sigmoid(most));
+    constexpr int kSteps = 95;  // 360-830 nm every 5 nm
+    std::array<double, kSteps> t, most;
+    for (int k = 0; k < kSteps; ++k) t[k] = 5.0 * k / (cie::kTableMaxNm - cie::kTableMinNm), most[k] = -INFINITY;
+    for (std::size_t i = 0; i + 2 < coefficients.size(); i += 3) {
+        const double c0 = coefficients[i], c1 = coefficients[i + 1], c2 = coefficients[i + 2];
+        for (int k = 0; k < kSteps; ++k) most[k] = std::max(most[k], (c0 * t[k] + c1) * t[k] + c2);
     }
+    TabulatedSpectrum bound;
+    for (int k = 0; k < kSteps; ++k) bound.points.emplace_back(cie::kTableMinNm + 5.0 * k, sigmoid(most[k]));
     return Spectrum(std::move(bound));
+}
+
+// Every texel's reflectance coefficients (linear Rec.709 in), the texels split over two threads.
+std::vector<float> reflectance_texels(const std::vector<float>& rgb) {
+    std::vector<float> c(rgb.size());
+    auto convert = [&](std::size_t from, std::size_t to) {
+        for (std::size_t i = from; i < to; i += 3) {
+            const ReflectanceCoefficients r = reflectance_coefficients({rgb[i], rgb[i + 1], rgb[i + 2]});
+            c[i] = r.c0;
+            c[i + 1] = r.c1;
+            c[i + 2] = r.c2;
+        }
+    };
+    const std::size_t half = rgb.size() / 6 * 3;
+    auto upper = std::async(std::launch::async, convert, half, rgb.size());
+    convert(0, half);
+    upper.get();
+    return c;
 }
 
 }  // namespace
@@ -112,13 +134,7 @@ void read_texture_image(const JsonReader& image, const std::optional<JsonReader>
     t.colour_space = colour_space ? colour_space->string() : (rgb.integer ? kSrgbTexture : kLinearRec709);
     t.width = rgb.width;
     t.height = rgb.height;
-    t.coefficients.resize(rgb.rgb.size());
-    for (std::size_t i = 0; i < rgb.rgb.size(); i += 3) {
-        const ReflectanceCoefficients c = reflectance_coefficients({rgb.rgb[i], rgb.rgb[i + 1], rgb.rgb[i + 2]});
-        t.coefficients[i] = c.c0;
-        t.coefficients[i + 1] = c.c1;
-        t.coefficients[i + 2] = c.c2;
-    }
+    t.coefficients = reflectance_texels(rgb.rgb);
     t.bound = texture_bound(t.coefficients);
     t.file_digest = file_digest(t.file);
 }
