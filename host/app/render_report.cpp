@@ -161,6 +161,7 @@ void print_plan(const std::string& path, const RenderJob& job) {
     fmt::print("features      {}\n", names);
     for (const KernelPart& part : plan.kernels.parts) {
         fmt::print("kernel        kernels/{} ({})\n", part.entry_file(), part.kernel_name());
+        if (part.features.hybrid) fmt::print("owns          {}\n", hybrid_part_owns(scene, part.features.integrator));
         fmt::print("options       {}\n", part.options);
     }
     const MemoryEstimate& need = job.memory;

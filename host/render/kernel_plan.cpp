@@ -51,6 +51,31 @@ bool light_tracer_owns_light(const Scene& scene) {
                        [&](const PointLight& l) { return light_part_owns_light_of(scene, l); });
 }
 
+std::string hybrid_part_owns(const Scene& scene, Integrator part) {
+    std::vector<std::string> owned;
+    if (part == Integrator::Light) {
+        if (const std::size_t n = scene.beam_lights.size(); n > 0)
+            owned.push_back(n == 1 ? std::string("all of the beam's light") : fmt::format("all of the {} beams' light", n));
+        std::string points;
+        int count = 0;
+        for (std::size_t i = 0; i < scene.point_lights.size(); ++i)
+            if (light_part_owns_light_of(scene, scene.point_lights[i])) points += fmt::format("{}{}", count++ ? ", " : "", i);
+        if (count > 0)
+            owned.push_back(fmt::format("the light of point light{} {} (counting the point and spot lights in /lights) whose first bend is a mirror or glass",
+                                        count > 1 ? "s" : "", points));
+        if (const auto e = environment_particles(scene))
+            owned.push_back(fmt::format("the environment map's light whose first bend is a mirror or glass (particles through a "
+                                        "sphere of radius {:.4g} about ({:.4g}, {:.4g}, {:.4g}))",
+                                        e->target.radius, e->target.centre.x, e->target.centre.y, e->target.centre.z));
+    } else {
+        owned.push_back("the rest: emitting surfaces, point lights' direct light (next-event estimation), the background");
+        if (environment_particles(scene)) owned.back() += " (the map's light but what bends first at a mirror or glass)";
+    }
+    std::string out;
+    for (const auto& o : owned) out += (out.empty() ? "" : "; ") + o;
+    return out;
+}
+
 std::string unseen_light_warning(const Scene& scene) {
     const Integrator i = scene.render.integrator;
     if ((i == Integrator::Whitted || i == Integrator::Path) && !scene.beam_lights.empty()) {

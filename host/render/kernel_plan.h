@@ -44,8 +44,12 @@ KernelPlan plan_kernels(const Scene& scene, const PlanFlags& flags = {});
 // surface or the background. Beams are the light tracer's alone.
 bool camera_paths_find_light(const Scene& scene);
 // Whether the hybrid integrator's light tracer owns any light (kernels/light.cl): a beam's, or a
-// point light's whose first bend is a mirror or a dielectric.
+// point light's or the environment map's whose first bend is a mirror or a dielectric.
 bool light_tracer_owns_light(const Scene& scene);
+
+// What a part of the hybrid integrator owns of the scene's light, for `check` and `-v`: the
+// light part's lights by index, the path part's kinds of light.
+std::string hybrid_part_owns(const Scene& scene, Integrator part);
 // Whether it can own some of this point or spot light's: whether the light's cone reaches a
 // mirror or a dielectric at all (scene/shape_bounds.h). A spot that lights only diffuse surfaces
 // is the path tracer's alone.

@@ -69,6 +69,19 @@ TEST(Cli, CheckPrintsTheEnvironmentMapAndItsMemory) {
     EXPECT_NE(r.output.find("-DST_HAS_ENVIRONMENT"), std::string::npos) << r.output;
 }
 
+TEST(Cli, CheckPrintsTheTexturesAndWhatEachHybridPartOwns) {
+    const auto board = support::run_spectrace("check '" SPECTRACE_SOURCE_DIR "/scenes/glass-chessboard.json'");
+    EXPECT_EQ(board.exit_code, 0) << board.output;
+    // chessboard.png: 512 x 512 texels, 16 bytes each, and a 32-byte record: 4.0 MiB.
+    EXPECT_NE(board.output.find("textures      1 use of 1 image, 4.0 MiB on the device:"), std::string::npos) << board.output;
+    EXPECT_NE(board.output.find("chessboard.png (512x512, sRGB - Texture)"), std::string::npos) << board.output;
+    // newton-prism (hybrid): the beam is the light part's, the rest the path part's.
+    const auto prism = support::run_spectrace("check '" SPECTRACE_SOURCE_DIR "/scenes/newton-prism.json'");
+    EXPECT_EQ(prism.exit_code, 0) << prism.output;
+    EXPECT_NE(prism.output.find("owns          all of the beam's light"), std::string::npos) << prism.output;
+    EXPECT_NE(prism.output.find("owns          the rest: emitting surfaces"), std::string::npos) << prism.output;
+}
+
 TEST(Cli, RenderWritesDisplayAndSceneLinearImages) {
     const std::string dir = support::temp_folder("cli_render");
     const auto png = support::run_spectrace("render '" + kScene + "' -o '" + dir + "/a.png'" + kSmall + "--verbose");
