@@ -28,9 +28,13 @@ struct RgbImage {
     bool integer = false;    // stored as integers (display-encoded, as a rule), not floats
 };
 
-// The image's first three channels (a one-channel image as grey), as floats; every one finite.
+// The image's first three channels (one or two: grey, and grey with alpha), as floats; every one
+// finite. Alpha is not used.
 RgbImage read_rgb(const JsonReader& at, const std::string& path) {
-    auto in = OIIO::ImageInput::open(path);
+    // The colour as stored: OpenImageIO would multiply it by alpha (which no texel here is seen through).
+    OIIO::ImageSpec hints;
+    hints.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = OIIO::ImageInput::open(path, &hints);
     if (!in) at.fail(fmt::format("an image file OpenImageIO can read; \"{}\": {}", path, OIIO::geterror()));
     const OIIO::ImageSpec spec = in->spec();
     RgbImage image;
@@ -38,7 +42,7 @@ RgbImage read_rgb(const JsonReader& at, const std::string& path) {
     image.height = spec.height;
     image.integer = !spec.format.is_floating_point();
     const int channels = spec.nchannels;
-    if (channels != 1 && channels < 3) at.fail(fmt::format("an image with one channel or at least three (RGB); \"{}\" has {}", path, channels));
+
     if (image.width < 1 || image.height < 1)
         at.fail(fmt::format("an image of at least one texel; \"{}\" is {}x{}", path, image.width, image.height));
     std::vector<float> all(static_cast<std::size_t>(image.width) * image.height * channels);
@@ -46,7 +50,7 @@ RgbImage read_rgb(const JsonReader& at, const std::string& path) {
         at.fail(fmt::format("an image file OpenImageIO can read; \"{}\": {}", path, in->geterror()));
     image.rgb.resize(static_cast<std::size_t>(image.width) * image.height * 3);
     for (std::size_t t = 0; t < image.rgb.size() / 3; ++t)
-        for (int k = 0; k < 3; ++k) image.rgb[3 * t + k] = all[t * channels + (channels == 1 ? 0 : k)];
+        for (int k = 0; k < 3; ++k) image.rgb[3 * t + k] = all[t * channels + (channels < 3 ? 0 : k)];
     const auto bad = std::count_if(image.rgb.begin(), image.rgb.end(), [](float v) { return !std::isfinite(v); });
     if (bad > 0) at.fail(fmt::format("an image of finite values; \"{}\" has {} components that are NaN or infinite", path, bad));
     return image;

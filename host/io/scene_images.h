@@ -6,8 +6,9 @@
 // A file's colour space is `colour_space` where given, a space of the config at `ocio_config`
 // (ColorPipeline's: "" = $OCIO when set, else spectrace's own; refused at that key if the config
 // has no such space), else "sRGB - Texture" for integer texels (PNG, JPEG, 8- and 16-bit TIFF) and
-// "Linear Rec.709 (sRGB)" for floating-point ones (EXR, HDR), spaces of spectrace's own config. Either fails at `image` for a file
-// OpenImageIO cannot read, two channels, or a component that is NaN or infinite.
+// "Linear Rec.709 (sRGB)" for floating-point ones (EXR, HDR), spaces of spectrace's own config.
+// One or two channels are grey (the second is alpha), three or more RGB (alpha ignored). Either
+// fails at `image` for a file OpenImageIO cannot read or a component that is NaN or infinite.
 #pragma once
 
 #include <optional>

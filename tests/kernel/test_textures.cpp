@@ -8,6 +8,7 @@
 // texel's.
 #include <gtest/gtest.h>
 
+#include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
 #include <cmath>
@@ -242,4 +243,18 @@ TEST(Textures, AUniformTextureMatchesItsColourInPhongAndThroughAWindow) {
         for (int k = 0; k < 3; ++k) EXPECT_NEAR(textured[k], plain[k], 3e-3 * std::max(1.0, plain[k])) << what << ", channel " << k;
         EXPECT_GT(plain[0], 0.0) << what;
     }
+}
+
+// A grey image with alpha (a common PNG) is its grey; the alpha is not used.
+TEST(Textures, AGreyImageWithAlphaIsItsGrey) {
+    const std::string path = support::temp_folder("texture-grey-alpha") + "/ga.png";
+    const std::vector<float> texels{0.5f, 0.2f, 0.5f, 0.2f, 0.5f, 0.2f, 0.5f, 0.2f};
+    auto out = OIIO::ImageOutput::create(path);
+    OIIO::ImageSpec spec(2, 2, 2, OIIO::TypeDesc::UINT8);
+    spec.attribute("oiio:UnassociatedAlpha", 1);  // the grey as given, not times alpha
+    ASSERT_TRUE(out && out->open(path, spec) &&
+                out->write_image(OIIO::TypeDesc::FLOAT, texels.data()) && out->close());
+    const std::string rect = R"({"type": "rectangle", "corner": [-1, 1, 0], "edge_u": [2, 0, 0], "edge_v": [0, -2, 0], "material": "m"})";
+    const float decoded = static_cast<float>(std::pow((128.0 / 255.0 + 0.055) / 1.055, 2.4));
+    expect_colour(render_rgb(scene_json("[0, 0, 3]", "[0, 0, 0]", textured_lambert(path), rect)), {decoded, decoded, decoded}, "grey and alpha");
 }
