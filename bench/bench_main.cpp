@@ -44,6 +44,19 @@ Scene scene_at(const std::string& name, int width, int height, int spp, int bins
     return s;
 }
 
+// Launches kernel k over `global` work-items once to warm up, then once per iteration, timed.
+void time_launches(benchmark::State& state, cl::Kernel& k, std::size_t global) {
+    auto& dev = device();
+    dev.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(global), cl::NDRange(kLocalSize));
+    dev.queue().finish();
+    for (auto _ : state) {
+        const auto t0 = std::chrono::steady_clock::now();
+        dev.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(global), cl::NDRange(kLocalSize));
+        dev.queue().finish();
+        state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+}
+
 void fma_peak(benchmark::State& state) {
     auto& dev = device();
     const auto built = dev.build("bench/fma_peak.cl", "-cl-std=CL1.2");
@@ -53,14 +66,7 @@ void fma_peak(benchmark::State& state) {
     cl::Buffer out(dev.context(), CL_MEM_WRITE_ONLY, global * sizeof(float));
     k.setArg(0, out);
     k.setArg(1, iterations);
-    dev.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(global), cl::NDRange(kLocalSize));
-    dev.queue().finish();
-    for (auto _ : state) {
-        const auto t0 = std::chrono::steady_clock::now();
-        dev.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(global), cl::NDRange(kLocalSize));
-        dev.queue().finish();
-        state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    }
+    time_launches(state, k, global);
     const double flop = double(global) * iterations * 8 * 16 * 2;
     state.counters["GFLOP/s"] = benchmark::Counter(flop / 1e9, benchmark::Counter::kIsIterationInvariantRate);
 }
@@ -90,14 +96,7 @@ void texel_fetch(benchmark::State& state, const char* kernel_name, bool image) {
     k.setArg(2, h);
     k.setArg(3, lookups);
     k.setArg(4, out);
-    dev.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(global), cl::NDRange(kLocalSize));
-    dev.queue().finish();
-    for (auto _ : state) {
-        const auto t0 = std::chrono::steady_clock::now();
-        dev.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(global), cl::NDRange(kLocalSize));
-        dev.queue().finish();
-        state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    }
+    time_launches(state, k, global);
     state.counters["ns/lookup"] = benchmark::Counter(double(global) * lookups * 1e-9,
                                                      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }

@@ -16,14 +16,23 @@ inline float2 position(uint i, uint k, uint w, uint h) {
     return (float2)((float)(a >> 8) * (1.0f / 16777216.0f) * (float)w, (float)(b >> 8) * (1.0f / 16777216.0f) * (float)h);
 }
 
+/* The four texels around p (wrapping) and the bilinear weights' fractions. */
+inline float2 corners(float2 p, uint w, uint h, int* x0, int* y0, int* x1, int* y1) {
+    p -= 0.5f;
+    const float2 f = floor(p);
+    *x0 = ((int)f.x % (int)w + (int)w) % (int)w;
+    *y0 = ((int)f.y % (int)h + (int)h) % (int)h;
+    *x1 = (*x0 + 1) % (int)w;
+    *y1 = (*y0 + 1) % (int)h;
+    return p - f;
+}
+
 __kernel void texel_fetch_buffer(__global const float* texels, const uint w, const uint h, const uint lookups, __global float* out) {
     const uint i = get_global_id(0);
     float4 sum = (float4)(0);
     for (uint k = 0; k < lookups; ++k) {
-        const float2 p = position(i, k, w, h) - 0.5f;
-        const float2 f = floor(p), a = p - f;
-        const int x0 = ((int)f.x % (int)w + (int)w) % (int)w, y0 = ((int)f.y % (int)h + (int)h) % (int)h;
-        const int x1 = (x0 + 1) % (int)w, y1 = (y0 + 1) % (int)h;
+        int x0, y0, x1, y1;
+        const float2 a = corners(position(i, k, w, h), w, h, &x0, &y0, &x1, &y1);
         sum += (1 - a.x) * (1 - a.y) * vload4(y0 * w + x0, texels) + a.x * (1 - a.y) * vload4(y0 * w + x1, texels) +
                (1 - a.x) * a.y * vload4(y1 * w + x0, texels) + a.x * a.y * vload4(y1 * w + x1, texels);
     }
@@ -35,10 +44,8 @@ __kernel void texel_fetch_image(__read_only image2d_t texels, const uint w, cons
     const uint i = get_global_id(0);
     float4 sum = (float4)(0);
     for (uint k = 0; k < lookups; ++k) {
-        const float2 p = position(i, k, w, h) - 0.5f;
-        const float2 f = floor(p), a = p - f;
-        const int x0 = ((int)f.x % (int)w + (int)w) % (int)w, y0 = ((int)f.y % (int)h + (int)h) % (int)h;
-        const int x1 = (x0 + 1) % (int)w, y1 = (y0 + 1) % (int)h;
+        int x0, y0, x1, y1;
+        const float2 a = corners(position(i, k, w, h), w, h, &x0, &y0, &x1, &y1);
         sum += (1 - a.x) * (1 - a.y) * read_imagef(texels, nearest, (int2)(x0, y0)) +
                a.x * (1 - a.y) * read_imagef(texels, nearest, (int2)(x1, y0)) +
                (1 - a.x) * a.y * read_imagef(texels, nearest, (int2)(x0, y1)) + a.x * a.y * read_imagef(texels, nearest, (int2)(x1, y1));
