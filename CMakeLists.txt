@@ -47,6 +47,9 @@ spectrace_embed(${CMAKE_BINARY_DIR}/generated/embedded_color.cpp ${CMAKE_SOURCE_
 
 # The reflectance table of host/spectral/reflectance_table.h, fitted at build time by a generator
 # built from the upsampling sources alone.
+# (The generator writes into generated/ and does not create it: make it here, or a build of one
+# target that fits the table before embedding anything fails.)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/generated)
 find_package(Threads REQUIRED)
 add_library(spectrace_upsampling OBJECT host/spectral/cie.cpp host/spectral/cie_tables.cpp host/spectral/rgb_upsampling.cpp
             host/spectral/sigmoid_grid.cpp)
@@ -67,6 +70,7 @@ add_library(spectrace_core STATIC
   host/scene/scene_loader.cpp
   host/scene/spectrum_reader.cpp
   host/scene/medium_reader.cpp
+  host/scene/polarisation_reader.cpp
   host/scene/shape_reader.cpp
   host/scene/shape_bounds.cpp
   host/scene/environment_map.cpp

@@ -7,10 +7,10 @@
 #include "transport.cl"
 
 /* The spectrum table row of a material's albedo: its diffuse reflectance (Phong's Kd, a
- * checker's cell), a mirror's reflectance (rows of textures too: surface_spectrum reads them); ST_NO_SPECTRUM for dielectrics (albedo 1: a denoiser
+ * checker's cell), a mirror's reflectance (rows of textures too: surface_spectrum reads them); ST_NO_SPECTRUM for dielectrics and polarisers (albedo 1: a denoiser
  * should see through them) and emitters (albedo 0). */
 inline uint albedo_row(__global const StMaterial* mat, real3 p, real3 nf, bool* white) {
-    *white = mat->kind == ST_MATERIAL_DIELECTRIC;
+    *white = mat->kind == ST_MATERIAL_DIELECTRIC || mat->kind == ST_MATERIAL_POLARISER;
     if (mat->kind == ST_MATERIAL_PHONG) return phong_diffuse_row(mat);
 #ifdef ST_HAS_CHECKER
     if (mat->kind == ST_MATERIAL_CHECKER && checker_odd(p, nf, (real)checker_inv_size(mat))) return checker_odd_row(mat);

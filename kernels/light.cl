@@ -80,13 +80,26 @@ inline uint particle_lights(__constant const StFrame* frame) {
 #endif
 }
 
+#ifdef ST_HAS_POLARISATION
+/* A beam's polarisation (the host's normalised Stokes vector in its frame), every lane alike. */
+inline Polarisation beam_polarisation(__global const StBeamLight* b) {
+    Polarisation p;
+    p.q = (lanes_t)((real)b->stokes[0]);
+    p.u = (lanes_t)((real)b->stokes[1]);
+    p.v = (lanes_t)((real)b->stokes[2]);
+    p.frame = (real3)(b->frame[0], b->frame[1], b->frame[2]);
+    return p;
+}
+#endif
+
 /* A particle's start: a light chosen by power (light_cdf: point lights, beams, area lights), then a
  * position and a direction on it (kernels/lights.cl). An area light first sends its own light
  * straight to the camera (the emitter seen directly). *via_specular: hybrid's ownership (a beam's
- * light is all the light tracer's). */
+ * light is all the light tracer's); *beam_out: the beam chosen, or -1 (its polarisation). */
 inline Ray emit_particle(const SceneRefs* sc, __global const StBeamLight* beams, __global const StEmitter* emitters,
                          __global const float* light_cdf, uint n_lights, uint pattern, uint group, lanes_t* power_out,
-                         bool* via_specular_out, __global long* splats, __global StCounters* counter, uint* rays) {
+                         bool* via_specular_out, int* beam_out, __global long* splats, __global StCounters* counter,
+                         uint* rays) {
     __constant const StFrame* frame = sc->frame;
     const real u = light_random(pattern, 0, 0);
     uint li = 0;
@@ -95,6 +108,7 @@ inline Ray emit_particle(const SceneRefs* sc, __global const StBeamLight* beams,
     Ray ray = {(real3)(0), (real3)(0, 0, 1)};
     lanes_t power = (lanes_t)(0);
     bool via_specular = false;
+    *beam_out = -1;
 #ifdef ST_HAS_POINT_LIGHT
     if (li < frame->point_light_count) {
         __global const StPointLight* pl = sc->lights + li;
@@ -107,6 +121,7 @@ inline Ray emit_particle(const SceneRefs* sc, __global const StBeamLight* beams,
         __global const StBeamLight* bl = beams + (li - frame->point_light_count);
         const real area = emit_from_beam(bl, light_random(pattern, 0, 1), light_random(pattern, 0, 2), &ray);
         via_specular = true; /* hybrid: the path tracer has no way to a beam, so all of it is ours */
+        *beam_out = (int)(li - frame->point_light_count);
         power = spectrum_lanes(sc->spectra, sc->lanes, bl->spectrum, group) * (area / pmf);
     }
 #endif
@@ -185,9 +200,13 @@ __kernel void render_light(ST_RENDER_PARAMS) {
     uint rays = 0;
     lanes_t power;
     bool via_specular;
-    const Ray ray = emit_particle(&sc, beams, emitters, light_cdf, n_lights, pattern, group, &power, &via_specular, splats,
-                                  counter, &rays);
+    int beam;
+    const Ray ray = emit_particle(&sc, beams, emitters, light_cdf, n_lights, pattern, group, &power, &via_specular, &beam,
+                                  splats, counter, &rays);
     Branch first = start_branch(ray, power);
+#ifdef ST_HAS_POLARISATION
+    if (beam >= 0) first.pol = beam_polarisation(beams + beam);
+#endif
     first.particle.via_specular = via_specular ? 1 : 0;
     BranchStack stack;
     stack.top = 0;

@@ -34,6 +34,12 @@ inline bool has_specular_transmission(MaterialRef m) {
     return m->kind == ST_MATERIAL_THIN_SHEET && m->spectrum_c != ST_NO_SPECTRUM;
 }
 
+/* A linear polariser: its transmittances along and across its axis, and the axis (world). */
+inline bool is_polariser(MaterialRef m) { return m->kind == ST_MATERIAL_POLARISER; }
+inline uint polariser_transmittance_row(MaterialRef m) { return m->spectrum_a; }
+inline uint polariser_blocked_row(MaterialRef m) { return m->spectrum_b; }
+inline float3 polariser_axis(MaterialRef m) { return (float3)(m->ks, m->exponent, m->param_c); }
+
 /* Emissive: the radiance and the emission cone about the normal (cosines; outer < -1: none). */
 inline uint emissive_radiance_row(MaterialRef m) { return m->spectrum_a; }
 inline float emissive_cone_outer(MaterialRef m) { return m->ks; }

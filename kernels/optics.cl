@@ -84,6 +84,23 @@ inline lanes_t film_norm_real(lanes_t a, lanes_t b, lanes_t cos_phase, lanes_t s
     return num / den;
 }
 
+/* A thin film's complex s and p amplitudes (film_reflectance has the arguments), in the general
+ * form: complex roots and quotients, every case of total reflection and absorption included. */
+inline void film_amplitudes(lanes_t cos_i, lanes_t n1, lanes_t n2, lanes_t n3, lanes_t k3, lanes_t k0d, clanes_t* rs,
+                            clanes_t* rp) {
+    const lanes_t q1 = n1 * cos_i, q1sq = q1 * q1;
+    const lanes_t q2r = (n2 - n1) * (n2 + n1) + q1sq;
+    const lanes_t q3r = (n3 - n1) * (n3 + n1) - k3 * k3 + q1sq;
+    const clanes_t e1 = c_make(n1 * n1, (lanes_t)(0)), e2 = c_make(n2 * n2, (lanes_t)(0));
+    const clanes_t e3 = c_make((n3 - k3) * (n3 + k3), (lanes_t)(2) * n3 * k3);
+    const clanes_t q2 = c_sqrt(c_make(q2r, (lanes_t)(0)));
+    const clanes_t q3 = c_sqrt(c_make(q3r, e3.im));
+    const clanes_t z = c_exp_i(c_scale(q2, (lanes_t)(2) * k0d));
+    const clanes_t cq1 = c_make(q1, (lanes_t)(0));
+    *rs = film_amplitude(amplitude_s(cq1, q2), amplitude_s(q2, q3), z);
+    *rp = film_amplitude(amplitude_p(cq1, e1, q2, e2), amplitude_p(q2, e2, q3, e3), z);
+}
+
 /* Unpolarised reflectance (|r_s|^2 + |r_p|^2) / 2 of a thin film of index n2 and thickness d on a
  * substrate of complex index n3 + i k3 (k3 = 0: a dielectric), seen from a medium of index n1 at
  * incidence cosine cos_i; k0d = 2 pi d / wavelength (all indices relative to air, at air
@@ -107,14 +124,8 @@ inline lanes_t film_reflectance(lanes_t cos_i, lanes_t n1, lanes_t n2, lanes_t n
         const lanes_t rp = film_norm_real((e2 * q1 - e1 * q2) / (e2 * q1 + e1 * q2), (e3 * q2 - e2 * q3) / (e3 * q2 + e2 * q3), c, sn);
         return fmin((lanes_t)(1), REAL(0.5) * (rs + rp));
     }
-    const clanes_t e1 = c_make(n1 * n1, (lanes_t)(0)), e2 = c_make(n2 * n2, (lanes_t)(0));
-    const clanes_t e3 = c_make((n3 - k3) * (n3 + k3), (lanes_t)(2) * n3 * k3);
-    const clanes_t q2 = c_sqrt(c_make(q2r, (lanes_t)(0)));
-    const clanes_t q3 = c_sqrt(c_make(q3r, e3.im));
-    const clanes_t z = c_exp_i(c_scale(q2, (lanes_t)(2) * k0d));
-    const clanes_t cq1 = c_make(q1, (lanes_t)(0));
-    const clanes_t rs = film_amplitude(amplitude_s(cq1, q2), amplitude_s(q2, q3), z);
-    const clanes_t rp = film_amplitude(amplitude_p(cq1, e1, q2, e2), amplitude_p(q2, e2, q3, e3), z);
+    clanes_t rs, rp;
+    film_amplitudes(cos_i, n1, n2, n3, k3, k0d, &rs, &rp);
     return fmin((lanes_t)(1), REAL(0.5) * (c_norm(rs) + c_norm(rp)));
 }
 

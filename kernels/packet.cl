@@ -53,6 +53,12 @@ inline Packet split_to_packet(const Branch* b, const Interface* it, const Surfac
     p.particle.via_specular = (lint_t)(b->particle.via_specular);
     p.particle.bends = (lint_t)(b->particle.bends);
 #endif
+#ifdef ST_HAS_POLARISATION
+    p.pol.q = it->refracted.q;
+    p.pol.u = it->refracted.u;
+    p.pol.v = it->refracted.v;
+    p.pol.frame = lanes3_of(it->refracted.frame);
+#endif
     for (uint l = 0; l < ST_LANE_WIDTH; ++l) {
         ((uint*)&p.branch)[l] = lane_of(it->c2, l) > 0 ? (*next_branch)++ : 0u;
     }

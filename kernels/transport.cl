@@ -14,6 +14,7 @@
 
 #include "camera.cl"
 #include "optics.cl"
+#include "polarisation.cl" /* empty without ST_HAS_POLARISATION */
 #ifdef ST_HAS_ENVIRONMENT
 #include "environment.cl"
 #endif
@@ -72,6 +73,9 @@ inline Branch start_branch(Ray ray, lanes_t weight) {
     b.particle.via_specular = 0;
     b.particle.bends = 0;
 #endif
+#ifdef ST_HAS_POLARISATION
+    b.pol = unpolarised();
+#endif
     return b;
 }
 
@@ -125,7 +129,7 @@ typedef enum { ST_CROSSED, ST_SPLIT } Crossing;
 inline Crossing cross_dielectric(Branch* stack, int* top, uint* next_branch, Branch* b, const SceneRefs* sc,
                                  const Surface* s, uint group, uint pattern, uint stream, uint dim, bool radiance,
                                  __global StCounters* c, Packet* split) {
-    const Interface it = dielectric_interface(sc, s->mat, s, &b->ray, group);
+    const Interface it = branch_interface(sc, s->mat, s, b, group, radiance);
 #ifdef ST_PACKETS
     if (b->lane < 0 && (s->mat->flags & ST_MATERIAL_DISPERSIVE)) {
         Branch refl = *b;

@@ -1,11 +1,12 @@
 /* Visibility between two points, for every shadow ray and camera connection: a segment from a
  * surface point (its origin offset off the surface, kernels/width/surface.cl) to a target, and what
  * crosses it: nothing behind anything opaque, the specular transmittance of every thin sheet it
- * passes straight through. */
+ * passes straight through, and the light that polarisers on the way pass. */
 #ifndef SPECTRACE_VISIBILITY_CL
 #define SPECTRACE_VISIBILITY_CL
 
 #include "geometry.cl"
+#include "polarisation.cl" /* polarisers on the way; empty without ST_HAS_POLARISATION */
 
 #define ST_MAX_SHEETS 8u
 

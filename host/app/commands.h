@@ -26,6 +26,7 @@ struct RenderCommand {
     bool aov = false;  // .exr: albedo, normal and depth layers
     std::string integrator;  // overrides the scene's
     std::string dispersion;  // overrides the scene's: packets or hero
+    std::string polarisation;  // overrides the scene's render.polarisation: auto, on or off
     std::int64_t seed = -1;  // overrides the scene's when >= 0
     bool generic = false;
     bool fp64 = false;

@@ -74,6 +74,9 @@ CLI::App* add_render(CLI::App& app, RenderCommand& r) {
     render->add_option("--dispersion", r.dispersion,
                        "at dispersive interfaces: packets (every lane, default) or hero (one lane; a baseline)")
         ->check(CLI::IsMember({"packets", "hero"}));
+    render->add_option("--polarisation", r.polarisation,
+                       "track polarisation: auto (where the scene needs it, default), on or off (the scene's)")
+        ->check(CLI::IsMember({"auto", "on", "off"}));
     render->add_option("--seed", r.seed, "random seed (default: the scene's)")->check(CLI::Range(0, 2147483647));
     render->add_flag("--no-adaptive", r.no_adaptive,
                      "with --target-error, keep sampling every pixel (else converged pixels stop)");

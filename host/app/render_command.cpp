@@ -23,10 +23,11 @@ DeviceMemory device_memory(DeviceSession& device) {
 
 // The options beside the scene file that change a render's image: what a film's digest covers.
 std::string image_options(const RenderCommand& cmd, const Scene& scene) {
-    return fmt::format("spectrace {}; bins {}; size {}x{}; integrator {}; dispersion {}; seed {}; generic {}; fp64 {}",
+    return fmt::format("spectrace {}; bins {}; size {}x{}; integrator {}; dispersion {}; polarisation {}; seed {}; "
+                       "generic {}; fp64 {}",
                        SPECTRACE_VERSION, scene.spectral.bins, scene.film.width, scene.film.height,
                        static_cast<int>(scene.render.integrator), static_cast<int>(scene.render.dispersion),
-                       scene.render.seed, cmd.generic, cmd.fp64);
+                       static_cast<int>(scene.render.polarisation), scene.render.seed, cmd.generic, cmd.fp64);
 }
 
 // A shard's film: its double sums under a header that says what they belong to.

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "app/film_file.h"
+#include "scene/polarisation_reader.h"
 #include "scene/scene_loader.h"
 #include "util/errors.h"
 #include "util/temporary_file.h"
@@ -28,6 +29,14 @@ Scene load_with_overrides(const RenderCommand& cmd) {
     if (cmd.width > 0) scene.film.width = cmd.width;
     if (cmd.height > 0) scene.film.height = cmd.height;
     if (!cmd.dispersion.empty()) scene.render.dispersion = *dispersion_mode_named(cmd.dispersion);
+    if (!cmd.polarisation.empty()) {
+        scene.render.polarisation = cmd.polarisation == "on"    ? PolarisationMode::On
+                                    : cmd.polarisation == "off" ? PolarisationMode::Off
+                                                                : PolarisationMode::Auto;
+        const std::string why = polarisation_needed_by(scene);
+        if (scene.render.polarisation == PolarisationMode::Off && !why.empty())
+            throw InputError(fmt::format("--polarisation off: {} (scene {}), which needs polarisation", why, cmd.scene));
+    }
     if (cmd.seed >= 0) scene.render.seed = static_cast<std::uint32_t>(cmd.seed);
     return scene;
 }

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "render/features.h"
 #include "render/interrupt.h"
 #include "render/kernel_plan.h"
 #include "shared/layout.h"
@@ -159,6 +160,11 @@ void print_plan(const std::string& path, const RenderJob& job) {
     std::string names;
     for (const auto& n : plan.kernels.features.names()) names += (names.empty() ? "" : ", ") + n;
     fmt::print("features      {}\n", names);
+    const std::string why = polarisation_reason(scene);
+    fmt::print("polarisation  {}\n", why.empty() ? fmt::format("off ({})", scene.render.polarisation == PolarisationMode::Off
+                                                                             ? "render.polarisation is \"off\""
+                                                                             : "no polariser, polarised light or chain of two interfaces")
+                                                : "on: " + why);
     for (const KernelPart& part : plan.kernels.parts) {
         fmt::print("kernel        kernels/{} ({})\n", part.entry_file(), part.kernel_name());
         if (part.features.hybrid) fmt::print("owns          {}\n", hybrid_part_owns(scene, part.features.integrator));

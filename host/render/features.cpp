@@ -43,6 +43,8 @@ constexpr Flag kFlags[] = {
     {"background", "ST_HAS_BACKGROUND", &Features::background},
     {"environment", "ST_HAS_ENVIRONMENT", &Features::environment},
     {"textures", "ST_HAS_TEXTURES", &Features::textures},
+    {"polarisation", "ST_HAS_POLARISATION", &Features::polarisation},
+    {"polariser", "ST_HAS_POLARISER", &Features::polariser},
 };
 
 }  // namespace
@@ -50,6 +52,7 @@ constexpr Flag kFlags[] = {
 Features Features::generic(int lane_groups, bool fp64) {
     Features f;
     for (const auto& flag : kFlags) f.*flag.member = true;
+    f.polarisation = f.polariser = false;  // the scene's (plan_kernels)
     f.lane_groups = lane_groups;
     f.fp64 = fp64;
     return f;
@@ -93,6 +96,39 @@ bool is_dispersive(const Scene& scene, const Material& m) {
                  !scene.media[static_cast<std::size_t>(d->outside)].ior.is_constant());
 }
 
+namespace {
+
+// The first shape's material of kind T, or null.
+template <typename T>
+const Material* first_shape_material(const Scene& scene) {
+    for (const auto& s : scene.shapes) {
+        const Material& m = scene.materials[static_cast<std::size_t>(s.material)];
+        if (m.is<T>()) return &m;
+    }
+    return nullptr;
+}
+
+}  // namespace
+
+std::string polarisation_reason(const Scene& scene) {
+    switch (scene.render.polarisation) {
+        case PolarisationMode::On: return "render.polarisation is \"on\"";
+        case PolarisationMode::Off: return "";
+        case PolarisationMode::Auto: break;
+    }
+    if (const Material* m = first_shape_material<PolariserMaterial>(scene)) return fmt::format("a polariser (material \"{}\")", m->name);
+    for (std::size_t i = 0; i < scene.beam_lights.size(); ++i) {
+        const auto& s = scene.beam_lights[i].stokes;
+        if (s[0] != 0 || s[1] != 0 || s[2] != 0) return fmt::format("a polarised beam (light {} of the beams in /lights)", i);
+    }
+    if (const Material* m = first_shape_material<DielectricMaterial>(scene))
+        return fmt::format("light crosses two or more interfaces (dielectric \"{}\": into it and out)", m->name);
+    int mirrors = 0;
+    for (const auto& s : scene.shapes) mirrors += scene.materials[static_cast<std::size_t>(s.material)].is<MirrorMaterial>();
+    if (mirrors >= 2) return fmt::format("specular chains can meet two or more mirrors ({} shapes)", mirrors);
+    return "";
+}
+
 Features analyse_features(const Scene& scene, bool fp64) {
     Features f;
     for (const auto& s : scene.shapes) {
@@ -118,6 +154,7 @@ Features analyse_features(const Scene& scene, bool fp64) {
             f.thin_sheet = true;
             f.specular_transmission |= t->specular_transmittance.has_value();
         }
+        f.polariser |= m.is<PolariserMaterial>();
         if (const auto* d = m.as<DielectricMaterial>()) {
             f.dielectric = true;
             f.coating |= d->coating.has_value();
@@ -127,6 +164,8 @@ Features analyse_features(const Scene& scene, bool fp64) {
         }
     }
     f.attenuation |= scene.media[static_cast<std::size_t>(scene.scene_medium)].attenuation.has_value();
+    f.polarisation = !polarisation_reason(scene).empty();
+    f.specular_transmission |= f.polariser;  // shadow rays and camera links cross it
     // A light or an ambient term only matters when something can reflect it.
     const bool shaded = f.phong || f.lambert || f.checker || f.glossy || f.retroreflective || f.thin_sheet;
     f.point_light = shaded && !scene.point_lights.empty();

@@ -24,6 +24,10 @@ struct Features {
     bool textures = false;     // a surface's reflectance or transmittance is an image (kernels/texture.cl)
     bool dispersion = false;   // some dielectric's relative index varies with wavelength
     bool attenuation = false;  // some medium absorbs
+    // Stokes states along the paths (kernels/polarisation.cl), where polarisation_reason says so;
+    // a polariser sheet (which needs them). Not part of --generic: they change the physics, not
+    // only the code compiled, so the generic kernel keeps the scene's.
+    bool polarisation = false, polariser = false;
     Integrator integrator = Integrator::Whitted;
     int lane_groups = 1;   // of the active bins (see active_bins)
     int lane_width = 16;   // lanes per group: 16 (float16), or 1 to measure what the lanes cost
@@ -50,6 +54,11 @@ struct Features {
 };
 
 Features analyse_features(const Scene& scene, bool fp64 = false);
+
+// Why the kernels track polarisation for this scene (render.polarisation "auto"): a polariser, a
+// polarised beam, or specular chains that meet two or more interfaces (where the s and p parts
+// of one face change what the next reflects); empty where nothing needs it. "on" and "off" say so.
+std::string polarisation_reason(const Scene& scene);
 
 // A dielectric whose inside or outside index varies with wavelength: its lanes refract apart.
 bool is_dispersive(const Scene& scene, const Material& m);

@@ -106,6 +106,11 @@ KernelPlan plan_kernels(const Scene& scene, const PlanFlags& flags) {
     plan.features.lane_groups = groups;
     plan.features.integrator = scene.render.integrator;  // generic means every feature, not another integrator
     plan.features.hero = scene.render.dispersion == DispersionMode::Hero;
+    if (flags.generic) {
+        const Features own = analyse_features(scene, flags.fp64);
+        plan.features.polarisation = own.polarisation;
+        plan.features.polariser = own.polariser;
+    }
 
     std::vector<Integrator> kinds{plan.features.integrator};
     if (plan.features.integrator == Integrator::Hybrid) {

@@ -250,6 +250,14 @@ StMaterial pack_material(const Material& m, const Scene& scene, PackedScene& p, 
                        d.spectrum_b = add_spectrum(p, x.odd);
                        d.ks = static_cast<float>(1.0 / x.cell_size);
                    },
+                   [&](const PolariserMaterial& x) {
+                       d.kind = ST_MATERIAL_POLARISER;
+                       d.spectrum_a = add_spectrum(p, x.transmittance);
+                       d.spectrum_b = add_spectrum(p, x.blocked);
+                       d.ks = static_cast<float>(x.axis.x);
+                       d.exponent = static_cast<float>(x.axis.y);
+                       d.param_c = static_cast<float>(x.axis.z);
+                   },
                    [&](const DielectricMaterial& x) {
                        d.kind = ST_MATERIAL_DIELECTRIC;
                        medium_rows(x.inside);
@@ -348,6 +356,8 @@ void pack_lights(const Scene& scene, PackedScene& p) {
         store(d.slit, l.slit_axis, 0.5 * l.slit_length);
         d.slit_half_width = static_cast<float>(0.5 * l.slit_width);
         d.spectrum = add_spectrum(p, l.irradiance, true);
+        for (int i = 0; i < 3; ++i) d.stokes[i] = static_cast<float>(l.stokes[static_cast<std::size_t>(i)]);
+        store(d.frame, beam_polarisation_frame(l.direction));
         p.beam_lights.push_back(d);
     }
 }

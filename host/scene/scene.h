@@ -2,6 +2,7 @@
 // units, angles in degrees, wavelengths in nm). Built by load_scene() (scene_loader.h).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -45,6 +46,10 @@ enum class Integrator { Whitted, Path, Light, Hybrid };
 // uniformly, weighted by the lanes it stands for (hero wavelength, pbrt-v4's TerminateSecondary).
 enum class DispersionMode { Packets, Hero };
 
+// Whether the kernels track polarisation (kernels/polarisation.cl): where the scene needs it
+// (polarisation_reason, host/render/features.h), always, or never (the unpolarised approximation).
+enum class PolarisationMode { Auto, On, Off };
+
 struct RenderSettings {
     Integrator integrator = Integrator::Whitted;
     int spp = 16;
@@ -60,6 +65,7 @@ struct RenderSettings {
     double target_error = 0;    // relative error to stop at; 0: none
     double min_branch_weight = 1e-4;  // whitted: dielectric branches fainter than this are not traced
     DispersionMode dispersion = DispersionMode::Packets;
+    PolarisationMode polarisation = PolarisationMode::Auto;
     // The light tracer's particles per pass, per pixel of the film (light and hybrid). Below 1,
     // hybrid spends less of each pass on its light part: worth it where that part's light covers a
     // small share of the frame (a spectrum on a screen) and the path part carries the rest.
@@ -149,8 +155,17 @@ struct DielectricMaterial {
     std::optional<Coating> coating;  // on the face towards `outside`
 };
 
+// A linear polariser sheet, passed straight through: intensity transmittance `transmittance` (k1)
+// for light polarised along `axis` (a unit world vector; a ray sees its part across the ray) and
+// `blocked` (k2 <= k1) across it. An ideal sheet: 1 and 0 (unpolarised light: half passes).
+struct PolariserMaterial {
+    Spectrum transmittance = Spectrum::constant(1);
+    Spectrum blocked = Spectrum::constant(0);
+    Vec3 axis{1, 0, 0};
+};
+
 using MaterialModel = std::variant<PhongMaterial, LambertMaterial, MirrorMaterial, GlossyMaterial, RetroreflectiveMaterial,
-                                   ThinSheetMaterial, EmissiveMaterial, CheckerMaterial, DielectricMaterial>;
+                                   ThinSheetMaterial, EmissiveMaterial, CheckerMaterial, DielectricMaterial, PolariserMaterial>;
 
 struct Material {
     std::string name;
@@ -216,7 +231,14 @@ struct BeamLight {
     Vec3 slit_axis;
     double area() const { return radius > 0 ? 3.14159265358979323846 * radius * radius : slit_width * slit_length; }
     Spectrum irradiance;  // W m^-2 nm^-1 across the beam (the scale folded in)
+    // Its polarisation: the Stokes vector divided by S0, in the frame whose first axis is
+    // beam_polarisation_frame(direction) (unpolarised: zero).
+    std::array<double, 3> stokes{0, 0, 0};
 };
+
+// The frame of a beam's Stokes vector: its first axis horizontal, up x direction (up = +y, or +z
+// for a beam along y), so that its second, direction x first, is the projection of up.
+Vec3 beam_polarisation_frame(const Vec3& direction);
 
 struct Scene {
     std::string source;  // the file it came from

@@ -17,6 +17,7 @@
 #include "scene/geometry_checks.h"
 #include "scene/json_reader.h"
 #include "scene/medium_reader.h"
+#include "scene/polarisation_reader.h"
 #include "scene/shape_reader.h"
 #include "scene/spectrum_reader.h"
 #include "scene/texture_reader.h"
@@ -68,7 +69,7 @@ void read_spectral(const JsonReader& r, SpectralSettings& s) {
 
 void read_render(const JsonReader& r, RenderSettings& s) {
     r.expect_object({"integrator", "spp", "max_depth", "max_diffuse_depth", "seed", "time_budget", "target_error",
-                     "min_branch_weight", "dispersion", "light_paths"});
+                     "min_branch_weight", "dispersion", "light_paths", "polarisation"});
     if (auto i = r.find("integrator")) {
         const auto kind = integrator_named(i->string());
         if (!kind) i->fail("\"whitted\", \"path\", \"light\" or \"hybrid\"");
@@ -79,6 +80,7 @@ void read_render(const JsonReader& r, RenderSettings& s) {
         if (!mode) d->fail("\"packets\" or \"hero\"");
         s.dispersion = *mode;
     }
+    if (auto p = r.find("polarisation")) s.polarisation = read_polarisation_mode(*p);
     s.spp = r.integer_or("spp", s.spp, 1, 1 << 20);
     s.max_depth = r.integer_or("max_depth", s.max_depth, 0, 1 << 20);
     s.max_diffuse_depth = r.integer_or("max_diffuse_depth", s.max_depth, 0, 1 << 20);
@@ -299,14 +301,15 @@ Material read_material(const JsonReader& r, const std::string& name, Scene& scen
     else if (type == "checker") m.model = read_checker(r);
     else if (type == "dielectric") m.model = read_dielectric(r, name, scene, media, media_paths);
     else if (type == "conductor") m.model = read_conductor(r, scene, media);
+    else if (type == "polariser") m.model = read_polariser(r, scene.spectral);
     else
         r.at("type").fail("\"phong\", \"lambert\", \"glossy\", \"retroreflective\", \"diffuse_transmission\", "
-                          "\"mixed_transmission\", \"mirror\", \"conductor\", \"dielectric\", \"emissive\" or \"checker\"");
+                          "\"mixed_transmission\", \"mirror\", \"conductor\", \"dielectric\", \"polariser\", \"emissive\" or \"checker\"");
     return m;
 }
 
 BeamLight read_beam(const JsonReader& r) {
-    r.expect_object({"type", "center", "direction", "radius", "slit", "spectrum", "scale"});
+    r.expect_object({"type", "center", "direction", "radius", "slit", "spectrum", "scale", "polarisation"});
     BeamLight b;
     b.center = r.at("center").vec3();
     b.direction = normalize(r.at("direction").direction());
@@ -328,6 +331,7 @@ BeamLight read_beam(const JsonReader& r) {
     const Spectrum s = read_spectrum(r.at("spectrum"), SpectrumRole::Emission);
     b.irradiance = Spectrum(s.kind(), s.scale() * r.number_or("scale", 1.0, 0, kInf));
     check_emission_range(r.at(r.has("scale") ? "scale" : "spectrum"), b.irradiance);
+    if (auto p = r.find("polarisation")) b.stokes = read_beam_polarisation(*p);
     return b;
 }
 
@@ -365,7 +369,7 @@ void check_integrator_materials(const Scene& scene, const JsonReader& mats) {
     for (const auto& m : scene.materials)
         if (m.is<PhongMaterial>())
             mats.at(m.name).at("type").fail("a material the path, light and hybrid integrators render (lambert, glossy, retroreflective, "
-                                            "diffuse_transmission, mixed_transmission, checker, mirror, conductor, dielectric, emissive); \"phong\" is the lecture's model for the whitted integrator");
+                                            "diffuse_transmission, mixed_transmission, checker, mirror, conductor, dielectric, polariser, emissive); \"phong\" is the lecture's model for the whitted integrator");
 }
 
 }  // namespace
@@ -444,6 +448,7 @@ Scene parse_scene(const std::string& text, const std::string& source, const Load
             else scene.point_lights.push_back(read_light(l));
         }
     check_integrator_materials(scene, mats);
+    check_polarisation_off(scene, root);
     return scene;
 }
 

@@ -48,6 +48,7 @@ typedef std::int32_t st_i32;
 #define ST_MATERIAL_GLOSSY 6u
 #define ST_MATERIAL_THIN_SHEET 7u      /* diffuse and mixed transmission */
 #define ST_MATERIAL_RETROREFLECTIVE 8u
+#define ST_MATERIAL_POLARISER 9u        /* a linear polariser sheet, passed straight through */
 
 /* A spectrum is referred to by its row in the per-pass spectrum table; this row means "none". */
 #define ST_NO_SPECTRUM 0xffffffffu
@@ -96,6 +97,9 @@ ST_STATIC_ASSERT(sizeof(StShape) == 96, "StShape layout");
  *   thin sheet: spectrum_a = diffuse reflectance, spectrum_b = diffuse transmittance, spectrum_c =
  *               specular transmittance straight through, or ST_NO_SPECTRUM (kernels/bsdf.cl)
  *   retroreflective: as glossy, with the lobe about the direction back to the source
+ *   polariser:  spectrum_a = intensity transmittance k1 along the transmission axis, spectrum_b =
+ *               k2 across it; (ks, exponent, param_c) = the axis, a unit world vector (its part
+ *               across the ray is the axis the ray sees, kernels/polarisation.cl)
  * A dielectric or a conductor may carry a thin film (a coating, kernels/optics.cl film_reflectance):
  *   spectrum_e = the film's index, spectrum_f = 2 pi / wavelength (per nm); its thickness in nm is
  *   linear in world height y from (ks, exponent) to (param_c, param_d) as (y, nm), held beyond;
@@ -224,8 +228,10 @@ typedef struct StBeamLight {
     st_u32 spectrum;
     st_u32 pad0;
     st_u32 pad1;
+    float stokes[4];    /* its polarisation: (S1, S2, S3) / S0 and 0, in the frame of axis `frame` */
+    float frame[4];     /* (unit axis across the direction, 0): where S1 = S0 is linear light */
 } StBeamLight;
-ST_STATIC_ASSERT(sizeof(StBeamLight) == 64, "StBeamLight layout");
+ST_STATIC_ASSERT(sizeof(StBeamLight) == 96, "StBeamLight layout");
 
 /* A surface emitter that the path tracer samples for next-event estimation: a rectangle or a
  * sphere whose material emits (emissive, or lambert with emission). Sampled uniformly by area. */

@@ -35,6 +35,9 @@ typedef struct {
 #ifdef ST_PARTICLE_STATE
     W(ParticleState) particle;
 #endif
+#ifdef ST_HAS_POLARISATION
+    W(Polarisation) pol; /* per lane, the Stokes state whose S0 is `weight` (width/polarisation.cl) */
+#endif
 } W(Branch);
 
 /* The rays that still carry light. */

@@ -29,15 +29,21 @@ inline rvec3_t W(refracted_direction)(rvec3_t d, rvec3_t n, rreal_t cos_i, rreal
 }
 
 #ifdef ST_HAS_COATING
+/* A material's thin film at the surface point: its index n2 and its phase factor k0 d = 2 pi d / lambda. */
+inline void W(coating_at)(const SceneRefs* sc, MaterialRef mat, const W(Surface)* s, uint group, lanes_t* n2, lanes_t* k0d) {
+    const rreal_t t = clamp((s->p.y - coating_y0(mat)) / (coating_y1(mat) - coating_y0(mat)), (rreal_t)(0), (rreal_t)(1));
+    const rreal_t nm = coating_nm0(mat) + t * (coating_nm1(mat) - coating_nm0(mat));
+    *n2 = spectrum_lanes(sc->spectra, sc->lanes, coating_index_row(mat), group);
+    *k0d = spectrum_lanes(sc->spectra, sc->lanes, coating_wavenumber_row(mat), group) * nm;
+}
+
 /* The reflectance of a material's thin film at the surface point, over a substrate of index
  * n3 + i k3, seen from index n1 at incidence cosine cos_i (kernels/optics.cl, film_reflectance). */
 inline lanes_t W(coated_reflectance)(const SceneRefs* sc, MaterialRef mat, const W(Surface)* s, rreal_t cos_i, lanes_t n1,
                                      lanes_t n3, lanes_t k3, uint group) {
-    const rreal_t t = clamp((s->p.y - coating_y0(mat)) / (coating_y1(mat) - coating_y0(mat)), (rreal_t)(0), (rreal_t)(1));
-    const rreal_t nm = coating_nm0(mat) + t * (coating_nm1(mat) - coating_nm0(mat));
-    const lanes_t n2 = spectrum_lanes(sc->spectra, sc->lanes, coating_index_row(mat), group);
-    const lanes_t k0 = spectrum_lanes(sc->spectra, sc->lanes, coating_wavenumber_row(mat), group);
-    return film_reflectance((lanes_t)(cos_i), n1, n2, n3, k3, k0 * nm);
+    lanes_t n2, k0d;
+    W(coating_at)(sc, mat, s, group, &n2, &k0d);
+    return film_reflectance((lanes_t)(cos_i), n1, n2, n3, k3, k0d);
 }
 #endif
 
@@ -60,10 +66,44 @@ inline lanes_t W(mirror_reflectance)(const SceneRefs* sc, const W(Branch)* b, co
     return W(surface_spectrum)(sc, reflectance_row(mat), group, s);
 }
 
-/* A mirror: the reflectance per lane, the mirror direction of the shading normal. */
+#ifdef ST_HAS_POLARISATION
+/* What a mirror reflects per lane of the branch's polarisation, which it turns (kernels/polarisation.cl):
+ * a conductor's (or its film's) exact matrix, or a plain mirror's reflectance as a perfect conductor's. */
+inline lanes_t W(polarised_mirror_reflectance)(const SceneRefs* sc, W(Branch)* b, const W(Surface)* s, MaterialRef mat,
+                                               uint group, bool adjoint, rmask_t in) {
+    const rvec3_t axis = W(incidence_axis)(b->ray.direction, s->n, b->pol.frame);
+    const rvec3_t k = W(light_direction)(b->ray.direction, adjoint);
+#ifdef ST_HAS_CONDUCTOR
+    if (is_conductor(mat)) {
+        const lanes_t n_out = spectrum_lanes(sc->spectra, sc->lanes, conductor_index_outside_row(mat), group);
+        const lanes_t n = spectrum_lanes(sc->spectra, sc->lanes, conductor_eta_row(mat), group) / n_out;
+        const lanes_t kk = spectrum_lanes(sc->spectra, sc->lanes, conductor_k_row(mat), group) / n_out;
+        const lanes_t cos_i = (lanes_t)(fmin((rreal_t)(1), fabs(v3_dot(b->ray.direction, s->n))));
+        Mueller m = conductor_mueller(cos_i, n, kk);
+#ifdef ST_HAS_COATING
+        if (has_coating(mat)) {
+            lanes_t n2, k0d;
+            W(coating_at)(sc, mat, s, group, &n2, &k0d);
+            m = film_mueller(cos_i, n_out, n2, n * n_out, kk * n_out, k0d);
+        }
+#endif
+        return W(polarise)(&b->pol, &m, axis, k, adjoint, in);
+    }
+#endif
+    const Mueller m = ideal_mirror_mueller();
+    return W(surface_spectrum)(sc, reflectance_row(mat), group, s) * W(polarise)(&b->pol, &m, axis, k, adjoint, in);
+}
+#endif
+
+/* A mirror: the reflectance per lane, the mirror direction of the shading normal. adjoint: a
+ * camera path (its polarisation is the adjoint). */
 inline void W(reflect_at_mirror)(const SceneRefs* sc, W(Branch)* b, const W(Surface)* s, MaterialRef mat, uint group,
-                                 rmask_t in) {
+                                 bool adjoint, rmask_t in) {
+#ifdef ST_HAS_POLARISATION
+    const lanes_t r = W(polarised_mirror_reflectance)(sc, b, s, mat, group, adjoint, in);
+#else
     const lanes_t r = W(mirror_reflectance)(sc, b, s, mat, group);
+#endif
     b->weight = r_select(b->weight, b->weight * r, in);
     b->ray.origin = v3_select(b->ray.origin, W(offset_ray_origin)(s->p, s->scale, s->nf), in);
     b->ray.direction = v3_select(b->ray.direction, W(mirror_direction)(b->ray.direction, s->n), in);
@@ -76,6 +116,9 @@ typedef struct {
     rreal_t cos_i;
 #ifdef ST_HAS_COATING
     bool coated; /* a thin film: fr swings across the lanes */
+#endif
+#ifdef ST_HAS_POLARISATION
+    W(Polarisation) reflected, refracted; /* the branch's state after each way (branch_interface) */
 #endif
 } W(Interface);
 
@@ -101,6 +144,42 @@ inline W(Interface) W(dielectric_interface)(const SceneRefs* sc, MaterialRef mat
     return it;
 }
 
+/* A branch meets a dielectric: the interface as its lanes see it. With polarisation its
+ * reflectance is the one the branch's state sees, a + b q of the Fresnel matrix (kernels/
+ * polarisation.cl; transmission takes the rest, 1 - that), and it carries the state after each
+ * way. adjoint: a camera path. */
+inline W(Interface) W(branch_interface)(const SceneRefs* sc, MaterialRef mat, const W(Surface)* s, const W(Branch)* b,
+                                        uint group, bool adjoint) {
+    W(Interface) it = W(dielectric_interface)(sc, mat, s, &b->ray, group);
+#ifdef ST_HAS_POLARISATION
+    const rvec3_t axis = W(incidence_axis)(b->ray.direction, s->n, b->pol.frame);
+    const rvec3_t k = W(light_direction)(b->ray.direction, adjoint);
+    const lanes_t cos_i = (lanes_t)(it.cos_i);
+    Mueller r = dielectric_reflection_mueller(cos_i, it.eta, it.c2);
+#ifdef ST_HAS_COATING
+    if (it.coated) {
+        const lanes_t n_in = spectrum_lanes(sc->spectra, sc->lanes, dielectric_index_inside_row(mat), group);
+        const lanes_t n_out = spectrum_lanes(sc->spectra, sc->lanes, dielectric_index_outside_row(mat), group);
+        lanes_t n2, k0d;
+        W(coating_at)(sc, mat, s, group, &n2, &k0d);
+        const Mueller film = film_mueller(cos_i, r_select(n_in, n_out, s->front), n2, r_select(n_out, n_in, s->front),
+                                          (lanes_t)(0), k0d);
+        const lmask_t tir = it.c2 <= (lanes_t)(0);
+        r.a = select(film.a, (lanes_t)(1), tir);
+        r.b = select(film.b, (lanes_t)(0), tir);
+        r.c = film.c;
+        r.d = film.d;
+    }
+#endif
+    const Mueller t = transmission_mueller(&r);
+    it.reflected = b->pol;
+    it.refracted = b->pol;
+    it.fr = W(polarise)(&it.reflected, &r, axis, k, adjoint, ST_ALL_RAYS);
+    W(polarise)(&it.refracted, &t, axis, k, adjoint, ST_ALL_RAYS);
+#endif
+    return it;
+}
+
 /* The refracted direction of each ray at the interface, in its own index. */
 inline rvec3_t W(refracted)(const W(Branch)* b, const W(Surface)* s, const W(Interface)* it) {
     const rreal_t c2 = r_own(it->c2, b->lane);
@@ -122,6 +201,9 @@ inline void W(choose_fresnel)(W(Branch)* b, const W(Interface)* it, const W(Surf
     const lanes_t w_refl = b->weight * (it->fr / fmax(f, (rreal_t)(1e-30))); /* = 1 in the ray's own lane */
     const lanes_t w_refr = transmitted(b->weight, it->fr, it->eta, radiance) / ((rreal_t)(1) - f);
     b->weight = r_select(r_select(b->weight, w_refr, refr), w_refl, refl);
+#ifdef ST_HAS_POLARISATION
+    b->pol = W(select_polarisation)(W(select_polarisation)(b->pol, &it->refracted, refr), &it->reflected, refl);
+#endif
 #ifdef ST_CAMERA_PATH_STATE
     if (radiance) b->cam.eta_scale = r_select(b->cam.eta_scale, b->cam.eta_scale / (e * e), refr);
 #endif
@@ -147,6 +229,9 @@ inline rmask_t W(leave_surface)(W(Branch)* b, const W(Surface)* s, rvec3_t wo, r
 inline void W(take_reflection)(W(Branch)* refl, const W(Branch)* b, const W(Interface)* it, const W(Surface)* s,
                                rmask_t in) {
     refl->weight = r_select(refl->weight, b->weight * it->fr, in);
+#ifdef ST_HAS_POLARISATION
+    refl->pol = W(select_polarisation)(refl->pol, &it->reflected, in);
+#endif
     refl->ray.origin = v3_select(refl->ray.origin, W(offset_ray_origin)(s->p, s->scale, s->nf), in);
     refl->ray.direction = v3_select(refl->ray.direction, W(mirror_direction)(b->ray.direction, s->n), in);
 }
@@ -156,6 +241,21 @@ inline void W(take_reflection)(W(Branch)* refl, const W(Branch)* b, const W(Inte
 inline void W(take_refraction)(W(Branch)* b, const W(Interface)* it, const W(Surface)* s, rmask_t in) {
     const rmask_t through = in & (r_own(it->c2, b->lane) > 0);
     b->weight = r_select(b->weight, r_select((lanes_t)(0), transmitted(b->weight, it->fr, it->eta, true), through), in);
+#ifdef ST_HAS_POLARISATION
+    b->pol = W(select_polarisation)(b->pol, &it->refracted, in);
+#endif
     b->ray.direction = v3_select(b->ray.direction, W(refracted)(b, s, it), in);
     b->ray.origin = v3_select(b->ray.origin, W(offset_ray_origin)(s->p, s->scale, v3_neg(s->nf)), in);
 }
+
+#ifdef ST_HAS_POLARISER
+/* A polariser sheet: the rays in `in` go straight through, weighted by what it passes. */
+inline void W(pass_polariser)(const SceneRefs* sc, W(Branch)* b, const W(Surface)* s, MaterialRef mat, uint group, bool adjoint,
+                              rmask_t in) {
+    const lanes_t k1 = spectrum_lanes(sc->spectra, sc->lanes, polariser_transmittance_row(mat), group);
+    const lanes_t k2 = spectrum_lanes(sc->spectra, sc->lanes, polariser_blocked_row(mat), group);
+    const lanes_t f = W(polariser_factor)(&b->pol, k1, k2, RVEC3(polariser_world_axis(mat)), b->ray.direction, adjoint, in);
+    b->weight = r_select(b->weight, b->weight * f, in);
+    b->ray.origin = v3_select(b->ray.origin, W(offset_ray_origin)(s->p, s->scale, v3_neg(s->nf)), in);
+}
+#endif

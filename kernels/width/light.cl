@@ -120,6 +120,9 @@ inline rmask_t W(particle_scatter)(const SceneRefs* sc, W(Branch)* b, const W(Su
     b->weight = r_select(b->weight, (lanes_t)(0), given_away);
     const rmask_t on = W(leave_surface)(b, s, wo, in & m_not(given_away));
     b->diffuse_depth = i_select(b->diffuse_depth, b->diffuse_depth + 1, on & m_not(delta));
+#ifdef ST_HAS_POLARISATION
+    W(depolarise)(&b->pol, on & m_not(delta));
+#endif
     return on;
 }
 
@@ -150,13 +153,19 @@ inline rmask_t W(light_step)(const SceneRefs* sc, W(Branch)* b, uint group, uint
             W(particle_scatter)(sc, b, &s, mat, group, pattern, stream, dim, in, splats, c, rays);
             continue;
         }
+#ifdef ST_HAS_POLARISER
+        if (is_polariser(mat)) {
+            W(pass_polariser)(sc, b, &s, mat, group, false, in); /* straight through: decides no ownership */
+            continue;
+        }
+#endif
         if (mat->kind != ST_MATERIAL_MIRROR && mat->kind != ST_MATERIAL_DIELECTRIC) {
             b->weight = r_select(b->weight, (lanes_t)(0), in); /* not rendered here (the host rejects it) */
             continue;
         }
         W(note_specular_bend)(b, in);
         if (mat->kind == ST_MATERIAL_MIRROR) {
-            W(reflect_at_mirror)(sc, b, &s, mat, group, in);
+            W(reflect_at_mirror)(sc, b, &s, mat, group, false, in);
             continue;
         }
 #if ST_RAY_WIDTH == 1
@@ -164,7 +173,7 @@ inline rmask_t W(light_step)(const SceneRefs* sc, W(Branch)* b, uint group, uint
                                        false, c, split) == ST_SPLIT;
         if (*split_made) return 0;
 #else
-        const W(Interface) it = W(dielectric_interface)(sc, mat, &s, &b->ray, group);
+        const W(Interface) it = W(branch_interface)(sc, mat, &s, b, group, false);
         W(choose_fresnel)(b, &it, &s, W(stream_random)(pattern, stream, dim + 2), false, in);
 #endif
     }

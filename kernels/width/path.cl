@@ -175,6 +175,9 @@ inline rmask_t W(path_scatter)(const SceneRefs* sc, __global const StEmitter* em
     b->diffuse_depth = i_select(b->diffuse_depth, b->diffuse_depth + 1, bent);
     b->cam.last_pdf = r_select(b->cam.last_pdf, W(scatter_pdf)(&bs, wi, wo, s->n), bent);
     b->cam.transmitted_distance = r_select(b->cam.transmitted_distance, (rreal_t)(0), bent);
+#ifdef ST_HAS_POLARISATION
+    W(depolarise)(&b->pol, bent);
+#endif
     return on;
 }
 
@@ -207,10 +210,18 @@ inline rmask_t W(path_step)(const SceneRefs* sc, __global const StEmitter* emitt
             W(path_scatter)(sc, emitters, b, &s, &hit, mat, group, pattern, stream, dim, in, radiance, rays);
             continue;
         }
+#ifdef ST_HAS_POLARISER
+        if (is_polariser(mat)) {
+            /* Straight through, as a sheet's specular transmission: the last vertex's density still holds. */
+            W(pass_polariser)(sc, b, &s, mat, group, true, in);
+            b->cam.transmitted_distance = r_select(b->cam.transmitted_distance, b->cam.transmitted_distance + hit.t, in);
+            continue;
+        }
+#endif
         b->cam.last_pdf = r_select(b->cam.last_pdf, (rreal_t)(0), in);
 #ifdef ST_HAS_MIRROR
         if (mat->kind == ST_MATERIAL_MIRROR) {
-            W(reflect_at_mirror)(sc, b, &s, mat, group, in);
+            W(reflect_at_mirror)(sc, b, &s, mat, group, true, in);
             continue;
         }
 #endif
@@ -221,7 +232,7 @@ inline rmask_t W(path_step)(const SceneRefs* sc, __global const StEmitter* emitt
                                            dim + 2, true, c, split) == ST_SPLIT;
             if (*split_made) return 0;
 #else
-            const W(Interface) it = W(dielectric_interface)(sc, mat, &s, &b->ray, group);
+            const W(Interface) it = W(branch_interface)(sc, mat, &s, b, group, true);
             W(choose_fresnel)(b, &it, &s, W(stream_random)(pattern, stream, dim + 2), true, in);
 #endif
             continue;

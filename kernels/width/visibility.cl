@@ -28,6 +28,9 @@ inline lanes_t W(transmittance_along)(const SceneRefs* sc, const W(Ray)* ray, rr
 #ifdef ST_HAS_SPECULAR_TRANSMISSION
     lanes_t through = r_select((lanes_t)(0), (lanes_t)(1), live);
     W(Ray) r = *ray;
+#ifdef ST_HAS_POLARISER
+    W(Polarisation) pol = W(unpolarised)();
+#endif
     const rvec3_t end = v3_add(ray->origin, v3_scale(ray->direction, t_max));
     rreal_t left = t_max;
     for (uint k = 0; m_any(live); ++k) {
@@ -35,9 +38,20 @@ inline lanes_t W(transmittance_along)(const SceneRefs* sc, const W(Ray)* ray, rr
         live &= W(hit_something)(&h);
         if (!m_any(live)) break;
         rint_t row = (rint_t)((int)ST_NO_SPECTRUM);
+#ifdef ST_HAS_POLARISER
+        rint_t blocked = (rint_t)((int)ST_NO_SPECTRUM);
+        rvec3_t axis = r.direction;
+#endif
         ST_EACH_RAY(live) {
             MaterialRef m = sc->materials + ST_RAY_INT(h.material);
             if (has_specular_transmission(m)) ST_PUT_INT(row, (int)sheet_specular_transmittance_row(m));
+#ifdef ST_HAS_POLARISER
+            if (is_polariser(m)) {
+                ST_PUT_INT(row, (int)polariser_transmittance_row(m));
+                ST_PUT_INT(blocked, (int)polariser_blocked_row(m));
+                ST_PUT_VEC3(axis, polariser_world_axis(m));
+            }
+#endif
         }
         const rmask_t opaque = live & m_int(row == (int)ST_NO_SPECTRUM);
         through = r_select(through, (lanes_t)(0), k == ST_MAX_SHEETS ? live : opaque);
@@ -48,10 +62,19 @@ inline lanes_t W(transmittance_along)(const SceneRefs* sc, const W(Ray)* ray, rr
 #ifdef ST_HAS_TEXTURES
         rreal_t u, v;
         W(surface_uv)(sc, &h, p, live, &u, &v);
-        through = r_select(through, through * W(surface_spectrum_per_ray)(sc, row, group, u, v, live), live);
+        lanes_t tau = W(surface_spectrum_per_ray)(sc, row, group, u, v, live);
 #else
-        through = r_select(through, through * r_spectrum(sc, row, group, live), live);
+        lanes_t tau = r_spectrum(sc, row, group, live);
 #endif
+#ifdef ST_HAS_POLARISER
+        /* Polarisers in turn: the light leaves the source unpolarised (a shadow ray ends at an
+         * unpolarised light, and starts at a scattering vertex, which depolarises). */
+        const rmask_t polarising = live & m_int(blocked != (int)ST_NO_SPECTRUM);
+        if (m_any(polarising))
+            tau = r_select(tau, W(polariser_factor)(&pol, tau, r_spectrum(sc, blocked, group, polarising), axis, r.direction, false, polarising),
+                           polarising);
+#endif
+        through = r_select(through, through * tau, live);
         const rvec3_t ng = W(geometric_normal)(sc, &h, p, live);
         r.origin = v3_select(r.origin, W(offset_ray_origin)(p, scale, v3_select(v3_neg(ng), ng, v3_dot(ng, r.direction) > 0)), live);
         left = r_select(left, v3_dot(v3_sub(end, r.origin), r.direction), live);

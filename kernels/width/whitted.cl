@@ -52,9 +52,9 @@ inline rmask_t W(whitted_step)(const SceneRefs* sc, W(Branch)* b, uint group, ui
             if (deep) {
                 b->weight = r_select(b->weight, (lanes_t)(0), in);
             } else if (mat->kind == ST_MATERIAL_MIRROR) {
-                W(reflect_at_mirror)(sc, b, &s, mat, group, in);
+                W(reflect_at_mirror)(sc, b, &s, mat, group, true, in);
             } else {
-                const W(Interface) it = W(dielectric_interface)(sc, mat, &s, &b->ray, group);
+                const W(Interface) it = W(branch_interface)(sc, mat, &s, b, group, true);
                 if (!*reflects) {
                     *refl = *b;
                     refl->weight = (lanes_t)(0);
@@ -82,6 +82,13 @@ inline rmask_t W(whitted_step)(const SceneRefs* sc, W(Branch)* b, uint group, ui
             }
             continue;
         }
+#ifdef ST_HAS_POLARISER
+        if (is_polariser(mat)) {
+            if (deep) b->weight = r_select(b->weight, (lanes_t)(0), in);
+            else W(pass_polariser)(sc, b, &s, mat, group, true, in);
+            continue;
+        }
+#endif
         rmask_t on = m_not(ST_ALL_RAYS);
         if (!m_any(W(whitted_emission)(sc, b, &s, mat, group, in, radiance)))
             on = W(whitted_shade)(sc, b, &s, mat, group, min_weight, in, radiance, rays);

@@ -29,6 +29,14 @@ std::string with(const std::string& from, const std::string& to) {
     return s.replace(at, from.size(), to);
 }
 
+const char* kPointLight = R"({"type": "point", "position": [2, 2, 2], "spectrum": {"illuminant": "D65"}})";
+
+// A beam light with the given "polarisation" value.
+std::string beam_with(const std::string& polarisation) {
+    return R"({"type": "beam", "center": [-3, 0, 0], "direction": [1, 0, 0], "radius": 0.1, "spectrum": {"illuminant": "D65"},
+               "polarisation": )" + polarisation + "}";
+}
+
 struct BadCase {
     const char* name;
     std::string json;
@@ -64,6 +72,34 @@ std::vector<BadCase> bad_cases() {
         {"light_paths_zero", with(R"("spp": 1})", R"("spp": 1, "light_paths": 0})"), "/render/light_paths", "(0, 1]"},
         {"light_paths_above_one", with(R"("spp": 1})", R"("spp": 1, "light_paths": 2})"), "/render/light_paths", "(0, 1]"},
         {"not_json", "{ this is not json", "/", "valid JSON"},
+        {"polariser_axis_zero", with(R"({"type": "phong", "kd": 0.5, "ks": 0.2, "exponent": 10})",
+                                     R"({"type": "polariser", "axis": [0, 0, 0]})"),
+         "/materials/m/axis", "a non-zero vector"},
+        {"polariser_blocks_more_than_it_passes",
+         with(R"({"type": "phong", "kd": 0.5, "ks": 0.2, "exponent": 10})",
+              R"({"type": "polariser", "axis": [1, 0, 0], "transmittance": 0.5, "blocked": 0.6})"),
+         "/materials/m/blocked", "in [0, transmittance]"},
+        {"polariser_above_one", with(R"({"type": "phong", "kd": 0.5, "ks": 0.2, "exponent": 10})",
+                                     R"({"type": "polariser", "axis": [1, 0, 0], "transmittance": 1.2})"),
+         "/materials/m/transmittance", "in [0, 1]"},
+        {"beam_angle_not_finite", with(kPointLight, beam_with(R"({"linear": 1e300})")), "/lights/0/polarisation/linear",
+         "a finite angle in degrees"},
+        {"beam_both_forms", with(kPointLight, beam_with(R"({"linear": 10, "stokes": [1, 0, 0, 0]})")),
+         "/lights/0/polarisation", "either \"linear\""},
+        {"beam_stokes_unphysical", with(kPointLight, beam_with(R"({"stokes": [1, 0.8, 0.8, 0]})")),
+         "/lights/0/polarisation/stokes", "S1^2 + S2^2 + S3^2 <= S0^2"},
+        {"beam_stokes_no_intensity", with(kPointLight, beam_with(R"({"stokes": [0, 0, 0, 0]})")),
+         "/lights/0/polarisation/stokes/0", "S0 > 0"},
+        {"beam_stokes_short", with(kPointLight, beam_with(R"({"stokes": [1, 0, 0]})")), "/lights/0/polarisation/stokes",
+         "four numbers"},
+        {"polarisation_mode", with(R"("spp": 1})", R"("spp": 1, "polarisation": "partly"})"), "/render/polarisation",
+         "\"auto\", \"on\" or \"off\""},
+        {"polarisation_off_with_a_polariser",
+         with(R"("render": {"spp": 1},
+  "materials": {"m": {"type": "phong", "kd": 0.5, "ks": 0.2, "exponent": 10}})",
+              R"("render": {"spp": 1, "polarisation": "off"},
+  "materials": {"m": {"type": "polariser", "axis": [0, 1, 0]}})"),
+         "/render/polarisation", "material \"m\" is a polariser"},
     };
 }
 

@@ -1,0 +1,88 @@
+/* A branch's polarisation over a ray width (kernels/ray_width.cl; the matrices are
+ * kernels/polarisation.cl): per wavelength lane the Stokes vector divided by its S0, whose S0 is the
+ * branch's weight, in the frame of the unit axis `frame` across the ray (its second axis k x
+ * frame, k the direction light travels). Kept divided so that every scalar factor (a BSDF's, a
+ * probability's, an attenuation's) leaves it alone: only the interfaces and polarisers change it,
+ * and scattering vertices reset it. For a camera path it is the adjoint (kernels/polarisation.cl).
+ * At width 1 the lanes share the ray's frame; at width 16 ray l has its own. No include guard:
+ * included once per width. */
+
+typedef struct {
+    lanes_t q, u, v;   /* S1 / S0, S2 / S0, S3 / S0 */
+    rvec3_t frame;     /* the axis S1 is measured along (meaningless while q = u = v = 0) */
+} W(Polarisation);
+
+inline W(Polarisation) W(unpolarised)(void) {
+    W(Polarisation) p = {(lanes_t)(0), (lanes_t)(0), (lanes_t)(0), V3((rreal_t)(1), (rreal_t)(0), (rreal_t)(0))};
+    return p;
+}
+
+/* b's state where m holds, a's elsewhere. */
+inline W(Polarisation) W(select_polarisation)(W(Polarisation) a, const W(Polarisation)* b, rmask_t m) {
+    a.q = r_select(a.q, b->q, m);
+    a.u = r_select(a.u, b->u, m);
+    a.v = r_select(a.v, b->v, m);
+    a.frame = v3_select(a.frame, b->frame, m);
+    return a;
+}
+
+/* A scattering vertex's reflection is unpolarised (every BSDF here depolarises). */
+inline void W(depolarise)(W(Polarisation)* p, rmask_t m) {
+    p->q = r_select(p->q, (lanes_t)(0), m);
+    p->u = r_select(p->u, (lanes_t)(0), m);
+    p->v = r_select(p->v, (lanes_t)(0), m);
+}
+
+inline rvec3_t W(v3_cross)(rvec3_t a, rvec3_t b) {
+    return V3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
+}
+
+/* The s axis of the plane of incidence of direction d on normal n, normalize(n x d); at normal
+ * incidence (no plane) the state's own axis made perpendicular to d, or any axis across d. */
+inline rvec3_t W(incidence_axis)(rvec3_t d, rvec3_t n, rvec3_t frame) {
+    rvec3_t s = W(v3_cross)(n, d);
+    const rmask_t none = v3_dot(s, s) < (rreal_t)(REAL(1e-12));
+    if (m_any(none)) {
+        rvec3_t t, b;
+        W(onb)(d, &t, &b);
+        const rvec3_t f = v3_sub(frame, v3_scale(d, v3_dot(frame, d)));
+        s = v3_select(s, v3_select(t, f, v3_dot(f, f) > (rreal_t)(REAL(1e-12))), none);
+    }
+    return v3_normalize(s);
+}
+
+/* The state of the rays in `in` turned into the frame of `axis` (across k, the direction light
+ * travels there), then through matrix m: returns each lane's factor S0' / S0 = a + b q (0 where
+ * nothing passes, the state then unpolarised). adjoint: a camera path's (the transpose). */
+inline lanes_t W(polarise)(W(Polarisation)* p, const Mueller* m, rvec3_t axis, rvec3_t k, bool adjoint, rmask_t in) {
+    const rreal_t c = v3_dot(p->frame, axis), s = v3_dot(axis, W(v3_cross)(k, p->frame));
+    const rreal_t r = c * c + s * s;
+    const rmask_t turn = r > 0;
+    const rreal_t cos2 = r_select((rreal_t)(1), (c * c - s * s) / r, turn);
+    const rreal_t sin2 = r_select((rreal_t)(0), REAL(2.0) * c * s / r, turn);
+    const lanes_t q = cos2 * p->q + sin2 * p->u, u = cos2 * p->u - sin2 * p->q;
+    const lanes_t g = m->a + m->b * q;
+    const lanes_t inv = select((lanes_t)(0), (lanes_t)(1) / g, g > (lanes_t)(0));
+    const lanes_t d = adjoint ? -m->d : m->d;
+    W(Polarisation) out;
+    out.q = (m->b + m->a * q) * inv;
+    out.u = (m->c * u + d * p->v) * inv;
+    out.v = (m->c * p->v - d * u) * inv;
+    out.frame = axis;
+    *p = W(select_polarisation)(*p, &out, in);
+    return fmax(g, (lanes_t)(0));
+}
+
+/* The direction light travels along a branch's ray: its own for particles, the reverse for camera paths. */
+inline rvec3_t W(light_direction)(rvec3_t d, bool adjoint) { return adjoint ? v3_neg(d) : d; }
+
+#ifdef ST_HAS_POLARISER
+/* The factor a linear polariser of transmittances k1 along and k2 across its axis (a world
+ * vector; the ray sees its part across the ray) passes per lane of the rays in `in` of direction
+ * d, turning their state (adjoint: a camera path's). Seen along its axis, any axis across. */
+inline lanes_t W(polariser_factor)(W(Polarisation)* p, lanes_t k1, lanes_t k2, rvec3_t axis, rvec3_t d, bool adjoint, rmask_t in) {
+    const Mueller m = polariser_mueller(k1, k2);
+    const rvec3_t across = W(incidence_axis)(d, d, v3_sub(axis, v3_scale(d, v3_dot(d, axis))));
+    return W(polarise)(p, &m, across, W(light_direction)(d, adjoint), adjoint, in);
+}
+#endif
