@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # What tracking polarisation costs and changes (docs/performance.md and docs/numerics.md,
-# "Polarisation"), on newton-prism and the rainbow at 320x180:
+# "Polarisation"), at 320x180:
 #  1. render seconds with --polarisation off and on at equal samples, RUNS renders interleaved,
-#     medians, and their ratio;
-#  2. how much the unpolarised approximation was off: the image's mean luminance with
-#     polarisation over without, and the compare command's relative error between the two, beside
-#     the same error between two seeds without it (the noise floor at those samples).
+#     medians, and their ratio, on newton-prism, the rainbow, prism-view, dispersion-spheres and
+#     diamond;
+#  2. (newton-prism and the rainbow)
+#     how much the unpolarised approximation was off: the image's mean luminance with
+#     polarisation over without, and the compare command's relative error between the two, each
+#     beside the same figure between two seeds without it (the noise floor at those samples).
 #
 #   bench/polarisation.sh [BUILD]
 # Environment: RUNS (5).
@@ -20,10 +22,10 @@ bin=${binaries[0]}
 stat() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])" "$1" "$2"; }
 median() { sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
 
-declare -A spp=([newton-prism]=64 [rainbow]=16)
+declare -A spp=([newton-prism]=64 [rainbow]=16 [prism-view]=4 [dispersion-spheres]=4 [diamond]=4)
 echo "1. render seconds at equal samples (medians of $runs, interleaved)"
-printf '%-14s %6s %12s %12s %8s\n' scene spp off on on/off
-for scene in newton-prism rainbow; do
+printf '%-20s %6s %12s %12s %8s\n' scene spp off on on/off
+for scene in newton-prism rainbow prism-view dispersion-spheres diamond; do
     args=("$top/scenes/$scene.json" --width 320 --height 180 --spp "${spp[$scene]}" --time 0 --target-error 0 -q
           --kernel-cache "$work/kc")
     for mode in off on; do "$bin" render "${args[@]}" --polarisation "$mode" -o "$work/warm.exr" > /dev/null; done
@@ -36,12 +38,12 @@ for scene in newton-prism rainbow; do
     done
     off=$(awk '$1 == "off" {print $2}' "$work/rows" | median)
     on=$(awk '$1 == "on" {print $2}' "$work/rows" | median)
-    printf '%-14s %6s %12.3f %12.3f %8.2f\n' "$scene" "${spp[$scene]}" "$off" "$on" "$(echo "$on / $off" | bc -l)"
+    printf '%-20s %6s %12.3f %12.3f %8.2f\n' "$scene" "${spp[$scene]}" "$off" "$on" "$(echo "$on / $off" | bc -l)"
 done
 
 echo
 echo "2. the image with polarisation against without (320x180, 16x the samples above)"
-printf '%-14s %14s %18s %18s\n' scene "Y on/off" "rel. error on/off" "noise (2 seeds)"
+printf '%-14s %10s %18s %18s %18s\n' scene "Y on/off" "Y seed 2/seed 1" "rel. error on/off" "noise (2 seeds)"
 for scene in newton-prism rainbow; do
     args=("$top/scenes/$scene.json" --width 320 --height 180 --spp $((16 * ${spp[$scene]})) --time 0 --target-error 0 -q
           --kernel-cache "$work/kc")
@@ -52,7 +54,8 @@ for scene in newton-prism rainbow; do
     luminance() { oiiotool "$1" --ch R,G,B --printstats 2>/dev/null |
                   awk '/Stats Avg/ {printf "%.9g\n", 0.2722287 * $3 + 0.6740818 * $4 + 0.0536895 * $5}'; }
     ratio=$(echo "$(luminance "$work/on.exr") / $(luminance "$work/off.exr")" | bc -l)
+    seeds=$(echo "$(luminance "$work/off2.exr") / $(luminance "$work/off.exr")" | bc -l)
     diff=$("$bin" compare "$work/on.exr" "$work/off.exr" --json | python3 -c "import json,sys; print(json.load(sys.stdin)['relative_error'])")
     noise=$("$bin" compare "$work/off2.exr" "$work/off.exr" --json | python3 -c "import json,sys; print(json.load(sys.stdin)['relative_error'])")
-    printf '%-14s %14.4f %18.4f %18.4f\n' "$scene" "$ratio" "$diff" "$noise"
+    printf '%-14s %10.4f %18.4f %18.4f %18.4f\n' "$scene" "$ratio" "$seeds" "$diff" "$noise"
 done
