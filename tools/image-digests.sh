@@ -4,6 +4,8 @@
 # keep every image bit-identical compare two runs of this script:
 #   tools/image-digests.sh build > before.txt; (change, rebuild); tools/image-digests.sh build > after.txt
 #   diff before.txt after.txt
+# An older commit's build in another checkout compares too: tools/image-digests.sh ../other/build
+# (its binary, these scenes).
 # Options: a build folder (default build); SPP, WIDTH, HEIGHT and FLAGS (e.g. --generic) in the environment.
 set -euo pipefail
 build=${1:-build}
@@ -17,13 +19,14 @@ export POCL_CACHE_DIR="$top/$build/pocl-cache"
 for scene in "$top"/scenes/*.json; do
     name=$(basename "$scene" .json)
     "$top/$build/spectrace" render "$scene" --spp "$spp" --width "$width" --height "$height" --spectral ${FLAGS:-} \
-        --kernel-cache "$top/$build/kernel-cache" --stats "$out/$name.json" -o "$out/$name.exr" > /dev/null
+        --kernel-cache "$top/$build/kernel-cache" --stats "$out/$name.json" -o "$out/$name.exr" > /dev/null ||
+        { printf '%-20s failed (a build older than the scene?)\n' "$name"; continue; }
     digest=$(python3 - "$out/$name.exr" <<'PY'
-# The EXR's bytes with the values that change from run to run blanked: capDate (DateTime) and the
-# render time.
+# The EXR's bytes with the values that change from run to run blanked: capDate (DateTime), the
+# render time and the scene's path (so that two checkouts' builds compare).
 import hashlib, struct, sys
 data = bytearray(open(sys.argv[1], "rb").read())
-for name in (b"capDate\0string\0", b"spectrace:renderSeconds\0float\0"):
+for name in (b"capDate\0string\0", b"spectrace:renderSeconds\0float\0", b"spectrace:scene\0string\0"):
     key = data.find(name)
     if key >= 0:
         at = key + len(name)

@@ -68,7 +68,9 @@ inline lanes_t W(transmittance_along)(const SceneRefs* sc, const W(Ray)* ray, rr
 #endif
 #ifdef ST_HAS_POLARISER
         /* Polarisers in turn: the light leaves the source unpolarised (a shadow ray ends at an
-         * unpolarised light, and starts at a scattering vertex, which depolarises). */
+         * unpolarised light, and starts at a scattering vertex, which depolarises), and a
+         * polariser's matrix is symmetric, so what reaches the far end is the same read either
+         * way along the segment. */
         const rmask_t polarising = live & m_int(blocked != (int)ST_NO_SPECTRUM);
         if (m_any(polarising))
             tau = r_select(tau, W(polariser_factor)(&pol, tau, r_spectrum(sc, blocked, group, polarising), axis, r.direction, false, polarising),

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include <fmt/format.h>
 
@@ -291,5 +292,56 @@ TEST(Polarisation, StiffCasesStayFinite) {
         const std::string linear = R"("polarisation": {"linear": 0})";
         circular.replace(circular.find(linear), linear.size(), R"("polarisation": {"stokes": [2, 0, 0, 2]})");
         EXPECT_NEAR(mean_luminance(circular) / open, 0.5, 2e-6) << theta;
+    }
+}
+
+TEST(Polarisation, OnlyScenesThatNeedItCompileItIn) {
+    // The rule (render/features.h, polarisation_reason): a polariser, a polarised beam, a dielectric
+    // (into it and out: two interfaces) or two mirrors turn it on; "on" and "off" override.
+    const std::string lambert = support::plane_under_sky(30, R"({"type": "lambert"})", "path");
+    const std::string glass = support::plane_under_sky(30, R"({"type": "dielectric", "ior": 1.5})", "path");
+    const std::string mirror = support::plane_under_sky(30, R"({"type": "mirror"})", "path");
+    auto with_mode = [](std::string json, const char* mode) {
+        const std::string key = R"("max_depth": 3)";
+        return json.replace(json.find(key), key.size(), fmt::format(R"("max_depth": 3, "polarisation": "{}")", mode));
+    };
+    auto on = [](const std::string& json) {
+        const Features f = analyse_features(support::scene_from_json(json));
+        EXPECT_EQ(f.polarisation, f.build_options().find("-DST_HAS_POLARISATION") != std::string::npos);
+        return f.polarisation;
+    };
+    EXPECT_FALSE(on(lambert));
+    EXPECT_FALSE(on(mirror));  // one mirror: a single interface, nothing for a second to see
+    EXPECT_TRUE(on(glass));
+    EXPECT_TRUE(on(with_mode(lambert, "on")));
+    EXPECT_FALSE(on(with_mode(glass, "off")));
+    EXPECT_TRUE(on(malus_scene(0, 0, 0)));  // a polariser and a polarised beam
+    EXPECT_TRUE(analyse_features(support::scene_from_json(malus_scene(0, 0, 0))).polariser);
+    EXPECT_EQ(polarisation_reason(support::scene_from_json(glass)),
+              "light crosses two or more interfaces (dielectric \"m\": into it and out)");
+    // Two mirrors: light can meet one after the other.
+    std::string two = mirror;
+    const std::string floor = R"({"type": "plane", "point": [0, -1, 0], "normal": [0, 1, 0], "material": "black"})";
+    two.replace(two.find(floor), floor.size(), R"({"type": "plane", "point": [0, -1, 0], "normal": [0, 1, 0], "material": "m"})");
+    EXPECT_TRUE(on(two));
+    // check says so.
+    const std::string dir = support::temp_folder("polarisation_check");
+    std::ofstream(dir + "/glass.json") << glass;
+    const support::CommandResult c = support::run_spectrace("check '" + dir + "/glass.json'");
+    EXPECT_EQ(c.exit_code, 0);
+    EXPECT_NE(c.output.find("polarisation  on: light crosses two or more interfaces"), std::string::npos) << c.output;
+}
+
+TEST(Polarisation, TrackedWhereNothingPolarisesTheImageIsBitIdentical) {
+    // Compiled in ("on") where no interface polarises anything (a Lambert plane; Phong spheres and
+    // one mirror, whose matrix passes unpolarised light by exactly 1), the image is the one without.
+    for (const char* name : {"lambert-d65", "phong-spheres"}) {
+        Scene off = support::shipped_scene(name, 48, 27, 2), on = off;
+        off.render.polarisation = PolarisationMode::Off;
+        on.render.polarisation = PolarisationMode::On;
+        ASSERT_TRUE(analyse_features(on).polarisation);
+        const RenderResult a = render(support::device(), off), b = render(support::device(), on);
+        ASSERT_EQ(a.spectral.size(), b.spectral.size());
+        for (std::size_t i = 0; i < a.spectral.size(); ++i) ASSERT_EQ(a.spectral[i], b.spectral[i]) << name << " value " << i;
     }
 }

@@ -167,6 +167,8 @@ TEST(Rainbow, PrimaryBowIsPolarisedAlongTheBow) {
             }
         const auto [os, op] = drop_oracle(n, lo, hi);
         const double measured = (along - across) / (along + across), expected = (os - op) / (os + op);
+        if (std::getenv("SPECTRACE_RAINBOW_DEBUG"))
+            std::printf("band %.2f-%.2f degrees: P = %.4f, oracle %.4f\n", lo, hi, measured, expected);
         EXPECT_NEAR(measured, expected, 0.025) << "band " << lo << "-" << hi << " degrees";
         if (lo == bow - 0.3) {
             EXPECT_GE(expected, 0.9);

@@ -165,5 +165,15 @@ TEST(SceneErrors, BadFlagsExitWithTwo) {
     EXPECT_EQ(support::run_spectrace("render '" + scene + "' --bins 5000").exit_code, 2);
     EXPECT_EQ(support::run_spectrace("render '" + scene + "' -o '" + dir + "/x.png' --display Nope").exit_code, 2);
     EXPECT_EQ(support::run_spectrace("render '" + scene + "' -o '" + dir + "/x.xyz'").exit_code, 2);
+    EXPECT_EQ(support::run_spectrace("render '" + scene + "' --polarisation sometimes").exit_code, 2);
+    // Polarisation off where a polariser needs it: refused, naming the material.
+    const std::string sheet = dir + "/sheet.json";
+    std::string json = kGood;
+    const std::string phong = R"({"type": "phong", "kd": 0.5, "ks": 0.2, "exponent": 10})";
+    json.replace(json.find(phong), phong.size(), R"({"type": "polariser", "axis": [0, 1, 0]})");
+    std::ofstream(sheet) << json;
+    const support::CommandResult off = support::run_spectrace("render '" + sheet + "' --polarisation off -o '" + dir + "/x.png'");
+    EXPECT_EQ(off.exit_code, 2);
+    EXPECT_NE(off.output.find("--polarisation off: material \"m\" is a polariser"), std::string::npos) << off.output;
     EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
 }
