@@ -101,6 +101,27 @@ inline void film_amplitudes(lanes_t cos_i, lanes_t n1, lanes_t n2, lanes_t n3, l
     *rp = film_amplitude(amplitude_p(cq1, e1, q2, e2), amplitude_p(q2, e2, q3, e3), z);
 }
 
+/* The phase between a thin film's transmitted s and p amplitudes (dielectric media: k3 = 0), as
+ * the unit complex t_s conj(t_p) / |t_s conj(t_p)|. Airy: t = t12 t23 e^(i beta) / (1 + r12 r23 z),
+ * and with real indices each t_ij is 1 + r_ij times a real positive factor, so only those and the
+ * denominators carry phase (e^(i beta) is common to s and p). 1 where nothing is transmitted. */
+inline clanes_t film_transmission_phase(lanes_t cos_i, lanes_t n1, lanes_t n2, lanes_t n3, lanes_t k0d) {
+    const lanes_t q1 = n1 * cos_i, q1sq = q1 * q1;
+    const clanes_t e1 = c_make(n1 * n1, (lanes_t)(0)), e2 = c_make(n2 * n2, (lanes_t)(0)), e3 = c_make(n3 * n3, (lanes_t)(0));
+    const clanes_t q2 = c_sqrt(c_make((n2 - n1) * (n2 + n1) + q1sq, (lanes_t)(0)));
+    const clanes_t q3 = c_sqrt(c_make((n3 - n1) * (n3 + n1) + q1sq, (lanes_t)(0)));
+    const clanes_t z = c_exp_i(c_scale(q2, (lanes_t)(2) * k0d)), cq1 = c_make(q1, (lanes_t)(0));
+    const clanes_t one = c_make((lanes_t)(1), (lanes_t)(0));
+    const clanes_t s12 = amplitude_s(cq1, q2), s23 = amplitude_s(q2, q3);
+    const clanes_t p12 = amplitude_p(cq1, e1, q2, e2), p23 = amplitude_p(q2, e2, q3, e3);
+    const clanes_t ts = c_div(c_mul(c_add(one, s12), c_add(one, s23)), c_add(one, c_mul(c_mul(s12, s23), z)));
+    const clanes_t tp = c_div(c_mul(c_add(one, p12), c_add(one, p23)), c_add(one, c_mul(c_mul(p12, p23), z)));
+    const clanes_t u = c_mul(ts, c_make(tp.re, -tp.im));
+    const lanes_t m = sqrt(c_norm(u));
+    const lmask_t none = !(m > (lanes_t)(0));
+    return c_make(select(u.re / m, (lanes_t)(1), none), select(u.im / m, (lanes_t)(0), none));
+}
+
 /* Unpolarised reflectance (|r_s|^2 + |r_p|^2) / 2 of a thin film of index n2 and thickness d on a
  * substrate of complex index n3 + i k3 (k3 = 0: a dielectric), seen from a medium of index n1 at
  * incidence cosine cos_i; k0d = 2 pi d / wavelength (all indices relative to air, at air

@@ -63,8 +63,8 @@ inline Mueller dielectric_reflection_mueller(lanes_t cos_i, lanes_t eta, lanes_t
 }
 
 /* Transmission through a lossless interface whose reflection is r: T_s = 1 - R_s and T_p = 1 - R_p
- * (the eta^2 of radiance is the caller's), with t_s t_p real and positive (no retardance; a
- * film's transmitted phase difference is left out). */
+ * (the eta^2 of radiance is the caller's), with t_s conj(t_p) real and positive (a bare
+ * interface: no retardance; a film's phase is film_transmission_mueller's). */
 inline Mueller transmission_mueller(const Mueller* r) {
     const lanes_t ts = (lanes_t)(1) - (r->a + r->b), tp = (lanes_t)(1) - (r->a - r->b);
     Mueller m = {(lanes_t)(1) - r->a, -r->b, sqrt(fmax(ts * tp, (lanes_t)(0))), (lanes_t)(0)};
@@ -86,6 +86,16 @@ inline Mueller film_mueller(lanes_t cos_i, lanes_t n1, lanes_t n2, lanes_t n3, l
     clanes_t rs, rp;
     film_amplitudes(cos_i, n1, n2, n3, k3, k0d, &rs, &rp);
     return mueller_of_amplitudes(rs, rp);
+}
+
+/* Transmission through a thin film (film_transmission_phase): the bare form with the film's phase
+ * between t_s and t_p, c + i d = sqrt(T_s T_p) e^(i delta). */
+inline Mueller film_transmission_mueller(const Mueller* r, lanes_t cos_i, lanes_t n1, lanes_t n2, lanes_t n3, lanes_t k0d) {
+    Mueller m = transmission_mueller(r);
+    const clanes_t u = film_transmission_phase(cos_i, n1, n2, n3, k0d);
+    m.d = m.c * u.im;
+    m.c = m.c * u.re;
+    return m;
 }
 
 /* A linear polariser (in the frame of its transmission axis): intensity transmittance k1 along

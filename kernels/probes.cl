@@ -82,6 +82,15 @@ __kernel void probe_film(__global const float* in, __global float* out) {
     out[i] = (float)r.s0;
 }
 
+/* The film's transmitted s-p phase, atan2 of film_transmission_phase (inputs as probe_film's, k3 unused). */
+__kernel void probe_film_transmission_phase(__global const float* in, __global float* out) {
+    const uint i = get_global_id(0);
+    __global const float* p = in + 6 * i;
+    const clanes_t u = film_transmission_phase((lanes_t)((real)p[0]), (lanes_t)((real)p[1]), (lanes_t)((real)p[2]),
+                                               (lanes_t)((real)p[3]), (lanes_t)((real)p[5]));
+    out[i] = (float)atan2(u.im.s0, u.re.s0);
+}
+
 /* Spectrum row `row` of the table at lane group 0 (16 floats). */
 __kernel void probe_spectrum_row(ST_RENDER_PARAMS, const uint row, __global float* out) {
     const uint lanes = frame->lane_groups * ST_LANE_WIDTH;

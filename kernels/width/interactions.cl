@@ -156,22 +156,23 @@ inline W(Interface) W(branch_interface)(const SceneRefs* sc, MaterialRef mat, co
     const rvec3_t k = W(light_direction)(b->ray.direction, adjoint);
     const lanes_t cos_i = (lanes_t)(it.cos_i);
     Mueller r = dielectric_reflection_mueller(cos_i, it.eta, it.c2);
+    Mueller t = transmission_mueller(&r);
 #ifdef ST_HAS_COATING
     if (it.coated) {
         const lanes_t n_in = spectrum_lanes(sc->spectra, sc->lanes, dielectric_index_inside_row(mat), group);
         const lanes_t n_out = spectrum_lanes(sc->spectra, sc->lanes, dielectric_index_outside_row(mat), group);
         lanes_t n2, k0d;
         W(coating_at)(sc, mat, s, group, &n2, &k0d);
-        const Mueller film = film_mueller(cos_i, r_select(n_in, n_out, s->front), n2, r_select(n_out, n_in, s->front),
-                                          (lanes_t)(0), k0d);
+        const lanes_t n1 = r_select(n_in, n_out, s->front), n3 = r_select(n_out, n_in, s->front);
+        const Mueller film = film_mueller(cos_i, n1, n2, n3, (lanes_t)(0), k0d);
         const lmask_t tir = it.c2 <= (lanes_t)(0);
         r.a = select(film.a, (lanes_t)(1), tir);
         r.b = select(film.b, (lanes_t)(0), tir);
         r.c = film.c;
         r.d = film.d;
+        t = film_transmission_mueller(&r, cos_i, n1, n2, n3, k0d);
     }
 #endif
-    const Mueller t = transmission_mueller(&r);
     it.reflected = b->pol;
     it.refracted = b->pol;
     it.fr = W(polarise)(&it.reflected, &r, axis, k, adjoint, ST_ALL_RAYS);

@@ -152,3 +152,61 @@ TEST(Film, OnlyScenesWithAFilmCompileItIn) {
     EXPECT_NE(analyse_features(coated, false).build_options().find("-DST_HAS_COATING"), std::string::npos);
     EXPECT_EQ(analyse_features(bare, false).build_options().find("ST_HAS_COATING"), std::string::npos);
 }
+
+namespace {
+
+// The phase between a film's transmitted s and p amplitudes by the characteristic matrix (as
+// matrix_reflectance; real indices): t = 2 y1 / (y1 B + C) per polarisation, of the tangential
+// field, which for p differs from the field's amplitude by a real positive factor.
+double matrix_transmission_phase(double cos_i, double n1, double n2, double n3, double d, double nm) {
+    const double s = n1 * std::sqrt(std::max(0.0, 1 - cos_i * cos_i));
+    auto cos_in = [&](double n) { return std::sqrt(cplx(1.0 - (s / n) * (s / n))); };
+    const cplx c1 = cos_i, c2 = cos_in(n2), c3 = cos_in(n3);
+    const cplx b = 2 * M_PI * n2 * d * c2 / nm, i(0, 1), tb = std::tan(b);
+    cplx t[2];
+    for (int p : {0, 1}) {
+        const cplx y1 = p ? n1 / c1 : n1 * c1, y2 = p ? n2 / c2 : n2 * c2, y3 = p ? n3 / c3 : n3 * c3;
+        const cplx B = 1.0 + (-i * tb / y2) * y3, C = -i * y2 * tb + y3;
+        t[p] = 2.0 * y1 / (y1 * B + C);
+    }
+    return std::arg(t[0] * std::conj(t[1]));
+}
+
+}  // namespace
+
+TEST(Film, TransmittedPhaseBetweenSAndPEqualsTheCharacteristicMatrix) {
+    // What a film does to the light it lets through, with polarisation on: the phase between its
+    // s and p parts (0 for a bare interface and for any film at normal incidence). MgF2 and TiO2 on
+    // crown glass, a soap film in air, MgF2 seen from inside the glass (up to 40 degrees: beyond 41
+    // nothing leaves), and a film of 1.2 between 1.52 and 1.45 that light tunnels through at 60
+    // degrees; five thicknesses, three angles, 550 nm.
+    struct Stack {
+        double n1, n2, n3, steepest;
+    };
+    const Stack stacks[] = {{1, 1.38, 1.52, 60}, {1, 2.4, 1.52, 60}, {1, 1.33, 1, 60}, {1.52, 1.38, 1, 40}, {1.52, 1.2, 1.45, 60}};
+    std::vector<FilmCase> cases;
+    std::vector<double> expected;
+    for (const Stack& st : stacks)
+        for (double d : {0.0, 40.0, 99.6, 199.3, 1000.0})
+            for (double deg : {0.0, 30.0, st.steepest}) {
+                const double c = std::cos(deg * kDeg);
+                cases.push_back({static_cast<float>(c), static_cast<float>(st.n1), static_cast<float>(st.n2),
+                                 static_cast<float>(st.n3), 0.0f, static_cast<float>(2 * M_PI * d / 550)});
+                expected.push_back(matrix_transmission_phase(static_cast<float>(c), st.n1, st.n2, st.n3, d, 550));
+            }
+    support::ProbeScene probe(support::empty_scene(), support::centre_wavelengths(380, 780), false);
+    std::vector<float> in;
+    for (const FilmCase& c : cases) in.insert(in.end(), {c.cos_i, c.n1, c.n2, c.n3, c.k3, c.k0d});
+    cl::Kernel k = probe.kernel("probe_film_transmission_phase");
+    k.setArg(0, probe.input(in));
+    const cl::Buffer out = probe.output(cases.size());
+    k.setArg(1, out);
+    const std::vector<float> phase = probe.run(k, cases.size(), out, cases.size());
+    double largest = 0;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        EXPECT_NEAR(phase[i], expected[i], 2e-5) << "case " << i << ": n " << cases[i].n1 << ", " << cases[i].n2 << ", "
+                                                 << cases[i].n3 << ", cos " << cases[i].cos_i << ", k0d " << cases[i].k0d;
+        largest = std::max(largest, std::abs(expected[i]));
+    }
+    EXPECT_GT(largest, 0.05);  // the stacks do part s from p
+}
