@@ -48,16 +48,19 @@ struct FilmCase {
     float cos_i, n1, n2, n3, k3, k0d;
 };
 
-std::vector<float> kernel_film(const std::vector<FilmCase>& cases, bool fp64) {
+// One value per case from the film probe `kernel_name` (kernels/probes.cl).
+std::vector<float> film_probe(const char* kernel_name, const std::vector<FilmCase>& cases, bool fp64) {
     support::ProbeScene probe(support::empty_scene(), support::centre_wavelengths(380, 780), fp64);
     std::vector<float> in;
     for (const FilmCase& c : cases) in.insert(in.end(), {c.cos_i, c.n1, c.n2, c.n3, c.k3, c.k0d});
-    cl::Kernel k = probe.kernel("probe_film");
+    cl::Kernel k = probe.kernel(kernel_name);
     k.setArg(0, probe.input(in));
     const cl::Buffer out = probe.output(cases.size());
     k.setArg(1, out);
     return probe.run(k, cases.size(), out, cases.size());
 }
+
+std::vector<float> kernel_film(const std::vector<FilmCase>& cases, bool fp64) { return film_probe("probe_film", cases, fp64); }
 
 }  // namespace
 
@@ -194,14 +197,7 @@ TEST(Film, TransmittedPhaseBetweenSAndPEqualsTheCharacteristicMatrix) {
                                  static_cast<float>(st.n3), 0.0f, static_cast<float>(2 * M_PI * d / 550)});
                 expected.push_back(matrix_transmission_phase(static_cast<float>(c), st.n1, st.n2, st.n3, d, 550));
             }
-    support::ProbeScene probe(support::empty_scene(), support::centre_wavelengths(380, 780), false);
-    std::vector<float> in;
-    for (const FilmCase& c : cases) in.insert(in.end(), {c.cos_i, c.n1, c.n2, c.n3, c.k3, c.k0d});
-    cl::Kernel k = probe.kernel("probe_film_transmission_phase");
-    k.setArg(0, probe.input(in));
-    const cl::Buffer out = probe.output(cases.size());
-    k.setArg(1, out);
-    const std::vector<float> phase = probe.run(k, cases.size(), out, cases.size());
+    const std::vector<float> phase = film_probe("probe_film_transmission_phase", cases, false);
     double largest = 0;
     for (std::size_t i = 0; i < cases.size(); ++i) {
         EXPECT_NEAR(phase[i], expected[i], 2e-5) << "case " << i << ": n " << cases[i].n1 << ", " << cases[i].n2 << ", "
