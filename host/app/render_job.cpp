@@ -30,9 +30,7 @@ Scene load_with_overrides(const RenderCommand& cmd) {
     if (cmd.height > 0) scene.film.height = cmd.height;
     if (!cmd.dispersion.empty()) scene.render.dispersion = *dispersion_mode_named(cmd.dispersion);
     if (!cmd.polarisation.empty()) {
-        scene.render.polarisation = cmd.polarisation == "on"    ? PolarisationMode::On
-                                    : cmd.polarisation == "off" ? PolarisationMode::Off
-                                                                : PolarisationMode::Auto;
+        scene.render.polarisation = *polarisation_mode_named(cmd.polarisation);  // CLI11 checked the name
         const std::string why = polarisation_needed_by(scene);
         if (scene.render.polarisation == PolarisationMode::Off && !why.empty())
             throw InputError(fmt::format("--polarisation off: {} (scene {}), which needs polarisation", why, cmd.scene));

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "render/wavelength_lanes.h"
+#include "scene/polarisation_reader.h"
 
 namespace spectrace {
 
@@ -116,11 +117,7 @@ std::string polarisation_reason(const Scene& scene) {
         case PolarisationMode::Off: return "";
         case PolarisationMode::Auto: break;
     }
-    if (const Material* m = first_shape_material<PolariserMaterial>(scene)) return fmt::format("a polariser (material \"{}\")", m->name);
-    for (std::size_t i = 0; i < scene.beam_lights.size(); ++i) {
-        const auto& s = scene.beam_lights[i].stokes;
-        if (s[0] != 0 || s[1] != 0 || s[2] != 0) return fmt::format("a polarised beam (light {} of the beams in /lights)", i);
-    }
+    if (std::string needed = polarisation_needed_by(scene); !needed.empty()) return needed;
     if (const Material* m = first_shape_material<DielectricMaterial>(scene))
         return fmt::format("light crosses two or more interfaces (dielectric \"{}\": into it and out)", m->name);
     int mirrors = 0;

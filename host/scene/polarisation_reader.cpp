@@ -54,12 +54,17 @@ std::array<double, 3> read_beam_polarisation(const JsonReader& r) {
     return {v[1] / scale, v[2] / scale, v[3] / scale};
 }
 
+std::optional<PolarisationMode> polarisation_mode_named(const std::string& name) {
+    if (name == "auto") return PolarisationMode::Auto;
+    if (name == "on") return PolarisationMode::On;
+    if (name == "off") return PolarisationMode::Off;
+    return std::nullopt;
+}
+
 PolarisationMode read_polarisation_mode(const JsonReader& r) {
-    const std::string v = r.string();
-    if (v == "auto") return PolarisationMode::Auto;
-    if (v == "on") return PolarisationMode::On;
-    if (v == "off") return PolarisationMode::Off;
-    r.fail("\"auto\", \"on\" or \"off\"");
+    const auto mode = polarisation_mode_named(r.string());
+    if (!mode) r.fail("\"auto\", \"on\" or \"off\"");
+    return *mode;
 }
 
 std::string polarisation_needed_by(const Scene& scene) {
@@ -67,8 +72,10 @@ std::string polarisation_needed_by(const Scene& scene) {
         const Material& m = scene.materials[static_cast<std::size_t>(s.material)];
         if (m.is<PolariserMaterial>()) return fmt::format("material \"{}\" is a polariser", m.name);
     }
-    for (const auto& b : scene.beam_lights)
-        if (b.stokes[0] != 0 || b.stokes[1] != 0 || b.stokes[2] != 0) return "a beam is polarised";
+    for (std::size_t i = 0; i < scene.beam_lights.size(); ++i) {
+        const auto& s = scene.beam_lights[i].stokes;
+        if (s[0] != 0 || s[1] != 0 || s[2] != 0) return fmt::format("beam {} of /lights' beams is polarised", i);
+    }
     return "";
 }
 

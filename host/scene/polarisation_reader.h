@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 
 #include "scene/json_reader.h"
@@ -18,11 +19,12 @@ PolariserMaterial read_polariser(const JsonReader& r, const SpectralSettings& ra
 // of beam_polarisation_frame. Returns the Stokes vector divided by S0.
 std::array<double, 3> read_beam_polarisation(const JsonReader& r);
 
-// "auto", "on" or "off".
+// "auto", "on" or "off" (the scene's render.polarisation, the --polarisation flag).
+std::optional<PolarisationMode> polarisation_mode_named(const std::string& name);
 PolarisationMode read_polarisation_mode(const JsonReader& r);
 
 // Why a scene cannot be rendered with polarisation off (a polariser on a shape, a polarised
-// beam: they mean nothing without it), or empty.
+// beam: they mean nothing without it), or empty. "auto" turns polarisation on for these first.
 std::string polarisation_needed_by(const Scene& scene);
 
 // render.polarisation "off" in a scene with a polariser on a shape or a polarised beam: fails at

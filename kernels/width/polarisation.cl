@@ -37,17 +37,23 @@ inline rvec3_t W(v3_cross)(rvec3_t a, rvec3_t b) {
     return V3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
 }
 
+/* Vector a made perpendicular to unit direction d (unnormalised), or any axis across d where a
+ * has no part across it. */
+inline rvec3_t W(across)(rvec3_t a, rvec3_t d) {
+    const rvec3_t f = v3_sub(a, v3_scale(d, v3_dot(a, d)));
+    const rmask_t none = m_not(v3_dot(f, f) > (rreal_t)(REAL(1e-12)));
+    if (!m_any(none)) return f;
+    rvec3_t t, b;
+    W(onb)(d, &t, &b);
+    return v3_select(f, t, none);
+}
+
 /* The s axis of the plane of incidence of direction d on normal n, normalize(n x d); at normal
  * incidence (no plane) the state's own axis made perpendicular to d, or any axis across d. */
 inline rvec3_t W(incidence_axis)(rvec3_t d, rvec3_t n, rvec3_t frame) {
     rvec3_t s = W(v3_cross)(n, d);
     const rmask_t none = v3_dot(s, s) < (rreal_t)(REAL(1e-12));
-    if (m_any(none)) {
-        rvec3_t t, b;
-        W(onb)(d, &t, &b);
-        const rvec3_t f = v3_sub(frame, v3_scale(d, v3_dot(frame, d)));
-        s = v3_select(s, v3_select(t, f, v3_dot(f, f) > (rreal_t)(REAL(1e-12))), none);
-    }
+    if (m_any(none)) s = v3_select(s, W(across)(frame, d), none);
     return v3_normalize(s);
 }
 
@@ -82,7 +88,6 @@ inline rvec3_t W(light_direction)(rvec3_t d, bool adjoint) { return adjoint ? v3
  * d, turning their state (adjoint: a camera path's). Seen along its axis, any axis across. */
 inline lanes_t W(polariser_factor)(W(Polarisation)* p, lanes_t k1, lanes_t k2, rvec3_t axis, rvec3_t d, bool adjoint, rmask_t in) {
     const Mueller m = polariser_mueller(k1, k2);
-    const rvec3_t across = W(incidence_axis)(d, d, v3_sub(axis, v3_scale(d, v3_dot(d, axis))));
-    return W(polarise)(p, &m, across, W(light_direction)(d, adjoint), adjoint, in);
+    return W(polarise)(p, &m, v3_normalize(W(across)(axis, d)), W(light_direction)(d, adjoint), adjoint, in);
 }
 #endif
