@@ -34,6 +34,36 @@ inline __global const float* set_xyz_rows(const WorkItem* w, __global const floa
     return xyz_rows + (size_t)w->set * 3 * w->lanes;
 }
 
+/* A camera sample's light per lane: its radiance, or with polarised output (--polarised) its
+ * Stokes vector S0..S3 in the camera's frame (kernels/width/polarisation.cl, camera_polarisation).
+ * ST_RADIANCE is its S0. */
+#ifdef ST_POLARISED_OUTPUT
+typedef struct {
+    lanes_t s[4];
+} Radiance;
+#define ST_RADIANCE(r) ((r).s[0])
+inline Radiance no_radiance(void) {
+    Radiance r = {{(lanes_t)(0), (lanes_t)(0), (lanes_t)(0), (lanes_t)(0)}};
+    return r;
+}
+/* acc += w x (ST_ADD_WHERE) for branch b's rays in mask, and each of S1..S3 its share: the light
+ * added is unpolarised (emitters, and what a scattering vertex reflects), so the adjoint rows'
+ * first components (x evaluated once: it may trace shadow rays). */
+#define ST_ADD_LIGHT(acc, mask, b, w, x)                                                         \
+    do {                                                                                         \
+        if (m_any(mask)) {                                                                       \
+            const lanes_t w_ = (w), x_ = (x);                                                    \
+            ST_ADD_WHERE((acc).s[0], mask, w_, x_);                                              \
+            for (int k_ = 0; k_ < 3; ++k_) ST_ADD_WHERE((acc).s[k_ + 1], mask, w_ * (b)->pol.rows[k_][0], x_); \
+        }                                                                                        \
+    } while (0)
+#else
+typedef lanes_t Radiance;
+#define ST_RADIANCE(r) (r)
+inline Radiance no_radiance(void) { return (lanes_t)(0); }
+#define ST_ADD_LIGHT(acc, mask, b, w, x) ST_ADD_WHERE(acc, mask, w, x)
+#endif
+
 /* The per-pixel, per-batch random pattern; the batches of the samples are independent. */
 inline uint pixel_pattern(__constant const StFrame* frame, uint pixel, uint sample_index) {
     return hash_combine(hash_combine(hash_u32(pixel), frame->seed), sample_index % ST_BATCHES);
@@ -103,14 +133,23 @@ inline void add_to_batch(__constant const StFrame* frame, uint pixel, uint group
 }
 
 /* Adds a sample's radiance to its pixel (and its XYZ to its batch); NaN or Inf must never reach
- * the image: each bad lane is counted (a bug to report) and dropped. */
-inline void accumulate(__constant const StFrame* frame, const WorkItem* w, uint sample_index, lanes_t radiance, uint rays,
+ * the image: each bad lane is counted (a bug to report) and dropped. With polarised output the
+ * accumulator holds S0 and then S1, S2, S3, each a plane of pixels x lanes. */
+inline void accumulate(__constant const StFrame* frame, const WorkItem* w, uint sample_index, Radiance radiance, uint rays,
                        __global float* accum, __global float* batches, __global const float* xyz_rows,
                        __global StCounters* counter) {
-    const uint nonfinite = drop_nonfinite(&radiance);
+    uint nonfinite = drop_nonfinite(&ST_RADIANCE(radiance));
     __global float* dst = accum + (size_t)w->pixel * w->lanes + (size_t)w->group * ST_LANE_WIDTH;
-    ST_STORE_LANES(ST_LOAD_LANES(dst) + ST_FLOAT_LANES(radiance), dst);
-    add_to_batch(frame, w->pixel, w->group, w->lanes, sample_index, radiance, batches, set_xyz_rows(w, xyz_rows));
+    ST_STORE_LANES(ST_LOAD_LANES(dst) + ST_FLOAT_LANES(ST_RADIANCE(radiance)), dst);
+#ifdef ST_POLARISED_OUTPUT
+    const size_t plane = (size_t)frame->width * frame->height * w->lanes;
+    for (uint k = 1; k < 4; ++k) {
+        nonfinite += drop_nonfinite(&radiance.s[k]);
+        __global float* sk = dst + k * plane;
+        ST_STORE_LANES(ST_LOAD_LANES(sk) + ST_FLOAT_LANES(radiance.s[k]), sk);
+    }
+#endif
+    add_to_batch(frame, w->pixel, w->group, w->lanes, sample_index, ST_RADIANCE(radiance), batches, set_xyz_rows(w, xyz_rows));
     counter->rays += rays;
     counter->nonfinite += nonfinite;
 }

@@ -52,6 +52,14 @@ inline uint add_splat(volatile __global long* dst, real x) {
     return !(x <= 0);
 }
 
+/* The same for a Stokes component S1..S3 (--polarised), of either sign. */
+inline uint add_signed_splat(volatile __global long* dst, real x) {
+    if (!(fabs(x) < ST_SPLAT_MAX)) return 1;
+    const long v = (long)rint(x);
+    if (v != 0) atom_add(dst, v);
+    return 0;
+}
+
 #define ST_RAY_WIDTH 1
 #include "width/define.cl"
 #include "width/light.cl"
@@ -83,7 +91,7 @@ inline uint particle_lights(__constant const StFrame* frame) {
 #ifdef ST_HAS_POLARISATION
 /* A beam's polarisation (the host's normalised Stokes vector in its frame), every lane alike. */
 inline Polarisation beam_polarisation(__global const StBeamLight* b) {
-    Polarisation p;
+    Polarisation p = unpolarised();
     p.q = (lanes_t)((real)b->stokes[0]);
     p.u = (lanes_t)((real)b->stokes[1]);
     p.v = (lanes_t)((real)b->stokes[2]);

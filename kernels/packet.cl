@@ -58,6 +58,10 @@ inline Packet split_to_packet(const Branch* b, const Interface* it, const Surfac
     p.pol.u = it->refracted.u;
     p.pol.v = it->refracted.v;
     p.pol.frame = lanes3_of(it->refracted.frame);
+#ifdef ST_STOKES_ROWS
+    for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < 4; ++i) p.pol.rows[k][i] = it->refracted.rows[k][i];
+#endif
 #endif
     for (uint l = 0; l < ST_LANE_WIDTH; ++l) {
         ((uint*)&p.branch)[l] = lane_of(it->c2, l) > 0 ? (*next_branch)++ : 0u;

@@ -45,7 +45,7 @@ __kernel void render_path(ST_RENDER_PARAMS) {
     stack.items[0] = camera_branch(frame, w.pixel, group, sample_index, subpixel);
     stack.top = 1;
     stack.next_branch = 1;
-    lanes_t radiance = (lanes_t)(0);
+    Radiance radiance = no_radiance();
     uint rays = 0;
     while (stack.top > 0) {
         Branch b = stack.items[--stack.top];

@@ -25,6 +25,13 @@
  * first include inside some other #ifdef would hide it from the rest. */
 #ifdef ST_HAS_POLARISATION
 
+/* With polarised output (ST_POLARISED_OUTPUT) camera paths measure S1..S3 with three more rows of
+ * the adjoint each (width/polarisation.cl); particles carry the Stokes vector itself, so the
+ * light tracer's programs keep none. */
+#if defined(ST_POLARISED_OUTPUT) && !defined(ST_PARTICLE_STATE)
+#define ST_STOKES_ROWS
+#endif
+
 typedef struct {
     lanes_t a, b, c, d;
 } Mueller;

@@ -92,7 +92,11 @@ inline lanes_t used_lanes_weight(__constant const StFrame* frame, uint group) {
 
 /* The branch a camera sample starts with: every used lane shares the camera ray at full weight. */
 inline Branch camera_branch(__constant const StFrame* frame, uint pixel, uint group, uint sample_index, float2 subpixel) {
-    return start_branch(camera_ray(frame, pixel, sample_index, subpixel), used_lanes_weight(frame, group));
+    Branch b = start_branch(camera_ray(frame, pixel, sample_index, subpixel), used_lanes_weight(frame, group));
+#ifdef ST_POLARISED_OUTPUT
+    b.pol = camera_polarisation(frame, b.ray.direction); /* what measures S1, S2, S3 */
+#endif
+    return b;
 }
 
 /* Keeps a branch for later unless it is no brighter than min_weight; counts what a full stack

@@ -33,7 +33,7 @@
 
 /* The lanes of a dispersive split (kernels/packet.cl), with every reflected packet they make at
  * later dielectrics, on a stack of their own. */
-inline void whitted_packets(const SceneRefs* sc, const Packet* first, uint group, real min_weight, lanes_t* radiance,
+inline void whitted_packets(const SceneRefs* sc, const Packet* first, uint group, real min_weight, Radiance* radiance,
                             uint* rays, __global StCounters* c) {
     Packet stack[ST_PACKET_STACK];
     int top = 0;
@@ -64,7 +64,7 @@ __kernel void render_whitted(ST_RENDER_PARAMS) {
     BranchStack stack;
     stack.items[0] = camera_branch(frame, w.pixel, group, sample_index, subpixel);
     stack.top = 1;
-    lanes_t radiance = (lanes_t)(0);
+    Radiance radiance = no_radiance();
     uint rays = 0;
     while (stack.top > 0) {
         Branch b = stack.items[--stack.top];

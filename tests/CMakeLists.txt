@@ -10,7 +10,7 @@ include(GoogleTest)
 #   system       the spectrace program as a user runs it: the command line, files, signals, shards,
 #                a Slurm cluster on loopback, fuzzing
 # and timed/, wall-clock assertions (labelled system), which run alone (RUN_SERIAL).
-add_library(spectrace_test_support STATIC support/test_support.cpp support/probe_scene.cpp)
+add_library(spectrace_test_support STATIC support/test_support.cpp support/probe_scene.cpp support/polarisation_scenes.cpp)
 target_include_directories(spectrace_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(spectrace_test_support PUBLIC spectrace_core GTest::gtest)
 target_compile_definitions(spectrace_test_support PUBLIC

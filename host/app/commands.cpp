@@ -64,7 +64,7 @@ int run_merge(const MergeCommand& cmd) {
     result.width = total.sums.width;
     result.height = total.sums.height;
     result.bins = total.lanes();
-    resolve_sums(result.bins, total.sums, result.spectral, result.lines, result.xyz);
+    resolve_sums(result.bins, total.sums, result.spectral, result.lines, result.xyz, &result.stokes);
     RenderStats& s = result.stats;
     s.render_seconds = total.header.seconds;
     double sum = 0;

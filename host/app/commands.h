@@ -23,6 +23,7 @@ struct RenderCommand {
     std::string kernel_cache;
     std::string stats_file;
     bool spectral = false;
+    bool polarised = false;  // with spectral: S1, S2, S3 channels per bin too (polarisation on)
     bool aov = false;  // .exr: albedo, normal and depth layers
     std::string integrator;  // overrides the scene's
     std::string dispersion;  // overrides the scene's: packets or hero

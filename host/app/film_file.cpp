@@ -84,6 +84,7 @@ void write_film(const std::string& path, const FilmFile& film) {
     j["width"] = s.width;
     j["height"] = s.height;
     j["lanes"] = s.lanes;
+    j["stokes_planes"] = s.stokes_planes();
     j["batches"] = ST_BATCHES;
     j["data_bytes"] = (s.lane_sums.size() + s.batch_sums.size()) * sizeof(double) + s.counts.size() * sizeof(std::int32_t);
     j["data_checksum"] = film_checksum(j, s);
@@ -186,6 +187,7 @@ FilmFile read_film(const std::string& path) {
     if (!std::getline(in, header) || in.eof()) throw fail("truncated: the header line does not end");
     FilmFile f;
     nlohmann::json j;
+    int planes = 1;
     try {
         j = nlohmann::json::parse(header);
         require_integers(j, fail);
@@ -193,6 +195,10 @@ FilmFile read_film(const std::string& path) {
         f.sums.width = j.at("width");
         f.sums.height = j.at("height");
         f.sums.lanes = j.at("lanes");
+        // 1: S0; 4: S0..S3 of polarised output. Absent in films from before it: 1.
+        planes = j.value("stokes_planes", 1);
+        if (!j.value("stokes_planes", nlohmann::json(1)).is_number_integer() || (planes != 1 && planes != 4))
+            throw fail(fmt::format("header: stokes_planes is {}, expected 1 or 4", j.at("stokes_planes").dump()));
         if (j.at("batches").get<int>() != ST_BATCHES)
             throw fail(fmt::format("header: batches is {}, expected {}", j.at("batches").get<int>(), ST_BATCHES));
     } catch (const nlohmann::json::exception& e) {
@@ -201,17 +207,18 @@ FilmFile read_film(const std::string& path) {
     check_header(f, fail);
     FilmSums& s = f.sums;
     const std::uintmax_t pixels = s.pixels(), lanes = static_cast<std::uintmax_t>(s.lanes);
-    const std::uintmax_t expect = pixels * lanes * sizeof(double) + ST_BATCHES * pixels * 3 * sizeof(double) +
+    const std::uintmax_t expect = static_cast<std::uintmax_t>(planes) * pixels * lanes * sizeof(double) +
+                                  ST_BATCHES * pixels * 3 * sizeof(double) +
                                   pixels * ST_BATCHES * sizeof(std::int32_t);
     if (j.at("data_bytes").get<std::uintmax_t>() != expect)
-        throw fail(fmt::format("header: data_bytes is {}, expected {} for {}x{} pixels and {} lanes",
-                               j.at("data_bytes").get<std::uintmax_t>(), expect, s.width, s.height, s.lanes));
+        throw fail(fmt::format("header: data_bytes is {}, expected {} for {}x{} pixels, {} lanes and {} Stokes planes",
+                               j.at("data_bytes").get<std::uintmax_t>(), expect, s.width, s.height, s.lanes, planes));
     // The file must hold what the header claims before anything is allocated for it.
     const std::uintmax_t at = static_cast<std::uintmax_t>(in.tellg());
     if (file_bytes != at + expect + std::strlen(kTrailer))
         throw fail(fmt::format("truncated or damaged: {} bytes, but the header claims {} bytes of data after its {}", file_bytes,
                                expect, at));
-    read_raw(in, s.lane_sums, pixels * lanes);
+    read_raw(in, s.lane_sums, static_cast<std::uintmax_t>(planes) * pixels * lanes);
     read_raw(in, s.batch_sums, ST_BATCHES * pixels * 3);
     read_raw(in, s.counts, pixels * ST_BATCHES);
     std::string trailer(std::strlen(kTrailer), '\0');
@@ -256,6 +263,9 @@ void merge_film(FilmFile& into, const FilmFile& part, const std::string& part_pa
     if (part.sums.lanes != into.sums.lanes || b.bins != a.bins || b.active != a.active || b.lines != a.lines)
         throw refuse("the lanes", fmt::format("{} lanes over {} bins", part.sums.lanes, b.bins),
                      fmt::format("{} lanes over {} bins", into.sums.lanes, a.bins));
+    if (part.sums.stokes_planes() != into.sums.stokes_planes())
+        throw refuse("the Stokes planes (polarised output)", std::to_string(part.sums.stokes_planes()),
+                     std::to_string(into.sums.stokes_planes()));
     if (b.planned_samples != a.planned_samples)
         throw refuse("planned_samples", std::to_string(b.planned_samples), std::to_string(a.planned_samples));
     for (const auto& r : b.ranges)

@@ -2,10 +2,11 @@
 // belong to, so that shards rendered anywhere merge exactly (`spectrace render --shard K/N -o
 // part.film`, `spectrace merge part-*.film -o image.exr`). A merged film merges again.
 //
-// Layout: the line "spectrace film 2", a line of JSON (the header below, the byte count of the
-// data and its 64-bit checksum), the data (lane sums and batch sums as little-endian doubles, then
-// the per-pixel batch counts as int32) and the line "end of film". Anything else is refused
-// (format 1, before the checksum, with a word that it is older).
+// Layout: the line "spectrace film 3", a line of JSON (the header below, the size, lanes and
+// stokes_planes of the sums, the byte count of the data and its 64-bit checksum), the data (lane
+// sums, S0 and with polarised output S1..S3 after it, and batch sums as little-endian doubles,
+// then the per-pixel batch counts as int32) and the line "end of film". Anything else is refused
+// (formats 1 and 2, older, with a word that they are).
 #pragma once
 
 #include <array>

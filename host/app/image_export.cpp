@@ -97,11 +97,13 @@ std::vector<SpectralChannel> spectral_channels(const WavelengthLanes& bins) {
 
 namespace {
 
-// The spectral channels' values at pixel p (as spectral_channels orders them).
-void spectral_values(const RenderResult& result, std::size_t p, float* out) {
-    const std::size_t nb = static_cast<std::size_t>(result.bins.count()), nl = result.bins.lines().size();
-    for (std::size_t b = 0; b < nb; ++b) out[b] = result.spectral[p * nb + b];
-    for (std::size_t l = 0; l < nl; ++l) out[nb + l] = static_cast<float>(result.lines[p * nl + l] / kLinePassbandNm);
+// The spectral channels' values at pixel p (as spectral_channels orders them) of one Stokes
+// component's images (RenderResult's spectral and lines, or a StokesImage's).
+void spectral_values(const WavelengthLanes& bins, const std::vector<float>& spectral, const std::vector<float>& lines,
+                     std::size_t p, float* out) {
+    const std::size_t nb = static_cast<std::size_t>(bins.count()), nl = bins.lines().size();
+    for (std::size_t b = 0; b < nb; ++b) out[b] = spectral[p * nb + b];
+    for (std::size_t l = 0; l < nl; ++l) out[nb + l] = static_cast<float>(lines[p * nl + l] / kLinePassbandNm);
 }
 
 // The albedo XYZ of the auxiliary images, 3 per pixel.
@@ -184,6 +186,9 @@ void add_render_attributes(ImageToWrite& image, const RenderResult& result, cons
         image.string_attributes.emplace_back("spectrace:interrupted", fmt::format("true: {} samples per pixel", result.stats.samples));
 }
 
+// A Stokes component's channel: the S0 channel's name with S1, S2 or S3 in its place.
+std::string stokes_channel(const std::string& s0_name, int component) { return fmt::format("S{}", component) + s0_name.substr(2); }
+
 // RGB for viewers plus one channel per bin, radiance in W m^-2 sr^-1 nm^-1. The exposure is the
 // preview's alone: the spectral channels keep the absolute radiance their units declare, and the
 // EV attribute says what the RGB preview was scaled by. Each channel declares its passband (an
@@ -194,17 +199,27 @@ void add_spectral_channels(ImageToWrite& image, const RenderResult& result, cons
                            const ExportSettings& settings) {
     const std::vector<SpectralChannel> spectral = spectral_channels(result.bins);
     std::string lines;
-    for (const auto& c : spectral) {
-        image.channels.push_back(c.name);
-        image.string_attributes.emplace_back(c.name, passband(c.lower_nm, c.upper_nm));
-        if (c.line) lines += (lines.empty() ? "" : ";") + c.name;
-    }
+    // Polarised output: S1, S2, S3 after S0, channel for channel (the layout's Stokes components).
+    const int components = 1 + static_cast<int>(result.stokes.size());
+    for (int k = 0; k < components; ++k)
+        for (const auto& c : spectral) {
+            const std::string name = k == 0 ? c.name : stokes_channel(c.name, k);
+            image.channels.push_back(name);
+            image.string_attributes.emplace_back(name, passband(c.lower_nm, c.upper_nm));
+            if (c.line) lines += (lines.empty() ? "" : ";") + name;
+        }
     const std::size_t nch = image.channels.size(), pixels = rgb.size() / 3;
     image.pixels.resize(pixels * nch);
     for (std::size_t p = 0; p < pixels; ++p) {
         for (int k = 0; k < 3; ++k) image.pixels[p * nch + k] = rgb[p * 3 + k];
-        spectral_values(result, p, &image.pixels[p * nch + 3]);
+        for (int k = 0; k < components; ++k)
+            spectral_values(result.bins, k == 0 ? result.spectral : result.stokes[static_cast<std::size_t>(k - 1)].spectral,
+                            k == 0 ? result.lines : result.stokes[static_cast<std::size_t>(k - 1)].lines, p,
+                            &image.pixels[p * nch + 3 + static_cast<std::size_t>(k) * spectral.size()]);
     }
+    // S3 > 0: the field turns counter-clockwise as the camera sees the light come (right-handed
+    // about its direction of travel); S1 > 0 horizontal, S2 > 0 at +45 degrees towards up.
+    if (components > 1) image.string_attributes.emplace_back("polarisationHandedness", "right");
     image.string_attributes.emplace_back("spectralLayoutVersion", "1.0");
     image.string_attributes.emplace_back("emissiveUnits", "W.m^-2.sr^-1");
     if (!lines.empty()) image.string_attributes.emplace_back("spectrace:lineChannels", lines);

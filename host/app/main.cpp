@@ -66,6 +66,9 @@ CLI::App* add_render(CLI::App& app, RenderCommand& r) {
     render->add_option("--device", r.device, "OpenCL device: an index from 'spectrace devices' or a name substring");
     add_colour_options(render, r.ocio_config, r.display, r.working_space);
     render->add_flag("--spectral", r.spectral, "with .exr: also write one channel per wavelength bin and per line");
+    render->add_flag("--polarised", r.polarised,
+                     "with --spectral (or --shard): the Stokes vector, channels S1, S2, S3 beside S0 per bin and line "
+                     "(polarisation on)");
     render->add_flag("--aov", r.aov, "with .exr: also write albedo, shading normal (N) and depth (Z) layers");
     render->add_option("--kernel-cache", r.kernel_cache, "kernel binary cache folder ('off' to disable)");
     render->add_option("--stats", r.stats_file, "write render statistics (JSON) to this file");

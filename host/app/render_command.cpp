@@ -24,10 +24,11 @@ DeviceMemory device_memory(DeviceSession& device) {
 // The options beside the scene file that change a render's image: what a film's digest covers.
 std::string image_options(const RenderCommand& cmd, const Scene& scene) {
     return fmt::format("spectrace {}; bins {}; size {}x{}; integrator {}; dispersion {}; polarisation {}; seed {}; "
-                       "generic {}; fp64 {}",
+                       "generic {}; fp64 {}{}",
                        SPECTRACE_VERSION, scene.spectral.bins, scene.film.width, scene.film.height,
                        static_cast<int>(scene.render.integrator), static_cast<int>(scene.render.dispersion),
-                       static_cast<int>(scene.render.polarisation), scene.render.seed, cmd.generic, cmd.fp64);
+                       static_cast<int>(scene.render.polarisation), scene.render.seed, cmd.generic, cmd.fp64,
+                       scene.render.polarised_output ? "; polarised output" : "");
 }
 
 // A shard's film: its double sums under a header that says what they belong to.

@@ -29,12 +29,11 @@ Scene load_with_overrides(const RenderCommand& cmd) {
     if (cmd.width > 0) scene.film.width = cmd.width;
     if (cmd.height > 0) scene.film.height = cmd.height;
     if (!cmd.dispersion.empty()) scene.render.dispersion = *dispersion_mode_named(cmd.dispersion);
-    if (!cmd.polarisation.empty()) {
-        scene.render.polarisation = *polarisation_mode_named(cmd.polarisation);  // CLI11 checked the name
-        const std::string why = polarisation_needed_by(scene);
-        if (scene.render.polarisation == PolarisationMode::Off && !why.empty())
-            throw InputError(fmt::format("--polarisation off: {} (scene {}), which needs polarisation", why, cmd.scene));
-    }
+    scene.render.polarised_output = cmd.polarised;
+    if (!cmd.polarisation.empty()) scene.render.polarisation = *polarisation_mode_named(cmd.polarisation);  // CLI11 checked the name
+    if (const std::string why = polarisation_needed_by(scene); scene.render.polarisation == PolarisationMode::Off && !why.empty())
+        throw InputError(fmt::format("{}: {} (scene {}), which needs polarisation",
+                                     cmd.polarisation.empty() ? "render.polarisation \"off\"" : "--polarisation off", why, cmd.scene));
     if (cmd.seed >= 0) scene.render.seed = static_cast<std::uint32_t>(cmd.seed);
     return scene;
 }
@@ -120,6 +119,9 @@ OutputPlan plan_outputs(const RenderCommand& cmd, const RenderJob& job, const Co
         check_writable_output(out.path);
         if (cmd.spectral || cmd.aov) throw InputError("--spectral and --aov belong to the merge (spectrace merge), not to a shard");
     } else {
+        if (cmd.polarised && !cmd.spectral)
+            throw InputError(fmt::format("{}: --polarised adds the Stokes channels S1, S2, S3 to the spectral ones: give --spectral too",
+                                         out.path));
         validate_export(out.path, color, exp);
     }
     if (!out.stats_file.empty()) check_writable_output(out.stats_file);

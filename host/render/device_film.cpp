@@ -24,9 +24,9 @@ std::vector<float> xyz_rows(const std::vector<std::vector<std::array<float, 3>>>
 }  // namespace
 
 DeviceFilm::DeviceFilm(DeviceSession& device, const WavelengthLanes& bins, std::size_t pixels, std::size_t work_items,
-           const cl::Program* light_program, std::uint32_t light_paths, int wavelength_sets)
-    : queue_(device.queue()), bins_(bins), pixels_(pixels),
-      accum_floats_(pixels * static_cast<std::size_t>(bins.lanes())), work_items_(work_items),
+           const cl::Program* light_program, std::uint32_t light_paths, int wavelength_sets, int stokes_planes)
+    : queue_(device.queue()), bins_(bins), pixels_(pixels), plane_floats_(pixels * static_cast<std::size_t>(bins.lanes())),
+      accum_floats_(plane_floats_ * static_cast<std::size_t>(stokes_planes)), work_items_(work_items),
       splats_on_(light_program != nullptr) {
     const cl::Context& ctx = device.context();
     half_a_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, accum_floats_ * sizeof(float));
@@ -77,7 +77,9 @@ void DeviceFilm::launch_splat_moves(std::size_t pixels, int sample) {
     queue_.enqueueNDRangeKernel(splats_to_batch_, cl::NullRange, cl::NDRange(padded_global_size(pixels_)),
                                 cl::NDRange(kLocalSize));
     move_splats_.setArg(ST_TO_ACCUMULATOR_ARG_accum, sample % 2 == 0 ? half_a_ : half_b_);
-    move_splats_.setArg(ST_TO_ACCUMULATOR_ARG_count, static_cast<cl_uint>(pixels * static_cast<std::size_t>(bins_.lanes())));
+    // Every plane (S0, and S1..S3 with polarised output); the batches take S0's alone.
+    move_splats_.setArg(ST_TO_ACCUMULATOR_ARG_count, static_cast<cl_uint>(pixels * static_cast<std::size_t>(bins_.lanes()) *
+                                                                         (accum_floats_ / plane_floats_)));
     queue_.enqueueNDRangeKernel(move_splats_, cl::NullRange, cl::NDRange(padded_global_size(accum_floats_)),
                                 cl::NDRange(kLocalSize));
 }
@@ -115,7 +117,6 @@ void DeviceFilm::read_batches(std::vector<float>& out) {
 }
 
 void DeviceFilm::fold() {
-    const std::size_t lanes = static_cast<std::size_t>(bins_.lanes());
     const std::size_t bytes = accum_floats_ * sizeof(float);
     if (folded_.empty()) folded_.assign(accum_floats_, 0.0);
     // The batches too: their float sums would stall the same way.
@@ -126,9 +127,7 @@ void DeviceFilm::fold() {
     queue_.enqueueFillBuffer(batches_, 0.f, 0, batches.size() * sizeof(float));
     const auto* a = static_cast<const float*>(queue_.enqueueMapBuffer(half_a_, CL_TRUE, CL_MAP_READ, 0, bytes));
     const auto* b = static_cast<const float*>(queue_.enqueueMapBuffer(half_b_, CL_TRUE, CL_MAP_READ, 0, bytes));
-    for (std::size_t i = 0; i < pixels_ * lanes; ++i) {
-        folded_[i] += double(a[i]) + double(b[i]);
-    }
+    for (std::size_t i = 0; i < accum_floats_; ++i) folded_[i] += double(a[i]) + double(b[i]);
     queue_.enqueueUnmapMemObject(half_a_, const_cast<float*>(a));
     queue_.enqueueUnmapMemObject(half_b_, const_cast<float*>(b));
     queue_.enqueueFillBuffer(half_a_, 0.f, 0, bytes);
@@ -151,7 +150,7 @@ CounterTotals DeviceFilm::counters() {
 }
 
 void DeviceFilm::resolve(int samples, const std::vector<int>& counts, std::vector<float>& spectral, std::vector<float>& lines,
-                         std::vector<float>& xyz) {
+                         std::vector<float>& xyz, std::vector<StokesImage>* stokes) {
     // Map rather than copy the halves: on a CPU device that is free, and a 1080p, 64-bin render
     // would otherwise hold two more 0.5 GB copies.
     const std::size_t lanes = static_cast<std::size_t>(bins_.lanes());
@@ -175,6 +174,14 @@ void DeviceFilm::resolve(int samples, const std::vector<int>& counts, std::vecto
             return static_cast<float>(sum / n);
         },
         spectral, lines, xyz);
+    resolve_stokes(
+        bins_, pixels_, static_cast<int>(accum_floats_ / plane_floats_),
+        [&](int k, std::size_t p, std::size_t l) {
+            const int n = counts.empty() ? samples : counts[p];
+            const std::size_t i = static_cast<std::size_t>(k) * plane_floats_ + p * lanes + l;
+            return (a[i] + b[i]) * (1.0f / static_cast<float>(n));
+        },
+        stokes);
     queue_.enqueueUnmapMemObject(half_a_, const_cast<float*>(a));
     queue_.enqueueUnmapMemObject(half_b_, const_cast<float*>(b));
     queue_.finish();

@@ -24,9 +24,10 @@ class DeviceFilm {
 public:
     // `work_items`: the render kernels' global size (one counter each); `light_program`: the
     // light part's, or null without light tracing; `light_paths`: particles per pass;
-    // `wavelength_sets`: the sets of colour weights the camera kernels choose from (StFrame).
+    // `wavelength_sets`: the sets of colour weights the camera kernels choose from (StFrame);
+    // `stokes_planes`: 1, or 4 for polarised output (S0 then S1, S2, S3, each pixels x lanes).
     DeviceFilm(DeviceSession& device, const WavelengthLanes& bins, std::size_t pixels, std::size_t work_items,
-         const cl::Program* light_program, std::uint32_t light_paths, int wavelength_sets);
+         const cl::Program* light_program, std::uint32_t light_paths, int wavelength_sets, int stokes_planes = 1);
 
     // Sets the film arguments of a render kernel for sample `sample`: its half, the batches, the
     // splats, the counters.
@@ -55,8 +56,9 @@ public:
     // batches' sums, each sample weighted by its own wavelengths' CMFs) after `samples` samples,
     // or after each pixel's own count where adaptive sampling stopped some (`counts`).
     // Only before any fold (a render that folded resolves from take_sums() by resolve_sums).
+    // With polarised output also S1, S2, S3 into `stokes` (resolve_images's layout each).
     void resolve(int samples, const std::vector<int>& counts, std::vector<float>& spectral, std::vector<float>& lines,
-                 std::vector<float>& xyz);
+                 std::vector<float>& xyz, std::vector<StokesImage>* stokes = nullptr);
     bool folded() const { return !folded_.empty(); }
     // Folds what is left and hands over the double sums (lane_sums, batch_sums and lanes of
     // FilmSums; the caller sets the size and the counts). The film is empty afterwards.
@@ -67,7 +69,7 @@ private:
 
     cl::CommandQueue& queue_;
     const WavelengthLanes& bins_;
-    std::size_t pixels_, accum_floats_, work_items_;
+    std::size_t pixels_, plane_floats_, accum_floats_, work_items_;  // a plane: pixels x lanes
     bool splats_on_;
     cl::Buffer half_a_, half_b_, splats_, counters_, batches_, xyz_rows_, sampling_;
     cl::Kernel move_splats_, splats_to_batch_;

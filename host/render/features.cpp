@@ -46,6 +46,7 @@ constexpr Flag kFlags[] = {
     {"textures", "ST_HAS_TEXTURES", &Features::textures},
     {"polarisation", "ST_HAS_POLARISATION", &Features::polarisation},
     {"polariser", "ST_HAS_POLARISER", &Features::polariser},
+    {"polarised_output", "ST_POLARISED_OUTPUT", &Features::polarised_output},
 };
 
 }  // namespace
@@ -53,7 +54,7 @@ constexpr Flag kFlags[] = {
 Features Features::generic(int lane_groups, bool fp64) {
     Features f;
     for (const auto& flag : kFlags) f.*flag.member = true;
-    f.polarisation = f.polariser = false;  // the scene's (plan_kernels)
+    f.polarisation = f.polariser = f.polarised_output = false;  // the scene's (plan_kernels)
     f.lane_groups = lane_groups;
     f.fp64 = fp64;
     return f;
@@ -162,6 +163,7 @@ Features analyse_features(const Scene& scene, bool fp64) {
     }
     f.attenuation |= scene.media[static_cast<std::size_t>(scene.scene_medium)].attenuation.has_value();
     f.polarisation = !polarisation_reason(scene).empty();
+    f.polarised_output = scene.render.polarised_output;
     f.specular_transmission |= f.polariser;  // shadow rays and camera links cross it
     // A light or an ambient term only matters when something can reflect it.
     const bool shaded = f.phong || f.lambert || f.checker || f.glossy || f.retroreflective || f.thin_sheet;

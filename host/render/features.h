@@ -28,6 +28,7 @@ struct Features {
     // a polariser sheet (which needs them). Not part of --generic: they change the physics, not
     // only the code compiled, so the generic kernel keeps the scene's.
     bool polarisation = false, polariser = false;
+    bool polarised_output = false;  // camera paths measure S1..S3 too (RenderSettings::polarised_output)
     Integrator integrator = Integrator::Whitted;
     int lane_groups = 1;   // of the active bins (see active_bins)
     int lane_width = 16;   // lanes per group: 16 (float16), or 1 to measure what the lanes cost

@@ -23,8 +23,9 @@ void add_sums(FilmSums& into, const FilmSums& part) {
 }
 
 void resolve_sums(const WavelengthLanes& bins, const FilmSums& sums, std::vector<float>& spectral,
-                  std::vector<float>& lines, std::vector<float>& xyz) {
+                  std::vector<float>& lines, std::vector<float>& xyz, std::vector<StokesImage>* stokes) {
     const std::size_t pixels = sums.pixels(), lanes = static_cast<std::size_t>(sums.lanes);
+    const std::size_t plane = pixels * lanes;  // stokes_planes() of them
     std::vector<int> n(pixels);
     for (std::size_t p = 0; p < pixels; ++p) n[p] = std::max(1, sums.samples(p));
     resolve_images(
@@ -35,6 +36,12 @@ void resolve_sums(const WavelengthLanes& bins, const FilmSums& sums, std::vector
             return static_cast<float>(sum / n[p]);
         },
         spectral, lines, xyz);
+    resolve_stokes(
+        bins, pixels, sums.stokes_planes(),
+        [&](int k, std::size_t p, std::size_t l) {
+            return static_cast<float>(sums.lane_sums[static_cast<std::size_t>(k) * plane + p * lanes + l] / n[p]);
+        },
+        stokes);
 }
 
 ErrorEstimate estimate_error(const FilmSums& sums) {

@@ -4,6 +4,7 @@
 // (app/film_file.h) and what a merge adds up, so that every path resolves by one definition.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -14,12 +15,23 @@ namespace spectrace {
 
 struct FilmSums {
     int width = 0, height = 0, lanes = 0;  // lanes: WavelengthLanes::lanes()
-    std::vector<double> lane_sums;         // pixels * lanes, pixel-major
+    std::vector<double> lane_sums;         // pixels * lanes, pixel-major (polarised output: then S1, S2, S3 alike)
     std::vector<double> batch_sums;        // ST_BATCHES blocks of pixels * 3 (XYZ), pixel-major
     std::vector<std::int32_t> counts;      // pixels * ST_BATCHES: samples per pixel and batch
 
     std::size_t pixels() const { return static_cast<std::size_t>(width) * static_cast<std::size_t>(height); }
+    // 1, or 4 where lane_sums holds S0..S3 (polarised output).
+    int stokes_planes() const {
+        const std::size_t plane = pixels() * static_cast<std::size_t>(lanes);
+        return plane > 0 ? static_cast<int>(lane_sums.size() / plane) : 1;
+    }
     int samples(std::size_t pixel) const;  // over its batches
+};
+
+// One Stokes component S1, S2 or S3 of polarised output, as the result's S0 images: each bin's
+// and each line's value per pixel (W m^-2 sr^-1 nm^-1 and W m^-2 sr^-1), in the camera's frame.
+struct StokesImage {
+    std::vector<float> spectral, lines;
 };
 
 // Adds `part` to `into` element by element (the shapes must agree: the caller checks).
@@ -44,9 +56,26 @@ void resolve_images(const WavelengthLanes& bins, std::size_t pixels, LaneMean la
     }
 }
 
-// The result's images from the sums, every pixel divided by its own sample count.
+// S1, S2, S3 of polarised output (planes 1 to planes - 1) into *stokes, each from
+// lane_mean(plane, p, l) as resolve_images does S0's; nothing for one plane or a null *stokes.
+template <typename LaneMean>
+void resolve_stokes(const WavelengthLanes& bins, std::size_t pixels, int planes, LaneMean lane_mean,
+                    std::vector<StokesImage>* stokes) {
+    if (!stokes) return;
+    stokes->assign(static_cast<std::size_t>(std::max(0, planes - 1)), {});
+    std::vector<float> unused_xyz;
+    for (int k = 1; k < planes; ++k) {
+        StokesImage& s = (*stokes)[static_cast<std::size_t>(k - 1)];
+        resolve_images(
+            bins, pixels, [&](std::size_t p, std::size_t l) { return lane_mean(k, p, l); }, [](std::size_t, int) { return 0.f; },
+            s.spectral, s.lines, unused_xyz);
+    }
+}
+
+// The result's images from the sums, every pixel divided by its own sample count; with polarised
+// output (lane_sums of four planes) S1, S2, S3 into `stokes`.
 void resolve_sums(const WavelengthLanes& bins, const FilmSums& sums, std::vector<float>& spectral,
-                  std::vector<float>& lines, std::vector<float>& xyz);
+                  std::vector<float>& lines, std::vector<float>& xyz, std::vector<StokesImage>* stokes = nullptr);
 
 // The render's error estimate from the sums (render/error_estimate.h).
 ErrorEstimate estimate_error(const FilmSums& sums);

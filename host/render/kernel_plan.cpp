@@ -110,6 +110,7 @@ KernelPlan plan_kernels(const Scene& scene, const PlanFlags& flags) {
         const Features own = analyse_features(scene, flags.fp64);
         plan.features.polarisation = own.polarisation;
         plan.features.polariser = own.polariser;
+        plan.features.polarised_output = own.polarised_output;
     }
 
     std::vector<Integrator> kinds{plan.features.integrator};

@@ -21,8 +21,9 @@ MemoryEstimate estimate_memory(const Scene& scene, const KernelPlan& plan, int s
     const double pixels = static_cast<double>(scene.film.width) * scene.film.height;
     const double lanes = plan.bins.lanes(), groups = plan.bins.lane_groups(), bins = plan.bins.count();
     MemoryEstimate m;
-    const double half = pixels * lanes * sizeof(float);                                   // device_film.cpp
-    const double splats = plan.light_tracing() ? pixels * lanes * sizeof(std::int64_t) : 0;
+    const double planes = plan.features.polarised_output ? 4 : 1;  // S0, or S0..S3 (device_film.h)
+    const double half = planes * pixels * lanes * sizeof(float);                          // device_film.cpp
+    const double splats = plan.light_tracing() ? planes * pixels * lanes * sizeof(std::int64_t) : 0;
     const double counters = pixels * groups * sizeof(StCounters);
     double triangles = 0;
     for (const Shape& s : scene.shapes) triangles += static_cast<double>(s.mesh.triangles.size());
@@ -52,8 +53,8 @@ MemoryEstimate estimate_memory(const Scene& scene, const KernelPlan& plan, int s
     // and XYZ images, and the file's pixels with their encoded copy (spectral EXR: 3 + bins
     // channels). Nothing grows with the sample count: positions are made per pass.
     const double estimator = batches + pixels * 3 * 4 * sizeof(double);
-    const double resolved = pixels * (bins + 3) * sizeof(float);
-    const double file = 2 * pixels * (3 + bins) * sizeof(float);
+    const double resolved = pixels * (planes * bins + 3) * sizeof(float);
+    const double file = 2 * pixels * (3 + planes * bins) * sizeof(float);
     m.host_bytes = estimator + resolved + file + spectra + environment_host + textures_host;  // the table is made on the host each pass
     // Past kFoldSamplesPerHalf samples per half the halves are folded into double on the host. A
     // render without a sample cap (a time or error budget) allocates that only if it gets there.

@@ -128,7 +128,7 @@ void record_passes(const PassOutcome& passes, const CounterTotals& counts, const
 // double) and shards resolve from the double sums, by the same arithmetic as a merge of shards.
 void resolve_film(DeviceFilm& film, const PassOutcome& passes, const RenderControls& controls, RenderResult& result) {
     if (!film.folded() && !controls.keep_sums) {
-        film.resolve(passes.samples, passes.counts, result.spectral, result.lines, result.xyz);
+        film.resolve(passes.samples, passes.counts, result.spectral, result.lines, result.xyz, &result.stokes);
         return;
     }
     FilmSums sums = film.take_sums();
@@ -140,7 +140,7 @@ void resolve_film(DeviceFilm& film, const PassOutcome& passes, const RenderContr
         for (int b = 0; b < ST_BATCHES; ++b)
             sums.counts[p * ST_BATCHES + static_cast<std::size_t>(b)] =
                 samples_in_batch(controls.first_sample, passes.counts.empty() ? passes.samples : passes.counts[p], b);
-    resolve_sums(result.bins, sums, result.spectral, result.lines, result.xyz);
+    resolve_sums(result.bins, sums, result.spectral, result.lines, result.xyz, &result.stokes);
     if (controls.keep_sums) result.sums = std::make_shared<FilmSums>(std::move(sums));
 }
 
@@ -165,7 +165,7 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderPlan&
     const cl::Program* light_program = nullptr;
     std::vector<PassKernel> kernels = make_kernels(plan.kernels, built, dscene, &light_program);
     DeviceFilm film(device, bins, pixels, global, light_program, packed.frame.light_paths,
-                    static_cast<int>(packed.frame.wavelength_sets));
+                    static_cast<int>(packed.frame.wavelength_sets), plan.kernels.features.polarised_output ? 4 : 1);
 
     const auto warm = Clock::now();
     warm_up(device, kernels, global, dscene, packed, film, launches_in_slices(kernels, plan.stop));

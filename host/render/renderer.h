@@ -71,6 +71,7 @@ struct RenderResult {
     std::vector<float> spectral;
     std::vector<float> lines;
     std::vector<float> xyz;
+    std::vector<StokesImage> stokes;  // polarised output (RenderSettings::polarised_output): S1, S2, S3
     std::vector<float> aov;  // with RenderControls::aov: ST_AOV_FLOATS per pixel (render/aov_pass.h)
     std::shared_ptr<FilmSums> sums;  // with RenderControls::keep_sums
     RenderStats stats;

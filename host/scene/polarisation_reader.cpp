@@ -68,6 +68,7 @@ PolarisationMode read_polarisation_mode(const JsonReader& r) {
 }
 
 std::string polarisation_needed_by(const Scene& scene) {
+    if (scene.render.polarised_output) return "the output is polarised (--polarised)";
     for (const auto& s : scene.shapes) {
         const Material& m = scene.materials[static_cast<std::size_t>(s.material)];
         if (m.is<PolariserMaterial>()) return fmt::format("material \"{}\" is a polariser", m.name);

@@ -23,8 +23,8 @@ std::array<double, 3> read_beam_polarisation(const JsonReader& r);
 std::optional<PolarisationMode> polarisation_mode_named(const std::string& name);
 PolarisationMode read_polarisation_mode(const JsonReader& r);
 
-// Why a scene cannot be rendered with polarisation off (a polariser on a shape, a polarised
-// beam: they mean nothing without it), or empty. "auto" turns polarisation on for these first.
+// Why a scene cannot be rendered with polarisation off (polarised output, a polariser on a
+// shape, a polarised beam: they mean nothing without it), or empty. "auto" turns polarisation on for these first.
 std::string polarisation_needed_by(const Scene& scene);
 
 // render.polarisation "off" in a scene with a polariser on a shape or a polarised beam: fails at

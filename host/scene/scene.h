@@ -66,6 +66,9 @@ struct RenderSettings {
     double min_branch_weight = 1e-4;  // whitted: dielectric branches fainter than this are not traced
     DispersionMode dispersion = DispersionMode::Packets;
     PolarisationMode polarisation = PolarisationMode::Auto;
+    // The camera measures the Stokes vector, S0..S3 per bin (--polarised, for a polarised
+    // spectral EXR): a render's choice, not a scene key. Needs polarisation.
+    bool polarised_output = false;
     // The light tracer's particles per pass, per pixel of the film (light and hybrid). Below 1,
     // hybrid spends less of each pass on its light part: worth it where that part's light covers a
     // small share of the frame (a spectrum on a screen) and the path part carries the rest.

@@ -122,6 +122,15 @@ inline rreal_t W(power_heuristic)(rreal_t a, rreal_t b) {
     return r_select(r_select(h, (rreal_t)(1), m_not(b > 0)), (rreal_t)(0), m_not(a > 0));
 }
 
+/* Adds the unpolarised radiance l that the rays in `escaped` bring from beyond the scene, times
+ * their weight and `weight` (and with polarised output each Stokes row's share, ST_ADD_LIGHT). */
+inline void W(add_escaped)(Radiance* radiance, const W(Branch)* b, rreal_t weight, rmask_t escaped, lanes_t l) {
+    ST_RADIANCE(*radiance) += r_select((lanes_t)(0), b->weight * weight, escaped) * l; /* one expression: the fused multiply-add as before */
+#ifdef ST_STOKES_ROWS
+    for (int k = 0; k < 3; ++k) radiance->s[k + 1] += r_select((lanes_t)(0), b->weight * weight * b->pol.rows[k][0], escaped) * l;
+#endif
+}
+
 #ifdef ST_HAS_ENVIRONMENT
 /* Adds the environment's light that the rays in `escaped` bring, times their weight: the map's
  * radiance towards them, with the MIS weight of light found by a path's own direction after a
@@ -130,7 +139,7 @@ inline rreal_t W(power_heuristic)(rreal_t a, rreal_t b) {
  * map. In hybrid, 0 where a mirror or dielectric came after the last scattering vertex, if the
  * light part starts particles from the map: that light (L S+ D ... E) is its (kernels/light.cl).
  * Each ray's (u, v) on the map is found once for both the lookup and the density. */
-inline void W(environment_escape)(const SceneRefs* sc, const W(Branch)* b, uint group, rmask_t escaped, lanes_t* radiance) {
+inline void W(environment_escape)(const SceneRefs* sc, const W(Branch)* b, uint group, rmask_t escaped, Radiance* radiance) {
     __constant const StFrame* f = sc->frame;
     W(TexelSpectra) texels = W(no_texel_spectra)();
     rreal_t weight = (rreal_t)(1);
@@ -154,13 +163,13 @@ inline void W(environment_escape)(const SceneRefs* sc, const W(Branch)* b, uint 
 #endif
 #endif
     const lanes_t l = W(texel_spectra_sum)(sc, &texels, group) * spectrum_lanes(sc->spectra, sc->lanes, f->environment_white_row, group);
-    *radiance += r_select((lanes_t)(0), b->weight * weight, escaped) * l; /* one expression: the fused multiply-add as before */
+    W(add_escaped)(radiance, b, weight, escaped, l);
 }
 #endif
 
 /* The same for a camera branch: the rays that leave the scene add the background's radiance and end. */
 inline rmask_t W(camera_next_surface)(const SceneRefs* sc, W(Branch)* b, uint group, W(Hit)* hit, W(Surface)* s,
-                                      uint* rays, lanes_t* radiance) {
+                                      uint* rays, Radiance* radiance) {
     const rmask_t met = W(next_surface)(sc, b, group, hit, s, rays);
     const rmask_t escaped = W(branch_live)(b) & m_not(met);
 #ifdef ST_HAS_BACKGROUND
@@ -170,8 +179,7 @@ inline rmask_t W(camera_next_surface)(const SceneRefs* sc, W(Branch)* b, uint gr
             W(environment_escape)(sc, b, group, escaped, radiance);
         else
 #endif
-        *radiance += r_select((lanes_t)(0), b->weight, escaped) *
-                     spectrum_lanes(sc->spectra, sc->lanes, sc->frame->background_spectrum, group);
+        W(add_escaped)(radiance, b, (rreal_t)(1), escaped, spectrum_lanes(sc->spectra, sc->lanes, sc->frame->background_spectrum, group));
 #endif
     b->weight = r_select(b->weight, (lanes_t)(0), escaped);
     return met;

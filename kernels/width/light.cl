@@ -10,6 +10,9 @@ typedef struct {
     rreal_t factor;
     lanes_t through; /* the specular transmittance of the sheets on the way */
     rint_t pixel;    /* the pixel the point projects to */
+#ifdef ST_POLARISED_OUTPUT
+    W(SheetState) state; /* what polarisers on the way did (kernels/width/visibility.cl) */
+#endif
 } W(CameraLink);
 
 inline W(CameraLink) W(connect_camera)(const SceneRefs* sc, rvec3_t p, rreal_t scale, rvec3_t nf, uint group, rmask_t in, uint* rays) {
@@ -29,7 +32,11 @@ inline W(CameraLink) W(connect_camera)(const SceneRefs* sc, rvec3_t p, rreal_t s
     link.visible = in & (cos_x > 0) & (cos_c > 0) & (s >= 0) & (s < 1) & (t >= 0) & (t < 1);
     if (!m_any(link.visible)) return link;
     const W(Segment) shadow = W(segment_to)(p, scale, nf, RVEC3(cam));
-    link.through = W(connect)(sc, &shadow, shadow.dist, group, link.visible, rays);
+#ifdef ST_POLARISED_OUTPUT
+    link.through = W(connect)(sc, &shadow, shadow.dist, group, link.visible, rays, &link.state);
+#else
+    link.through = W(connect)(sc, &shadow, shadow.dist, group, link.visible, rays, 0);
+#endif
     link.visible &= r_carried(link.through) > 0;
     const real pixel_area = length(h) * length(v) / (real)(frame->width * frame->height);
     link.factor = cos_x / (dist2 * cos_c * cos_c * cos_c * pixel_area);
@@ -39,22 +46,40 @@ inline W(CameraLink) W(connect_camera)(const SceneRefs* sc, rvec3_t p, rreal_t s
     return link;
 }
 
-/* Adds value (per lane) to the linked pixels, in fixed point: one ray's every lane to its pixel,
- * a packet's ray l's lane l to ray l's pixel. A lane that is NaN, infinite or too large for the
- * fixed point never reaches the image: it is counted (a bug to report). */
+/* Adds c (per lane, in fixed point) to the linked pixels of the plane of splats at dst: one
+ * ray's every lane to its pixel, a packet's ray l's lane l to ray l's pixel. any_sign: a Stokes
+ * component S1..S3. Returns the lanes that must not reach the image. */
+inline uint W(splat_plane)(volatile __global long* dst, const SceneRefs* sc, const W(CameraLink)* link, lanes_t c, bool any_sign) {
+    uint bad = 0;
+#if ST_RAY_WIDTH == 1
+    dst += (size_t)link->pixel * sc->lanes;
+    for (uint l = 0; l < ST_LANE_WIDTH; ++l) bad += any_sign ? add_signed_splat(dst + l, lane_of(c, l)) : add_splat(dst + l, lane_of(c, l));
+#else
+    for (uint bits = lane_bits(link->visible); bits;) {
+        const uint l = next_lane(&bits);
+        volatile __global long* at = dst + (size_t)lint_of(link->pixel, l) * sc->lanes + l;
+        bad += any_sign ? add_signed_splat(at, lane_of(c, l)) : add_splat(at, lane_of(c, l));
+    }
+#endif
+    return bad;
+}
+
+/* Adds value (per lane) to the linked pixels, in fixed point. A lane that is NaN, infinite or too
+ * large for the fixed point never reaches the image: it is counted (a bug to report). With
+ * polarised output, the light's Stokes components S1..S3 in the camera's frame to their planes:
+ * light leaves a scattering vertex unpolarised, so only polarisers on the link polarise it. */
 inline void W(splat)(__global long* splats, const SceneRefs* sc, const W(CameraLink)* link, uint group, lanes_t value,
                      __global StCounters* counter) {
     const lanes_t c = value * link->through * (link->factor * ST_SPLAT_SCALE);
     volatile __global long* dst = (volatile __global long*)splats + (size_t)group * ST_LANE_WIDTH;
-    uint bad = 0;
-#if ST_RAY_WIDTH == 1
-    dst += (size_t)link->pixel * sc->lanes;
-    for (uint l = 0; l < ST_LANE_WIDTH; ++l) bad += add_splat(dst + l, lane_of(c, l));
-#else
-    for (uint bits = lane_bits(link->visible); bits;) {
-        const uint l = next_lane(&bits);
-        bad += add_splat(dst + (size_t)lint_of(link->pixel, l) * sc->lanes + l, lane_of(c, l));
-    }
+    uint bad = W(splat_plane)(dst, sc, link, c, false);
+#if defined(ST_POLARISED_OUTPUT) && defined(ST_HAS_POLARISER)
+    W(Polarisation) p = link->state;
+    W(to_camera_frame)(&p, sc->frame, link->wo, link->visible);
+    const size_t plane = (size_t)sc->frame->width * sc->frame->height * sc->lanes;
+    bad += W(splat_plane)(dst + plane, sc, link, c * p.q, true);
+    bad += W(splat_plane)(dst + 2 * plane, sc, link, c * p.u, true);
+    bad += W(splat_plane)(dst + 3 * plane, sc, link, c * p.v, true);
 #endif
     if (bad) counter->nonfinite += bad;
 }

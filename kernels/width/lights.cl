@@ -41,7 +41,7 @@ inline lanes_t W(point_light_arriving)(const SceneRefs* sc, uint i, rvec3_t p, r
     const rmask_t ok = in & ((*ln > 0) | (both_sides & (*ln < 0))) & ((v3_dot(*l, nf) > 0) == (*ln > 0)) & (cone > 0);
     if (!m_any(ok)) return (lanes_t)(0);
     const W(Segment) shadow = W(segment_to)(p, scale, v3_select(v3_neg(nf), nf, *ln > 0), light);
-    const lanes_t through = W(connect)(sc, &shadow, shadow.dist, group, ok, rays);
+    const lanes_t through = W(connect)(sc, &shadow, shadow.dist, group, ok, rays, 0);
     return r_select((lanes_t)(0), spectrum_lanes(sc->spectra, sc->lanes, sc->lights[i].spectrum, group) * through * (cone / dist2),
                     ok);
 }

@@ -72,7 +72,7 @@ inline lanes_t W(emitters_direct)(const SceneRefs* sc, __global const StEmitter*
                  (cos_l != 0);
     if (!m_any(ok)) return (lanes_t)(0);
     /* Stops short of the emitter, which must not shadow itself. */
-    const lanes_t through = W(connect)(sc, &shadow, shadow.dist * REAL(0.9999), group, ok, rays);
+    const lanes_t through = W(connect)(sc, &shadow, shadow.dist * REAL(0.9999), group, ok, rays, 0);
     ok &= r_carried(through) > 0;
     if (!m_any(ok)) return (lanes_t)(0);
     rreal_t cone = (rreal_t)(1);
@@ -112,7 +112,7 @@ inline lanes_t W(environment_direct)(const SceneRefs* sc, const W(Scatter)* bs, 
     shadow.ray.origin = W(offset_ray_origin)(s->p, s->scale, v3_select(v3_neg(s->nf), s->nf, front));
     shadow.ray.direction = l;
     shadow.dist = shadow.dist2 = (rreal_t)(INFINITY);
-    const lanes_t through = W(connect)(sc, &shadow, (rreal_t)(INFINITY), group, ok, rays);
+    const lanes_t through = W(connect)(sc, &shadow, (rreal_t)(INFINITY), group, ok, rays, 0);
     ok &= r_carried(through) > 0;
     if (!m_any(ok)) return (lanes_t)(0);
     const rreal_t bsdf = W(scatter_pdf)(bs, wi, l, s->n);
@@ -129,10 +129,10 @@ inline lanes_t W(environment_direct)(const SceneRefs* sc, const W(Scatter)* bs, 
  * same paths). */
 inline rmask_t W(path_found_emission)(const SceneRefs* sc, __global const StEmitter* emitters,
                                       __global const uint* shape_emitter, const W(Branch)* b, const W(Hit)* hit,
-                                      const W(Surface)* s, MaterialRef mat, uint group, rmask_t in, lanes_t* radiance) {
+                                      const W(Surface)* s, MaterialRef mat, uint group, rmask_t in, Radiance* radiance) {
 #ifdef ST_HAS_EMISSIVE
     if (mat->kind == ST_MATERIAL_EMISSIVE) {
-        ST_ADD_WHERE(*radiance, in, b->weight * spectrum_lanes(sc->spectra, sc->lanes, emissive_radiance_row(mat), group),
+        ST_ADD_LIGHT(*radiance, in, b, b->weight * spectrum_lanes(sc->spectra, sc->lanes, emissive_radiance_row(mat), group),
                      (W(emission_mis_weight)(sc, emitters, shape_emitter, hit, s, b, in) *
                       W(emission_cone)(mat, -v3_dot(b->ray.direction, s->nf))));
         return in;
@@ -140,7 +140,7 @@ inline rmask_t W(path_found_emission)(const SceneRefs* sc, __global const StEmit
 #endif
 #if defined(ST_HAS_LAMBERT) && defined(ST_HAS_EMISSIVE)
     if (lambert_emits(mat))
-        ST_ADD_WHERE(*radiance, in, b->weight * spectrum_lanes(sc->spectra, sc->lanes, lambert_emission_row(mat), group),
+        ST_ADD_LIGHT(*radiance, in, b, b->weight * spectrum_lanes(sc->spectra, sc->lanes, lambert_emission_row(mat), group),
                      W(emission_mis_weight)(sc, emitters, shape_emitter, hit, s, b, in));
 #endif
     return m_not(ST_ALL_RAYS);
@@ -150,17 +150,17 @@ inline rmask_t W(path_found_emission)(const SceneRefs* sc, __global const StEmit
  * direction sampled by the scattering model. Returns the rays that go on. */
 inline rmask_t W(path_scatter)(const SceneRefs* sc, __global const StEmitter* emitters, W(Branch)* b, const W(Surface)* s,
                                const W(Hit)* hit, MaterialRef mat, uint group, uint pattern, ruint_t stream, uint dim,
-                               rmask_t in, lanes_t* radiance, uint* rays) {
+                               rmask_t in, Radiance* radiance, uint* rays) {
     const rmask_t deep = in & m_int(b->diffuse_depth >= (int)sc->frame->max_diffuse_depth);
     b->weight = r_select(b->weight, (lanes_t)(0), deep);
     in &= m_not(deep);
     if (!m_any(in)) return in;
     const W(Scatter) bs = W(material_scatter)(sc, mat, s, group);
     const rvec3_t wi = b->ray.direction;
-    ST_ADD_WHERE(*radiance, in, b->weight, W(point_lights_direct)(sc, &bs, group, s, wi, in, rays));
-    ST_ADD_WHERE(*radiance, in, b->weight, W(emitters_direct)(sc, emitters, &bs, group, s, wi, pattern, stream, dim + 4, in, rays));
+    ST_ADD_LIGHT(*radiance, in, b, b->weight, W(point_lights_direct)(sc, &bs, group, s, wi, in, rays));
+    ST_ADD_LIGHT(*radiance, in, b, b->weight, W(emitters_direct)(sc, emitters, &bs, group, s, wi, pattern, stream, dim + 4, in, rays));
 #ifdef ST_HAS_ENVIRONMENT
-    ST_ADD_WHERE(*radiance, in, b->weight, W(environment_direct)(sc, &bs, group, s, wi, pattern, stream, dim, in, rays));
+    ST_ADD_LIGHT(*radiance, in, b, b->weight, W(environment_direct)(sc, &bs, group, s, wi, pattern, stream, dim, in, rays));
 #endif
     rvec3_t wo;
     rmask_t delta;
@@ -188,7 +188,7 @@ inline rmask_t W(path_scatter)(const SceneRefs* sc, __global const StEmitter* em
  * and the branch ends; a packet's lanes each choose by their own Fresnel reflectance. */
 inline rmask_t W(path_step)(const SceneRefs* sc, __global const StEmitter* emitters, __global const uint* shape_emitter,
                             W(Branch)* b, uint group, uint pattern, uint sample_index, uint dim, BranchStack* stack,
-                            Packet* split, bool* split_made, lanes_t* radiance, uint* rays, __global StCounters* c) {
+                            Packet* split, bool* split_made, Radiance* radiance, uint* rays, __global StCounters* c) {
     const ruint_t stream = ST_PATH_STREAM(sample_index, b->branch);
     W(Hit) hit;
     W(Surface) s;

@@ -10,10 +10,20 @@
 typedef struct {
     lanes_t q, u, v;   /* S1 / S0, S2 / S0, S3 / S0 */
     rvec3_t frame;     /* the axis S1 is measured along (meaningless while q = u = v = 0) */
+#ifdef ST_STOKES_ROWS
+    /* A camera path's adjoint rows of the camera's S1, S2, S3 (kernels/camera.cl, camera_branch),
+     * each divided by the branch weight as (1, q, u, v) is: what each Stokes component of the
+     * light arriving here adds to the pixel's S1, S2, S3 (kernels/polarisation.cl, ST_STOKES_ROWS). */
+    lanes_t rows[3][4];
+#endif
 } W(Polarisation);
 
 inline W(Polarisation) W(unpolarised)(void) {
     W(Polarisation) p = {(lanes_t)(0), (lanes_t)(0), (lanes_t)(0), V3((rreal_t)(1), (rreal_t)(0), (rreal_t)(0))};
+#ifdef ST_STOKES_ROWS
+    for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < 4; ++i) p.rows[k][i] = (lanes_t)(0);
+#endif
     return p;
 }
 
@@ -23,6 +33,10 @@ inline W(Polarisation) W(select_polarisation)(W(Polarisation) a, const W(Polaris
     a.u = r_select(a.u, b->u, m);
     a.v = r_select(a.v, b->v, m);
     a.frame = v3_select(a.frame, b->frame, m);
+#ifdef ST_STOKES_ROWS
+    for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < 4; ++i) a.rows[k][i] = r_select(a.rows[k][i], b->rows[k][i], m);
+#endif
     return a;
 }
 
@@ -31,6 +45,10 @@ inline void W(depolarise)(W(Polarisation)* p, rmask_t m) {
     p->q = r_select(p->q, (lanes_t)(0), m);
     p->u = r_select(p->u, (lanes_t)(0), m);
     p->v = r_select(p->v, (lanes_t)(0), m);
+#ifdef ST_STOKES_ROWS
+    for (int k = 0; k < 3; ++k)
+        for (int i = 1; i < 4; ++i) p->rows[k][i] = r_select(p->rows[k][i], (lanes_t)(0), m);
+#endif
 }
 
 inline rvec3_t W(v3_cross)(rvec3_t a, rvec3_t b) {
@@ -75,6 +93,16 @@ inline lanes_t W(polarise)(W(Polarisation)* p, const Mueller* m, rvec3_t axis, r
     out.u = (m->c * u + d * p->v) * inv;
     out.v = (m->c * p->v - d * u) * inv;
     out.frame = axis;
+#ifdef ST_STOKES_ROWS
+    /* The rows turn and meet the matrix as the state does, each divided by the same factor. */
+    for (int k = 0; k < 3; ++k) {
+        const lanes_t r1 = cos2 * p->rows[k][1] + sin2 * p->rows[k][2], r2 = cos2 * p->rows[k][2] - sin2 * p->rows[k][1];
+        out.rows[k][0] = (m->a * p->rows[k][0] + m->b * r1) * inv;
+        out.rows[k][1] = (m->b * p->rows[k][0] + m->a * r1) * inv;
+        out.rows[k][2] = (m->c * r2 + d * p->rows[k][3]) * inv;
+        out.rows[k][3] = (m->c * p->rows[k][3] - d * r2) * inv;
+    }
+#endif
     *p = W(select_polarisation)(*p, &out, in);
     return fmax(g, (lanes_t)(0));
 }
@@ -89,5 +117,32 @@ inline rvec3_t W(light_direction)(rvec3_t d, bool adjoint) { return adjoint ? v3
 inline lanes_t W(polariser_factor)(W(Polarisation)* p, lanes_t k1, lanes_t k2, rvec3_t axis, rvec3_t d, bool adjoint, rmask_t in) {
     const Mueller m = polariser_mueller(k1, k2);
     return W(polarise)(p, &m, v3_normalize(W(across)(axis, d)), W(light_direction)(d, adjoint), adjoint, in);
+}
+#endif
+
+#ifdef ST_POLARISED_OUTPUT
+/* The camera's frame for a ray of direction d through it: its right vector (StFrame.horizontal)
+ * across d. Light arrives along -d, so the frame's second axis, (-d) x right, is the image's up:
+ * S1 > 0 horizontal, S2 > 0 at +45 degrees from right towards up. */
+inline rvec3_t W(camera_axis)(__constant const StFrame* f, rvec3_t d) {
+    return v3_normalize(W(across)(RVEC3(load_real3c(f->horizontal)), d));
+}
+
+/* A camera path's first state: the unpolarised measurement of S0 (the branch's weight), and the
+ * unit rows of S1, S2, S3 in the camera's frame. */
+inline W(Polarisation) W(camera_polarisation)(__constant const StFrame* f, rvec3_t d) {
+    W(Polarisation) p = W(unpolarised)();
+    p.frame = W(camera_axis)(f, d);
+#ifdef ST_STOKES_ROWS
+    for (int k = 0; k < 3; ++k) p.rows[k][k + 1] = (lanes_t)(1);
+#endif
+    return p;
+}
+
+/* The state of light arriving at the camera along k (the direction it travels) turned into the
+ * camera's frame, for the rays in `in`. */
+inline void W(to_camera_frame)(W(Polarisation)* p, __constant const StFrame* f, rvec3_t k, rmask_t in) {
+    const Mueller identity = {(lanes_t)(1), (lanes_t)(0), (lanes_t)(1), (lanes_t)(0)};
+    W(polarise)(p, &identity, W(camera_axis)(f, k), k, false, in);
 }
 #endif

@@ -20,11 +20,20 @@ inline W(Segment) W(segment_to)(rvec3_t p, rreal_t scale, rvec3_t side, rvec3_t 
     return seg;
 }
 
+#ifdef ST_HAS_POLARISER
+/* The polarisation the polarisers on a segment leave its light in (it enters unpolarised). */
+typedef W(Polarisation) W(SheetState);
+#else
+typedef int W(SheetState); /* nothing: no polarisers */
+#endif
+
 /* What reaches distance t_max along each ray in `live`, per lane: 0 behind anything opaque, else
  * the product of the specular transmittances tau_s of the thin sheets it crosses (passing straight
  * through does not bend the ray, so the connection stays exact). More than ST_MAX_SHEETS sheets
- * count as opaque. Without such sheets this is the occlusion test. */
-inline lanes_t W(transmittance_along)(const SceneRefs* sc, const W(Ray)* ray, rreal_t t_max, uint group, rmask_t live) {
+ * count as opaque. Without such sheets this is the occlusion test. *state (unless null): what
+ * the polarisers did, for light travelling along the ray (a camera link's). */
+inline lanes_t W(transmittance_along)(const SceneRefs* sc, const W(Ray)* ray, rreal_t t_max, uint group, rmask_t live,
+                                      W(SheetState)* state) {
 #ifdef ST_HAS_SPECULAR_TRANSMISSION
     lanes_t through = r_select((lanes_t)(0), (lanes_t)(1), live);
     W(Ray) r = *ray;
@@ -82,15 +91,21 @@ inline lanes_t W(transmittance_along)(const SceneRefs* sc, const W(Ray)* ray, rr
         left = r_select(left, v3_dot(v3_sub(end, r.origin), r.direction), live);
         live &= left > 0;
     }
+#ifdef ST_HAS_POLARISER
+    if (state) *state = pol;
+#endif
     return through;
 #else
+    (void)state;
     return r_select((lanes_t)(0), (lanes_t)(1), live & m_not(W(occluded)(sc, ray, t_max, live)));
 #endif
 }
 
 /* What crosses the segment up to distance `reach` from its origin (the target itself is not
- * tested when reach < dist), for the rays in `live`; counts the rays. */
-inline lanes_t W(connect)(const SceneRefs* sc, const W(Segment)* seg, rreal_t reach, uint group, rmask_t live, uint* rays) {
+ * tested when reach < dist), for the rays in `live`; counts the rays. *state: as
+ * transmittance_along's. */
+inline lanes_t W(connect)(const SceneRefs* sc, const W(Segment)* seg, rreal_t reach, uint group, rmask_t live, uint* rays,
+                          W(SheetState)* state) {
     *rays += r_count(live);
-    return W(transmittance_along)(sc, &seg->ray, reach, group, live);
+    return W(transmittance_along)(sc, &seg->ray, reach, group, live, state);
 }

@@ -4,10 +4,10 @@
 
 /* Emission seen directly: the rays returned end there. */
 inline rmask_t W(whitted_emission)(const SceneRefs* sc, const W(Branch)* b, const W(Surface)* s, MaterialRef mat, uint group,
-                                   rmask_t in, lanes_t* radiance) {
+                                   rmask_t in, Radiance* radiance) {
 #ifdef ST_HAS_EMISSIVE
     if (mat->kind == ST_MATERIAL_EMISSIVE) {
-        ST_ADD_WHERE(*radiance, in, b->weight * spectrum_lanes(sc->spectra, sc->lanes, emissive_radiance_row(mat), group),
+        ST_ADD_LIGHT(*radiance, in, b, b->weight * spectrum_lanes(sc->spectra, sc->lanes, emissive_radiance_row(mat), group),
                      W(emission_cone)(mat, -v3_dot(b->ray.direction, s->nf)));
         return in;
     }
@@ -19,8 +19,8 @@ inline rmask_t W(whitted_emission)(const SceneRefs* sc, const W(Branch)* b, cons
  * on straight through a mixed transmitter (weighted by its specular transmittance; they take one
  * interaction, counted by the caller). */
 inline rmask_t W(whitted_shade)(const SceneRefs* sc, W(Branch)* b, const W(Surface)* s, MaterialRef mat, uint group,
-                                real min_weight, rmask_t in, lanes_t* radiance, uint* rays) {
-    ST_ADD_WHERE(*radiance, in, b->weight, W(shade_local)(sc, mat, group, s, v3_neg(b->ray.direction), in, rays));
+                                real min_weight, rmask_t in, Radiance* radiance, uint* rays) {
+    ST_ADD_LIGHT(*radiance, in, b, b->weight, W(shade_local)(sc, mat, group, s, v3_neg(b->ray.direction), in, rays));
 #ifdef ST_HAS_SPECULAR_TRANSMISSION
     if (has_specular_transmission(mat) && b->depth < sc->frame->max_depth) {
         b->weight = r_select(b->weight, b->weight * W(surface_spectrum)(sc, sheet_specular_transmittance_row(mat), group, s), in);
@@ -38,7 +38,7 @@ inline rmask_t W(whitted_shade)(const SceneRefs* sc, W(Branch)* b, const W(Surfa
  * rays that go on. A one-ray branch that meets a dispersive interface splits: its refracted lanes
  * become the packet *split (*split_made) and the branch ends. */
 inline rmask_t W(whitted_step)(const SceneRefs* sc, W(Branch)* b, uint group, uint pattern, real min_weight, W(Branch)* refl,
-                               bool* reflects, Packet* split, bool* split_made, lanes_t* radiance, uint* rays,
+                               bool* reflects, Packet* split, bool* split_made, Radiance* radiance, uint* rays,
                                __global StCounters* c) {
     W(Hit) hit;
     W(Surface) s;

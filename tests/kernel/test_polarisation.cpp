@@ -10,6 +10,7 @@
 
 #include "render/features.h"
 #include "render/renderer.h"
+#include "polarisation_scenes.h"
 #include "test_support.h"
 #include "util/vec3.h"
 
@@ -120,31 +121,6 @@ std::pair<std::string, std::pair<double, double>> prism_view(double deg) {
             {ts1 * ts2, tp1 * tp2}};
 }
 
-// A camera looking up (+y) through a polariser sheet (axis at `axis_deg` from z towards x; or a
-// clear sheet) into a right-angle prism of index 1.5: its ray enters the hypotenuse at normal
-// incidence, is totally reflected by both legs at 45 degrees, leaves downwards beside where it
-// came in, and meets a second sheet at 45 degrees between the s axis (z) and the p axis (x) in
-// front of an emitter: the light the camera sees starts linearly polarised at 45 degrees. Whitted
-// (no roulette, the interfaces split; max_depth 6 leaves out the light reflected back inside at
-// the hypotenuse, a 0.2 % part that goes round again): the image is linear in what the sheets pass.
-std::string rhomb_scene(double axis_deg, bool clear) {
-    const double t = axis_deg * kDeg;
-    return fmt::format(R"({{
-      "camera": {{"position": [-0.35, -1.5, 0], "look_at": [-0.35, 0, 0], "up": [0, 0, 1], "fov": 1e-6}},
-      "film": {{"width": 4, "height": 4}}, "spectral": {{"range": [380, 780], "bins": 16, "sampling": "centres"}},
-      "render": {{"integrator": "whitted", "spp": 1, "max_depth": 6, "min_branch_weight": 1e-9}},
-      "materials": {{"glass": {{"type": "dielectric", "ior": 1.5}},
-                    "sheet": {{"type": "polariser", "axis": [{}, 0, {}], "blocked": {}}},
-                    "at45": {{"type": "polariser", "axis": [1, 0, 1]}},
-                    "lamp": {{"type": "emissive", "radiance": 1}}}},
-      "shapes": [
-        {{"type": "prism", "apex": 90, "side": 1, "length": 1, "material": "glass"}},
-        {{"type": "rectangle", "corner": [-0.7, -0.5, -0.5], "edge_u": [0, 0, 1], "edge_v": [0.7, 0, 0], "material": "sheet"}},
-        {{"type": "rectangle", "corner": [0, -0.5, -0.5], "edge_u": [0, 0, 1], "edge_v": [0.7, 0, 0], "material": "at45"}},
-        {{"type": "rectangle", "corner": [0.25, -1, -0.1], "edge_u": [0, 0, 0.2], "edge_v": [0.2, 0, 0], "material": "lamp"}}]}})",
-                       std::sin(t), std::cos(t), clear ? 1 : 0);
-}
-
 double mean_luminance(const std::string& json) {
     return support::image_mean_luminance(render(support::device(), support::scene_from_json(json)).xyz);
 }
@@ -236,10 +212,10 @@ TEST(Polarisation, TotalReflectionPartsSFromPByItsPhase) {
     // A polariser at theta from z towards x passes (1 - cos 2 delta sin 2 theta) / 2 of it: half
     // along s or p, 0.36 and 0.64 at +-45 degrees, where without the phase it would pass 0 and 1.
     const double n = 1.5, st2 = 0.5, delta = 2 * std::atan(std::sqrt(0.5) * std::sqrt(st2 - 1 / (n * n)) / st2);
-    const double all = mean_luminance(rhomb_scene(0, true));
+    const double all = mean_luminance(support::rhomb_scene(0, true));
     ASSERT_GT(all, 0);
     for (double theta : {0.0, 22.5, 45.0, 67.5, 90.0, 112.5, 135.0, 157.5})
-        EXPECT_NEAR(mean_luminance(rhomb_scene(theta, false)) / all, (1 - std::cos(2 * delta) * std::sin(2 * theta * kDeg)) / 2,
+        EXPECT_NEAR(mean_luminance(support::rhomb_scene(theta, false)) / all, (1 - std::cos(2 * delta) * std::sin(2 * theta * kDeg)) / 2,
                     2e-6)
             << "polariser at " << theta << " degrees; 2 delta = " << 2 * delta / kDeg << " degrees";
 }
