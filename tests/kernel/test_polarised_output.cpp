@@ -40,7 +40,7 @@ double stokes(const RenderResult& r, int k, std::size_t p, std::size_t b) {
 // right towards its up; whitted, so that the reflection is exact: S0 = (R_s + R_p) / 2 and the
 // polarised part (R_s - R_p) / 2 along s. With `sheet_deg` >= 0, an ideal polariser just in front
 // of the camera, its axis that far from the right towards up.
-std::string glass_seen_rolled(double deg, double psi_deg, double sheet_deg = -1) {
+std::string glass_seen_rolled(double deg, double psi_deg, double sheet_deg = -1, const char* integrator = "whitted") {
     const double a = deg * kDeg, b = (psi_deg - 90) * kDeg;  // the up vector's angle from x towards p
     const Vec3 eye{0, std::cos(a), -std::sin(a)}, x{1, 0, 0}, p{0, std::sin(a), std::cos(a)};
     const Vec3 up = x * std::cos(b) + p * std::sin(b), forward = -eye, right = normalize(cross(forward, up));
@@ -57,11 +57,11 @@ std::string glass_seen_rolled(double deg, double psi_deg, double sheet_deg = -1)
     }
     return fmt::format(R"({{"camera": {{"position": [{}, {}, {}], "look_at": [0, 0, 0], "up": [{}, {}, {}], "fov": 0.0002}},
         "film": {{"width": 4, "height": 4}}, "spectral": {{"range": [380, 780], "bins": 16, "sampling": "centres"}},
-        "render": {{"integrator": "whitted", "spp": 2, "max_depth": 3}}, "background": 1,
+        "render": {{"integrator": "{}", "spp": 2, "max_depth": 3}}, "background": 1,
         "materials": {{{} "glass": {{"type": "dielectric", "ior": 1.5}}, "black": {{"type": "lambert", "reflectance": 0}}}},
         "shapes": [{} {{"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "glass"}},
                    {{"type": "plane", "point": [0, -1, 0], "normal": [0, 1, 0], "material": "black"}}]}})",
-                       eye.x, eye.y, eye.z, up.x, up.y, up.z, material, sheet);
+                       eye.x, eye.y, eye.z, up.x, up.y, up.z, integrator, material, sheet);
 }
 
 // Fresnel's s and p reflectances of glass of index n at incidence angle a (radians).
@@ -132,6 +132,30 @@ TEST(PolarisedOutput, AReflectionSeenRolledIsLinearAlongItsSAxis) {
                     EXPECT_NEAR(stokes(r, 3, p, b), 0, 2e-6) << deg << " degrees, psi " << psi;
                 }
         }
+}
+
+TEST(PolarisedOutput, PathTracingChoosesTheReflectionWithTheSameStokesRatios) {
+    // The path tracer takes the reflection with probability F = (R_s + R_p) / 2 at weight 1, so a
+    // pixel's S0 is noisy, but every reflected sample carries S1 / S0 = (R_s - R_p) / (R_s + R_p)
+    // cos 2 psi exactly: the ratio of the sums is exact for any number of samples.
+    const double deg = 70, psi = 30;
+    Scene scene = support::scene_from_json(glass_seen_rolled(deg, psi, -1, "path"));
+    scene.render.spp = 64;
+    const RenderResult r = render_polarised(scene);
+    const auto [rs, rp] = reflectances(1.5, deg * kDeg);
+    const double degree = (rs - rp) / (rs + rp);
+    int reflected = 0;
+    for (std::size_t p = 0; p < 16; ++p)
+        for (std::size_t b = 0; b < 16; ++b) {
+            const double s0 = stokes(r, 0, p, b);
+            if (s0 == 0) continue;
+            ++reflected;
+            // 1e-5: float32 rounding (6e-8) over the few dozen operations of a path and a pixel's
+            // float sums, about 3e-6 here, where a wrong frame or row would be off by 0.1 or more
+            EXPECT_NEAR(stokes(r, 1, p, b) / s0, degree * std::cos(2 * psi * kDeg), 1e-5) << "pixel " << p << ", bin " << b;
+            EXPECT_NEAR(stokes(r, 2, p, b) / s0, degree * std::sin(2 * psi * kDeg), 1e-5) << "pixel " << p << ", bin " << b;
+        }
+    EXPECT_GT(reflected, 100);  // F = 0.17 of 64 samples: every pixel's bins took some
 }
 
 TEST(PolarisedOutput, AgreesWithAnIdealPolariserInFrontOfTheCamera) {
