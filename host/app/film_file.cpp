@@ -196,9 +196,10 @@ FilmFile read_film(const std::string& path) {
         f.sums.height = j.at("height");
         f.sums.lanes = j.at("lanes");
         // 1: S0; 4: S0..S3 of polarised output. Absent in films from before it: 1.
-        planes = j.value("stokes_planes", 1);
-        if (!j.value("stokes_planes", nlohmann::json(1)).is_number_integer() || (planes != 1 && planes != 4))
-            throw fail(fmt::format("header: stokes_planes is {}, expected 1 or 4", j.at("stokes_planes").dump()));
+        const nlohmann::json given = j.value("stokes_planes", nlohmann::json(1));
+        if (!given.is_number_integer() || (given != 1 && given != 4))
+            throw fail(fmt::format("header: stokes_planes is {}, expected 1 or 4", given.dump()));
+        planes = given.get<int>();
         if (j.at("batches").get<int>() != ST_BATCHES)
             throw fail(fmt::format("header: batches is {}, expected {}", j.at("batches").get<int>(), ST_BATCHES));
     } catch (const nlohmann::json::exception& e) {

@@ -78,8 +78,8 @@ void DeviceFilm::launch_splat_moves(std::size_t pixels, int sample) {
                                 cl::NDRange(kLocalSize));
     move_splats_.setArg(ST_TO_ACCUMULATOR_ARG_accum, sample % 2 == 0 ? half_a_ : half_b_);
     // Every plane (S0, and S1..S3 with polarised output); the batches take S0's alone.
-    move_splats_.setArg(ST_TO_ACCUMULATOR_ARG_count, static_cast<cl_uint>(pixels * static_cast<std::size_t>(bins_.lanes()) *
-                                                                         (accum_floats_ / plane_floats_)));
+    move_splats_.setArg(ST_TO_ACCUMULATOR_ARG_count,
+                        static_cast<cl_uint>(pixels * static_cast<std::size_t>(bins_.lanes() * stokes_planes())));
     queue_.enqueueNDRangeKernel(move_splats_, cl::NullRange, cl::NDRange(padded_global_size(accum_floats_)),
                                 cl::NDRange(kLocalSize));
 }
@@ -159,13 +159,14 @@ void DeviceFilm::resolve(int samples, const std::vector<int>& counts, std::vecto
     const auto* b = static_cast<const float*>(queue_.enqueueMapBuffer(half_b_, CL_TRUE, CL_MAP_READ, 0, bytes));
     std::vector<float> batches;
     read_batches(batches);
+    // Plane k's (S0, or S1..S3 with polarised output) mean of lane l at pixel p.
+    auto mean = [&](int k, std::size_t p, std::size_t l) {
+        const int n = counts.empty() ? samples : counts[p];
+        const std::size_t i = static_cast<std::size_t>(k) * plane_floats_ + p * lanes + l;
+        return (a[i] + b[i]) * (1.0f / static_cast<float>(n));
+    };
     resolve_images(
-        bins_, pixels_,
-        [&](std::size_t p, std::size_t l) {
-            const int n = counts.empty() ? samples : counts[p];
-            const std::size_t i = p * lanes + l;
-            return (a[i] + b[i]) * (1.0f / static_cast<float>(n));
-        },
+        bins_, pixels_, [&](std::size_t p, std::size_t l) { return mean(0, p, l); },
         [&](std::size_t p, int c) {
             const int n = counts.empty() ? samples : counts[p];
             double sum = 0;
@@ -174,14 +175,7 @@ void DeviceFilm::resolve(int samples, const std::vector<int>& counts, std::vecto
             return static_cast<float>(sum / n);
         },
         spectral, lines, xyz);
-    resolve_stokes(
-        bins_, pixels_, static_cast<int>(accum_floats_ / plane_floats_),
-        [&](int k, std::size_t p, std::size_t l) {
-            const int n = counts.empty() ? samples : counts[p];
-            const std::size_t i = static_cast<std::size_t>(k) * plane_floats_ + p * lanes + l;
-            return (a[i] + b[i]) * (1.0f / static_cast<float>(n));
-        },
-        stokes);
+    resolve_stokes(bins_, pixels_, stokes_planes(), mean, stokes);
     queue_.enqueueUnmapMemObject(half_a_, const_cast<float*>(a));
     queue_.enqueueUnmapMemObject(half_b_, const_cast<float*>(b));
     queue_.finish();

@@ -66,6 +66,7 @@ public:
 
 private:
     void launch_splat_moves(std::size_t pixels, int sample);
+    int stokes_planes() const { return static_cast<int>(accum_floats_ / plane_floats_); }
 
     cl::CommandQueue& queue_;
     const WavelengthLanes& bins_;

@@ -28,20 +28,19 @@ void resolve_sums(const WavelengthLanes& bins, const FilmSums& sums, std::vector
     const std::size_t plane = pixels * lanes;  // stokes_planes() of them
     std::vector<int> n(pixels);
     for (std::size_t p = 0; p < pixels; ++p) n[p] = std::max(1, sums.samples(p));
+    // Plane k's (S0, or S1..S3 with polarised output) mean of lane l at pixel p.
+    auto mean = [&](int k, std::size_t p, std::size_t l) {
+        return static_cast<float>(sums.lane_sums[static_cast<std::size_t>(k) * plane + p * lanes + l] / n[p]);
+    };
     resolve_images(
-        bins, pixels, [&](std::size_t p, std::size_t l) { return static_cast<float>(sums.lane_sums[p * lanes + l] / n[p]); },
+        bins, pixels, [&](std::size_t p, std::size_t l) { return mean(0, p, l); },
         [&](std::size_t p, int c) {
             double sum = 0;
             for (int b = 0; b < ST_BATCHES; ++b) sum += sums.batch_sums[(static_cast<std::size_t>(b) * pixels + p) * 3 + static_cast<std::size_t>(c)];
             return static_cast<float>(sum / n[p]);
         },
         spectral, lines, xyz);
-    resolve_stokes(
-        bins, pixels, sums.stokes_planes(),
-        [&](int k, std::size_t p, std::size_t l) {
-            return static_cast<float>(sums.lane_sums[static_cast<std::size_t>(k) * plane + p * lanes + l] / n[p]);
-        },
-        stokes);
+    resolve_stokes(bins, pixels, sums.stokes_planes(), mean, stokes);
 }
 
 ErrorEstimate estimate_error(const FilmSums& sums) {

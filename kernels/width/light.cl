@@ -75,11 +75,13 @@ inline void W(splat)(__global long* splats, const SceneRefs* sc, const W(CameraL
     uint bad = W(splat_plane)(dst, sc, link, c, false);
 #if defined(ST_POLARISED_OUTPUT) && defined(ST_HAS_POLARISER)
     W(Polarisation) p = link->state;
-    W(to_camera_frame)(&p, sc->frame, link->wo, link->visible);
-    const size_t plane = (size_t)sc->frame->width * sc->frame->height * sc->lanes;
-    bad += W(splat_plane)(dst + plane, sc, link, c * p.q, true);
-    bad += W(splat_plane)(dst + 2 * plane, sc, link, c * p.u, true);
-    bad += W(splat_plane)(dst + 3 * plane, sc, link, c * p.v, true);
+    if (max_lane(fabs(p.q) + fabs(p.u) + fabs(p.v)) > 0) { /* else no polariser polarised it */
+        W(to_camera_frame)(&p, sc->frame, link->wo, link->visible);
+        const size_t plane = (size_t)sc->frame->width * sc->frame->height * sc->lanes;
+        bad += W(splat_plane)(dst + plane, sc, link, c * p.q, true);
+        bad += W(splat_plane)(dst + 2 * plane, sc, link, c * p.u, true);
+        bad += W(splat_plane)(dst + 3 * plane, sc, link, c * p.v, true);
+    }
 #endif
     if (bad) counter->nonfinite += bad;
 }
