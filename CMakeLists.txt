@@ -108,6 +108,8 @@ add_library(spectrace_core STATIC
   host/render/pass_schedule.cpp
   host/render/pass_tables.cpp
   host/render/stop_rule.cpp
+  host/render/merge_radius.cpp
+  host/render/photon_map.cpp
   host/render/renderer.cpp
   host/render/progressive_sequence.cpp
   host/color/color_pipeline.cpp

@@ -54,3 +54,11 @@ for k, (t, e) in med.items():
 print(f"{kinds[0]} / {kinds[1]}: {med[kinds[0]][0] / med[kinds[1]][0]:.3f}x per sample")
 PY
 }
+
+# A key of a --stats JSON file:  stat FILE KEY
+stat() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])" "$1" "$2"; }
+# The median of the numbers on stdin, one a line.
+median() { sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
+# Whether section N is among the space-separated SECTIONS (default: ALL):  want N  (after sections_from "1 2 3")
+sections_from() { sections=" ${SECTIONS:-$1} "; }
+want() { [[ $sections == *" $1 "* ]]; }

@@ -32,7 +32,6 @@ cmake -S "$work/src" -B "$work/build" -DCMAKE_BUILD_TYPE=Release > "$work/config
 cmake --build "$work/build" -j2 --target spectrace > "$work/build.log" 2>&1
 old="$work/build/spectrace"
 
-stat() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])" "$1" "$2"; }
 
 echo
 echo "1. before ($before) and after, scene defaults, medians of $runs interleaved renders"

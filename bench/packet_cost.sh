@@ -40,7 +40,6 @@ for glass in dispersed shared; do
 JSON
 done
 
-stat() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])" "$1" "$2"; }
 : > "$work/rows"
 for integrator in path whitted hybrid; do
     for b in "${!binaries[@]}"; do  # build and cache the kernels

@@ -19,12 +19,9 @@ build=${1:-build}
 source "$top/bench/common.sh"
 choose_binaries "$top" "$build"
 runs=${RUNS:-5}
-sections=" ${SECTIONS:-1 2 3} "
-want() { [[ $sections == *" $1 "* ]]; }
+sections_from "1 2 3"
 start_bench polarisation
 bin=${binaries[0]}
-stat() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])" "$1" "$2"; }
-median() { sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
 
 declare -A spp=([newton-prism]=64 [rainbow]=16 [rainbow-polariser]=16 [prism-view]=4 [dispersion-spheres]=4 [diamond]=4)
 # The flags of each mode: polarisation off, on, and on with the polarised output (S0..S3 per bin).

@@ -24,7 +24,12 @@
 #pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable
 
 #define ST_PARTICLE_STATE /* kernels/width/branch.cl */
+#ifdef ST_PHOTON_MERGING
+#define ST_PHOTON_DEPOSITS    /* hybrid's merging part: particles leave photons (kernels/width/photons.cl) */
+#define ST_PHOTON_GRID_KERNELS /* and this program builds their grid */
+#endif
 #include "camera.cl"
+#include "photon_grid.cl"
 #include "transport.cl"
 #include "bsdf.cl"
 #include "lights.cl"
@@ -62,12 +67,14 @@ inline uint add_signed_splat(volatile __global long* dst, real x) {
 
 #define ST_RAY_WIDTH 1
 #include "width/define.cl"
+#include "width/photons.cl"
 #include "width/light.cl"
 #include "width/undef.cl"
 
 #ifdef ST_PACKETS
 #define ST_RAY_WIDTH 16
 #include "width/define.cl"
+#include "width/photons.cl"
 #include "width/light.cl"
 #include "width/undef.cl"
 #endif
@@ -221,6 +228,12 @@ __kernel void render_light(ST_RENDER_PARAMS) {
     stack.next_branch = 1;
     push_branch(stack.items, &stack.top, &first, REAL(0.0), counter);
     const real start_power = max_lane(first.weight); /* roulette's reference */
+#ifdef ST_PHOTON_MERGING
+    const uint run = particle * groups + group;
+    PhotonSlots slots = {run * photon_grid->slots_per_item, 0};
+#else
+    PhotonSlots slots = {0, 0};
+#endif
 
     while (stack.top > 0) {
         Branch b = stack.items[--stack.top];
@@ -229,17 +242,25 @@ __kernel void render_light(ST_RENDER_PARAMS) {
         /* Branch 0's dimensions below ST_EMISSION_DIMS are the emission's: sharing them made the
          * first bounce's direction depend on the emitting side's choice. */
         for (uint dim = ST_EMISSION_DIMS;
-             light_step(&sc, &b, group, pattern, start_power, dim, &stack, &split, &split_made, splats, &rays, counter); dim += 4) {
+             light_step(&sc, &b, group, pattern, &slots, start_power, dim, &stack, &split, &split_made, splats, &rays, counter);
+             dim += 4) {
         }
 #ifdef ST_PACKETS
         /* The lanes of a dispersive split, traced to their ends together (kernels/packet.cl). */
         for (uint dim = ST_EMISSION_DIMS;
-             split_made && any(light_step_x16(&sc, &split, group, pattern, start_power, dim, 0, 0, 0, splats, &rays, counter));
+             split_made && any(light_step_x16(&sc, &split, group, pattern, &slots, start_power, dim, 0, 0, 0, splats, &rays, counter));
              dim += 4) {
         }
 #endif
     }
     counter->rays += rays;
+#ifdef ST_PHOTON_MERGING
+    /* What the grid's kernels read (photon_grid_count), and the pass's totals for the host. */
+    const uint kept = min(slots.count, photon_grid->slots_per_item);
+    photon_counts[run] = kept;
+    if (kept > 0) atomic_add((volatile __global uint*)&photon_grid->stored, kept);
+    if (slots.count > kept) atomic_add((volatile __global uint*)&photon_grid->dropped, slots.count - kept);
+#endif
 }
 
 /* Adds one pass's splats, as XYZ per pixel, to the pass's batch (before splats_to_accumulator

@@ -48,6 +48,10 @@ inline Packet split_to_packet(const Branch* b, const Interface* it, const Surfac
     p.cam.eta_scale = radiance ? b->cam.eta_scale / (it->eta * it->eta) : (lanes_t)(b->cam.eta_scale);
     p.cam.last_pdf = (lanes_t)(b->cam.last_pdf);
     p.cam.transmitted_distance = (lanes_t)(b->cam.transmitted_distance);
+#ifdef ST_VISIBLE_POINTS
+    p.cam.travelled = (lanes_t)(b->cam.travelled);
+    p.cam.bent = (lint_t)(b->cam.bent);
+#endif
 #endif
 #ifdef ST_PARTICLE_STATE
     p.particle.via_specular = (lint_t)(b->particle.via_specular);

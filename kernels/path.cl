@@ -10,7 +10,11 @@
  * ray continues on a branch of its own (no hero wavelength). The scene's ambient term belongs to
  * the lecture's Phong model and is not used here: the background is the environment. */
 #define ST_CAMERA_PATH_STATE /* kernels/width/branch.cl */
+#ifdef ST_PHOTON_MERGING
+#define ST_VISIBLE_POINTS /* hybrid's merging part: camera paths gather photons (kernels/width/photons.cl) */
+#endif
 #include "camera.cl"
+#include "photon_grid.cl"
 #include "transport.cl"
 #include "bsdf.cl"
 #include "lights.cl"
@@ -21,12 +25,14 @@
 
 #define ST_RAY_WIDTH 1
 #include "width/define.cl"
+#include "width/photons.cl"
 #include "width/path.cl"
 #include "width/undef.cl"
 
 #ifdef ST_PACKETS
 #define ST_RAY_WIDTH 16
 #include "width/define.cl"
+#include "width/photons.cl"
 #include "width/path.cl"
 #include "width/undef.cl"
 #endif

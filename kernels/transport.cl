@@ -68,6 +68,10 @@ inline Branch start_branch(Ray ray, lanes_t weight) {
     b.cam.eta_scale = 1;
     b.cam.last_pdf = 0;
     b.cam.transmitted_distance = 0;
+#ifdef ST_VISIBLE_POINTS
+    b.cam.travelled = 0;
+    b.cam.bent = 0;
+#endif
 #endif
 #ifdef ST_PARTICLE_STATE
     b.particle.via_specular = 0;

@@ -73,7 +73,7 @@ CLI::App* add_render(CLI::App& app, RenderCommand& r) {
     render->add_option("--kernel-cache", r.kernel_cache, "kernel binary cache folder ('off' to disable)");
     render->add_option("--stats", r.stats_file, "write render statistics (JSON) to this file");
     render->add_option("--integrator", r.integrator, "integrator (default: the scene's)")
-        ->check(CLI::IsMember({"whitted", "path", "light", "hybrid"}));
+        ->check(CLI::IsMember({"whitted", "path", "light", "hybrid", "sppm"}));
     render->add_option("--dispersion", r.dispersion,
                        "at dispersive interfaces: packets (every lane, default) or hero (one lane; a baseline)")
         ->check(CLI::IsMember({"packets", "hero"}));

@@ -105,6 +105,9 @@ void write_stats(const std::string& path, const RenderResult& r, const std::stri
     j["lane_splits"] = s.lane_splits;
     j["split_rays"] = s.split_rays;
     j["dropped_branches"] = s.dropped_branches;
+    j["photons"] = s.photons;
+    j["dropped_photons"] = s.dropped_photons;
+    j["visible_points"] = s.visible_points;
     j["skipped_triangles"] = s.skipped_triangles;
     j["relative_error"] = s.relative_error;
     j["error_p95"] = s.error_p95;
@@ -165,6 +168,11 @@ void print_plan(const std::string& path, const RenderJob& job) {
                                                                              ? "render.polarisation is \"off\""
                                                                              : "no polariser, polarised light or chain of two interfaces")
                                                 : "on: " + why);
+    if (plan.kernels.features.photon_merging)
+        fmt::print("merging       on: camera paths that see a scattering surface through a mirror or glass gather the light "
+                   "part's photons there (L S+ D S+ E); radius {:g} pixels' footprint at first, shrinking as i^-1/6; a target "
+                   "error counts from pass {} (radius 1 pixel)\n",
+                   scene.render.merge_radius_pixels, plan.stop.min_samples_for_target);
     for (const KernelPart& part : plan.kernels.parts) {
         fmt::print("kernel        kernels/{} ({})\n", part.entry_file(), part.kernel_name());
         if (part.features.hybrid) fmt::print("owns          {}\n", hybrid_part_owns(scene, part.features.integrator));
@@ -173,6 +181,9 @@ void print_plan(const std::string& path, const RenderJob& job) {
     const MemoryEstimate& need = job.memory;
     fmt::print("memory        {} on the device (largest buffer {}), {} on the host (estimated)\n",
                format_bytes(need.device_bytes), format_bytes(need.largest_buffer), format_bytes(need.host_bytes));
+    if (need.photon_bytes > 0)
+        fmt::print("merging       photons and their grid: {} of the device's (refused up front where it does not fit)\n",
+                   format_bytes(need.photon_bytes));
     try {
         check_memory(scene, need, DeviceMemory{});
     } catch (const InputError& e) {
@@ -202,6 +213,14 @@ void print_summary(const RenderResult& result) {
         fmt::print("dispersion    {} lane splits at dispersive interfaces ({:.2f} rays after each), {} branches dropped "
                    "(full stack)\n",
                    s.lane_splits, s.lane_splits ? double(s.split_rays) / double(s.lane_splits) : 0.0, s.dropped_branches);
+    if (s.photons > 0)
+        fmt::print("merging       {} photons ({:.3g} per pass, {}photons/s), {} visible points ({}/s), {} photons dropped "
+                   "(slots full)\n",
+                   s.photons, double(s.photons) / std::max(1, s.samples), human_rate(double(s.photons) / t), s.visible_points,
+                   human_rate(double(s.visible_points) / t), s.dropped_photons);
+    if (s.dropped_photons > 0)
+        fmt::print(stderr, "spectrace: warning: {} photons found no room in the buffer and were dropped: their light is missing\n",
+                   s.dropped_photons);
     if (s.skipped_triangles > 0) fmt::print("meshes        {} zero-area triangles skipped\n", s.skipped_triangles);
     if (s.nonfinite > 0)
         fmt::print(stderr, "spectrace: warning: {} NaN/Inf lane values were produced and dropped: this is a bug\n",

@@ -145,6 +145,7 @@ CounterTotals DeviceFilm::counters() {
         t.dropped += c.dropped;
         t.splits += c.splits;
         t.split_rays += c.split_rays;
+        t.visible_points += c.visible_points;
     }
     return t;
 }

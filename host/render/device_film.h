@@ -17,7 +17,7 @@ namespace spectrace {
 
 // The summed per-work-item counters (kernels/shared/layout.h, StCounters).
 struct CounterTotals {
-    std::uint64_t rays = 0, nonfinite = 0, dropped = 0, splits = 0, split_rays = 0;
+    std::uint64_t rays = 0, nonfinite = 0, dropped = 0, splits = 0, split_rays = 0, visible_points = 0;
 };
 
 class DeviceFilm {

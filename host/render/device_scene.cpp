@@ -25,6 +25,12 @@ DeviceScene::DeviceScene(const cl::Context& ctx, const PackedScene& packed, int 
     b[ST_ARG_light_cdf] = input_buffer(ctx, light_cdf);
     b[ST_ARG_environment] = input_buffer(ctx, packed.environment);
     b[ST_ARG_textures] = input_buffer(ctx, packed.textures);
+    // Photon merging's buffers are the pass's (render/photon_map.h binds them over these
+    // placeholders, which kernels without merging never read).
+    b[ST_ARG_photons] = input_buffer(ctx, std::vector<StPhoton>{});
+    b[ST_ARG_photon_grid] = input_buffer(ctx, std::vector<StPhotonGrid>{});
+    b[ST_ARG_photon_cells] = input_buffer(ctx, std::vector<cl_uint>(2));
+    b[ST_ARG_photon_counts] = input_buffer(ctx, std::vector<cl_uint>{});
 }
 
 void DeviceScene::bind(cl::Kernel& kernel) const { bind_frame(kernel, buffers_[ST_ARG_frame]); }

@@ -47,6 +47,7 @@ constexpr Flag kFlags[] = {
     {"polarisation", "ST_HAS_POLARISATION", &Features::polarisation},
     {"polariser", "ST_HAS_POLARISER", &Features::polariser},
     {"polarised_output", "ST_POLARISED_OUTPUT", &Features::polarised_output},
+    {"photon_merging", "ST_PHOTON_MERGING", &Features::photon_merging},
 };
 
 }  // namespace
@@ -55,6 +56,7 @@ Features Features::generic(int lane_groups, bool fp64) {
     Features f;
     for (const auto& flag : kFlags) f.*flag.member = true;
     f.polarisation = f.polariser = f.polarised_output = false;  // the scene's (plan_kernels)
+    f.photon_merging = false;                                   // the plan's
     f.lane_groups = lane_groups;
     f.fp64 = fp64;
     return f;
@@ -72,6 +74,7 @@ std::string Features::build_options() const {
     o += fmt::format(" -DST_LANE_GROUPS={} -DST_LANE_WIDTH={}", lane_groups, lane_width);
     if (fp64) o += " -DST_FP64";
     if (hybrid) o += " -DST_HYBRID";
+    if (sppm) o += " -DST_SPPM";
     if (hero && dispersion) o += " -DST_DISPERSION_HERO";
     if (packets()) o += " -DST_PACKETS";
     o += fmt::format(" -DST_BRANCH_STACK={}", branch_stack());
@@ -87,7 +90,8 @@ std::vector<std::string> Features::names() const {
         if (this->*flag.member) out.emplace_back(flag.name);
     if (fp64) out.emplace_back("fp64");
     if (hero && dispersion) out.emplace_back("dispersion hero");
-    static const char* const kNames[] = {"integrator whitted", "integrator path", "integrator light", "integrator hybrid"};
+    static const char* const kNames[] = {"integrator whitted", "integrator path", "integrator light", "integrator hybrid",
+                                         "integrator sppm"};
     out.emplace_back(kNames[static_cast<int>(integrator)]);
     return out;
 }
@@ -169,7 +173,7 @@ Features analyse_features(const Scene& scene, bool fp64) {
     const bool shaded = f.phong || f.lambert || f.checker || f.glossy || f.retroreflective || f.thin_sheet;
     f.point_light = shaded && !scene.point_lights.empty();
     // Light tracing starts at the lights, so they matter whatever the surfaces.
-    if (scene.render.integrator == Integrator::Light || scene.render.integrator == Integrator::Hybrid)
+    if (scene.render.integrator == Integrator::Light || splits_path_space(scene.render.integrator))
         f.point_light = !scene.point_lights.empty();
     f.beam_light = !scene.beam_lights.empty();
     // The ambient term belongs to whitted's Phong model; the path integrator's environment is the background.

@@ -35,6 +35,8 @@ struct Features {
     bool fp64 = false;
     bool hybrid = false;  // this kernel is one part of the hybrid integrator (a share of path space)
     bool hero = false;    // with dispersion: the hero-wavelength baseline instead of packets
+    bool photon_merging = false;  // hybrid's parts merge photons (the plan's choice, kernel_plan.cpp)
+    bool sppm = false;            // ... in place of the light part's camera links, at every visible point
 
     // Every feature on: the generic kernel, for comparison (--generic).
     static Features generic(int lane_groups, bool fp64);

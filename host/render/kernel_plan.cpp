@@ -51,6 +51,16 @@ bool light_tracer_owns_light(const Scene& scene) {
                        [&](const PointLight& l) { return light_part_owns_light_of(scene, l); });
 }
 
+bool photon_merging_runs(const Scene& scene) {
+    if (!splits_path_space(scene.render.integrator) || !light_tracer_owns_light(scene)) return false;
+    if (scene.render.integrator == Integrator::Sppm) return true;  // merging is all its light part does
+    if (!scene.render.photon_merging) return false;
+    return std::any_of(scene.shapes.begin(), scene.shapes.end(), [&](const Shape& s) {
+        const Material& m = scene.materials[static_cast<std::size_t>(s.material)];
+        return (m.is<MirrorMaterial>() || m.is<DielectricMaterial>()) && camera_may_see(scene, s);
+    });
+}
+
 std::string hybrid_part_owns(const Scene& scene, Integrator part) {
     std::vector<std::string> owned;
     if (part == Integrator::Light) {
@@ -67,9 +77,18 @@ std::string hybrid_part_owns(const Scene& scene, Integrator part) {
             owned.push_back(fmt::format("the environment map's light whose first bend is a mirror or glass (particles through a "
                                         "sphere of radius {:.4g} about ({:.4g}, {:.4g}, {:.4g}))",
                                         e->target.radius, e->target.centre.x, e->target.centre.y, e->target.centre.z));
+        if (scene.render.integrator == Integrator::Sppm)
+            owned.push_back("as photons where it first scatters, for the path part to gather (no camera links)");
     } else {
         owned.push_back("the rest: emitting surfaces, point lights' direct light (next-event estimation), the background");
         if (environment_particles(scene)) owned.back() += " (the map's light but what bends first at a mirror or glass)";
+        const std::string radius = fmt::format("{:g}", scene.render.merge_radius_pixels);
+        if (photon_merging_runs(scene) && scene.render.integrator == Integrator::Sppm)
+            owned.push_back("with the light part's photons, all of the light part's light, gathered where a camera path first "
+                            "scatters (photon merging, whose radius shrinks from " + radius + " pixels' footprint)");
+        else if (photon_merging_runs(scene))
+            owned.push_back("with the light part's photons, the light part's light seen through a mirror or glass (L S+ D S+ E: "
+                            "photon merging, whose radius shrinks from " + radius + " pixels' footprint)");
     }
     std::string out;
     for (const auto& o : owned) out += (out.empty() ? "" : "; ") + o;
@@ -87,6 +106,10 @@ std::string unseen_light_warning(const Scene& scene) {
                                  "so the image will be black; render with --integrator hybrid (or light)", name);
     }
     const bool sky = (scene.background && !scene.background->is_zero()) || (scene.ambient && !scene.ambient->is_zero());
+    if (i == Integrator::Sppm && light_tracer_owns_light(scene))
+        return "the sppm integrator (a comparison for hybrid's merging) gathers the light part's light only where particles "
+               "first scatter after a mirror or glass: what they scatter again before reaching the camera (L S+ D D+ ... E) is "
+               "missing from the image; render with --integrator hybrid for all of it";
     if (i == Integrator::Light && environment_particles(scene))
         return "the light integrator starts the environment map's particles towards the sphere around the bounded shapes: the "
                "map seen directly, and its light on planes outside that sphere, are missing from the image; render with "
@@ -114,18 +137,22 @@ KernelPlan plan_kernels(const Scene& scene, const PlanFlags& flags) {
     }
 
     std::vector<Integrator> kinds{plan.features.integrator};
-    if (plan.features.integrator == Integrator::Hybrid) {
+    if (splits_path_space(plan.features.integrator)) {
         // Each part only where it owns some light; a scene lit by nothing keeps the path part.
         const bool light_part = light_tracer_owns_light(scene);
+        plan.features.photon_merging = photon_merging_runs(scene);
         kinds.clear();
-        if (camera_paths_find_light(scene) || !light_part) kinds.push_back(Integrator::Path);
-        if (light_part) kinds.push_back(Integrator::Light);
+        // Merging: the light part first, since the camera paths gather the pass's photons.
+        if (plan.features.photon_merging) kinds.push_back(Integrator::Light);
+        if (camera_paths_find_light(scene) || !light_part || plan.features.photon_merging) kinds.push_back(Integrator::Path);
+        if (light_part && !plan.features.photon_merging) kinds.push_back(Integrator::Light);
     }
     for (Integrator kind : kinds) {
         KernelPart part;
         part.features = plan.features;
         part.features.integrator = kind;
-        part.features.hybrid = plan.features.integrator == Integrator::Hybrid;
+        part.features.hybrid = splits_path_space(plan.features.integrator);
+        part.features.sppm = plan.features.integrator == Integrator::Sppm && plan.features.photon_merging;
         part.options = part.features.build_options();
         plan.parts.push_back(std::move(part));
     }

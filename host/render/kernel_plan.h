@@ -47,6 +47,11 @@ bool camera_paths_find_light(const Scene& scene);
 // point light's or the environment map's whose first bend is a mirror or a dielectric.
 bool light_tracer_owns_light(const Scene& scene);
 
+// Whether hybrid's parts merge photons: where the light part owns light and the camera may see a
+// mirror or a dielectric (camera_may_see), through which a camera path could see a scattering
+// surface (and "merging" is not off).
+bool photon_merging_runs(const Scene& scene);
+
 // What a part of the hybrid integrator owns of the scene's light, for `check` and `-v`: the
 // light part's lights by index, the path part's kinds of light.
 std::string hybrid_part_owns(const Scene& scene, Integrator part);

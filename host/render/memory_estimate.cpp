@@ -8,6 +8,7 @@
 
 #include "render/packed_scene.h"
 #include "render/pass_loop.h"
+#include "render/photon_map.h"
 #include "shared/layout.h"
 #include "util/errors.h"
 
@@ -47,8 +48,15 @@ MemoryEstimate estimate_memory(const Scene& scene, const KernelPlan& plan, int s
     // packed buffer.
     const double textures = texture_buffer_bytes(scene);
     const double textures_host = textures * (1 + 12.0 / 16);
-    m.device_bytes = 2 * half + splats + counters + batches + geometry + spectra + environment + textures;
-    m.largest_buffer = std::max({half, splats, counters, batches, geometry, spectra, environment, textures});
+    // Photon merging: the pass's photons and their grid (render/photon_map.h).
+    const PhotonMapSize photon_map =
+        plan.features.photon_merging ? photon_map_size(light_paths_per_pass(scene), plan.bins.lane_groups(), plan.features.packets())
+                                     : PhotonMapSize{};
+    const double photons = plan.features.photon_merging ? photon_map.bytes() : 0;
+    const double photon_buffer = static_cast<double>(photon_map.capacity()) * sizeof(StPhoton);
+    m.device_bytes = 2 * half + splats + counters + batches + geometry + spectra + environment + textures + photons;
+    m.largest_buffer = std::max({half, splats, counters, batches, geometry, spectra, environment, textures, photon_buffer});
+    m.photon_bytes = photons;
     // Host: the batches' read-back and the estimator's per-pixel doubles, the resolved spectral
     // and XYZ images, and the file's pixels with their encoded copy (spectral EXR: 3 + bins
     // channels). Nothing grows with the sample count: positions are made per pass.

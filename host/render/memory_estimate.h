@@ -15,6 +15,7 @@ struct MemoryEstimate {
     double device_bytes = 0;   // every device buffer: half-images, batches, splats, counters, scene, spectra
     double largest_buffer = 0; // the largest single one (OpenCL limits each allocation)
     double host_bytes = 0;     // the host's own: the estimator, the resolved images, the file's pixels
+    double photon_bytes = 0;   // of the device's, photon merging's photons and grid (included above)
 };
 
 MemoryEstimate estimate_memory(const Scene& scene, const KernelPlan& plan, int spp);

@@ -414,7 +414,13 @@ void pack_environment(const EnvironmentMap& map, PackedScene& p) {
 
 }  // namespace
 
-int wavelength_sets(const Scene& scene) { return scene.spectral.jitter ? ST_WAVELENGTH_SETS : 1; }
+// Photon merging pairs a photon's lanes with a visible point's: both must be the same wavelengths.
+int wavelength_sets(const Scene& scene) { return scene.spectral.jitter && !photon_merging_runs(scene) ? ST_WAVELENGTH_SETS : 1; }
+
+std::uint32_t light_paths_per_pass(const Scene& scene) {
+    const double pixels = static_cast<double>(scene.film.width) * static_cast<double>(scene.film.height);
+    return static_cast<std::uint32_t>(std::clamp<double>(std::llround(scene.render.light_paths_per_pixel * pixels), 1.0, pixels));
+}
 
 PackedScene pack_scene(const Scene& scene, int lane_groups, int used_lanes) {
     PackedScene p;

@@ -45,6 +45,10 @@ PackedScene pack_scene(const Scene& scene, int lane_groups, int used_lanes);
 // ST_WAVELENGTH_SETS with jittered wavelengths, one at bin centres (every set would be the same).
 int wavelength_sets(const Scene& scene);
 
+// The light tracer's particles per pass (StFrame.light_paths): light_paths_per_pixel of the
+// film's pixels, at least 1 and at most one per pixel (one work-item traces one).
+std::uint32_t light_paths_per_pass(const Scene& scene);
+
 // The light tracer's choice of lights, in proportion to their power over the traced bins (point
 // lights 4 pi I, spots 2 pi (1 - cos outer) I, beams their area times E, area lights 2 pi A Le),
 // as a CDF in the order kernels/light.cl expects: point lights, beams, then the emitting

@@ -69,6 +69,7 @@ void PassLoop::prepare(std::uint32_t sample) {
     in_.scene.upload_spectra(queue, tables_.spectra);
     // Bin centres (no jitter) keep the bin-integrated CMFs: a midpoint rule for the spectrum alone.
     if (in_.jitter) in_.film.set_xyz_weights(tables_.xyz);
+    if (in_.photons) in_.photons->begin_pass(sample);
     const std::array<float, 2> position = subpixel_position(sample, in_.seed);
     const cl_float2 sub{{position[0], position[1]}};
     for (PassKernel& k : in_.kernels) {
@@ -87,6 +88,7 @@ bool PassLoop::launch(int index) {
         for (PassKernel& k : in_.kernels) {
             queue.enqueueNDRangeKernel(k.kernel, cl::NDRange(first), cl::NDRange(count), cl::NDRange(kLocalSize));
             if (k.splats) in_.film.move_splats(index);
+            if (k.splats && in_.photons) in_.photons->build();
         }
         queue.finish();
         if (schedule_.cut_after(first + count, seconds_since(start_), seconds_since(pass_start))) {

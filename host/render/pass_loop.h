@@ -11,6 +11,7 @@
 #include "render/device_scene.h"
 #include "render/device_film.h"
 #include "render/packed_scene.h"
+#include "render/photon_map.h"
 #include "render/stop_rule.h"
 
 namespace spectrace {
@@ -63,6 +64,8 @@ struct PassInputs {
     // The render's samples are first_sample, first_sample + 1, ...: a shard of a split render
     // (app/film_file.h) starts where the shards before it end.
     std::uint32_t first_sample = 0;
+    // Photon merging: the pass's grid, built after the light part's kernel (which comes first).
+    PhotonMap* photons = nullptr;
 };
 
 constexpr int kMinSamplesForAdaptive = 16;

@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include <fmt/format.h>
 
 #include "render/aov_pass.h"
 #include "render/device_scene.h"
 #include "render/device_film.h"
+#include "render/merge_radius.h"
+#include "render/photon_map.h"
 #include "render/packed_scene.h"
 #include "render/progressive_sequence.h"
 #include "util/clock.h"
@@ -35,7 +38,7 @@ std::vector<BuiltProgram> build_parts(DeviceSession& device, const KernelPlan& p
 // render time (and for launches at an offset, where the passes use them). The kernels get a frame of zero pixels and
 // particles: every work-item returns.
 void warm_up(DeviceSession& device, std::vector<PassKernel>& kernels, std::size_t global, const DeviceScene& scene,
-             const PackedScene& packed, DeviceFilm& film, bool at_offset) {
+             const PackedScene& packed, DeviceFilm& film, PhotonMap* photons, bool at_offset) {
     StFrame empty = packed.frame;
     empty.width = 0;
     empty.light_paths = 0;
@@ -52,8 +55,12 @@ void warm_up(DeviceSession& device, std::vector<PassKernel>& kernels, std::size_
             device.queue().enqueueNDRangeKernel(k.kernel, cl::NDRange(kLocalSize), cl::NDRange(kLocalSize), cl::NDRange(kLocalSize));
     }
     film.warm_up();
+    if (photons) photons->warm_up();
     device.queue().finish();
-    for (PassKernel& k : kernels) scene.bind(k.kernel);
+    for (PassKernel& k : kernels) {
+        scene.bind(k.kernel);
+        if (photons) photons->bind(k.kernel);
+    }
 }
 
 }  // namespace
@@ -70,7 +77,11 @@ StopRules stop_rules(const Scene& scene, const RenderControls& controls) {
 }
 
 RenderPlan plan_render(const Scene& scene, const RenderControls& controls) {
-    return {plan_kernels(scene, controls.plan_flags()), stop_rules(scene, controls)};
+    RenderPlan plan{plan_kernels(scene, controls.plan_flags()), stop_rules(scene, controls)};
+    // A target error must not stop on a blurred answer: not before the merging radius is a pixel's footprint.
+    if (plan.kernels.features.photon_merging)
+        plan.stop.min_samples_for_target = passes_until_merge_radius(scene.render.merge_radius_pixels, 1.0);
+    return plan;
 }
 
 RenderResult render(DeviceSession& device, const Scene& scene, const RenderControls& controls) {
@@ -79,15 +90,12 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderContr
 
 namespace {
 
-// The scene packed for the device, with light tracing's particles per pass: by default one per
-// pixel (the same work as a camera sample); at most that, as one work item traces one particle.
-PackedScene pack_for_render(const Scene& scene, const RenderPlan& plan, std::size_t pixels) {
+// The scene packed for the device, with light tracing's particles per pass (light_paths_per_pass).
+PackedScene pack_for_render(const Scene& scene, const RenderPlan& plan) {
     const WavelengthLanes& bins = plan.kernels.bins;
     PackedScene packed = pack_scene(scene, bins.lane_groups(), bins.used_lanes());
     packed.frame.wavelength_sets = static_cast<st_u32>(wavelength_sets(scene));
-    packed.frame.light_paths = static_cast<st_u32>(
-        std::clamp<double>(std::llround(scene.render.light_paths_per_pixel * static_cast<double>(pixels)), 1.0,
-                           static_cast<double>(pixels)));
+    packed.frame.light_paths = light_paths_per_pass(scene);
     return packed;
 }
 
@@ -121,6 +129,7 @@ void record_passes(const PassOutcome& passes, const CounterTotals& counts, const
     stats.dropped_branches = counts.dropped;
     stats.lane_splits = counts.splits;
     stats.split_rays = counts.split_rays;
+    stats.visible_points = counts.visible_points;
     stats.skipped_triangles = packed.skipped_triangles;
 }
 
@@ -158,17 +167,26 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderPlan&
     const std::vector<BuiltProgram> built = build_parts(device, plan.kernels, result.stats);
 
     const std::size_t pixels = static_cast<std::size_t>(result.width) * static_cast<std::size_t>(result.height);
-    const PackedScene packed = pack_for_render(scene, plan, pixels);
+    const PackedScene packed = pack_for_render(scene, plan);
     const std::size_t global = padded_global_size(pixels * static_cast<std::size_t>(bins.lane_groups()));
     const DeviceScene dscene(device.context(), packed, bins.lanes(),
-                             light_selection_cdf(scene, packed, bins, plan.kernels.features.integrator == Integrator::Hybrid));
+                             light_selection_cdf(scene, packed, bins, splits_path_space(plan.kernels.features.integrator)));
     const cl::Program* light_program = nullptr;
     std::vector<PassKernel> kernels = make_kernels(plan.kernels, built, dscene, &light_program);
     DeviceFilm film(device, bins, pixels, global, light_program, packed.frame.light_paths,
                     static_cast<int>(packed.frame.wavelength_sets), plan.kernels.features.polarised_output ? 4 : 1);
 
+    std::unique_ptr<PhotonMap> photons;
+    if (plan.kernels.features.photon_merging) {
+        photons = std::make_unique<PhotonMap>(
+            device, *light_program, packed,
+            photon_map_size(packed.frame.light_paths, bins.lane_groups(), plan.kernels.features.packets()),
+            scene.render.merge_radius_pixels, photon_reference_distance(scene));
+        for (PassKernel& k : kernels) photons->bind(k.kernel);
+    }
+
     const auto warm = Clock::now();
-    warm_up(device, kernels, global, dscene, packed, film, launches_in_slices(kernels, plan.stop));
+    warm_up(device, kernels, global, dscene, packed, film, photons.get(), launches_in_slices(kernels, plan.stop));
     result.stats.build_seconds += seconds_since(warm);
     film.clear();
 
@@ -178,8 +196,13 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderPlan&
     // tracer's particles land in any pixel).
     in.adaptive = controls.adaptive && light_program == nullptr && !controls.keep_sums;
     in.first_sample = controls.first_sample;
+    in.photons = photons.get();
     const PassOutcome passes = run_passes(in, plan.stop, controls.progress);
     record_passes(passes, film.counters(), packed, result.stats);
+    if (photons) {
+        result.stats.photons = photons->totals().stored - photons->totals().dropped;
+        result.stats.dropped_photons = photons->totals().dropped;
+    }
     resolve_film(film, passes, controls, result);
     if (controls.aov)
         result.aov = render_aovs(device, built.front().program, dscene, film, packed, bins, scene.render.seed,

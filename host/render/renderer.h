@@ -50,6 +50,9 @@ struct RenderStats {
     std::uint64_t rays = 0;          // camera, shadow and reflection rays
     std::uint64_t nonfinite = 0;     // NaN or Inf lane values dropped (a bug when non-zero)
     std::uint64_t dropped_branches = 0;  // branches lost to a full branch stack
+    std::uint64_t photons = 0;          // photon merging: photons the passes stored
+    std::uint64_t dropped_photons = 0;  // ... and dropped for want of room (a bias, reported)
+    std::uint64_t visible_points = 0;   // ... camera rays that gathered them
     std::uint64_t lane_splits = 0;   // dispersive interfaces where lanes went their own ways
     std::uint64_t split_rays = 0;    // the single-wavelength rays they went on as (packet lanes, or hero lanes)
     int skipped_triangles = 0;       // zero-area triangles removed on load

@@ -1,5 +1,7 @@
 #include "render/stop_rule.h"
 
+#include <algorithm>
+
 #include "render/interrupt.h"
 
 namespace spectrace {
@@ -17,7 +19,7 @@ std::string_view stop_reason_name(StopReason reason) {
 
 std::optional<StopReason> StopRule::after_checkpoint(int samples, double error) {
     const bool met = rules_.target_error > 0 && error >= 0 && error <= rules_.target_error &&
-                     samples >= StopRules::kMinSamplesForTarget;
+                     samples >= std::max(StopRules::kMinSamplesForTarget, rules_.min_samples_for_target);
     const bool stop = met && met_before_ && samples < rules_.spp;
     met_before_ = met;
     if (stop) return StopReason::Error;

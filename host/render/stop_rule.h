@@ -21,6 +21,9 @@ struct StopRules {
     double time_budget_s = 0;  // 0: none
     double target_error = 0;   // 0: none
     static constexpr int kMinSamplesForTarget = 8;
+    // The target counts from this many samples on (at least kMinSamplesForTarget): photon
+    // merging's passes until its radius is a pixel's footprint (render/merge_radius.h).
+    int min_samples_for_target = kMinSamplesForTarget;
     static constexpr int kNoSampleCap = 1 << 30;
 };
 

@@ -39,7 +39,11 @@ struct SpectralSettings {
     bool importance = false;  // jittered with density by the emitters' spectra (WavelengthLanes)
 };
 
-enum class Integrator { Whitted, Path, Light, Hybrid };
+enum class Integrator { Whitted, Path, Light, Hybrid, Sppm };
+
+// Whether the integrator shares path space between a path part and a light part (kernel_plan.h):
+// hybrid, and sppm (hybrid with merging in place of the light part's camera links).
+inline bool splits_path_space(Integrator i) { return i == Integrator::Hybrid || i == Integrator::Sppm; }
 
 // What a shared branch's lanes do at a dispersive interface: go on together as a packet of
 // single-wavelength rays (every lane kept), or, as the measured baseline, keep one lane chosen
@@ -73,6 +77,12 @@ struct RenderSettings {
     // hybrid spends less of each pass on its light part: worth it where that part's light covers a
     // small share of the frame (a spectrum on a screen) and the path part carries the rest.
     double light_paths_per_pixel = 1;
+    // Hybrid's photon merging (kernels/photon_grid.cl): on where the light part owns light and the
+    // camera can see a scattering surface through a mirror or glass ("merging": "off" leaves that
+    // light, L S+ D S+ E, out). Its gathering radius starts at merge_radius pixels' footprint and
+    // shrinks pass by pass (render/merge_radius.h).
+    bool photon_merging = true;
+    double merge_radius_pixels = 2;
 };
 
 // The names of the scene keys' values ("whitted", "packets", ...); nullopt for an unknown name.

@@ -69,10 +69,10 @@ void read_spectral(const JsonReader& r, SpectralSettings& s) {
 
 void read_render(const JsonReader& r, RenderSettings& s) {
     r.expect_object({"integrator", "spp", "max_depth", "max_diffuse_depth", "seed", "time_budget", "target_error",
-                     "min_branch_weight", "dispersion", "light_paths", "polarisation"});
+                     "min_branch_weight", "dispersion", "light_paths", "polarisation", "merging", "merge_radius"});
     if (auto i = r.find("integrator")) {
         const auto kind = integrator_named(i->string());
-        if (!kind) i->fail("\"whitted\", \"path\", \"light\" or \"hybrid\"");
+        if (!kind) i->fail("\"whitted\", \"path\", \"light\", \"hybrid\" or \"sppm\"");
         s.integrator = *kind;
     }
     if (auto d = r.find("dispersion")) {
@@ -89,6 +89,12 @@ void read_render(const JsonReader& r, RenderSettings& s) {
     s.target_error = r.number_or("target_error", s.target_error, 0, 1);
     s.min_branch_weight = r.number_or("min_branch_weight", s.min_branch_weight, 0, 1);
     if (auto l = r.find("light_paths")) s.light_paths_per_pixel = l->number_in(0, 1, true);
+    if (auto m = r.find("merging")) {
+        const std::string v = m->string();
+        if (v != "auto" && v != "off") m->fail("\"auto\" or \"off\"");
+        s.photon_merging = v == "auto";
+    }
+    s.merge_radius_pixels = r.number_or("merge_radius", s.merge_radius_pixels, 0.25, 64);
 }
 
 // The keys "angle" (outer half-angle) and "inner_angle" (where the falloff starts; default: angle,
@@ -478,6 +484,7 @@ std::optional<Integrator> integrator_named(const std::string& name) {
     if (name == "path") return Integrator::Path;
     if (name == "light") return Integrator::Light;
     if (name == "hybrid") return Integrator::Hybrid;
+    if (name == "sppm") return Integrator::Sppm;
     return std::nullopt;
 }
 

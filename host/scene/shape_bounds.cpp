@@ -46,7 +46,7 @@ BoundingSphere enclosing(const std::vector<BoundingSphere>& spheres) {
 
 std::optional<EnvironmentParticles> environment_particles(const Scene& scene) {
     const Integrator i = scene.render.integrator;
-    if (!scene.environment || !scene.background || scene.background->is_zero() || (i != Integrator::Light && i != Integrator::Hybrid))
+    if (!scene.environment || !scene.background || scene.background->is_zero() || (i != Integrator::Light && !splits_path_space(i)))
         return std::nullopt;
     std::vector<BoundingSphere> all, aimed;
     for (const Shape& s : scene.shapes) {
@@ -86,6 +86,22 @@ bool light_can_reach(const PointLight& light, const Shape& shape) {
     const double off_axis = std::acos(std::clamp(dot(axis, to_centre) / distance, -1.0, 1.0));
     const double half_width = std::asin(std::min(1.0, sphere->radius / distance));
     return off_axis - half_width < cone + kSlack;
+}
+
+bool camera_may_see(const Scene& scene, const Shape& shape) {
+    const auto sphere = bounding_sphere(shape);
+    if (!sphere) return true;
+    const Camera& c = scene.camera;
+    const Vec3 forward = normalize(c.look_at - c.position), right = normalize(cross(forward, c.up)), up = cross(right, forward);
+    const double tan_v = std::tan(c.vertical_fov_deg * M_PI / 360.0);
+    const double tan_h = tan_v * scene.film.width / scene.film.height;
+    const Vec3 d = sphere->centre - c.position;
+    const double x = dot(d, right), y = dot(d, up), z = dot(d, forward), r = sphere->radius;
+    if (z < -r) return false;  // wholly behind the camera
+    // Outside a side plane of the frustum: the sphere's centre more than r beyond it.
+    if (std::abs(x) - z * tan_h > r * std::sqrt(1 + tan_h * tan_h)) return false;
+    if (std::abs(y) - z * tan_v > r * std::sqrt(1 + tan_v * tan_v)) return false;
+    return true;
 }
 
 }  // namespace spectrace

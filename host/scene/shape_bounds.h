@@ -27,6 +27,11 @@ std::optional<BoundingSphere> bounding_sphere(const Shape& shape);
 // light can reach the shape at all.
 bool light_can_reach(const PointLight& light, const Shape& shape);
 
+// Whether some camera ray may meet the shape: its bounding sphere is not wholly outside the view
+// frustum (ignoring everything in between; always true for a plane). A camera path's first bend
+// happens at a shape the camera sees, since straight passes through sheets do not bend it.
+bool camera_may_see(const Scene& scene, const Shape& shape);
+
 // Where the light tracer's particles from the environment map go (kernels/light.cl): each crosses
 // a disk across its direction through `target`'s centre, of its radius, and starts `start` out
 // from that centre, past every bounded shape (a plane in the way still blocks it). `light`

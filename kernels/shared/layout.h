@@ -315,6 +315,37 @@ ST_STATIC_ASSERT(sizeof(StTexture) == 32, "StTexture layout");
 #define ST_TEXTURE_ROW 0x80000000u
 #define ST_TEXTURE_RECORD_FLOATS 8u /* sizeof(StTexture) / 4 */
 
+/* Photon merging (hybrid's merging part, kernels/photon_grid.cl): where a particle whose first bend
+ * was specular first meets a scattering surface, it leaves a photon; camera paths that reach their
+ * first scattering surface through a specular bend gather the photons near it. Each light work-item
+ * (a particle's lane group) owns a run of slots_per_item photon slots, so a photon's index depends
+ * on nothing but the particle, and each pass's photons go into a hash grid (a counting sort) whose
+ * cells are ordered by index: the gathered sums do not depend on the order work-items ran in. */
+typedef struct StPhoton {
+    float position[3];
+    st_u32 group;       /* its lane group */
+    float direction[3]; /* of travel, unit */
+    st_u32 lane;        /* a packet ray's lane, the only one it carries; ST_PHOTON_EVERY_LANE for a shared ray */
+    float power[16];    /* per lane of its group (the lane width's first) */
+} StPhoton;
+ST_STATIC_ASSERT(sizeof(StPhoton) == 96, "StPhoton layout");
+#define ST_PHOTON_EVERY_LANE 0xffffffffu
+
+/* One pass's photon grid. The host writes it before the pass (stored and dropped zeroed) and sets
+ * table_mask after the light part's kernel, for the photons stored. A visible point at path
+ * length d from the camera gathers within min(radius_per_distance d, max_radius). */
+typedef struct StPhotonGrid {
+    float cell_size;
+    float inv_cell_size;
+    float radius_per_distance; /* the pass's radius in pixels x a pixel's size at distance 1 */
+    float max_radius;          /* 4 cells: bounds a gather's cells */
+    st_u32 table_mask;         /* the pass's hash table entries - 1 (a power of two) */
+    st_u32 slots_per_item;     /* photon slots of each light work-item */
+    st_u32 stored;             /* photons stored in the pass (summed by the light work-items) */
+    st_u32 dropped;            /* photons that found their work-item's slots full (a bias, reported) */
+} StPhotonGrid;
+ST_STATIC_ASSERT(sizeof(StPhotonGrid) == 32, "StPhotonGrid layout");
+
 /* Per-work-item counters, summed by the host after a render. */
 typedef struct StCounters {
     st_u32 rays;        /* camera, shadow, reflection and refraction rays traced (per lane after a split) */
@@ -322,7 +353,7 @@ typedef struct StCounters {
     st_u32 dropped;     /* branches not traced because the branch stack was full (biased; reported) */
     st_u32 splits;      /* dispersive interfaces where the lanes went their own ways */
     st_u32 split_rays;  /* the rays those lanes went on as: one per lane that carries light and refracts */
-    st_u32 pad0;
+    st_u32 visible_points; /* photon merging: camera rays that gathered photons */
     st_u32 pad1;
     st_u32 pad2;
 } StCounters;
@@ -358,7 +389,11 @@ ST_STATIC_ASSERT(sizeof(StCounters) == 32, "StCounters layout");
     X(__global const float*, xyz_rows) SEP       /* per wavelength set, the lanes' XYZ weights: rows X, Y, Z of lanes floats */ \
     X(__global const uchar*, sampling) SEP       /* per pixel: 1 while it takes samples (adaptive sampling) */ \
     X(__global const float*, environment) SEP    /* the environment map's texels, 4 floats each (kernels/environment.cl) */ \
-    X(__global const float*, textures)           /* image textures: StTexture records, then texels (kernels/texture.cl) */
+    X(__global const float*, textures) SEP       /* image textures: StTexture records, then texels (kernels/texture.cl) */ \
+    X(__global StPhoton*, photons) SEP           /* photon merging: the pass's photons */ \
+    X(__global StPhotonGrid*, photon_grid) SEP   /* ... their grid's parameters */ \
+    X(__global uint*, photon_cells) SEP          /* ... table_mask + 2 cell bounds, then photon indices by cell */ \
+    X(__global uint*, photon_counts)             /* ... per light work-item, the photons in its slots */
 
 /* The AOV kernel's own arguments (render_aov, kernels/aov.cl), after ST_RENDER_ARGS. */
 #define ST_AOV_ARGS(X, SEP)                                                              \
@@ -375,6 +410,13 @@ ST_STATIC_ASSERT(sizeof(StCounters) == 32, "StCounters layout");
     X(const uint, lanes) SEP                                                             \
     X(const float, scale) SEP                                                            \
     X(const uint, batch_index)
+/* Photon merging's grid builds (kernels/photon_grid.cl): each runs over the photons or the cells. */
+#define ST_PHOTON_GRID_ARGS(X, SEP)                                                      \
+    X(__global const StPhoton*, photons) SEP                                             \
+    X(__global const StPhotonGrid*, photon_grid) SEP                                     \
+    X(__global uint*, photon_cells) SEP                                                  \
+    X(__global const uint*, photon_counts) SEP                                           \
+    X(const uint, work_items)    /* light work-items (particles x lane groups) */
 #define ST_SPLATS_TO_ACCUMULATOR_ARGS(X, SEP)                                            \
     X(__global long*, splats) SEP                                                        \
     X(__global float*, accum) SEP                                                        \
@@ -394,6 +436,8 @@ ST_STATIC_ASSERT(sizeof(StCounters) == 32, "StCounters layout");
 enum StRenderArg { ST_RENDER_ARGS(ST_ARG_INDEX, ST_COMMA), ST_RENDER_ARG_COUNT };
 enum StAovArg { ST_AOV_ARG_FIRST_ = ST_RENDER_ARG_COUNT - 1, ST_AOV_ARGS(ST_AOV_ARG_INDEX, ST_COMMA) };
 enum StSplatsToBatchArg { ST_SPLATS_TO_BATCH_ARGS(ST_TO_BATCH_ARG_INDEX, ST_COMMA) };
+#define ST_PHOTON_GRID_ARG_INDEX(type, name) ST_PHOTON_GRID_ARG_##name
+enum StPhotonGridArg { ST_PHOTON_GRID_ARGS(ST_PHOTON_GRID_ARG_INDEX, ST_COMMA) };
 enum StSplatsToAccumulatorArg { ST_SPLATS_TO_ACCUMULATOR_ARGS(ST_TO_ACCUMULATOR_ARG_INDEX, ST_COMMA) };
 #endif
 

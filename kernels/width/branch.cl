@@ -10,6 +10,10 @@ typedef struct {
     rreal_t last_pdf;             /* solid-angle density of the last sampled direction; 0 after the
                                      camera or a specular interaction (no light sampling competes) */
     rreal_t transmitted_distance; /* travelled through specular transmissions since then */
+#ifdef ST_VISIBLE_POINTS
+    rreal_t travelled; /* from the camera: a visible point's radius grows with it */
+    rint_t bent;       /* a mirror or dielectric came before: its first scattering vertex is a visible point */
+#endif
 } W(CameraPathState);
 
 /* What only a particle keeps (light tracer). */
@@ -172,6 +176,9 @@ inline rmask_t W(camera_next_surface)(const SceneRefs* sc, W(Branch)* b, uint gr
                                       uint* rays, Radiance* radiance) {
     const rmask_t met = W(next_surface)(sc, b, group, hit, s, rays);
     const rmask_t escaped = W(branch_live)(b) & m_not(met);
+#ifdef ST_VISIBLE_POINTS
+    b->cam.travelled = r_select(b->cam.travelled, b->cam.travelled + hit->t, met);
+#endif
 #ifdef ST_HAS_BACKGROUND
     if (sc->frame->background_spectrum != ST_NO_SPECTRUM && m_any(escaped))
 #ifdef ST_HAS_ENVIRONMENT

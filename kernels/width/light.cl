@@ -98,7 +98,7 @@ inline void W(note_specular_bend)(W(Branch)* b, rmask_t in) {
  * ST_HYBRID in light.cl), then the direction sampled by the scattering model. Returns the rays
  * that go on. */
 inline rmask_t W(particle_scatter)(const SceneRefs* sc, W(Branch)* b, const W(Surface)* s, MaterialRef mat, uint group,
-                                   uint pattern, ruint_t stream, uint dim, rmask_t in, __global long* splats,
+                                   uint pattern, PhotonSlots* slots, ruint_t stream, uint dim, rmask_t in, __global long* splats,
                                    __global StCounters* counter, uint* rays) {
     __constant const StFrame* frame = sc->frame;
     const rmask_t deep = in & m_int(b->diffuse_depth >= (int)frame->max_diffuse_depth);
@@ -112,6 +112,13 @@ inline rmask_t W(particle_scatter)(const SceneRefs* sc, W(Branch)* b, const W(Su
 #else
     const rmask_t owned = in;
 #endif
+#ifdef ST_PHOTON_DEPOSITS
+    /* The first scattering vertex after a specular first bend: a photon for camera paths that see
+     * it through a mirror or glass (L S+ D S+ E); its link to the camera below is ours as ever. */
+    W(deposit_photons)(sc, b, s, slots, group, owned & m_int(b->diffuse_depth == 0));
+#else
+    (void)slots;
+#endif
     const W(Scatter) bs = W(material_scatter)(sc, mat, s, group);
     const rvec3_t wi = b->ray.direction;
     /* Shading normals: particles arrive with the geometric cosine in their density, while the
@@ -124,6 +131,7 @@ inline rmask_t W(particle_scatter)(const SceneRefs* sc, W(Branch)* b, const W(Su
 #else
     const rreal_t in_shading = (rreal_t)(1);
 #endif
+#ifndef ST_SPPM /* sppm: the photons carry the light to the camera instead */
     if (m_any(owned)) {
         /* Towards the camera from the side it is on (either side of a sheet that transmits). */
         const rmask_t behind = W(scatter_transmits)(&bs) & (v3_dot(v3_sub(RVEC3(load_real3c(frame->origin)), s->p), s->nf) < 0);
@@ -131,6 +139,7 @@ inline rmask_t W(particle_scatter)(const SceneRefs* sc, W(Branch)* b, const W(Su
         if (m_any(link.visible))
             W(splat)(splats, sc, &link, group, b->weight * (in_shading * W(scatter_f)(&bs, wi, link.wo, s->n)), counter);
     }
+#endif
     rvec3_t wo;
     rmask_t delta;
     lanes_t w = b->weight * W(scatter_sample)(&bs, wi, s->n, W(stream_random)(pattern, stream, dim + 2),
@@ -157,7 +166,7 @@ inline rmask_t W(particle_scatter)(const SceneRefs* sc, W(Branch)* b, const W(Su
  * relative to what the particle started with, then each material's vertex. Returns the rays that
  * go on. A one-ray branch that meets a dispersive interface splits (cross_dielectric, as in
  * path_step); power crosses without the eta^2 factor of radiance. */
-inline rmask_t W(light_step)(const SceneRefs* sc, W(Branch)* b, uint group, uint pattern, real start_power, uint dim,
+inline rmask_t W(light_step)(const SceneRefs* sc, W(Branch)* b, uint group, uint pattern, PhotonSlots* slots, real start_power, uint dim,
                              BranchStack* stack, Packet* split, bool* split_made, __global long* splats, uint* rays,
                              __global StCounters* c) {
     const ruint_t stream = ST_PARTICLE_STREAM(b->branch);
@@ -177,7 +186,7 @@ inline rmask_t W(light_step)(const SceneRefs* sc, W(Branch)* b, uint group, uint
     ++b->depth;
     for (W(MaterialGroups) g = W(material_groups)(live); W(next_material)(sc, &s, &g, &mat, &in);) {
         if (scatters(mat->kind)) {
-            W(particle_scatter)(sc, b, &s, mat, group, pattern, stream, dim, in, splats, c, rays);
+            W(particle_scatter)(sc, b, &s, mat, group, pattern, slots, stream, dim, in, splats, c, rays);
             continue;
         }
 #ifdef ST_HAS_POLARISER

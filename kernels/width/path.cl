@@ -150,13 +150,26 @@ inline rmask_t W(path_found_emission)(const SceneRefs* sc, __global const StEmit
  * direction sampled by the scattering model. Returns the rays that go on. */
 inline rmask_t W(path_scatter)(const SceneRefs* sc, __global const StEmitter* emitters, W(Branch)* b, const W(Surface)* s,
                                const W(Hit)* hit, MaterialRef mat, uint group, uint pattern, ruint_t stream, uint dim,
-                               rmask_t in, Radiance* radiance, uint* rays) {
+                               rmask_t in, Radiance* radiance, uint* rays, __global StCounters* c) {
     const rmask_t deep = in & m_int(b->diffuse_depth >= (int)sc->frame->max_diffuse_depth);
     b->weight = r_select(b->weight, (lanes_t)(0), deep);
     in &= m_not(deep);
     if (!m_any(in)) return in;
     const W(Scatter) bs = W(material_scatter)(sc, mat, s, group);
     const rvec3_t wi = b->ray.direction;
+#ifdef ST_VISIBLE_POINTS
+    /* Seen through a mirror or glass: the light of photons that came through one too (L S+ D S+ E);
+     * sppm: wherever a camera path first scatters (L S+ D S* E). */
+#ifdef ST_SPPM
+    const rmask_t visible = in & m_int(b->diffuse_depth == 0);
+#else
+    const rmask_t visible = in & m_int(b->cam.bent != 0) & m_int(b->diffuse_depth == 0);
+#endif
+    c->visible_points += r_count(visible);
+    ST_ADD_LIGHT(*radiance, visible, b, b->weight, W(merge_photons)(sc, &bs, s, b, group, visible));
+#else
+    (void)c;
+#endif
     ST_ADD_LIGHT(*radiance, in, b, b->weight, W(point_lights_direct)(sc, &bs, group, s, wi, in, rays));
     ST_ADD_LIGHT(*radiance, in, b, b->weight, W(emitters_direct)(sc, emitters, &bs, group, s, wi, pattern, stream, dim + 4, in, rays));
 #ifdef ST_HAS_ENVIRONMENT
@@ -207,7 +220,7 @@ inline rmask_t W(path_step)(const SceneRefs* sc, __global const StEmitter* emitt
     ++b->depth;
     for (W(MaterialGroups) g = W(material_groups)(live); W(next_material)(sc, &s, &g, &mat, &in);) {
         if (scatters(mat->kind)) {
-            W(path_scatter)(sc, emitters, b, &s, &hit, mat, group, pattern, stream, dim, in, radiance, rays);
+            W(path_scatter)(sc, emitters, b, &s, &hit, mat, group, pattern, stream, dim, in, radiance, rays, c);
             continue;
         }
 #ifdef ST_HAS_POLARISER
@@ -219,6 +232,9 @@ inline rmask_t W(path_step)(const SceneRefs* sc, __global const StEmitter* emitt
         }
 #endif
         b->cam.last_pdf = r_select(b->cam.last_pdf, (rreal_t)(0), in);
+#ifdef ST_VISIBLE_POINTS
+        b->cam.bent = i_select(b->cam.bent, (rint_t)(1), in);
+#endif
 #ifdef ST_HAS_MIRROR
         if (mat->kind == ST_MATERIAL_MIRROR) {
             W(reflect_at_mirror)(sc, b, &s, mat, group, true, in);

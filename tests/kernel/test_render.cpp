@@ -198,7 +198,7 @@ TEST(Render, TheOneLaneKernelBuildsForEveryIntegratorAndWhittedMatchesIt) {
     RenderControls one_lane;
     one_lane.lane_width = 1;
     one_lane.generic = true;
-    for (Integrator i : {Integrator::Whitted, Integrator::Path, Integrator::Light, Integrator::Hybrid}) {
+    for (Integrator i : {Integrator::Whitted, Integrator::Path, Integrator::Light, Integrator::Hybrid, Integrator::Sppm}) {
         s.render.integrator = i;
         const RenderResult a = render(support::device(), s, one_lane);
         EXPECT_EQ(a.stats.nonfinite, 0u);

@@ -126,8 +126,11 @@ Scene caustic_scene(Integrator integrator) {
 TEST(Hybrid, EqualsTheLightTracerWhereOnlyABeamShines) {
     // In newton-prism without its window and spot every path starts at the beam. The path tracer finds
     // none of it (it renders black), so hybrid leaves its path part out; its light part owns all
-    // of a beam's light, so hybrid gives the light tracer's image bit for bit.
+    // of a beam's light, so hybrid gives the light tracer's image bit for bit. (Without merging:
+    // with it, camera paths through the prism also gather the beam's photons, the light that
+    // neither the light tracer nor the path tracer finds: tests/kernel/test_photon_merging.cpp.)
     Scene s = newton_prism_beam_only(48, 27, 2, Integrator::Path);
+    s.render.photon_merging = false;
     const RenderResult path = render(support::device(), s);
     EXPECT_TRUE(std::all_of(path.spectral.begin(), path.spectral.end(), [](float v) { return v == 0; }));
     s.render.integrator = Integrator::Light;
