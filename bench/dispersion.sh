@@ -31,6 +31,7 @@ git -C "$top" worktree add --detach "$work/src" "$before" > /dev/null 2>&1
 cmake -S "$work/src" -B "$work/build" -DCMAKE_BUILD_TYPE=Release > "$work/configure.log" 2>&1
 cmake --build "$work/build" -j2 --target spectrace > "$work/build.log" 2>&1
 old="$work/build/spectrace"
+source "$top/bench/common.sh"  # stat
 
 
 echo

@@ -6,9 +6,9 @@
 #  2. the caustic at equal time (TIME seconds each): hybrid with merging against hybrid without it,
 #     the image's mean luminance (merging adds the caustic seen through the lens) and the error;
 #  3. the bias of merging's radius, on bench/merging-screen.json (a beam turned by a mirror onto a
-#     screen, seen directly): sppm over hybrid (whose light tracer links the same light to the
-#     camera, unbiased) on a strip across the lit patch's edge, where the radius blurs, and in the
-#     patch's middle, where it cannot, after 1, 8, 64 and 512 passes (SEEDS seeds each).
+#     screen, seen directly): sppm against hybrid (whose light tracer links the same light to the
+#     camera, unbiased) beside the lit patch's edge, where the radius blurs light across it, and in
+#     the patch's middle, where it cannot, after 1, 8, 64 and 512 passes (SEEDS seeds each).
 #
 #   bench/merging.sh [BUILD]
 # Environment: RUNS (5), TIME (10), SEEDS (4), SECTIONS ("1 2 3").
@@ -58,7 +58,7 @@ if want 2; then
     echo
     echo "2. caustic at equal time (${TIME:-10} s each): hybrid with and without merging"
     merging_off "$top/scenes/caustic.json" "$top/scenes/.bench-caustic-off.json"
-    printf '%-10s %6s %12s %10s\n' merging spp "mean Y" error
+    printf '%-10s %6s %12s %10s\n' merging spp "mean G" error
     for v in on off; do
         scene="$top/scenes/caustic.json"
         [ $v = off ] && scene="$top/scenes/.bench-caustic-off.json"
@@ -73,8 +73,10 @@ fi
 
 if want 3; then
     echo
-    echo "3. merging's bias against the radius: sppm / hybrid on bench/merging-screen.json (${SEEDS:-4} seeds, mean +- standard error)"
-    printf '%8s %10s %22s %22s\n' passes "radius px" "edge strip" "middle"
+    echo "3. merging's bias against the radius on bench/merging-screen.json, sppm against hybrid (whose light tracer"
+    echo "   links the same light, unbiased), ${SEEDS:-4} seeds, mean +- standard error: the two columns on each side of the lit"
+    echo "   patch's edge, (sppm - hybrid) / the patch's middle, where the radius blurs light across; and sppm / hybrid in the middle"
+    printf '%8s %14s %22s %22s %22s\n' passes "last radius px" "inside the edge" "outside the edge" "middle"
     for n in 1 8 64 512; do
         : > "$work/ratios"
         for seed in $(seq "${SEEDS:-4}"); do
@@ -82,7 +84,7 @@ if want 3; then
                 "$bin" render "$top/bench/merging-screen.json" --integrator $integrator --seed "$seed" --spp $n --time 0 \
                     -o "$work/$integrator.exr" --kernel-cache "$work/kc" > /dev/null 2>&1
             done
-            # Rows 40..55; columns 76..83 of 96 cross the patch's right edge (z = 0.15 on the screen), 40..55 lie in its middle.
+            # Rows 40..55 of 96; the edge (z = 0.15 on the screen) falls between columns 79 and 80.
             python3 - "$work" >> "$work/ratios" <<'PY'
 import subprocess, sys
 def mean(path, x, w):
@@ -92,9 +94,10 @@ def mean(path, x, w):
             v = [float(t) for t in line.split(":")[1].split()[:3]]
             return sum(v) / 3
 w = sys.argv[1]
-edge = mean(f"{w}/sppm.exr", 76, 8) / mean(f"{w}/hybrid.exr", 76, 8)
-mid = mean(f"{w}/sppm.exr", 40, 16) / mean(f"{w}/hybrid.exr", 40, 16)
-print(edge, mid)
+level = mean(f"{w}/hybrid.exr", 40, 16)
+inside = (mean(f"{w}/sppm.exr", 78, 2) - mean(f"{w}/hybrid.exr", 78, 2)) / level
+outside = (mean(f"{w}/sppm.exr", 80, 2) - mean(f"{w}/hybrid.exr", 80, 2)) / level
+print(inside, outside, mean(f"{w}/sppm.exr", 40, 16) / level)
 PY
         done
         python3 - "$work/ratios" $n <<'PY'
@@ -106,8 +109,8 @@ radius = 2 * math.exp(0.5 * (lg(n + 2 / 3) - lg(1 + 2 / 3) - lg(n + 1)))
 def fmt(vals):
     m = statistics.mean(vals)
     e = statistics.stdev(vals) / math.sqrt(len(vals)) if len(vals) > 1 else float("nan")
-    return f"{m:.4f} +- {e:.4f}"
-print(f"{n:8d} {radius:10.3f} {fmt([r[0] for r in rows]):>22} {fmt([r[1] for r in rows]):>22}")
+    return f"{m:+.4f} +- {e:.4f}"
+print(f"{n:8d} {radius:14.3f} {fmt([r[0] for r in rows]):>22} {fmt([r[1] for r in rows]):>22} {fmt([r[2] for r in rows]):>22}")
 PY
     done
 fi

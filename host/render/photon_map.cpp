@@ -30,7 +30,7 @@ std::size_t entries_for(std::size_t photons) {
 PhotonMapSize photon_map_size(std::uint32_t light_paths, int lane_groups, bool packets) {
     PhotonMapSize s;
     s.work_items = static_cast<std::size_t>(light_paths) * static_cast<std::size_t>(lane_groups);
-    s.slots_per_item = packets ? 18 : 1;
+    s.slots_per_item = packets ? 34 : 1;
     s.entries = entries_for(s.capacity());
     return s;
 }

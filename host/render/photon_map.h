@@ -13,9 +13,11 @@
 namespace spectrace {
 
 // Room for a pass's photons: each light work-item (a particle's lane group) has its own slots, one
-// (a particle leaves a photon at its first scattering vertex only), and with dispersion packets 18
-// (the shared branch, its reflection at a split and the packet's 16 rays). The hash table has a
-// power of two entries, at most about one per slot; each pass uses about one per photon stored.
+// (a particle leaves a photon at its first scattering vertex only), and with dispersion packets 34
+// (each split's 16 rays and the shared branch reflected there, twice: glass-of-water's particles
+// split at the glass and again at the water, and at 18 slots dropped 0.05 % of its photons). The
+// hash table has a power of two entries, at most about one per slot; each pass uses about one per
+// photon stored.
 struct PhotonMapSize {
     std::size_t work_items = 0;  // particles x lane groups
     std::size_t slots_per_item = 0;

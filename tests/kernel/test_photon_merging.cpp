@@ -12,6 +12,7 @@
 #include "render/kernel_plan.h"
 #include "render/merge_radius.h"
 #include "render/renderer.h"
+#include "render/stop_rule.h"
 #include "test_support.h"
 
 using namespace spectrace;
@@ -86,6 +87,23 @@ TEST(PhotonMerging, RunsOnlyWhereACameraPathCanSeeTheLightPartsLightThroughAMirr
     sppm.render.integrator = Integrator::Sppm;
     EXPECT_TRUE(photon_merging_runs(sppm));
     EXPECT_NE(plan_kernels(sppm).parts[0].options.find("-DST_SPPM"), std::string::npos);
+}
+
+TEST(PhotonMerging, ATargetErrorWaitsForTheRadiusToShrinkToAPixel) {
+    // The batches see merging's variance, not its blur: a target error may stop a render only once
+    // the radius is a pixel's footprint (pass 87 from 2 pixels), and the stop rule says so.
+    Scene s = support::scene_from_json(screen_scene(true, 1, 4));
+    RenderControls controls;
+    controls.target_error = 0.5;
+    const RenderPlan plan = plan_render(s, controls);
+    EXPECT_EQ(plan.stop.min_samples_for_target, passes_until_merge_radius(s.render.merge_radius_pixels, 1.0));
+    StopRule rule(plan.stop);
+    EXPECT_FALSE(rule.after_checkpoint(80, 0.01));  // met, but the radius is still above a pixel
+    EXPECT_FALSE(rule.after_checkpoint(86, 0.01));
+    EXPECT_FALSE(rule.after_checkpoint(87, 0.01));  // the first checkpoint that counts
+    EXPECT_TRUE(rule.after_checkpoint(88, 0.01).has_value());  // met here and at the one before
+    s.render.photon_merging = false;
+    EXPECT_EQ(plan_render(s, controls).stop.min_samples_for_target, StopRules::kMinSamplesForTarget);
 }
 
 TEST(PhotonMerging, TheSpectrumSeenInAMirrorIsTheSpectrumSeenDirectlyTimesItsReflectance) {
