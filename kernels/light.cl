@@ -20,7 +20,10 @@
  * dielectric first is ours (its caustics, which the path tracer finds only by chance through the
  * glass), the path tracer drops those paths (environment_escape) and keeps the rest. Beams
  * are ours whole: the path tracer has no next-event estimation to a beam. So every path is
- * counted once. */
+ * counted once. With photon merging (ST_PHOTON_MERGING) our particles also leave a photon where
+ * they first scatter, which camera paths that see that surface through a mirror or glass gather
+ * (L S+ D S+ E: neither our camera links nor their shadow rays cross a bending interface); the
+ * sppm integrator (ST_SPPM) gathers every photon that way and makes no camera links. */
 #pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable
 
 #define ST_PARTICLE_STATE /* kernels/width/branch.cl */

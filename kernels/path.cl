@@ -8,7 +8,9 @@
  * three bounces, on the throughput with the eta^2 radiance factor taken out. Lanes share one path
  * until a dispersive interface; there the reflected branch stays shared and every lane's refracted
  * ray continues on a branch of its own (no hero wavelength). The scene's ambient term belongs to
- * the lecture's Phong model and is not used here: the background is the environment. */
+ * the lecture's Phong model and is not used here: the background is the environment. In hybrid
+ * with photon merging (ST_PHOTON_MERGING), a path that reaches its first scattering vertex
+ * through a mirror or glass also gathers the light part's photons there (kernels/width/photons.cl). */
 #define ST_CAMERA_PATH_STATE /* kernels/width/branch.cl */
 #ifdef ST_PHOTON_MERGING
 #define ST_VISIBLE_POINTS /* hybrid's merging part: camera paths gather photons (kernels/width/photons.cl) */
