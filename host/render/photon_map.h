@@ -27,7 +27,8 @@ struct PhotonMapSize {
 };
 PhotonMapSize photon_map_size(std::uint32_t light_paths, int lane_groups, bool packets);
 
-// What the render's passes stored: photons offered, and dropped for want of room (a bias, reported).
+// What the render's passes did: photons stored, and photons dropped for want of room (a bias,
+// reported; not among the stored).
 struct PhotonTotals {
     std::uint64_t stored = 0, dropped = 0;
 };

@@ -200,7 +200,7 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderPlan&
     const PassOutcome passes = run_passes(in, plan.stop, controls.progress);
     record_passes(passes, film.counters(), packed, result.stats);
     if (photons) {
-        result.stats.photons = photons->totals().stored - photons->totals().dropped;
+        result.stats.photons = photons->totals().stored;
         result.stats.dropped_photons = photons->totals().dropped;
     }
     resolve_film(film, passes, controls, result);
