@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Photon merging (hybrid's L S+ D S+ E part, and the sppm comparison integrator), at 320x180:
-#  1. photons and visible points per second on mirror-spectrum, caustic and newton-prism, and the
-#     render seconds per sample with merging and with "merging": "off" (RUNS renders interleaved,
-#     medians);
+# Photon merging (hybrid's L S+ ... D S+ E part, and the sppm comparison integrator), at 320x180:
+#  1. photons and visible points per second on mirror-spectrum, caustic, newton-prism and
+#     glass-of-water, and the render seconds per sample with merging and with "merging": "off"
+#     (RUNS renders interleaved, medians);
 #  2. the caustic at equal time (TIME seconds each): hybrid with merging against hybrid without it,
 #     the image's mean luminance (merging adds the caustic seen through the lens) and the error;
 #  3. the bias of merging's radius, on bench/merging-screen.json (a beam turned by a mirror onto a
@@ -10,16 +10,16 @@
 #     camera, unbiased) beside the lit patch's edge, where the radius blurs light across it, and in
 #     the patch's middle, where it cannot, after 1, 8, 64 and 512 passes (SEEDS seeds each).
 #
-#   bench/merging.sh [BUILD]
+#   bench/merging.sh [BUILD [BEFORE_BINARY]]   (a before binary: section 1 measures both, interleaved)
 # Environment: RUNS (5), TIME (10), SEEDS (4), SECTIONS ("1 2 3").
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-build}
 source "$top/bench/common.sh"
-choose_binaries "$top" "$build"
+choose_binaries "$top" "$build" ${2:+"$2"}
 sections_from "1 2 3"
 start_bench merging
-bin=${binaries[0]}
+bin=${binaries[${#binaries[@]} - 1]}  # sections 2 and 3: the build's own
 size=(--width 320 --height 180)
 # A copy of a scene with "merging": "off", beside the original (its meshes resolve from scenes/).
 merging_off() { python3 -c "
@@ -29,28 +29,32 @@ d = json.load(open(sys.argv[1])); d['render']['merging'] = 'off'; json.dump(d, o
 if want 1; then
     echo
     echo "1. merging's throughput and cost, ${RUNS:-5} interleaved renders at equal samples (medians)"
-    printf '%-16s %6s %14s %14s %12s %12s %8s\n' scene spp photons/s "visible pts/s" "ms/spp on" "ms/spp off" "on/off"
-    for name in mirror-spectrum caustic newton-prism; do
+    printf '%-16s %-7s %6s %14s %14s %12s %12s %8s\n' scene binary spp photons/s "visible pts/s" "ms/spp on" "ms/spp off" "on/off"
+    for name in mirror-spectrum caustic newton-prism glass-of-water; do
         merging_off "$top/scenes/$name.json" "$top/scenes/.bench-$name-off.json"
         n=32
-        for v in on off; do : > "$work/$name-$v"; done
+        for i in "${!binaries[@]}"; do for v in on off; do : > "$work/$name-$i-$v"; done; done
         for run in $(seq "${RUNS:-5}"); do
-            for v in on off; do
-                scene="$top/scenes/$name.json"
-                [ $v = off ] && scene="$top/scenes/.bench-$name-off.json"
-                "$bin" render "$scene" "${size[@]}" --spp $n --time 0 --target-error 0 -o "$work/o.exr" --kernel-cache "$work/kc" \
-                    --stats "$work/s.json" > /dev/null 2>&1
-                python3 -c "
+            for i in "${!binaries[@]}"; do
+                for v in on off; do
+                    scene="$top/scenes/$name.json"
+                    [ $v = off ] && scene="$top/scenes/.bench-$name-off.json"
+                    "${binaries[$i]}" render "$scene" "${size[@]}" --spp $n --time 0 --target-error 0 -o "$work/o.exr" \
+                        --kernel-cache "$work/kc-$i" --stats "$work/s.json" > /dev/null 2>&1
+                    python3 -c "
 import json, sys
 s = json.load(open(sys.argv[1])); t = s['render_seconds']
-print(1e3 * t / s['samples_per_pixel'], s['photons'] / t, s['visible_points'] / t)" "$work/s.json" >> "$work/$name-$v"
+print(1e3 * t / s['samples_per_pixel'], s['photons'] / t, s['visible_points'] / t)" "$work/s.json" >> "$work/$name-$i-$v"
+                done
             done
         done
         rm -f "$top/scenes/.bench-$name-off.json"
-        on=$(cut -d' ' -f1 "$work/$name-on" | median); off=$(cut -d' ' -f1 "$work/$name-off" | median)
-        photons=$(cut -d' ' -f2 "$work/$name-on" | median); points=$(cut -d' ' -f3 "$work/$name-on" | median)
-        printf '%-16s %6d %14.3g %14.3g %12.2f %12.2f %8.2f\n' "$name" $n "$photons" "$points" "$on" "$off" \
-            "$(python3 -c "print($on / $off)")"
+        for i in "${!binaries[@]}"; do
+            on=$(cut -d' ' -f1 "$work/$name-$i-on" | median); off=$(cut -d' ' -f1 "$work/$name-$i-off" | median)
+            photons=$(cut -d' ' -f2 "$work/$name-$i-on" | median); points=$(cut -d' ' -f3 "$work/$name-$i-on" | median)
+            printf '%-16s %-7s %6d %14.3g %14.3g %12.2f %12.2f %8.2f\n' "$name" "${names[$i]}" $n "$photons" "$points" "$on" \
+                "$off" "$(python3 -c "print($on / $off)")"
+        done
     done
 fi
 

@@ -20,9 +20,9 @@
  * dielectric first is ours (its caustics, which the path tracer finds only by chance through the
  * glass), the path tracer drops those paths (environment_escape) and keeps the rest. Beams
  * are ours whole: the path tracer has no next-event estimation to a beam. So every path is
- * counted once. With photon merging (ST_PHOTON_MERGING) our particles also leave a photon where
- * they first scatter, which camera paths that see that surface through a mirror or glass gather
- * (L S+ D S+ E: neither our camera links nor their shadow rays cross a bending interface); the
+ * counted once. With photon merging (ST_PHOTON_MERGING) our particles also leave a photon wherever
+ * they scatter, which camera paths that see that surface through a mirror or glass gather
+ * (L S+ ... D S+ E: neither our camera links nor their shadow rays cross a bending interface); the
  * sppm integrator (ST_SPPM) gathers every photon that way and makes no camera links. */
 #pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable
 
@@ -231,12 +231,6 @@ __kernel void render_light(ST_RENDER_PARAMS) {
     stack.next_branch = 1;
     push_branch(stack.items, &stack.top, &first, REAL(0.0), counter);
     const real start_power = max_lane(first.weight); /* roulette's reference */
-#ifdef ST_PHOTON_MERGING
-    const uint run = particle * groups + group;
-    PhotonSlots slots = {run * photon_grid->slots_per_item, 0};
-#else
-    PhotonSlots slots = {0, 0};
-#endif
 
     while (stack.top > 0) {
         Branch b = stack.items[--stack.top];
@@ -245,25 +239,18 @@ __kernel void render_light(ST_RENDER_PARAMS) {
         /* Branch 0's dimensions below ST_EMISSION_DIMS are the emission's: sharing them made the
          * first bounce's direction depend on the emitting side's choice. */
         for (uint dim = ST_EMISSION_DIMS;
-             light_step(&sc, &b, group, pattern, &slots, start_power, dim, &stack, &split, &split_made, splats, &rays, counter);
+             light_step(&sc, &b, group, pattern, start_power, dim, &stack, &split, &split_made, splats, &rays, counter);
              dim += 4) {
         }
 #ifdef ST_PACKETS
         /* The lanes of a dispersive split, traced to their ends together (kernels/packet.cl). */
         for (uint dim = ST_EMISSION_DIMS;
-             split_made && any(light_step_x16(&sc, &split, group, pattern, &slots, start_power, dim, 0, 0, 0, splats, &rays, counter));
+             split_made && any(light_step_x16(&sc, &split, group, pattern, start_power, dim, 0, 0, 0, splats, &rays, counter));
              dim += 4) {
         }
 #endif
     }
     counter->rays += rays;
-#ifdef ST_PHOTON_MERGING
-    /* What the grid's kernels read (photon_grid_count), and the pass's totals for the host. */
-    const uint kept = min(slots.count, photon_grid->slots_per_item);
-    photon_counts[run] = kept;
-    if (kept > 0) atomic_add((volatile __global uint*)&photon_grid->stored, kept);
-    if (slots.count > kept) atomic_add((volatile __global uint*)&photon_grid->dropped, slots.count - kept);
-#endif
 }
 
 /* Adds one pass's splats, as XYZ per pixel, to the pass's batch (before splats_to_accumulator

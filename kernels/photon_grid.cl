@@ -1,5 +1,5 @@
 /* Photon merging's hash grid (StPhotonGrid, kernels/shared/layout.h), built on the device each
- * pass by a counting sort over the light work-items' photon slots: photon_grid_count counts the
+ * pass by a counting sort over the pass's photons: photon_grid_count counts the
  * photons of each hash-table entry, photon_grid_scan turns the counts into each entry's end, and
  * photon_grid_fill moves every photon's index in below its entry's end, so that the ends become
  * starts and entry h holds [cells[h], cells[h + 1]). The atomics leave an entry's photons in
@@ -10,13 +10,6 @@
 #define SPECTRACE_PHOTON_GRID_CL
 
 #include "common.cl"
-
-/* A light work-item's run of photon slots (particle x lane groups + group), and how many photons
- * it left (kernels/width/photons.cl); light programs without merging pass none. */
-typedef struct {
-    uint first;
-    uint count;
-} PhotonSlots;
 
 #ifdef ST_PHOTON_MERGING
 /* Lanes of 64-bit fixed point (a gather's sum, kernels/width/photons.cl). */
@@ -52,16 +45,16 @@ inline lanes_t photon_power(__global const StPhoton* p) {
 }
 
 #ifdef ST_PHOTON_GRID_KERNELS
-/* Count and fill run over the light work-items (their photons), the scan once. */
+/* Count and fill run over the stored photons, one work-item each, the scan once. */
 inline uint photon_entry(__global const StPhotonGrid* g, __global const StPhoton* p) {
     return photon_cell_hash(g, photon_cell_of(g, photon_position(p)));
 }
 
+inline bool photon_stored(__global const StPhotonGrid* g, uint i) { return i < min(g->claimed, g->capacity); }
+
 __kernel void photon_grid_count(ST_PHOTON_GRID_ARGS(ST_PARAM, ST_COMMA)) {
-    const uint w = get_global_id(0);
-    if (w >= work_items) return;
-    const uint first = w * photon_grid->slots_per_item;
-    for (uint k = 0; k < photon_counts[w]; ++k) atomic_inc(photon_cells + photon_entry(photon_grid, photons + first + k));
+    const uint i = get_global_id(0);
+    if (photon_stored(photon_grid, i)) atomic_inc(photon_cells + photon_entry(photon_grid, photons + i));
 }
 
 /* One work-item: each entry's count becomes its end, and entry table_mask + 1 holds the total. */
@@ -77,14 +70,10 @@ __kernel void photon_grid_scan(ST_PHOTON_GRID_ARGS(ST_PARAM, ST_COMMA)) {
 }
 
 __kernel void photon_grid_fill(ST_PHOTON_GRID_ARGS(ST_PARAM, ST_COMMA)) {
-    const uint w = get_global_id(0);
-    if (w >= work_items) return;
-    const uint first = w * photon_grid->slots_per_item;
+    const uint i = get_global_id(0);
+    if (!photon_stored(photon_grid, i)) return;
     __global uint* items = photon_cells + photon_grid->table_mask + 2u;
-    for (uint k = 0; k < photon_counts[w]; ++k) {
-        const uint slot = atomic_dec(photon_cells + photon_entry(photon_grid, photons + first + k)) - 1u;
-        items[slot] = first + k;
-    }
+    items[atomic_dec(photon_cells + photon_entry(photon_grid, photons + i)) - 1u] = i;
 }
 #endif
 

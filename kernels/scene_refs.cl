@@ -23,12 +23,11 @@ typedef struct {
     __global StPhoton* photons; /* the pass's photons and their grid (kernels/photon_grid.cl) */
     __global StPhotonGrid* photon_grid;
     __global uint* photon_cells;
-    __global uint* photon_counts;
 #endif
 } SceneRefs;
 
 #ifdef ST_PHOTON_MERGING
-#define ST_PHOTON_REFS , photons, photon_grid, photon_cells, photon_counts
+#define ST_PHOTON_REFS , photons, photon_grid, photon_cells
 #else
 #define ST_PHOTON_REFS
 #endif

@@ -169,10 +169,14 @@ void print_plan(const std::string& path, const RenderJob& job) {
                                                                              : "no polariser, polarised light or chain of two interfaces")
                                                 : "on: " + why);
     if (plan.kernels.features.photon_merging)
-        fmt::print("merging       on: camera paths that see a scattering surface through a mirror or glass gather the light "
-                   "part's photons there (L S+ D S+ E); radius {:g} pixels' footprint at first, shrinking as i^-1/6; a target "
+        fmt::print("merging       on: {} gather the light part's photons (left at every scattering vertex after a mirror or "
+                   "glass) where they first scatter; radius {:g} pixels' footprint at first, shrinking as i^-1/6; a target "
                    "error counts from pass {} (radius 1 pixel)\n",
+                   scene.render.integrator == Integrator::Sppm ? "camera paths"
+                                                               : "camera paths that bend at a mirror or glass (L S+ ... D S+ E)",
                    scene.render.merge_radius_pixels, plan.stop.min_samples_for_target);
+    else if (splits_path_space(scene.render.integrator))
+        fmt::print("merging       off: {}\n", photon_merging_off_reason(scene));
     for (const KernelPart& part : plan.kernels.parts) {
         fmt::print("kernel        kernels/{} ({})\n", part.entry_file(), part.kernel_name());
         if (part.features.hybrid) fmt::print("owns          {}\n", hybrid_part_owns(scene, part.features.integrator));
@@ -182,7 +186,8 @@ void print_plan(const std::string& path, const RenderJob& job) {
     fmt::print("memory        {} on the device (largest buffer {}), {} on the host (estimated)\n",
                format_bytes(need.device_bytes), format_bytes(need.largest_buffer), format_bytes(need.host_bytes));
     if (need.photon_bytes > 0)
-        fmt::print("merging       photons and their grid: {} of the device's (refused up front where it does not fit)\n",
+        fmt::print("merging       photons and their grid: {} of the device's at first (refused up front where it does not "
+                   "fit; then sized to what the first pass's particles leave, and a quarter more)\n",
                    format_bytes(need.photon_bytes));
     try {
         check_memory(scene, need, DeviceMemory{});
@@ -215,11 +220,12 @@ void print_summary(const RenderResult& result) {
                    s.lane_splits, s.lane_splits ? double(s.split_rays) / double(s.lane_splits) : 0.0, s.dropped_branches);
     if (s.photons > 0)
         fmt::print("merging       {} photons ({:.3g} per pass, {}photons/s), {} visible points ({}/s), {} photons dropped "
-                   "(slots full)\n",
+                   "(buffer full)\n",
                    s.photons, double(s.photons) / std::max(1, s.samples), human_rate(double(s.photons) / t), s.visible_points,
                    human_rate(double(s.visible_points) / t), s.dropped_photons);
     if (s.dropped_photons > 0)
-        fmt::print(stderr, "spectrace: warning: {} photons found no room in the buffer and were dropped: their light is missing\n",
+        fmt::print(stderr, "spectrace: warning: {} photons found no room in the buffer and were dropped: their light is missing "
+                   "(the buffer grew for the passes after)\n",
                    s.dropped_photons);
     if (s.skipped_triangles > 0) fmt::print("meshes        {} zero-area triangles skipped\n", s.skipped_triangles);
     if (s.nonfinite > 0)

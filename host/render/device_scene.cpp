@@ -30,7 +30,6 @@ DeviceScene::DeviceScene(const cl::Context& ctx, const PackedScene& packed, int 
     b[ST_ARG_photons] = input_buffer(ctx, std::vector<StPhoton>{});
     b[ST_ARG_photon_grid] = input_buffer(ctx, std::vector<StPhotonGrid>{});
     b[ST_ARG_photon_cells] = input_buffer(ctx, std::vector<cl_uint>(2));
-    b[ST_ARG_photon_counts] = input_buffer(ctx, std::vector<cl_uint>{});
 }
 
 void DeviceScene::bind(cl::Kernel& kernel) const { bind_frame(kernel, buffers_[ST_ARG_frame]); }

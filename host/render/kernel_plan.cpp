@@ -51,15 +51,21 @@ bool light_tracer_owns_light(const Scene& scene) {
                        [&](const PointLight& l) { return light_part_owns_light_of(scene, l); });
 }
 
-bool photon_merging_runs(const Scene& scene) {
-    if (!splits_path_space(scene.render.integrator) || !light_tracer_owns_light(scene)) return false;
-    if (scene.render.integrator == Integrator::Sppm) return true;  // merging is all its light part does
-    if (!scene.render.photon_merging) return false;
-    return std::any_of(scene.shapes.begin(), scene.shapes.end(), [&](const Shape& s) {
+std::string photon_merging_off_reason(const Scene& scene) {
+    if (!splits_path_space(scene.render.integrator)) return "the integrator has no light part (hybrid and sppm have one)";
+    if (!light_tracer_owns_light(scene))
+        return "the light part owns no light (no beam, or point or spot light whose light can bend first at a mirror or glass)";
+    if (scene.render.integrator == Integrator::Sppm) return "";  // merging is all its light part does
+    if (!scene.render.photon_merging)
+        return "render.merging is \"off\": the light part's light seen through a mirror or glass (L S+ ... D S+ E) is left out";
+    const bool bends_in_view = std::any_of(scene.shapes.begin(), scene.shapes.end(), [&](const Shape& s) {
         const Material& m = scene.materials[static_cast<std::size_t>(s.material)];
         return (m.is<MirrorMaterial>() || m.is<DielectricMaterial>()) && camera_may_see(scene, s);
     });
+    return bends_in_view ? "" : "no mirror or glass is in the camera's view: no camera path bends before it scatters";
 }
+
+bool photon_merging_runs(const Scene& scene) { return photon_merging_off_reason(scene).empty(); }
 
 std::string hybrid_part_owns(const Scene& scene, Integrator part) {
     std::vector<std::string> owned;
@@ -78,7 +84,7 @@ std::string hybrid_part_owns(const Scene& scene, Integrator part) {
                                         "sphere of radius {:.4g} about ({:.4g}, {:.4g}, {:.4g}))",
                                         e->target.radius, e->target.centre.x, e->target.centre.y, e->target.centre.z));
         if (scene.render.integrator == Integrator::Sppm)
-            owned.push_back("as photons where it first scatters, for the path part to gather (no camera links)");
+            owned.push_back("as photons where it scatters, for the path part to gather (no camera links)");
     } else {
         owned.push_back("the rest: emitting surfaces, point lights' direct light (next-event estimation), the background");
         if (environment_particles(scene)) owned.back() += " (the map's light but what bends first at a mirror or glass)";
@@ -87,7 +93,7 @@ std::string hybrid_part_owns(const Scene& scene, Integrator part) {
             owned.push_back("with the light part's photons, all of the light part's light, gathered where a camera path first "
                             "scatters (photon merging, whose radius shrinks from " + radius + " pixels' footprint)");
         else if (photon_merging_runs(scene))
-            owned.push_back("with the light part's photons, the light part's light seen through a mirror or glass (L S+ D S+ E: "
+            owned.push_back("with the light part's photons, the light part's light seen through a mirror or glass (L S+ ... D S+ E: "
                             "photon merging, whose radius shrinks from " + radius + " pixels' footprint)");
     }
     std::string out;
@@ -106,10 +112,6 @@ std::string unseen_light_warning(const Scene& scene) {
                                  "so the image will be black; render with --integrator hybrid (or light)", name);
     }
     const bool sky = (scene.background && !scene.background->is_zero()) || (scene.ambient && !scene.ambient->is_zero());
-    if (i == Integrator::Sppm && light_tracer_owns_light(scene))
-        return "the sppm integrator (a comparison for hybrid's merging) gathers the light part's light only where particles "
-               "first scatter after a mirror or glass: what they scatter again before reaching the camera (L S+ D D+ ... E) is "
-               "missing from the image; render with --integrator hybrid for all of it";
     if (i == Integrator::Light && environment_particles(scene))
         return "the light integrator starts the environment map's particles towards the sphere around the bounded shapes: the "
                "map seen directly, and its light on planes outside that sphere, are missing from the image; render with "

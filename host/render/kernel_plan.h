@@ -49,8 +49,10 @@ bool light_tracer_owns_light(const Scene& scene);
 
 // Whether hybrid's parts merge photons: where the light part owns light and the camera may see a
 // mirror or a dielectric (camera_may_see), through which a camera path could see a scattering
-// surface (and "merging" is not off).
+// surface (and "merging" is not off). sppm merges wherever its light part owns light.
 bool photon_merging_runs(const Scene& scene);
+// Why not, for `check` ("" where it runs).
+std::string photon_merging_off_reason(const Scene& scene);
 
 // What a part of the hybrid integrator owns of the scene's light, for `check` and `-v`: the
 // light part's lights by index, the path part's kinds of light.

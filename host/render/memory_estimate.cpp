@@ -53,7 +53,7 @@ MemoryEstimate estimate_memory(const Scene& scene, const KernelPlan& plan, int s
         plan.features.photon_merging ? photon_map_size(light_paths_per_pass(scene), plan.bins.lane_groups(), plan.features.packets())
                                      : PhotonMapSize{};
     const double photons = plan.features.photon_merging ? photon_map.bytes() : 0;
-    const double photon_buffer = static_cast<double>(photon_map.capacity()) * sizeof(StPhoton);
+    const double photon_buffer = static_cast<double>(photon_map.capacity) * sizeof(StPhoton);
     m.device_bytes = 2 * half + splats + counters + batches + geometry + spectra + environment + textures + photons;
     m.largest_buffer = std::max({half, splats, counters, batches, geometry, spectra, environment, textures, photon_buffer});
     m.photon_bytes = photons;

@@ -9,6 +9,7 @@
 #include "geometry/wide_bvh.h"
 #include "render/features.h"
 #include "render/kernel_plan.h"
+#include "scene/camera_frame.h"
 #include "scene/shape_bounds.h"
 #include "spectral/cie.h"
 #include "spectral/emitter_table.h"
@@ -157,16 +158,11 @@ void pack_shape_blocks(PackedScene& p) {
 }
 
 void pack_camera(const Scene& scene, StFrame& f) {
-    const Camera& c = scene.camera;
-    const Vec3 forward = normalize(c.look_at - c.position);
-    const Vec3 right = normalize(cross(forward, c.up));
-    const Vec3 up = cross(right, forward);
-    const double half_h = std::tan(c.vertical_fov_deg * M_PI / 360.0);
-    const double half_w = half_h * scene.film.width / scene.film.height;
-    store(f.origin, c.position);
-    store(f.top_left, forward - right * half_w + up * half_h);
-    store(f.horizontal, right * (2 * half_w));
-    store(f.vertical, up * (-2 * half_h));
+    const CameraFrame c = camera_frame(scene);
+    store(f.origin, scene.camera.position);
+    store(f.top_left, c.forward - c.right * c.half_width + c.up * c.half_height);
+    store(f.horizontal, c.right * (2 * c.half_width));
+    store(f.vertical, c.up * (-2 * c.half_height));
 }
 
 // Overloaded lambdas for std::visit.

@@ -40,6 +40,7 @@ public:
 
 private:
     void prepare(std::uint32_t sample);
+    void size_photon_buffer(std::uint32_t sample);
     bool launch(int index);  // true: cut short (budget or signal)
     std::optional<StopReason> checkpoint();
     std::optional<StopReason> after_pass();
@@ -69,14 +70,28 @@ void PassLoop::prepare(std::uint32_t sample) {
     in_.scene.upload_spectra(queue, tables_.spectra);
     // Bin centres (no jitter) keep the bin-integrated CMFs: a midpoint rule for the spectrum alone.
     if (in_.jitter) in_.film.set_xyz_weights(tables_.xyz);
-    if (in_.photons) in_.photons->begin_pass(sample);
+    const bool photons_moved = in_.photons && in_.photons->begin_pass(sample);
     const std::array<float, 2> position = subpixel_position(sample, in_.seed);
     const cl_float2 sub{{position[0], position[1]}};
     for (PassKernel& k : in_.kernels) {
+        if (photons_moved) in_.photons->bind(k.kernel);
         in_.film.bind(k.kernel, static_cast<int>(sample));
         k.kernel.setArg(ST_ARG_sample_index, static_cast<cl_uint>(sample));
         k.kernel.setArg(ST_ARG_subpixel, sub);
     }
+}
+
+// Photon merging: the first pass's light kernel once before the pass, so that the buffer holds
+// what its particles leave (a pass past the buffer drops photons, a bias). Its splats and
+// counters are cleared; its time is the render's.
+void PassLoop::size_photon_buffer(std::uint32_t sample) {
+    prepare(sample);
+    for (PassKernel& k : in_.kernels)
+        if (k.splats)
+            in_.device.queue().enqueueNDRangeKernel(k.kernel, cl::NullRange, cl::NDRange(schedule_.global_size()),
+                                                    cl::NDRange(kLocalSize));
+    in_.photons->fit_to_pass();
+    in_.film.clear();
 }
 
 bool PassLoop::launch(int index) {
@@ -140,6 +155,7 @@ std::optional<StopReason> PassLoop::after_pass() {
 
 PassOutcome PassLoop::run() {
     out_.stop_reason = StopReason::Samples;
+    if (in_.photons && stop_.spp > 0) size_photon_buffer(in_.first_sample);
     while (samples_ < stop_.spp) {
         const auto sample = in_.first_sample + static_cast<std::uint32_t>(samples_);
         prepare(sample);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "render/device_scene.h"
 #include "render/merge_radius.h"
@@ -10,8 +11,8 @@
 namespace spectrace {
 
 double PhotonMapSize::bytes() const {
-    return static_cast<double>(capacity()) * sizeof(StPhoton) +
-           static_cast<double>(entries + 1 + capacity() + work_items) * sizeof(cl_uint) + sizeof(StPhotonGrid);
+    return static_cast<double>(capacity) * sizeof(StPhoton) + static_cast<double>(entries + 1 + capacity) * sizeof(cl_uint) +
+           sizeof(StPhotonGrid);
 }
 
 namespace {
@@ -27,12 +28,16 @@ std::size_t entries_for(std::size_t photons) {
 
 }  // namespace
 
-PhotonMapSize photon_map_size(std::uint32_t light_paths, int lane_groups, bool packets) {
+PhotonMapSize photon_map_of_capacity(std::size_t photons) {
     PhotonMapSize s;
-    s.work_items = static_cast<std::size_t>(light_paths) * static_cast<std::size_t>(lane_groups);
-    s.slots_per_item = packets ? 34 : 1;
-    s.entries = entries_for(s.capacity());
+    s.capacity = std::max<std::size_t>(1, photons);
+    s.entries = entries_for(s.capacity);
     return s;
+}
+
+PhotonMapSize photon_map_size(std::uint32_t light_paths, int lane_groups, bool packets) {
+    const std::size_t items = static_cast<std::size_t>(light_paths) * static_cast<std::size_t>(lane_groups);
+    return photon_map_of_capacity(items * (packets ? PhotonMapSize::kPhotonsPerPacketItem : PhotonMapSize::kPhotonsPerItem));
 }
 
 double photon_reference_distance(const Scene& scene) {
@@ -50,15 +55,11 @@ double photon_reference_distance(const Scene& scene) {
 
 namespace {
 
-cl::Kernel grid_kernel(const cl::Program& program, const char* name, const cl::Buffer& photons, const cl::Buffer& grid,
-                       const cl::Buffer& cells, const cl::Buffer& counts, std::size_t work_items) {
-    cl::Kernel k(program, name);
-    k.setArg(ST_PHOTON_GRID_ARG_photons, photons);
-    k.setArg(ST_PHOTON_GRID_ARG_photon_grid, grid);
-    k.setArg(ST_PHOTON_GRID_ARG_photon_cells, cells);
-    k.setArg(ST_PHOTON_GRID_ARG_photon_counts, counts);
-    k.setArg(ST_PHOTON_GRID_ARG_work_items, static_cast<cl_uint>(work_items));
-    return k;
+// Photons one buffer may hold: the device's largest allocation, for the photons and for the
+// grid's cells (4 bytes a photon and an entry).
+std::size_t max_photons(const DeviceSession& device) {
+    const auto alloc = static_cast<std::size_t>(device.entry().device.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>());
+    return std::min<std::size_t>(alloc / sizeof(StPhoton), std::numeric_limits<cl_uint>::max() / 2);
 }
 
 // A pixel's size on the image plane at distance 1 (square pixels: the geometric mean of its sides).
@@ -72,27 +73,38 @@ double pixel_size(const StFrame& f) {
 
 PhotonMap::PhotonMap(DeviceSession& device, const cl::Program& light_program, const PackedScene& packed, PhotonMapSize size,
                      double merge_radius_pixels, double reference_distance)
-    : queue_(device.queue()), size_(size), radius_pixels_(merge_radius_pixels), pixel_size_(pixel_size(packed.frame)),
-      reference_distance_(reference_distance) {
-    const cl::Context& ctx = device.context();
-    photons_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, std::max<std::size_t>(1, size_.capacity()) * sizeof(StPhoton));
-    grid_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, sizeof(StPhotonGrid));
-    cells_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, (size_.entries + 1 + size_.capacity()) * sizeof(cl_uint));
-    counts_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, std::max<std::size_t>(1, size_.work_items) * sizeof(cl_uint));
-    const std::size_t w = size_.work_items;
-    count_ = grid_kernel(light_program, "photon_grid_count", photons_, grid_, cells_, counts_, w);
-    scan_ = grid_kernel(light_program, "photon_grid_scan", photons_, grid_, cells_, counts_, w);
-    fill_ = grid_kernel(light_program, "photon_grid_fill", photons_, grid_, cells_, counts_, w);
+    : context_(device.context()), queue_(device.queue()), max_capacity_(max_photons(device)),
+      radius_pixels_(merge_radius_pixels), pixel_size_(pixel_size(packed.frame)), reference_distance_(reference_distance) {
+    grid_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(StPhotonGrid));
+    count_ = cl::Kernel(light_program, "photon_grid_count");
+    scan_ = cl::Kernel(light_program, "photon_grid_scan");
+    fill_ = cl::Kernel(light_program, "photon_grid_fill");
+    allocate(size);
+}
+
+void PhotonMap::allocate(PhotonMapSize size) {
+    size_ = size;
+    wanted_capacity_ = size.capacity;
+    moved_ = true;
+    photons_ = cl::Buffer(context_, CL_MEM_READ_WRITE, size_.capacity * sizeof(StPhoton));
+    cells_ = cl::Buffer(context_, CL_MEM_READ_WRITE, (size_.entries + 1 + size_.capacity) * sizeof(cl_uint));
+    for (cl::Kernel* k : {&count_, &scan_, &fill_}) {
+        k->setArg(ST_PHOTON_GRID_ARG_photons, photons_);
+        k->setArg(ST_PHOTON_GRID_ARG_photon_grid, grid_);
+        k->setArg(ST_PHOTON_GRID_ARG_photon_cells, cells_);
+    }
 }
 
 void PhotonMap::bind(cl::Kernel& kernel) const {
     kernel.setArg(ST_ARG_photons, photons_);
     kernel.setArg(ST_ARG_photon_grid, grid_);
     kernel.setArg(ST_ARG_photon_cells, cells_);
-    kernel.setArg(ST_ARG_photon_counts, counts_);
 }
 
-void PhotonMap::begin_pass(std::uint32_t sample) {
+bool PhotonMap::begin_pass(std::uint32_t sample) {
+    if (wanted_capacity_ > size_.capacity) allocate(photon_map_of_capacity(wanted_capacity_));
+    const bool moved = moved_;
+    moved_ = false;
     const double per_distance = merge_radius(radius_pixels_, sample) * pixel_size_;
     StPhotonGrid& g = pass_ = StPhotonGrid{};  // a member: the write below does not block
     g.cell_size = static_cast<float>(per_distance * reference_distance_);
@@ -100,33 +112,42 @@ void PhotonMap::begin_pass(std::uint32_t sample) {
     g.radius_per_distance = static_cast<float>(per_distance);
     g.max_radius = 4 * g.cell_size;
     g.table_mask = static_cast<cl_uint>(kMinEntries - 1);  // until build() knows the photons
-    g.slots_per_item = static_cast<cl_uint>(size_.slots_per_item);
+    g.capacity = static_cast<cl_uint>(size_.capacity);
     queue_.enqueueWriteBuffer(grid_, CL_FALSE, 0, sizeof(g), &pass_);
-    queue_.enqueueFillBuffer(counts_, cl_uint{0}, 0, std::max<std::size_t>(1, size_.work_items) * sizeof(cl_uint));
+    return moved;
+}
+
+void PhotonMap::launch_grid_kernels(std::size_t photons) {
+    const cl::NDRange items(padded_global_size(std::max<std::size_t>(1, photons))), local(kLocalSize);
+    queue_.enqueueNDRangeKernel(count_, cl::NullRange, items, local);
+    queue_.enqueueNDRangeKernel(scan_, cl::NullRange, cl::NDRange(1));
+    queue_.enqueueNDRangeKernel(fill_, cl::NullRange, items, local);
 }
 
 void PhotonMap::build() {
-    queue_.enqueueReadBuffer(grid_, CL_TRUE, 0, sizeof(pass_), &pass_);  // the pass's counts
-    totals_.stored += pass_.stored;
-    totals_.dropped += pass_.dropped;
-    const std::size_t entries = entries_for(pass_.stored);
+    queue_.enqueueReadBuffer(grid_, CL_TRUE, 0, sizeof(pass_), &pass_);  // the pass's count
+    const std::size_t stored = std::min<std::size_t>(pass_.claimed, size_.capacity);
+    totals_.stored += stored;
+    totals_.dropped += pass_.claimed - stored;
+    // Full: room for a quarter more than this pass left, from the next pass on.
+    if (pass_.claimed > stored)
+        wanted_capacity_ = std::min(max_capacity_, std::max(wanted_capacity_, std::size_t{pass_.claimed} / 4 * 5 + 64));
+    const std::size_t entries = entries_for(stored);
     pass_.table_mask = static_cast<cl_uint>(entries - 1);
     queue_.enqueueWriteBuffer(grid_, CL_FALSE, 0, sizeof(pass_), &pass_);
     queue_.enqueueFillBuffer(cells_, cl_uint{0}, 0, (entries + 1) * sizeof(cl_uint));
-    const cl::NDRange items(std::max<std::size_t>(1, size_.work_items));
-    if (pass_.stored > 0) {
-        queue_.enqueueNDRangeKernel(count_, cl::NullRange, items);
-        queue_.enqueueNDRangeKernel(scan_, cl::NullRange, cl::NDRange(1));
-        queue_.enqueueNDRangeKernel(fill_, cl::NullRange, items);
-    }
+    if (stored > 0) launch_grid_kernels(stored);
+}
+
+void PhotonMap::fit_to_pass() {
+    queue_.enqueueReadBuffer(grid_, CL_TRUE, 0, sizeof(pass_), &pass_);
+    wanted_capacity_ = std::min(max_capacity_, std::size_t{pass_.claimed} / 4 * 5 + 1024);
+    if (wanted_capacity_ != size_.capacity) allocate(photon_map_of_capacity(wanted_capacity_));
 }
 
 void PhotonMap::warm_up() {
     begin_pass(0);  // no photons: every work-item returns
-    const cl::NDRange items(std::max<std::size_t>(1, size_.work_items));
-    queue_.enqueueNDRangeKernel(count_, cl::NullRange, items);
-    queue_.enqueueNDRangeKernel(scan_, cl::NullRange, cl::NDRange(1));
-    queue_.enqueueNDRangeKernel(fill_, cl::NullRange, items);
+    launch_grid_kernels(1);
     queue_.finish();
 }
 

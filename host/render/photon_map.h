@@ -12,23 +12,23 @@
 
 namespace spectrace {
 
-// Room for a pass's photons: each light work-item (a particle's lane group) has its own slots, one
-// (a particle leaves a photon at its first scattering vertex only), and with dispersion packets 34
-// (each split's 16 rays and the shared branch reflected there, twice: glass-of-water's particles
-// split at the glass and again at the water, and at 18 slots dropped 0.05 % of its photons). The
-// hash table has a power of two entries, at most about one per slot; each pass uses about one per
-// photon stored.
+// Room for a pass's photons, shared by the light work-items (particles x lane groups): a particle
+// leaves a photon at each scattering vertex after a specular first bend, most of them none. The
+// first pass has kPhotonsPerItem (kPhotonsPerPacketItem with dispersion packets: a split's 16 rays
+// each leave their own) slots per work-item; a pass that fills them makes room for the next
+// (PhotonMap::build). The hash table has a power of two entries, at most about one per slot; each
+// pass uses about one per photon stored.
 struct PhotonMapSize {
-    std::size_t work_items = 0;  // particles x lane groups
-    std::size_t slots_per_item = 0;
+    static constexpr std::size_t kPhotonsPerItem = 4, kPhotonsPerPacketItem = 34;
+    std::size_t capacity = 0;  // photons
     std::size_t entries = 0;
-    std::size_t capacity() const { return work_items * slots_per_item; }
     double bytes() const;
 };
 PhotonMapSize photon_map_size(std::uint32_t light_paths, int lane_groups, bool packets);
+PhotonMapSize photon_map_of_capacity(std::size_t photons);
 
 // What the render's passes did: photons stored, and photons dropped for want of room (a bias,
-// reported; not among the stored).
+// reported; not among the stored; the buffer grows for the passes after).
 struct PhotonTotals {
     std::uint64_t stored = 0, dropped = 0;
 };
@@ -40,19 +40,29 @@ public:
               double merge_radius_pixels, double reference_distance);
     // Sets a render kernel's photon arguments.
     void bind(cl::Kernel& kernel) const;
-    // Before the pass of global sample index `sample`: its radius, an empty buffer and grid.
-    void begin_pass(std::uint32_t sample);
+    // Before the pass of global sample index `sample`: its radius, an empty buffer and grid. True
+    // where the buffers are new (sized again since the last pass): bind the kernels again.
+    bool begin_pass(std::uint32_t sample);
     // After the light part's kernel: the grid over the pass's photons.
     void build();
+    // After a light kernel run only to see how many photons a pass leaves: room for them and a
+    // quarter more from the next pass on (smaller or larger than now).
+    void fit_to_pass();
     // Launches the grid kernels once over nothing (PoCL compiles work-group functions on first launch).
     void warm_up();
     const PhotonTotals& totals() const { return totals_; }
 
 private:
+    void allocate(PhotonMapSize size);
+    void launch_grid_kernels(std::size_t photons);
+
+    const cl::Context& context_;
     cl::CommandQueue& queue_;
     PhotonMapSize size_;
+    std::size_t wanted_capacity_ = 0, max_capacity_ = 0;  // for the next pass; what one buffer may hold
+    bool moved_ = false;                                  // new buffers since the last begin_pass
     double radius_pixels_, pixel_size_, reference_distance_;
-    cl::Buffer photons_, grid_, cells_, counts_;
+    cl::Buffer photons_, grid_, cells_;
     cl::Kernel count_, scan_, fill_;
     StPhotonGrid pass_{};  // the pass's parameters, as written
     PhotonTotals totals_;

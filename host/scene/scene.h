@@ -79,7 +79,7 @@ struct RenderSettings {
     double light_paths_per_pixel = 1;
     // Hybrid's photon merging (kernels/photon_grid.cl): on where the light part owns light and the
     // camera can see a scattering surface through a mirror or glass ("merging": "off" leaves that
-    // light, L S+ D S+ E, out). Its gathering radius starts at merge_radius pixels' footprint and
+    // light, L S+ ... D S+ E, out). Its gathering radius starts at merge_radius pixels' footprint and
     // shrinks pass by pass (render/merge_radius.h).
     bool photon_merging = true;
     double merge_radius_pixels = 2;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "scene/camera_frame.h"
+
 namespace spectrace {
 
 BoundingSphere bounding_sphere(const std::vector<Vec3>& points) {
@@ -91,12 +93,10 @@ bool light_can_reach(const PointLight& light, const Shape& shape) {
 bool camera_may_see(const Scene& scene, const Shape& shape) {
     const auto sphere = bounding_sphere(shape);
     if (!sphere) return true;
-    const Camera& c = scene.camera;
-    const Vec3 forward = normalize(c.look_at - c.position), right = normalize(cross(forward, c.up)), up = cross(right, forward);
-    const double tan_v = std::tan(c.vertical_fov_deg * M_PI / 360.0);
-    const double tan_h = tan_v * scene.film.width / scene.film.height;
-    const Vec3 d = sphere->centre - c.position;
-    const double x = dot(d, right), y = dot(d, up), z = dot(d, forward), r = sphere->radius;
+    const CameraFrame c = camera_frame(scene);
+    const double tan_v = c.half_height, tan_h = c.half_width;
+    const Vec3 d = sphere->centre - scene.camera.position;
+    const double x = dot(d, c.right), y = dot(d, c.up), z = dot(d, c.forward), r = sphere->radius;
     if (z < -r) return false;  // wholly behind the camera
     // Outside a side plane of the frustum: the sphere's centre more than r beyond it.
     if (std::abs(x) - z * tan_h > r * std::sqrt(1 + tan_h * tan_h)) return false;

@@ -317,10 +317,10 @@ ST_STATIC_ASSERT(sizeof(StTexture) == 32, "StTexture layout");
 
 /* Photon merging (hybrid's merging part, kernels/photon_grid.cl): where a particle whose first bend
  * was specular first meets a scattering surface, it leaves a photon; camera paths that reach their
- * first scattering surface through a specular bend gather the photons near it. Each light work-item
- * (a particle's lane group) owns a run of slots_per_item photon slots, so a photon's index depends
- * on nothing but the particle, and each pass's photons go into a hash grid (a counting sort) whose
- * cells are ordered by index: the gathered sums do not depend on the order work-items ran in. */
+ * first scattering surface through a specular bend gather the photons near it. A photon takes the
+ * buffer's next free slot (an atomic count), and each pass's photons go into a hash grid (a
+ * counting sort): which slot and which order a cell's photons land in depend on how work-items ran,
+ * but the gathers add them up in fixed point, so the image does not. */
 typedef struct StPhoton {
     float position[3];
     st_u32 group;       /* its lane group */
@@ -331,8 +331,8 @@ typedef struct StPhoton {
 ST_STATIC_ASSERT(sizeof(StPhoton) == 96, "StPhoton layout");
 #define ST_PHOTON_EVERY_LANE 0xffffffffu
 
-/* One pass's photon grid. The host writes it before the pass (stored and dropped zeroed) and sets
- * table_mask after the light part's kernel, for the photons stored. A visible point at path
+/* One pass's photon grid. The host writes it before the pass (claimed zeroed) and sets table_mask
+ * after the light part's kernel, for the photons stored: min(claimed, capacity). A visible point at path
  * length d from the camera gathers within min(radius_per_distance d, max_radius). */
 typedef struct StPhotonGrid {
     float cell_size;
@@ -340,9 +340,9 @@ typedef struct StPhotonGrid {
     float radius_per_distance; /* the pass's radius in pixels x a pixel's size at distance 1 */
     float max_radius;          /* 4 cells: bounds a gather's cells */
     st_u32 table_mask;         /* the pass's hash table entries - 1 (a power of two) */
-    st_u32 slots_per_item;     /* photon slots of each light work-item */
-    st_u32 stored;             /* photons stored in the pass (summed by the light work-items) */
-    st_u32 dropped;            /* photons that found their work-item's slots full (a bias, reported) */
+    st_u32 capacity;           /* photon slots in the buffer */
+    st_u32 claimed;            /* photons the pass's particles left, kept or not (past capacity: dropped, a bias, reported) */
+    st_u32 pad;
 } StPhotonGrid;
 ST_STATIC_ASSERT(sizeof(StPhotonGrid) == 32, "StPhotonGrid layout");
 
@@ -392,8 +392,7 @@ ST_STATIC_ASSERT(sizeof(StCounters) == 32, "StCounters layout");
     X(__global const float*, textures) SEP       /* image textures: StTexture records, then texels (kernels/texture.cl) */ \
     X(__global StPhoton*, photons) SEP           /* photon merging: the pass's photons */ \
     X(__global StPhotonGrid*, photon_grid) SEP   /* ... their grid's parameters */ \
-    X(__global uint*, photon_cells) SEP          /* ... table_mask + 2 cell bounds, then photon indices by cell */ \
-    X(__global uint*, photon_counts)             /* ... per light work-item, the photons in its slots */
+    X(__global uint*, photon_cells)              /* ... table_mask + 2 cell bounds, then photon indices by cell */
 
 /* The AOV kernel's own arguments (render_aov, kernels/aov.cl), after ST_RENDER_ARGS. */
 #define ST_AOV_ARGS(X, SEP)                                                              \
@@ -414,9 +413,7 @@ ST_STATIC_ASSERT(sizeof(StCounters) == 32, "StCounters layout");
 #define ST_PHOTON_GRID_ARGS(X, SEP)                                                      \
     X(__global const StPhoton*, photons) SEP                                             \
     X(__global const StPhotonGrid*, photon_grid) SEP                                     \
-    X(__global uint*, photon_cells) SEP                                                  \
-    X(__global const uint*, photon_counts) SEP                                           \
-    X(const uint, work_items)    /* light work-items (particles x lane groups) */
+    X(__global uint*, photon_cells)
 #define ST_SPLATS_TO_ACCUMULATOR_ARGS(X, SEP)                                            \
     X(__global long*, splats) SEP                                                        \
     X(__global float*, accum) SEP                                                        \

@@ -98,7 +98,7 @@ inline void W(note_specular_bend)(W(Branch)* b, rmask_t in) {
  * ST_HYBRID in light.cl), then the direction sampled by the scattering model. Returns the rays
  * that go on. */
 inline rmask_t W(particle_scatter)(const SceneRefs* sc, W(Branch)* b, const W(Surface)* s, MaterialRef mat, uint group,
-                                   uint pattern, PhotonSlots* slots, ruint_t stream, uint dim, rmask_t in, __global long* splats,
+                                   uint pattern, ruint_t stream, uint dim, rmask_t in, __global long* splats,
                                    __global StCounters* counter, uint* rays) {
     __constant const StFrame* frame = sc->frame;
     const rmask_t deep = in & m_int(b->diffuse_depth >= (int)frame->max_diffuse_depth);
@@ -113,11 +113,9 @@ inline rmask_t W(particle_scatter)(const SceneRefs* sc, W(Branch)* b, const W(Su
     const rmask_t owned = in;
 #endif
 #ifdef ST_PHOTON_DEPOSITS
-    /* The first scattering vertex after a specular first bend: a photon for camera paths that see
-     * it through a mirror or glass (L S+ D S+ E); its link to the camera below is ours as ever. */
-    W(deposit_photons)(sc, b, s, slots, group, owned & m_int(b->diffuse_depth == 0));
-#else
-    (void)slots;
+    /* Every scattering vertex after a specular first bend: a photon for camera paths that see it
+     * through a mirror or glass (L S+ (D|S)* D S+ E); its link to the camera below is ours as ever. */
+    W(deposit_photons)(sc, b, s, group, owned);
 #endif
     const W(Scatter) bs = W(material_scatter)(sc, mat, s, group);
     const rvec3_t wi = b->ray.direction;
@@ -166,7 +164,7 @@ inline rmask_t W(particle_scatter)(const SceneRefs* sc, W(Branch)* b, const W(Su
  * relative to what the particle started with, then each material's vertex. Returns the rays that
  * go on. A one-ray branch that meets a dispersive interface splits (cross_dielectric, as in
  * path_step); power crosses without the eta^2 factor of radiance. */
-inline rmask_t W(light_step)(const SceneRefs* sc, W(Branch)* b, uint group, uint pattern, PhotonSlots* slots, real start_power, uint dim,
+inline rmask_t W(light_step)(const SceneRefs* sc, W(Branch)* b, uint group, uint pattern, real start_power, uint dim,
                              BranchStack* stack, Packet* split, bool* split_made, __global long* splats, uint* rays,
                              __global StCounters* c) {
     const ruint_t stream = ST_PARTICLE_STREAM(b->branch);
@@ -186,7 +184,7 @@ inline rmask_t W(light_step)(const SceneRefs* sc, W(Branch)* b, uint group, uint
     ++b->depth;
     for (W(MaterialGroups) g = W(material_groups)(live); W(next_material)(sc, &s, &g, &mat, &in);) {
         if (scatters(mat->kind)) {
-            W(particle_scatter)(sc, b, &s, mat, group, pattern, slots, stream, dim, in, splats, c, rays);
+            W(particle_scatter)(sc, b, &s, mat, group, pattern, stream, dim, in, splats, c, rays);
             continue;
         }
 #ifdef ST_HAS_POLARISER

@@ -158,8 +158,9 @@ inline rmask_t W(path_scatter)(const SceneRefs* sc, __global const StEmitter* em
     const W(Scatter) bs = W(material_scatter)(sc, mat, s, group);
     const rvec3_t wi = b->ray.direction;
 #ifdef ST_VISIBLE_POINTS
-    /* Seen through a mirror or glass: the light of photons that came through one too (L S+ D S+ E);
-     * sppm: wherever a camera path first scatters (L S+ D S* E). */
+    /* Seen through a mirror or glass: the light of photons that came through one too, at any of
+     * their particle's scattering vertices (L S+ ... D S+ E); sppm: wherever a camera path first
+     * scatters (L S+ ... D S* E). */
 #ifdef ST_SPPM
     const rmask_t visible = in & m_int(b->diffuse_depth == 0);
 #else

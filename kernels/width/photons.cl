@@ -4,15 +4,15 @@
  * include guard: included once per width. */
 
 #ifdef ST_PHOTON_DEPOSITS
-/* A photon for each ray in `in`, where it meets surface s, into the work-item's next slot: its
- * power per lane (a packet ray's lane alone), its direction and its lane group. Past the
- * work-item's slots it is counted, not kept. */
-inline void W(deposit_photons)(const SceneRefs* sc, const W(Branch)* b, const W(Surface)* s, PhotonSlots* slots, uint group,
-                               rmask_t in) {
+/* A photon for each ray in `in`, where it meets surface s, into the buffer's next free slot: its
+ * power per lane (a packet ray's lane alone), its direction and its lane group. Past the buffer's
+ * capacity it is counted, not kept (the host makes room for the next pass). */
+inline void W(deposit_photons)(const SceneRefs* sc, const W(Branch)* b, const W(Surface)* s, uint group, rmask_t in) {
     __global StPhotonGrid* g = sc->photon_grid;
     ST_EACH_RAY(in) {
-        if (slots->count < g->slots_per_item) {
-            __global StPhoton* ph = sc->photons + slots->first + slots->count;
+        const uint slot = atomic_inc((volatile __global uint*)&g->claimed);
+        if (slot < g->capacity) {
+            __global StPhoton* ph = sc->photons + slot;
             vstore3(convert_float3(ST_RAY_VEC3(s->p)), 0, ph->position);
             vstore3(convert_float3(ST_RAY_VEC3(b->ray.direction)), 0, ph->direction);
             ph->group = group;
@@ -30,7 +30,6 @@ inline void W(deposit_photons)(const SceneRefs* sc, const W(Branch)* b, const W(
             ph->power[0] = (float)power;
 #endif
         }
-        ++slots->count;
     }
 }
 #endif

@@ -69,6 +69,8 @@ TEST(PhotonMerging, RunsOnlyWhereACameraPathCanSeeTheLightPartsLightThroughAMirr
     // Seen directly, the camera's view holds no mirror or glass: no camera path can bend, so hybrid
     // has nothing to merge and keeps its two parts as they were.
     EXPECT_FALSE(photon_merging_runs(support::scene_from_json(screen_scene(false, 1, 4))));
+    EXPECT_NE(photon_merging_off_reason(support::scene_from_json(screen_scene(false, 1, 4))).find("no mirror or glass is in the camera's view"),
+              std::string::npos);  // what check says
     const Scene mirrored = support::scene_from_json(screen_scene(true, 1, 4));
     EXPECT_TRUE(photon_merging_runs(mirrored));
     const KernelPlan plan = plan_kernels(mirrored);
@@ -79,9 +81,13 @@ TEST(PhotonMerging, RunsOnlyWhereACameraPathCanSeeTheLightPartsLightThroughAMirr
     Scene off = mirrored;
     off.render.photon_merging = false;
     EXPECT_FALSE(photon_merging_runs(off));
+    EXPECT_NE(photon_merging_off_reason(off).find("render.merging is \"off\""), std::string::npos);
     Scene path = mirrored;
     path.render.integrator = Integrator::Path;
     EXPECT_FALSE(photon_merging_runs(path));
+    Scene unlit = mirrored;
+    unlit.beam_lights.clear();
+    EXPECT_NE(photon_merging_off_reason(unlit).find("the light part owns no light"), std::string::npos);
     // sppm merges wherever the light part owns light: it has no other way to the camera.
     Scene sppm = support::scene_from_json(screen_scene(false, 1, 4));
     sppm.render.integrator = Integrator::Sppm;
