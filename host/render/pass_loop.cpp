@@ -155,7 +155,7 @@ std::optional<StopReason> PassLoop::after_pass() {
 
 PassOutcome PassLoop::run() {
     out_.stop_reason = StopReason::Samples;
-    if (in_.photons && stop_.spp > 0) size_photon_buffer(in_.first_sample);
+    if (in_.photons && in_.size_photons && stop_.spp > 0) size_photon_buffer(in_.first_sample);
     while (samples_ < stop_.spp) {
         const auto sample = in_.first_sample + static_cast<std::uint32_t>(samples_);
         prepare(sample);

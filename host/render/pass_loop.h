@@ -64,8 +64,10 @@ struct PassInputs {
     // The render's samples are first_sample, first_sample + 1, ...: a shard of a split render
     // (app/film_file.h) starts where the shards before it end.
     std::uint32_t first_sample = 0;
-    // Photon merging: the pass's grid, built after the light part's kernel (which comes first).
+    // Photon merging: the pass's grid, built after the light part's kernel (which comes first),
+    // and whether a first run of the first pass's particles sizes its buffer.
     PhotonMap* photons = nullptr;
+    bool size_photons = true;
 };
 
 constexpr int kMinSamplesForAdaptive = 16;

@@ -180,7 +180,9 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderPlan&
     if (plan.kernels.features.photon_merging) {
         photons = std::make_unique<PhotonMap>(
             device, *light_program, packed,
-            photon_map_size(packed.frame.light_paths, bins.lane_groups(), plan.kernels.features.packets()),
+            controls.photon_capacity > 0
+                ? photon_map_of_capacity(controls.photon_capacity)
+                : photon_map_size(packed.frame.light_paths, bins.lane_groups(), plan.kernels.features.packets()),
             scene.render.merge_radius_pixels, photon_reference_distance(scene));
         for (PassKernel& k : kernels) photons->bind(k.kernel);
     }
@@ -197,6 +199,7 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderPlan&
     in.adaptive = controls.adaptive && light_program == nullptr && !controls.keep_sums;
     in.first_sample = controls.first_sample;
     in.photons = photons.get();
+    in.size_photons = controls.photon_capacity == 0;
     const PassOutcome passes = run_passes(in, plan.stop, controls.progress);
     record_passes(passes, film.counters(), packed, result.stats);
     if (photons) {

@@ -34,6 +34,9 @@ struct RenderControls {
     // result keeps its double sums (RenderResult::sums) for a film file.
     std::uint32_t first_sample = 0;
     bool keep_sums = false;
+    // Photon merging: a first buffer of this many photons, not sized by a first run (tests make
+    // passes overflow it); 0: sized by the first pass's particles.
+    std::size_t photon_capacity = 0;
 
     PlanFlags plan_flags() const { return {generic, fp64, lane_width}; }
 };

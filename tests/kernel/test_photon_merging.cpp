@@ -185,3 +185,28 @@ TEST(PhotonMerging, BuildsInDoublePrecisionAndAtOneLaneAndAgreesWithTheDefault) 
         EXPECT_NEAR(support::image_mean_luminance(r.xyz), expected, 0.03 * expected) << (c->fp64 ? "fp64" : "one lane");
     }
 }
+
+TEST(PhotonMerging, AFullBufferCountsWhatItDropsAndMakesRoomForThePassesAfter) {
+    // A first buffer far too small (16 photons, no sizing run): the first pass drops the rest and
+    // counts them, and the passes after it find room. Each photon a particle leaves is either
+    // stored or dropped, so the two add up to the photons of the same render (the same seed, the
+    // same particles) with its buffer sized by the first pass, which drops none.
+    constexpr int kSpp = 8;
+    const Scene s = support::scene_from_json(screen_scene(true, 2, kSpp));
+    const RenderResult sized = render(support::device(), s);
+    RenderControls small;
+    small.photon_capacity = 16;
+    const RenderResult r = render(support::device(), s, small);
+    ASSERT_EQ(sized.stats.dropped_photons, 0u);
+    EXPECT_EQ(r.stats.photons + r.stats.dropped_photons, sized.stats.photons);
+    // The first pass's photons but 16 (a pass leaves about an eighth of them), none after it.
+    const double per_pass = static_cast<double>(sized.stats.photons) / kSpp;
+    EXPECT_NEAR(static_cast<double>(r.stats.dropped_photons), per_pass, 0.5 * per_pass);
+    EXPECT_EQ(r.stats.nonfinite, 0u);
+    // Their light is missing from the first pass only: the mirror's view a pass's share darker.
+    double seen = 0, full = 0;
+    for (double v : middle_spectrum(r)) seen += v;
+    for (double v : middle_spectrum(sized)) full += v;
+    EXPECT_LT(seen, full);
+    EXPECT_GT(seen, 0.5 * full);
+}
