@@ -89,10 +89,11 @@ std::string hybrid_part_owns(const Scene& scene, Integrator part) {
         owned.push_back("the rest: emitting surfaces, point lights' direct light (next-event estimation), the background");
         if (environment_particles(scene)) owned.back() += " (the map's light but what bends first at a mirror or glass)";
         const std::string radius = fmt::format("{:g}", scene.render.merge_radius_pixels);
-        if (photon_merging_runs(scene) && scene.render.integrator == Integrator::Sppm)
+        const bool merging = photon_merging_runs(scene);
+        if (merging && scene.render.integrator == Integrator::Sppm)
             owned.push_back("with the light part's photons, all of the light part's light, gathered where a camera path first "
                             "scatters (photon merging, whose radius shrinks from " + radius + " pixels' footprint)");
-        else if (photon_merging_runs(scene))
+        else if (merging)
             owned.push_back("with the light part's photons, the light part's light seen through a mirror or glass (L S+ ... D S+ E: "
                             "photon merging, whose radius shrinks from " + radius + " pixels' footprint)");
     }

@@ -13,11 +13,12 @@
 namespace spectrace {
 
 // Room for a pass's photons, shared by the light work-items (particles x lane groups): a particle
-// leaves a photon at each scattering vertex after a specular first bend, most of them none. The
-// first pass has kPhotonsPerItem (kPhotonsPerPacketItem with dispersion packets: a split's 16 rays
-// each leave their own) slots per work-item; a pass that fills them makes room for the next
-// (PhotonMap::build). The hash table has a power of two entries, at most about one per slot; each
-// pass uses about one per photon stored.
+// leaves a photon at each scattering vertex after a specular first bend, most of them none. A run
+// of the first pass's particles sizes it (PhotonMap::fit_to_pass), and a pass that still fills it
+// makes room for the next (PhotonMap::build). Before the render, the memory estimate guesses
+// kPhotonsPerItem (kPhotonsPerPacketItem with dispersion packets: a split's 16 rays each leave
+// their own) a work-item (photon_map_size). The hash table has a power of two entries, at most
+// about one per slot; each pass uses about one per photon stored.
 struct PhotonMapSize {
     static constexpr std::size_t kPhotonsPerItem = 4, kPhotonsPerPacketItem = 34;
     std::size_t capacity = 0;  // photons

@@ -176,16 +176,13 @@ RenderResult render(DeviceSession& device, const Scene& scene, const RenderPlan&
     DeviceFilm film(device, bins, pixels, global, light_program, packed.frame.light_paths,
                     static_cast<int>(packed.frame.wavelength_sets), plan.kernels.features.polarised_output ? 4 : 1);
 
+    // Photon merging's buffer: sized by a first run of the first pass's particles (PassLoop),
+    // which only counts them, so it starts with room for one; or a size the test asks for.
     std::unique_ptr<PhotonMap> photons;
-    if (plan.kernels.features.photon_merging) {
-        photons = std::make_unique<PhotonMap>(
-            device, *light_program, packed,
-            controls.photon_capacity > 0
-                ? photon_map_of_capacity(controls.photon_capacity)
-                : photon_map_size(packed.frame.light_paths, bins.lane_groups(), plan.kernels.features.packets()),
-            scene.render.merge_radius_pixels, photon_reference_distance(scene));
-        for (PassKernel& k : kernels) photons->bind(k.kernel);
-    }
+    if (plan.kernels.features.photon_merging)
+        photons = std::make_unique<PhotonMap>(device, *light_program, packed,
+                                              photon_map_of_capacity(std::max<std::size_t>(1, controls.photon_capacity)),
+                                              scene.render.merge_radius_pixels, photon_reference_distance(scene));
 
     const auto warm = Clock::now();
     warm_up(device, kernels, global, dscene, packed, film, photons.get(), launches_in_slices(kernels, plan.stop));
