@@ -52,6 +52,23 @@ typedef int lmask_t;
 
 #define ST_PI REAL(3.14159265358979323846)
 
+/* any() and all() of a vector mask (a comparison's result: a lane counts where its sign bit is
+ * set) in one reduction. PoCL's built-ins test the lanes one at a time, a branch each (16 for a
+ * packet's mask); Clang's reductions compile to one vector movemask. Other compilers keep the
+ * built-ins. Vectors only: a scalar comparison gives 1, which any() would not count. */
+#ifdef __has_builtin
+#if __has_builtin(__builtin_reduce_or) && __has_builtin(__builtin_reduce_and)
+#define ST_VECTOR_REDUCTIONS
+#endif
+#endif
+#ifdef ST_VECTOR_REDUCTIONS
+#define any_set(m) (__builtin_reduce_or(m) < 0)
+#define all_set(m) (__builtin_reduce_and(m) < 0)
+#else
+#define any_set(m) any(m)
+#define all_set(m) all(m)
+#endif
+
 /* Integer lanes (indices per ray of a packet, kernels/packet.cl). Masks from comparisons of
  * lanes_t are lmask_t (long16 in the fp64 build), those of int16 are int16: these convert. */
 typedef int16 lint_t;
@@ -113,7 +130,7 @@ inline lmask_t lane_mask(uint l) {
 /* Zeroes every NaN or Inf lane of v and returns how many there were. */
 inline uint drop_nonfinite(lanes_t* v) {
     const lmask_t bad = isnan(*v) | isinf(*v);
-    if (!any(bad)) return 0;
+    if (!any_set(bad)) return 0;
     const int16 b = convert_int16(bad); /* -1 where bad */
     const int8 h = b.lo + b.hi;
     const int4 q = h.lo + h.hi;

@@ -245,7 +245,7 @@ __kernel void render_light(ST_RENDER_PARAMS) {
 #ifdef ST_PACKETS
         /* The lanes of a dispersive split, traced to their ends together (kernels/packet.cl). */
         for (uint dim = ST_EMISSION_DIMS;
-             split_made && any(light_step_x16(&sc, &split, group, pattern, start_power, dim, 0, 0, 0, splats, &rays, counter));
+             split_made && any_set(light_step_x16(&sc, &split, group, pattern, start_power, dim, 0, 0, 0, splats, &rays, counter));
              dim += 4) {
         }
 #endif

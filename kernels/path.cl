@@ -65,7 +65,7 @@ __kernel void render_path(ST_RENDER_PARAMS) {
         }
 #ifdef ST_PACKETS
         /* The lanes of a dispersive split, traced to their ends together (kernels/packet.cl). */
-        for (uint dim = 0; split_made && any(path_step_x16(&sc, emitters, shape_emitter, &split, group, pattern, sample_index,
+        for (uint dim = 0; split_made && any_set(path_step_x16(&sc, emitters, shape_emitter, &split, group, pattern, sample_index,
                                                            dim, 0, 0, 0, &radiance, &rays, counter));
              dim += 8) {
         }

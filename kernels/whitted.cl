@@ -40,11 +40,11 @@ inline void whitted_packets(const SceneRefs* sc, const Packet* first, uint group
     stack[top++] = *first;
     while (top > 0) {
         Packet p = stack[--top];
-        for (lmask_t on = branch_live_x16(&p); any(on);) {
+        for (lmask_t on = branch_live_x16(&p); any_set(on);) {
             Packet refl;
             bool reflects = false;
             on = whitted_step_x16(sc, &p, group, 0, min_weight, &refl, &reflects, 0, 0, radiance, rays, c);
-            if (!reflects || !any(branch_live_x16(&refl))) continue;
+            if (!reflects || !any_set(branch_live_x16(&refl))) continue;
             if (top < ST_PACKET_STACK) stack[top++] = refl;
             else c->dropped += 1;
         }
@@ -78,7 +78,7 @@ __kernel void render_whitted(ST_RENDER_PARAMS) {
             if (reflects) push_branch(stack.items, &stack.top, &refl, min_weight, counter);
         }
 #ifdef ST_PACKETS
-        if (split_made && any(branch_live_x16(&split))) whitted_packets(&sc, &split, group, min_weight, &radiance, &rays, counter);
+        if (split_made && any_set(branch_live_x16(&split))) whitted_packets(&sc, &split, group, min_weight, &radiance, &rays, counter);
 #endif
     }
     accumulate(frame, &w, sample_index, radiance, rays, accum, batches, xyz_rows, counter);

@@ -66,7 +66,7 @@ inline bool W(next_material)(const SceneRefs* sc, const W(Surface)* s, W(Materia
     *mat = s->mat;
     *in = 1;
 #else
-    if (!any(g->todo)) return false;
+    if (!any_set(g->todo)) return false;
     uint bits = lane_bits(ST_LMASK(g->todo));
     const int m = lint_of(s->material, next_lane(&bits)); /* the first waiting lane's */
     const lint_t same = g->todo & (s->material == m);

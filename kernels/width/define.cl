@@ -78,8 +78,8 @@
 #define v3_select select3
 #define r_select(a, b, m) select(a, b, m)
 #define i_select(a, b, m) select(a, b, ST_IMASK(m))
-#define m_any(m) any(m)
-#define m_all(m) all(m)
+#define m_any(m) any_set(m)
+#define m_all(m) all_set(m)
 #define m_not(m) (~(m))
 #define m_int(m) ST_LMASK(m)
 #define r_min(v) (-max_lane(-(v)))

@@ -70,7 +70,7 @@ inline rmask_t W(occluded)(const SceneRefs* sc, const W(Ray)* ray, rreal_t t_max
     rmask_t blocked = m_not(live);
 #if ST_RAY_WIDTH == 1 && defined(ST_HAS_SHAPE_BLOCKS)
     for (uint k = 0; k < sc->frame->shape_block_count && !blocked; ++k)
-        blocked = any(block_distances(sc->shape_blocks + k, ray, t_max) > 0);
+        blocked = any_set(block_distances(sc->shape_blocks + k, ray, t_max) > 0);
 #endif
     for (uint i = 0; i < sc->frame->shape_count && !m_all(blocked); ++i) {
         if (W(in_shape_block)(sc->shapes + i)) continue;

@@ -89,7 +89,7 @@ inline void intersect_block(const SceneRefs* sc, const Ray* ray, const RayShear*
                         load_real8(b->v[3 + sh->kx]) - ox, load_real8(b->v[3 + sh->ky]) - oy, bz,
                         load_real8(b->v[6 + sh->kx]) - ox, load_real8(b->v[6 + sh->ky]) - oy, cz);
     const mask8_t inside = first_lanes8(b->count) & ~(((u < 0) | (v < 0) | (w < 0)) & ((u > 0) | (v > 0) | (w > 0)));
-    if (!live || !any(inside)) return;
+    if (!live || !any_set(inside)) return;
     ST_WATERTIGHT_DISTANCE(real8, sh, az, bz, cz);
     const int k = nearest_lane8(select((real8)(-1), t, inside & (det != 0) & (t > 0) & (t < hit->t)));
     if (k < 0) return;

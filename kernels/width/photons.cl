@@ -35,22 +35,82 @@ inline void W(deposit_photons)(const SceneRefs* sc, const W(Branch)* b, const W(
 #endif
 
 #ifdef ST_VISIBLE_POINTS
-/* A visible point's gather: where it is, the cells its sphere of radius r touches, and which
- * photons count (its lane group; a packet ray's own lane). */
+/* A gather: the visible points of the rays in `rays`, the radius r of each, the cells their
+ * spheres touch (the union of the rays': a packet's rays, spread a little by dispersion, sweep
+ * the grid once together), and which photons count (their lane group; a packet ray's own lane). */
 typedef struct {
-    real3 p;
-    real r2;
+    rvec3_t p;
+    rreal_t r, r2;
+    rmask_t rays;
     int3 lo, hi;
     uint group;
-    uint ray; /* width 16: the ray (and lane) gathering */
 #ifdef ST_HAS_MESH
-    real3 nf, n;
+    rvec3_t nf, n;
 #endif
 } W(Gather);
 
-/* Over the photons near a visible point, f(wi, -photon direction) x power per lane: the largest
- * (first sweep), or the sum in fixed point of `unit` (second sweep: integers add up to the same
- * total in any order, and the cells' photons come in whatever order the grid's atomics left). */
+/* Sets the gather's rays to `rays` and its cells to those their spheres touch; returns how many
+ * cells that is. */
+inline real W(gather_cells)(__global const StPhotonGrid* g, W(Gather)* at, rmask_t rays) {
+    int3 lo = (int3)(INT_MAX), hi = (int3)(INT_MIN);
+    ST_EACH_RAY(rays) {
+        const real3 p = ST_RAY_VEC3(at->p);
+        const real r = ST_RAY_REAL(at->r);
+        lo = min(lo, photon_cell_of(g, p - (real3)(r)));
+        hi = max(hi, photon_cell_of(g, p + (real3)(r)));
+    }
+    at->rays = rays;
+    at->lo = lo;
+    at->hi = hi;
+    /* in reals: the widest boxes overflow an int */
+    return ((real)hi.x - (real)lo.x + 1) * ((real)hi.y - (real)lo.y + 1) * ((real)hi.z - (real)lo.z + 1);
+}
+
+/* The rays of the gather that photon ph may count for: at width 16 only the photon's own lane's
+ * ray, unless it carries every lane. */
+inline uint W(photon_rays)(const W(Gather)* at, __global const StPhoton* ph) {
+#if ST_RAY_WIDTH == 1
+    (void)ph;
+    return at->rays ? 1u : 0u;
+#else
+    const uint bits = lane_bits(at->rays);
+    return ph->lane == ST_PHOTON_EVERY_LANE ? bits : ph->lane < 16u ? bits & (1u << ph->lane) : 0u;
+#endif
+}
+
+/* Of those rays (bits), the ones whose sphere holds the photon at q. */
+inline rmask_t W(photon_within)(const W(Gather)* at, uint bits, real3 q) {
+#if ST_RAY_WIDTH == 1
+    const real3 d = q - at->p;
+    return bits && !(dot(d, d) > at->r2);
+#else
+    rmask_t within = (rmask_t)(0);
+    while (bits) {
+        const uint l = next_lane(&bits);
+        const real3 d = q - lane3_of(at->p, l);
+        if (!(dot(d, d) > lane_of(at->r2, l))) within |= lane_mask(l);
+    }
+    return within;
+#endif
+}
+
+#ifdef ST_HAS_MESH
+/* Photons arrive with the geometric cosine in their density (as in particle_scatter): the shading
+ * normal's cosine over it, per ray of `within`. */
+inline rreal_t W(photon_shading)(const W(Gather)* at, real3 toward_light, rmask_t within) {
+    rreal_t k = (rreal_t)(0);
+    ST_EACH_RAY(within) {
+        const real cos_g = fabs(dot(toward_light, ST_RAY_VEC3(at->nf)));
+        ST_PUT_REAL(k, cos_g > 0 ? fabs(dot(toward_light, ST_RAY_VEC3(at->n))) / cos_g : REAL(0.0));
+    }
+    return k;
+}
+#endif
+
+/* Over the photons near the gather's visible points, f(wi, -photon direction) x power per lane,
+ * each ray's in its own lane (width 16) or in all (width 1): the largest (first sweep), or the sum
+ * in fixed point of `unit` (second sweep: integers add up to the same total in any order, and the
+ * cells' photons come in whatever order the grid's atomics left). */
 inline void W(sweep_photons)(const SceneRefs* sc, const W(Scatter)* bs, const W(Surface)* s, const W(Branch)* b,
                              const W(Gather)* at, lanes_t per_unit, bool summing, lanes_t* largest, fixed_lanes_t* sum) {
     __global const StPhotonGrid* g = sc->photon_grid;
@@ -64,64 +124,79 @@ inline void W(sweep_photons)(const SceneRefs* sc, const W(Scatter)* bs, const W(
                 for (uint k = cells[h]; k < cells[h + 1]; ++k) {
                     __global const StPhoton* ph = sc->photons + items[k];
                     if (ph->group != at->group) continue;
-#if ST_RAY_WIDTH == 16
-                    if (ph->lane != at->ray && ph->lane != ST_PHOTON_EVERY_LANE) continue; /* not the ray's lane */
-#endif
-                    const real3 q = photon_position(ph), d = q - at->p;
-                    if (dot(d, d) > at->r2 || any(photon_cell_of(g, q) != c)) continue; /* another cell of the entry */
+                    const uint rays = W(photon_rays)(at, ph);
+                    if (rays == 0) continue;
+                    const real3 q = photon_position(ph);
+                    if (any(photon_cell_of(g, q) != c)) continue; /* another cell of the entry */
+                    const rmask_t within = W(photon_within)(at, rays, q);
+                    if (!m_any(within)) continue;
                     const real3 toward_light = -photon_direction(ph);
                     lanes_t f = W(scatter_f)(bs, b->ray.direction, RVEC3(toward_light), s->n);
 #ifdef ST_HAS_MESH
-                    /* Photons arrive with the geometric cosine in their density (as in particle_scatter). */
-                    const real cos_g = fabs(dot(toward_light, at->nf));
-                    f *= cos_g > 0 ? fabs(dot(toward_light, at->n)) / cos_g : REAL(0.0);
+                    f *= W(photon_shading)(at, toward_light, within);
 #endif
                     const lanes_t term = f * photon_power(ph);
+#if ST_RAY_WIDTH == 1
                     if (summing)
                         *sum += convert_fixed_lanes(rint(term * per_unit));
                     else
                         *largest = fmax(*largest, term);
+#else
+                    if (summing)
+                        *sum += select((fixed_lanes_t)(0), convert_fixed_lanes(rint(term * per_unit)), convert_long16(within));
+                    else
+                        *largest = select(*largest, fmax(*largest, term), within);
+#endif
                 }
             }
+}
+
+#define ST_MERGE_UNITS REAL(68719476736.0) /* 2^36: sums of up to 2^27 photons stay below 2^63 */
+
+/* Both sweeps of one gather's rays: the largest term, then the sum in units of it. */
+inline void W(gather_sweeps)(const SceneRefs* sc, const W(Scatter)* bs, const W(Surface)* s, const W(Branch)* b,
+                             const W(Gather)* at, lanes_t* largest, fixed_lanes_t* sum) {
+    W(sweep_photons)(sc, bs, s, b, at, (lanes_t)(0), false, largest, sum);
+    const lanes_t per_unit = select((lanes_t)(0), ST_MERGE_UNITS / *largest, *largest > 0);
+    if (max_lane(*largest) > 0) W(sweep_photons)(sc, bs, s, b, at, per_unit, true, largest, sum);
 }
 
 /* The photons' light that the rays in `in` see at their visible points on surface s, per lane:
  * sum over the photons within radius r of f(wi, -photon direction) power / (pi r^2 N) for the
  * pass's N particles, r growing with the camera path's length (a pixel's footprint, StPhotonGrid).
  * Summed in fixed point of the largest term / ST_MERGE_UNITS, so that a render is deterministic
- * for its seed. A packet ray gathers for its own lane (f is evaluated for every ray, and its lane
- * kept). */
-#define ST_MERGE_UNITS REAL(68719476736.0) /* 2^36: sums of up to 2^27 photons stay below 2^63 */
+ * for its seed. A packet's rays gather together, each for its own lane, unless their spheres lie
+ * so far apart that sweeping the cells between them would cost more than one sweep each. */
 inline lanes_t W(merge_photons)(const SceneRefs* sc, const W(Scatter)* bs, const W(Surface)* s, const W(Branch)* b,
                                 uint group, rmask_t in) {
+    if (!m_any(in)) return (lanes_t)(0);
     __global const StPhotonGrid* g = sc->photon_grid;
     const real per_particle = REAL(1.0) / (real)max(sc->frame->light_paths, 1u);
-    lanes_t out = (lanes_t)(0);
-    ST_EACH_RAY(in) {
-        W(Gather) at;
-        at.p = ST_RAY_VEC3(s->p);
-        const real r = fmin((real)g->radius_per_distance * ST_RAY_REAL(b->cam.travelled), (real)g->max_radius);
-        at.r2 = r * r;
-        at.lo = photon_cell_of(g, at.p - (real3)(r));
-        at.hi = photon_cell_of(g, at.p + (real3)(r));
-        at.group = group;
-        at.ray = ST_LANE;
+    W(Gather) at;
+    at.p = s->p;
+    at.r = fmin((real)g->radius_per_distance * b->cam.travelled, (real)g->max_radius);
+    at.r2 = at.r * at.r;
+    at.group = group;
 #ifdef ST_HAS_MESH
-        at.nf = ST_RAY_VEC3(s->nf);
-        at.n = ST_RAY_VEC3(s->n);
+    at.nf = s->nf;
+    at.n = s->n;
 #endif
-        lanes_t largest = (lanes_t)(0);
-        fixed_lanes_t sum = (fixed_lanes_t)(0);
-        W(sweep_photons)(sc, bs, s, b, &at, (lanes_t)(0), false, &largest, &sum);
-        const lanes_t per_unit = select((lanes_t)(0), ST_MERGE_UNITS / largest, largest > 0);
-        if (max_lane(largest) > 0) W(sweep_photons)(sc, bs, s, b, &at, per_unit, true, &largest, &sum);
-        const lanes_t light = convert_lanes(sum) * (largest / ST_MERGE_UNITS) * (per_particle / (ST_PI * at.r2));
-#if ST_RAY_WIDTH == 1
-        out = at.r2 > 0 ? light : (lanes_t)(0);
+    lanes_t largest = (lanes_t)(0);
+    fixed_lanes_t sum = (fixed_lanes_t)(0);
+#if ST_RAY_WIDTH == 16
+    real apart = 0;
+    ST_EACH_RAY(in) { apart += W(gather_cells)(g, &at, lane_mask(l_)); }
+    if (W(gather_cells)(g, &at, in) > apart) {
+        ST_EACH_RAY(in) {
+            W(gather_cells)(g, &at, lane_mask(l_));
+            W(gather_sweeps)(sc, bs, s, b, &at, &largest, &sum);
+        }
+    } else
 #else
-        if (at.r2 > 0) set_lane(&out, l_, lane_of(light, l_));
+    W(gather_cells)(g, &at, in);
 #endif
-    }
-    return out;
+    W(gather_sweeps)(sc, bs, s, b, &at, &largest, &sum);
+    const lanes_t light = convert_lanes(sum) * (largest / ST_MERGE_UNITS) * (per_particle / (ST_PI * at.r2));
+    return r_select((lanes_t)(0), light, in & (at.r2 > 0));
 }
 #endif

@@ -31,7 +31,7 @@ inline real8 block_distances(__global const StShapeBlock* b, const Ray* ray, rea
         const real8 bb = -ST_DOT8(fx, fy, fz, d.x, d.y, d.z);
         const real8 kx = fx + d.x * bb, ky = fy + d.y * bb, kz = fz + d.z * bb;
         const real8 disc = r * r - ST_DOT8(kx, ky, kz, kx, ky, kz);
-        if (!any(disc >= 0)) return t; /* most rays miss every sphere: skip the roots */
+        if (!any_set(disc >= 0)) return t; /* most rays miss every sphere: skip the roots */
         const real8 c = ST_DOT8(fx, fy, fz, fx, fy, fz) - r * r;
         const real8 q = bb + copysign(sqrt(fmax(disc, (real8)(0))), bb);
         const real8 t0 = c / q, t_near = fmin(t0, q), t_far = fmax(t0, q);
@@ -47,7 +47,7 @@ inline real8 block_distances(__global const StShapeBlock* b, const Ray* ray, rea
         const real8 tp = ST_DOT8(px - o.x, py - o.y, pz - o.z, nx, ny, nz) / denom;
         t = select(t, tp, (denom != 0) & (tp > 0) & (tp < t_max));
 #ifdef ST_HAS_RECTANGLE
-        if (b->kind == ST_SHAPE_RECTANGLE && any(t > 0)) {
+        if (b->kind == ST_SHAPE_RECTANGLE && any_set(t > 0)) {
             const real8 wx = o.x + d.x * t - px, wy = o.y + d.y * t - py, wz = o.z + d.z * t - pz;
             const real8 a = ST_DOT8(wx, wy, wz, load_real8(b->row[6]), load_real8(b->row[7]), load_real8(b->row[8])) *
                             load_real8(b->row[9]);
