@@ -243,10 +243,21 @@ __kernel void render_light(ST_RENDER_PARAMS) {
              dim += 4) {
         }
 #ifdef ST_PACKETS
-        /* The lanes of a dispersive split, traced to their ends together (kernels/packet.cl). */
+        /* The lanes of a dispersive split, traced together (kernels/packet.cl) until no more than
+         * ST_RAYS_ALONE of them are left, which go on one at a time (as in path.cl). */
         for (uint dim = ST_EMISSION_DIMS;
              split_made && any_set(light_step_x16(&sc, &split, group, pattern, start_power, dim, 0, 0, 0, splats, &rays, counter));
              dim += 4) {
+            uint alone = rays_left_alone(&split);
+            if (alone == 0) continue;
+            for (Packet none; alone;) { /* a one-lane branch never splits: `none` stays unused */
+                Branch one = packet_ray_alone(&split, next_lane(&alone));
+                for (uint d = dim + 4;
+                     light_step(&sc, &one, group, pattern, start_power, d, &stack, &none, &split_made, splats, &rays, counter);
+                     d += 4) {
+                }
+            }
+            break;
         }
 #endif
     }

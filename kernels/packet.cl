@@ -74,6 +74,59 @@ inline Packet split_to_packet(const Branch* b, const Interface* it, const Surfac
     return p;
 }
 
+/* ST_RAYS_ALONE (the host's flag table, Features::rays_alone): the live rays of a packet at or
+ * below which path and light trace them on one at a time (packet_ray_alone), since a packet step
+ * costs several one-ray steps however few of its rays still live (docs/performance.md, "A
+ * packet's last rays alone"); 0 traces a packet to its last ray's end. */
+#ifndef ST_RAYS_ALONE
+#error "ST_RAYS_ALONE comes from the host's flag table (host/render/features.cpp)"
+#endif
+
+/* Ray l of packet p as a one-lane branch (lane l), with its path's state: the same ray, weight,
+ * random stream and depth, so that it goes on as it would have in the packet. */
+inline Branch packet_ray_alone(const Packet* p, uint l) {
+    Branch b;
+    b.ray.origin = lane3_of(p->ray.origin, l);
+    b.ray.direction = lane3_of(p->ray.direction, l);
+    b.weight = select((lanes_t)(0), p->weight, lane_mask(l));
+    b.depth = p->depth;
+    b.lane = (int)l;
+    b.branch = ((const uint*)&p->branch)[l];
+#if defined(ST_CAMERA_PATH_STATE) || defined(ST_PARTICLE_STATE)
+    b.diffuse_depth = lint_of(p->diffuse_depth, l);
+#endif
+#ifdef ST_CAMERA_PATH_STATE
+    b.cam.eta_scale = lane_of(p->cam.eta_scale, l);
+    b.cam.last_pdf = lane_of(p->cam.last_pdf, l);
+    b.cam.transmitted_distance = lane_of(p->cam.transmitted_distance, l);
+#ifdef ST_VISIBLE_POINTS
+    b.cam.travelled = lane_of(p->cam.travelled, l);
+    b.cam.bent = lint_of(p->cam.bent, l);
+#endif
+#endif
+#ifdef ST_PARTICLE_STATE
+    b.particle.via_specular = lint_of(p->particle.via_specular, l);
+    b.particle.bends = lint_of(p->particle.bends, l);
+#endif
+#ifdef ST_HAS_POLARISATION
+    b.pol.q = p->pol.q;
+    b.pol.u = p->pol.u;
+    b.pol.v = p->pol.v;
+    b.pol.frame = lane3_of(p->pol.frame, l);
+#ifdef ST_STOKES_ROWS
+    for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < 4; ++i) b.pol.rows[k][i] = p->pol.rows[k][i];
+#endif
+#endif
+    return b;
+}
+
+/* The packet's live rays, as lane bits, once no more than ST_RAYS_ALONE of them live; else 0. */
+inline uint rays_left_alone(const Packet* p) {
+    const uint live = lane_bits(branch_live_x16(p));
+    return popcount(live) <= ST_RAYS_ALONE ? live : 0u;
+}
+
 #else
 typedef struct {
     uint none;

@@ -64,10 +64,22 @@ __kernel void render_path(ST_RENDER_PARAMS) {
              dim += 8) {
         }
 #ifdef ST_PACKETS
-        /* The lanes of a dispersive split, traced to their ends together (kernels/packet.cl). */
+        /* The lanes of a dispersive split, traced together (kernels/packet.cl) until no more than
+         * ST_RAYS_ALONE of them are left: those go on one at a time, as one-lane branches (a
+         * packet step costs several one-ray steps, however few of its rays still live). */
         for (uint dim = 0; split_made && any_set(path_step_x16(&sc, emitters, shape_emitter, &split, group, pattern, sample_index,
                                                            dim, 0, 0, 0, &radiance, &rays, counter));
              dim += 8) {
+            uint alone = rays_left_alone(&split);
+            if (alone == 0) continue;
+            for (Packet none; alone;) { /* a one-lane branch never splits: `none` stays unused */
+                Branch one = packet_ray_alone(&split, next_lane(&alone));
+                for (uint d = dim + 8; path_step(&sc, emitters, shape_emitter, &one, group, pattern, sample_index, d, &stack,
+                                                 &none, &split_made, &radiance, &rays, counter);
+                     d += 8) {
+                }
+            }
+            break;
         }
 #endif
     }

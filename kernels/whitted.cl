@@ -31,23 +31,24 @@
 #error "ST_PACKET_STACK comes from the host's flag table (host/render/features.cpp)"
 #endif
 
-/* The lanes of a dispersive split (kernels/packet.cl), with every reflected packet they make at
- * later dielectrics, on a stack of their own. */
-inline void whitted_packets(const SceneRefs* sc, const Packet* first, uint group, real min_weight, Radiance* radiance,
-                            uint* rays, __global StCounters* c) {
-    Packet stack[ST_PACKET_STACK];
+/* The lanes of a dispersive split (kernels/packet.cl), traced in place, then every reflected packet
+ * they make at later dielectrics, from a stack of their own. */
+inline void whitted_packets(const SceneRefs* sc, Packet* p, uint group, real min_weight, Radiance* radiance, uint* rays,
+                            __global StCounters* c) {
+    Packet stack[ST_PACKET_STACK], spare;
     int top = 0;
-    stack[top++] = *first;
-    while (top > 0) {
-        Packet p = stack[--top];
-        for (lmask_t on = branch_live_x16(&p); any_set(on);) {
-            Packet refl;
+    for (;;) {
+        for (lmask_t on = branch_live_x16(p); any_set(on);) {
+            /* The reflected packet is made where it will wait (a packet is hundreds of bytes). */
+            Packet* refl = top < ST_PACKET_STACK ? stack + top : &spare;
             bool reflects = false;
-            on = whitted_step_x16(sc, &p, group, 0, min_weight, &refl, &reflects, 0, 0, radiance, rays, c);
-            if (!reflects || !any_set(branch_live_x16(&refl))) continue;
-            if (top < ST_PACKET_STACK) stack[top++] = refl;
+            on = whitted_step_x16(sc, p, group, 0, min_weight, refl, &reflects, 0, 0, radiance, rays, c);
+            if (!reflects || !any_set(branch_live_x16(refl))) continue;
+            if (refl != &spare) ++top;
             else c->dropped += 1;
         }
+        if (top == 0) return;
+        *p = stack[--top];
     }
 }
 #endif
@@ -62,6 +63,7 @@ __kernel void render_whitted(ST_RENDER_PARAMS) {
     const real min_weight = (real)frame->prune_throughput;
 
     BranchStack stack;
+    Branch spare;
     stack.items[0] = camera_branch(frame, w.pixel, group, sample_index, subpixel);
     stack.top = 1;
     Radiance radiance = no_radiance();
@@ -71,11 +73,14 @@ __kernel void render_whitted(ST_RENDER_PARAMS) {
         Packet split;
         bool split_made = false;
         for (bool on = true; on;) {
-            Branch refl;
+            /* The reflected branch is made where it will wait (push_branch's rule, without a copy). */
+            Branch* refl = stack.top < ST_BRANCH_STACK ? stack.items + stack.top : &spare;
             bool reflects = false;
-            on = whitted_step(&sc, &b, group, pattern, min_weight, &refl, &reflects, &split, &split_made, &radiance, &rays,
+            on = whitted_step(&sc, &b, group, pattern, min_weight, refl, &reflects, &split, &split_made, &radiance, &rays,
                               counter);
-            if (reflects) push_branch(stack.items, &stack.top, &refl, min_weight, counter);
+            if (!reflects || !(max_lane(refl->weight) > min_weight)) continue;
+            if (refl != &spare) ++stack.top;
+            else counter->dropped += 1;
         }
 #ifdef ST_PACKETS
         if (split_made && any_set(branch_live_x16(&split))) whitted_packets(&sc, &split, group, min_weight, &radiance, &rays, counter);

@@ -79,6 +79,7 @@ std::string Features::build_options() const {
     if (packets()) o += " -DST_PACKETS";
     o += fmt::format(" -DST_BRANCH_STACK={}", branch_stack());
     if (packet_stack() > 0) o += fmt::format(" -DST_PACKET_STACK={}", packet_stack());
+    if (packets()) o += fmt::format(" -DST_RAYS_ALONE={}", rays_alone);
     for (const auto& flag : kFlags)
         if (this->*flag.member) o += std::string(" -D") + flag.define;
     return o;

@@ -37,6 +37,10 @@ struct Features {
     bool hero = false;    // with dispersion: the hero-wavelength baseline instead of packets
     bool photon_merging = false;  // hybrid's parts merge photons (the plan's choice, kernel_plan.cpp)
     bool sppm = false;            // ... in place of the light part's camera links, at every visible point
+    // Packets (path and light): the live rays at or below which the last of a packet's rays go on
+    // one at a time (ST_RAYS_ALONE, kernels/packet.cl); 0 traces packets to their last ray's end.
+    static constexpr int kRaysAlone = 4;
+    int rays_alone = kRaysAlone;
 
     // Every feature on: the generic kernel, for comparison (--generic).
     static Features generic(int lane_groups, bool fp64);

@@ -129,6 +129,7 @@ KernelPlan plan_kernels(const Scene& scene, const PlanFlags& flags) {
     const int groups = plan.bins.lane_groups();
     plan.features = flags.generic ? Features::generic(groups, flags.fp64) : analyse_features(scene, flags.fp64);
     plan.features.lane_width = flags.lane_width;
+    plan.features.rays_alone = flags.rays_alone;
     plan.features.lane_groups = groups;
     plan.features.integrator = scene.render.integrator;  // generic means every feature, not another integrator
     plan.features.hero = scene.render.dispersion == DispersionMode::Hero;

@@ -17,6 +17,7 @@ struct PlanFlags {
     bool generic = false;  // build every feature in (--generic)
     bool fp64 = false;     // build in double precision (--fp64)
     int lane_width = 16;   // 16 (float16 lanes) or 1 (scalar: what the benchmarks compare with)
+    int rays_alone = Features::kRaysAlone;  // Features::rays_alone (tests compare with 0)
 };
 
 // One kernel of the plan.

@@ -37,8 +37,10 @@ struct RenderControls {
     // Photon merging: a first buffer of this many photons, not sized by a first run (tests make
     // passes overflow it); 0: sized by the first pass's particles.
     std::size_t photon_capacity = 0;
+    // Packets' last rays go on alone at this many (Features::rays_alone); tests set 0 to compare.
+    int rays_alone = Features::kRaysAlone;
 
-    PlanFlags plan_flags() const { return {generic, fp64, lane_width}; }
+    PlanFlags plan_flags() const { return {generic, fp64, lane_width, rays_alone}; }
 };
 
 struct RenderStats {

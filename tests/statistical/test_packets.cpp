@@ -33,6 +33,28 @@ support::OverSeeds over_seeds(Scene s, const RenderControls& c, int seeds) {
     return support::over_seed_values(runs);
 }
 
+// Two renders of the same paths, whose arithmetic rounds differently: pixels whose luminance
+// differs by more than 0.1 % flipped (a ray on the other side of a silhouette, a critical angle or
+// a random choice); at most 1 % of them may, and the others must agree to float rounding.
+void expect_same_to_rounding(const RenderResult& a, const RenderResult& b, const std::string& name, double max_difference) {
+    double num = 0, den = 0;
+    int flipped = 0;
+    for (std::size_t i = 0; i < a.xyz.size(); i += 3) {
+        if (std::fabs(a.xyz[i + 1] - b.xyz[i + 1]) > 1e-3 * std::fabs(b.xyz[i + 1]) + 1e-9) {
+            ++flipped;
+            continue;
+        }
+        for (std::size_t k = i; k < i + 3; ++k) {
+            num += (a.xyz[k] - b.xyz[k]) * (a.xyz[k] - b.xyz[k]);
+            den += b.xyz[k] * b.xyz[k];
+        }
+    }
+    ::testing::Test::RecordProperty(name, fmt::format("{} pixels flipped, relative squared difference {:.3g} elsewhere",
+                                                      flipped, num / den));
+    EXPECT_LE(flipped, static_cast<int>(a.xyz.size() / 3 / 100)) << name << ": pixels that flipped";
+    EXPECT_LT(num / den, max_difference) << name << ": relative squared difference where no pixel flipped";
+}
+
 }  // namespace
 
 TEST(Packets, EveryDispersiveSceneGivesTheImageOfOneRayPerWavelength) {
@@ -55,30 +77,40 @@ TEST(Packets, EveryDispersiveSceneGivesTheImageOfOneRayPerWavelength) {
             const RenderResult a = render(support::device(), s), b = render(support::device(), s, one_lane);
             EXPECT_GT(a.stats.split_rays, 0u) << name;
             EXPECT_EQ(b.stats.lane_splits, 0u) << name;
-            // Pixels whose luminance differs by more than 0.1 % flipped (a ray on the other side
-            // of a silhouette or a critical angle); at most 1 % of them may, and the others agree
-            // to float rounding (prism-view and tir to 1e-13; dispersion-spheres, whose diamond
-            // sphere reflects internally many times, to 1e-7, where single lanes of a pixel flip).
-            double num = 0, den = 0;
-            int flipped = 0;
-            for (std::size_t i = 0; i < a.xyz.size(); i += 3) {
-                if (std::fabs(a.xyz[i + 1] - b.xyz[i + 1]) > 1e-3 * std::fabs(b.xyz[i + 1]) + 1e-9) {
-                    ++flipped;
-                    continue;
-                }
-                for (std::size_t k = i; k < i + 3; ++k) {
-                    num += (a.xyz[k] - b.xyz[k]) * (a.xyz[k] - b.xyz[k]);
-                    den += b.xyz[k] * b.xyz[k];
-                }
-            }
-            RecordProperty(name, fmt::format("{} pixels flipped, relative squared difference {:.3g} elsewhere", flipped, num / den));
-            EXPECT_LE(flipped, static_cast<int>(a.xyz.size() / 3 / 100)) << name << ": pixels that flipped";
-            EXPECT_LT(num / den, 1e-6) << name << ": relative squared difference where no pixel flipped";
+            // prism-view and tir agree to 1e-13; dispersion-spheres, whose diamond sphere reflects
+            // internally many times, to 1e-7, where single lanes of a pixel flip.
+            expect_same_to_rounding(a, b, name, 1e-6);
             continue;
         }
         EXPECT_TRUE(support::same_image(over_seeds(s, {}, 8), over_seeds(s, one_lane, 8))) << name;
     }
     EXPECT_GE(scenes, 5);
+}
+
+TEST(Packets, LastRaysAloneGoOnAsInThePacket) {
+    // Path and light trace a packet's last few live rays on one at a time (packet_ray_alone,
+    // Features::rays_alone): each must go on with its packet state and its random stream, so the
+    // image is the one of packets traced to their last ray's end (rays_alone 0) up to float
+    // rounding (one-ray and packet arithmetic round differently; a rounding may flip a random
+    // choice and send a path elsewhere). A ray that lost its weight, its eta^2 factor, its depth
+    // or its stream would change whole regions.
+    RenderControls to_the_end;
+    to_the_end.rays_alone = 0;
+    int scenes = 0;
+    for (const auto& e : std::filesystem::directory_iterator(SPECTRACE_SOURCE_DIR "/scenes")) {
+        if (e.path().extension() != ".json") continue;
+        const std::string name = e.path().stem().string();
+        Scene s = support::shipped_scene(name, 48, 27, 4);
+        if (!dispersive(s) || s.render.integrator == Integrator::Whitted) continue;
+        ++scenes;
+        EXPECT_NE(plan_kernels(s, {}).options().find(fmt::format("-DST_RAYS_ALONE={}", Features::kRaysAlone)),
+                  std::string::npos);
+        const RenderResult a = render(support::device(), s), b = render(support::device(), s, to_the_end);
+        ASSERT_GT(a.stats.split_rays, 0u) << name;
+        EXPECT_EQ(a.stats.lane_splits, b.stats.lane_splits) << name;
+        expect_same_to_rounding(a, b, name, 1e-6);
+    }
+    EXPECT_GE(scenes, 4);
 }
 
 TEST(Packets, HeroBaselineEstimatesTheSameImageWithOneLanePerSplit) {
