@@ -107,12 +107,65 @@ inline rreal_t W(photon_shading)(const W(Gather)* at, real3 toward_light, rmask_
 }
 #endif
 
-/* Over the photons near the gather's visible points, f(wi, -photon direction) x power per lane,
- * each ray's in its own lane (width 16) or in all (width 1): the largest (first sweep), or the sum
- * in fixed point of `unit` (second sweep: integers add up to the same total in any order, and the
- * cells' photons come in whatever order the grid's atomics left). */
+/* A photon's term at the gather's rays of `within`: f(wi, -photon direction) x power per lane,
+ * each ray's in its own lane (width 16) or in all (width 1). */
+inline lanes_t W(photon_term)(const W(Scatter)* bs, const W(Surface)* s, const W(Branch)* b, const W(Gather)* at,
+                              __global const StPhoton* ph, rmask_t within) {
+    const real3 toward_light = -photon_direction(ph);
+    lanes_t f = W(scatter_f)(bs, b->ray.direction, RVEC3(toward_light), s->n);
+#ifdef ST_HAS_MESH
+    f *= W(photon_shading)(at, toward_light, within);
+#else
+    (void)at;
+    (void)within;
+#endif
+    return f * photon_power(ph);
+}
+
+/* The rays of `within` as lane bits, and back (width 1: 1). */
+inline uint W(ray_bits)(rmask_t within) {
+#if ST_RAY_WIDTH == 1
+    return within ? 1u : 0u;
+#else
+    return lane_bits(within);
+#endif
+}
+inline rmask_t W(rays_of_bits)(uint bits) {
+#if ST_RAY_WIDTH == 1
+    return bits != 0;
+#else
+    const lint_t lane = (lint_t)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    return ST_LMASK((((lint_t)((int)bits) >> lane) & 1) != 0);
+#endif
+}
+
+/* What the first sweep of a gather keeps of the photons it counted, so that the sum needs no second
+ * sweep of the cells (the same terms in the same units give the same sum): up to ST_GATHER_KEPT
+ * photons; past that it counts on, and the cells are swept again. */
+#define ST_GATHER_KEPT 64
+typedef struct {
+    uint count;
+    uint photon[ST_GATHER_KEPT];
+    uint rays[ST_GATHER_KEPT]; /* the rays it counts for, as lane bits */
+} W(KeptPhotons);
+
+/* Adds a term in fixed point of per_unit at the rays of `within`. */
+inline void W(add_term)(lanes_t term, lanes_t per_unit, rmask_t within, fixed_lanes_t* sum) {
+#if ST_RAY_WIDTH == 1
+    (void)within;
+    *sum += convert_fixed_lanes(rint(term * per_unit));
+#else
+    *sum += select((fixed_lanes_t)(0), convert_fixed_lanes(rint(term * per_unit)), convert_long16(within));
+#endif
+}
+
+/* Over the photons near the gather's visible points, their terms: the largest per lane (first
+ * sweep, keeping the photons it counts in *kept), or the sum in fixed point of `unit` (second
+ * sweep: integers add up to the same total in any order, and the cells' photons come in whatever
+ * order the grid's atomics left). */
 inline void W(sweep_photons)(const SceneRefs* sc, const W(Scatter)* bs, const W(Surface)* s, const W(Branch)* b,
-                             const W(Gather)* at, lanes_t per_unit, bool summing, lanes_t* largest, fixed_lanes_t* sum) {
+                             const W(Gather)* at, lanes_t per_unit, bool summing, lanes_t* largest, fixed_lanes_t* sum,
+                             W(KeptPhotons)* kept) {
     __global const StPhotonGrid* g = sc->photon_grid;
     __global const uint* cells = sc->photon_cells;
     __global const uint* items = cells + g->table_mask + 2u;
@@ -130,35 +183,44 @@ inline void W(sweep_photons)(const SceneRefs* sc, const W(Scatter)* bs, const W(
                     if (any(photon_cell_of(g, q) != c)) continue; /* another cell of the entry */
                     const rmask_t within = W(photon_within)(at, rays, q);
                     if (!m_any(within)) continue;
-                    const real3 toward_light = -photon_direction(ph);
-                    lanes_t f = W(scatter_f)(bs, b->ray.direction, RVEC3(toward_light), s->n);
-#ifdef ST_HAS_MESH
-                    f *= W(photon_shading)(at, toward_light, within);
-#endif
-                    const lanes_t term = f * photon_power(ph);
+                    const lanes_t term = W(photon_term)(bs, s, b, at, ph, within);
+                    if (summing) {
+                        W(add_term)(term, per_unit, within, sum);
+                        continue;
+                    }
 #if ST_RAY_WIDTH == 1
-                    if (summing)
-                        *sum += convert_fixed_lanes(rint(term * per_unit));
-                    else
-                        *largest = fmax(*largest, term);
+                    *largest = fmax(*largest, term);
 #else
-                    if (summing)
-                        *sum += select((fixed_lanes_t)(0), convert_fixed_lanes(rint(term * per_unit)), convert_long16(within));
-                    else
-                        *largest = select(*largest, fmax(*largest, term), within);
+                    *largest = select(*largest, fmax(*largest, term), within);
 #endif
+                    if (kept->count < ST_GATHER_KEPT) {
+                        kept->photon[kept->count] = items[k];
+                        kept->rays[kept->count] = W(ray_bits)(within);
+                    }
+                    ++kept->count;
                 }
             }
 }
 
 #define ST_MERGE_UNITS REAL(68719476736.0) /* 2^36: sums of up to 2^27 photons stay below 2^63 */
 
-/* Both sweeps of one gather's rays: the largest term, then the sum in units of it. */
+/* Both sweeps of one gather's rays: the largest term, then the sum in units of it (of the kept
+ * photons, or of the cells again where there were too many to keep). */
 inline void W(gather_sweeps)(const SceneRefs* sc, const W(Scatter)* bs, const W(Surface)* s, const W(Branch)* b,
                              const W(Gather)* at, lanes_t* largest, fixed_lanes_t* sum) {
-    W(sweep_photons)(sc, bs, s, b, at, (lanes_t)(0), false, largest, sum);
+    W(KeptPhotons) kept;
+    kept.count = 0;
+    W(sweep_photons)(sc, bs, s, b, at, (lanes_t)(0), false, largest, sum, &kept);
+    if (!(max_lane(*largest) > 0)) return;
     const lanes_t per_unit = select((lanes_t)(0), ST_MERGE_UNITS / *largest, *largest > 0);
-    if (max_lane(*largest) > 0) W(sweep_photons)(sc, bs, s, b, at, per_unit, true, largest, sum);
+    if (kept.count > ST_GATHER_KEPT) {
+        W(sweep_photons)(sc, bs, s, b, at, per_unit, true, largest, sum, &kept);
+        return;
+    }
+    for (uint i = 0; i < kept.count; ++i) {
+        const rmask_t within = W(rays_of_bits)(kept.rays[i]);
+        W(add_term)(W(photon_term)(bs, s, b, at, sc->photons + kept.photon[i], within), per_unit, within, sum);
+    }
 }
 
 /* The photons' light that the rays in `in` see at their visible points on surface s, per lane:
