@@ -180,9 +180,8 @@ inline void W(sweep_photons)(const SceneRefs* sc, const W(Scatter)* bs, const W(
                     const uint rays = W(photon_rays)(at, ph);
                     if (rays == 0) continue;
                     const real3 q = photon_position(ph);
-                    if (any(photon_cell_of(g, q) != c)) continue; /* another cell of the entry */
                     const rmask_t within = W(photon_within)(at, rays, q);
-                    if (!m_any(within)) continue;
+                    if (!m_any(within) || any(photon_cell_of(g, q) != c)) continue; /* or another cell of the entry */
                     const lanes_t term = W(photon_term)(bs, s, b, at, ph, within);
                     if (summing) {
                         W(add_term)(term, per_unit, within, sum);
