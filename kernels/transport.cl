@@ -103,15 +103,20 @@ inline Branch camera_branch(__constant const StFrame* frame, uint pixel, uint gr
     return b;
 }
 
-/* Keeps a branch for later unless it is no brighter than min_weight; counts what a full stack
- * loses (a bias, reported). */
-inline void push_branch(Branch* stack, int* top, const Branch* b, real min_weight, __global StCounters* c) {
-    if (!(max_lane(b->weight) > min_weight)) return;
-    if (*top >= ST_BRANCH_STACK) {
+/* Whether branch b goes on a stack of `top` branches: not if it is no brighter than min_weight,
+ * nor if the stack is full, which is counted (a bias, reported). */
+inline bool branch_has_room(int top, const Branch* b, real min_weight, __global StCounters* c) {
+    if (!(max_lane(b->weight) > min_weight)) return false;
+    if (top >= ST_BRANCH_STACK) {
         c->dropped += 1;
-        return;
+        return false;
     }
-    stack[(*top)++] = *b;
+    return true;
+}
+
+/* Keeps a branch for later (branch_has_room's rule). */
+inline void push_branch(Branch* stack, int* top, const Branch* b, real min_weight, __global StCounters* c) {
+    if (branch_has_room(*top, b, min_weight, c)) stack[(*top)++] = *b;
 }
 
 #include "packet.cl"

@@ -73,14 +73,12 @@ __kernel void render_whitted(ST_RENDER_PARAMS) {
         Packet split;
         bool split_made = false;
         for (bool on = true; on;) {
-            /* The reflected branch is made where it will wait (push_branch's rule, without a copy). */
+            /* The reflected branch is made where it will wait (push_branch without the copy). */
             Branch* refl = stack.top < ST_BRANCH_STACK ? stack.items + stack.top : &spare;
             bool reflects = false;
             on = whitted_step(&sc, &b, group, pattern, min_weight, refl, &reflects, &split, &split_made, &radiance, &rays,
                               counter);
-            if (!reflects || !(max_lane(refl->weight) > min_weight)) continue;
-            if (refl != &spare) ++stack.top;
-            else counter->dropped += 1;
+            if (reflects && branch_has_room(stack.top, refl, min_weight, counter)) ++stack.top;
         }
 #ifdef ST_PACKETS
         if (split_made && any_set(branch_live_x16(&split))) whitted_packets(&sc, &split, group, min_weight, &radiance, &rays, counter);
