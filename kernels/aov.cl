@@ -28,10 +28,12 @@ __kernel void render_aov(ST_RENDER_PARAMS, ST_AOV_ARGS(ST_PARAM, ST_COMMA)) {
     const uint lanes = frame->lane_groups * ST_LANE_WIDTH;
     const SceneRefs sc = ST_SCENE_REFS(lanes);
     Ray ray = camera_ray(frame, pixel, sample_index, subpixel);
-    const Hit hit = intersect_scene(&sc, &ray, INFINITY, true);
+    Hit hit;
+    intersect_scene(&sc, &ray, INFINITY, true, &hit);
     __global float* out = aov + (size_t)pixel * ST_AOV_FLOATS;
     if (!hit_something(&hit)) return;
-    const Surface s = surface_at(&sc, &ray, &hit, true);
+    Surface s;
+    surface_at(&sc, &ray, &hit, true, &s);
     bool white = false;
     const uint row = albedo_row(s.mat, s.p, s.nf, &white);
     for (uint c = 0; c < 3; ++c) {

@@ -52,7 +52,8 @@ __kernel void probe_intersect(ST_RENDER_PARAMS, __global const float* origins, _
     ST_PROBE_SCENE;
     const uint i = get_global_id(0);
     Ray ray = {load_real3(origins + 4 * i), normalize(load_real3(directions + 4 * i))};
-    const Hit h = intersect_scene(&sc, &ray, INFINITY, true);
+    Hit h;
+    intersect_scene(&sc, &ray, INFINITY, true, &h);
     t_out[i] = hit_something(&h) ? (float)h.t : -1.0f;
 }
 
@@ -107,9 +108,11 @@ __kernel void probe_transmitted(ST_RENDER_PARAMS, __global const float* origins,
     Ray ray = {load_real3(origins + 4 * i), normalize(load_real3(directions + 4 * i))};
     float status = 0;
     for (int k = 0; k < 16; ++k) {
-        const Hit hit = intersect_scene(&sc, &ray, INFINITY, true);
+        Hit hit;
+        intersect_scene(&sc, &ray, INFINITY, true, &hit);
         if (!hit_something(&hit)) break;
-        const Surface s = surface_at(&sc, &ray, &hit, true);
+        Surface s;
+        surface_at(&sc, &ray, &hit, true, &s);
         if (s.mat->kind != ST_MATERIAL_DIELECTRIC) {
             status = 2;
             break;
@@ -190,9 +193,11 @@ __kernel void probe_widths(ST_RENDER_PARAMS, __global const float* origins, __gl
     const uint g = get_global_id(0);
     const Ray_x16 rays = probe_packet(origins, directions, g);
     const lanes_t eta = (lanes_t)(REAL(1.0) / REAL(1.5));
-    const Hit_x16 h16 = intersect_scene_x16(&sc, &rays, (lanes_t)(INFINITY), (lmask_t)(-1));
+    Hit_x16 h16;
+    intersect_scene_x16(&sc, &rays, (lanes_t)(INFINITY), (lmask_t)(-1), &h16);
     const lmask_t met = hit_something_x16(&h16);
-    const Surface_x16 s16 = surface_at_x16(&sc, &rays, &h16, met);
+    Surface_x16 s16;
+    surface_at_x16(&sc, &rays, &h16, met, &s16);
     const lanes_t cos16 = -dot3(rays.direction, s16.n), c2_16 = cos_t_squared(cos16, eta);
     const lanes3 refr16 = select3(lanes3_of((real3)(0)),
                                   refracted_direction_x16(rays.direction, s16.n, cos16, eta, sqrt(fmax(c2_16, (lanes_t)(0)))),
@@ -208,12 +213,14 @@ __kernel void probe_widths(ST_RENDER_PARAMS, __global const float* origins, __gl
                            lane3_of(s16.n, l), lane3_of(off16, l), lane3_of(mir16, l), lane3_of(refr16, l), mask_of(blocked16, l),
                            lane_of(s16.u, l), lane_of(s16.v, l));
         const Ray r = ray_of_lane(&rays, l);
-        const Hit h = intersect_scene(&sc, &r, INFINITY, true);
+        Hit h;
+        intersect_scene(&sc, &r, INFINITY, true, &h);
         if (!hit_something(&h)) {
             probe_width_record(o + 22, REAL(-1.0), -1, (real3)(0), (real3)(0), (real3)(0), (real3)(0), (real3)(0), (real3)(0), false, 0, 0);
             continue;
         }
-        const Surface s = surface_at(&sc, &r, &h, true);
+        Surface s;
+        surface_at(&sc, &r, &h, true, &s);
         const real c = -dot(r.direction, s.n), c2 = lane_of(cos_t_squared((lanes_t)(c), eta), 0);
         const real3 refr = c2 > 0 ? refracted_direction(r.direction, s.n, c, lane_of(eta, 0), sqrt(c2)) : (real3)(0);
         probe_width_record(o + 22, h.t, h.triangle >= 0 ? 1000 + h.triangle : h.shape, s.p, s.nf, s.n,
@@ -270,7 +277,8 @@ __kernel void probe_shape_blocks(ST_RENDER_PARAMS, __global const float* origins
     ST_PROBE_SCENE;
     const uint i = get_global_id(0);
     const Ray ray = {load_real3(origins + 4 * i), normalize(load_real3(directions + 4 * i))};
-    const Hit h = intersect_scene(&sc, &ray, INFINITY, true);
+    Hit h;
+    intersect_scene(&sc, &ray, INFINITY, true, &h);
     real best = INFINITY;
     int shape = -1;
     for (uint k = 0; k < sc.frame->shape_count; ++k) {

@@ -108,10 +108,10 @@ inline void W(attenuate)(const SceneRefs* sc, const W(Surface)* s, rreal_t t, ui
 inline rmask_t W(next_surface)(const SceneRefs* sc, W(Branch)* b, uint group, W(Hit)* hit, W(Surface)* s, uint* rays) {
     const rmask_t live = W(branch_live)(b);
     *rays += r_count(live);
-    *hit = W(intersect_scene)(sc, &b->ray, (rreal_t)(INFINITY), live);
+    W(intersect_scene)(sc, &b->ray, (rreal_t)(INFINITY), live, hit);
     const rmask_t met = live & W(hit_something)(hit);
     if (!m_any(met)) return met;
-    *s = W(surface_at)(sc, &b->ray, hit, met);
+    W(surface_at)(sc, &b->ray, hit, met, s);
     W(attenuate)(sc, s, hit->t, group, met, &b->weight);
     return met;
 }

@@ -41,27 +41,27 @@ inline bool W(in_shape_block)(__global const StShape* s) {
 #endif
 }
 
-/* The nearest hit of each ray in `live` closer than t_max. */
-inline W(Hit) W(intersect_scene)(const SceneRefs* sc, const W(Ray)* ray, rreal_t t_max, rmask_t live) {
-    W(Hit) hit = W(no_hit)(t_max);
+/* The nearest hit of each ray in `live` closer than t_max, written into *hit (not returned: at a
+ * width of 16 a returned Hit is copied, 768 bytes, into the caller's). */
+inline void W(intersect_scene)(const SceneRefs* sc, const W(Ray)* ray, rreal_t t_max, rmask_t live, W(Hit)* hit) {
+    *hit = W(no_hit)(t_max);
 #if ST_RAY_WIDTH == 1 && defined(ST_HAS_SHAPE_BLOCKS)
     for (uint k = 0; k < sc->frame->shape_block_count && live; ++k) {
-        const real8 t = block_distances(sc->shape_blocks + k, ray, hit.t);
+        const real8 t = block_distances(sc->shape_blocks + k, ray, hit->t);
         const int lane = nearest_lane8(t);
-        if (lane >= 0) take_shape_hit(sc, sc->shape_blocks[k].shape[lane], ((const real*)&t)[lane], -1, 1, &hit);
+        if (lane >= 0) take_shape_hit(sc, sc->shape_blocks[k].shape[lane], ((const real*)&t)[lane], -1, 1, hit);
     }
 #endif
     for (uint i = 0; i < sc->frame->shape_count; ++i) {
         if (W(in_shape_block)(sc->shapes + i)) continue;
         rint_t face = (rint_t)(-1);
-        const rreal_t t = W(intersect_shape)(sc, sc->shapes + i, ray, hit.t, &face);
+        const rreal_t t = W(intersect_shape)(sc, sc->shapes + i, ray, hit->t, &face);
         const rmask_t nearer = live & (t > 0);
-        if (m_any(nearer)) W(take_shape_hit)(sc, i, t, face, nearer, &hit);
+        if (m_any(nearer)) W(take_shape_hit)(sc, i, t, face, nearer, hit);
     }
 #ifdef ST_HAS_MESH
-    W(intersect_mesh)(sc, ray, live, &hit, false);
+    W(intersect_mesh)(sc, ray, live, hit, false);
 #endif
-    return hit;
 }
 
 /* The rays of `live` that meet something closer than t_max: a shadow ray's test, done as soon as

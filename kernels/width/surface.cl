@@ -160,23 +160,22 @@ inline lanes_t W(surface_spectrum_per_ray)(const SceneRefs* sc, rint_t rows, uin
     return r_spectrum(sc, rows, group, mask);
 }
 
-/* The surface each ray in `met` met. */
-inline W(Surface) W(surface_at)(const SceneRefs* sc, const W(Ray)* ray, const W(Hit)* hit, rmask_t met) {
-    W(Surface) s;
+/* The surface each ray in `met` met, written into *s (a returned Surface would be copied, 768 bytes
+ * at a width of 16). */
+inline void W(surface_at)(const SceneRefs* sc, const W(Ray)* ray, const W(Hit)* hit, rmask_t met, W(Surface)* s) {
 #if ST_RAY_WIDTH == 1
-    s.mat = sc->materials + hit->material;
+    s->mat = sc->materials + hit->material;
 #else
-    s.material = i_select((rint_t)(-1), hit->material, met);
+    s->material = i_select((rint_t)(-1), hit->material, met);
 #endif
-    s.p = W(surface_point)(sc, ray, hit, met, &s.scale);
-    const rvec3_t ng = W(geometric_normal)(sc, hit, s.p, met);
-    s.front = v3_dot(ng, ray->direction) < 0;
-    s.nf = v3_select(v3_neg(ng), ng, s.front);
-    s.n = W(shading_normal)(sc, hit, s.nf, met);
+    s->p = W(surface_point)(sc, ray, hit, met, &s->scale);
+    const rvec3_t ng = W(geometric_normal)(sc, hit, s->p, met);
+    s->front = v3_dot(ng, ray->direction) < 0;
+    s->nf = v3_select(v3_neg(ng), ng, s->front);
+    s->n = W(shading_normal)(sc, hit, s->nf, met);
 #ifdef ST_HAS_TEXTURES
-    W(surface_uv)(sc, hit, s.p, met, &s.u, &s.v);
+    W(surface_uv)(sc, hit, s->p, met, &s->u, &s->v);
 #endif
-    return s;
 }
 
 /* Moves p off the surface along the geometric normal n by an amount proportional to the larger of

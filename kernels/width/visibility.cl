@@ -43,7 +43,8 @@ inline lanes_t W(transmittance_along)(const SceneRefs* sc, const W(Ray)* ray, rr
     const rvec3_t end = v3_add(ray->origin, v3_scale(ray->direction, t_max));
     rreal_t left = t_max;
     for (uint k = 0; m_any(live); ++k) {
-        const W(Hit) h = W(intersect_scene)(sc, &r, left, live);
+        W(Hit) h;
+        W(intersect_scene)(sc, &r, left, live, &h);
         live &= W(hit_something)(&h);
         if (!m_any(live)) break;
         rint_t row = (rint_t)((int)ST_NO_SPECTRUM);
