@@ -221,19 +221,18 @@ __kernel void render_light(ST_RENDER_PARAMS) {
     int beam;
     const Ray ray = emit_particle(&sc, beams, emitters, light_cdf, n_lights, pattern, group, &power, &via_specular, &beam,
                                   splats, counter, &rays);
-    Branch first = start_branch(ray, power);
+    Branch b = start_branch(ray, power);
 #ifdef ST_HAS_POLARISATION
-    if (beam >= 0) first.pol = beam_polarisation(beams + beam);
+    if (beam >= 0) b.pol = beam_polarisation(beams + beam);
 #endif
-    first.particle.via_specular = via_specular ? 1 : 0;
+    b.particle.via_specular = via_specular ? 1 : 0;
     BranchStack stack;
     stack.top = 0;
     stack.next_branch = 1;
-    push_branch(stack.items, &stack.top, &first, REAL(0.0), counter);
-    const real start_power = max_lane(first.weight); /* roulette's reference */
+    const real start_power = max_lane(b.weight); /* roulette's reference */
 
-    while (stack.top > 0) {
-        Branch b = stack.items[--stack.top];
+    /* A particle that carries nothing is not traced (push_branch's rule for the first branch). */
+    for (bool more = start_power > 0; more; more = pop_branch(&stack, &b)) {
         Packet split;
         bool split_made = false;
         /* Branch 0's dimensions below ST_EMISSION_DIMS are the emission's: sharing them made the

@@ -29,49 +29,48 @@ typedef Branch_x16 Packet;
 /* The packet of a shared branch's refracted rays at a dispersive interface: every lane that
  * carries light and is not totally reflected. Lanes are numbered as branches in lane order after
  * the reflected branch (which the caller numbered), so each keeps the random stream a branch of
- * its own would have. Lanes no brighter than min_weight (whitted's pruning) do not start. */
-inline Packet split_to_packet(const Branch* b, const Interface* it, const Surface* s, bool radiance, real min_weight,
-                              uint* next_branch, __global StCounters* c) {
+ * its own would have. Lanes no brighter than min_weight (whitted's pruning) do not start. Written
+ * into *p (a returned packet, over 1 KB, is copied). */
+inline void split_to_packet(const Branch* b, const Interface* it, const Surface* s, bool radiance, real min_weight,
+                            uint* next_branch, __global StCounters* c, Packet* p) {
     c->splits += 1;
-    Packet p;
     const lanes_t t = transmitted(b->weight, it->fr, it->eta, radiance);
-    p.weight = select((lanes_t)(0), t, (it->c2 > 0) & (t > min_weight));
-    p.ray.direction = refracted_direction_x16(lanes3_of(b->ray.direction), lanes3_of(s->n), (lanes_t)(it->cos_i), it->eta,
-                                              sqrt(fmax(it->c2, (lanes_t)(0))));
-    p.ray.origin = lanes3_of(offset_ray_origin(s->p, s->scale, -s->nf));
-    p.depth = b->depth;
-    p.lane = -1;
+    p->weight = select((lanes_t)(0), t, (it->c2 > 0) & (t > min_weight));
+    p->ray.direction = refracted_direction_x16(lanes3_of(b->ray.direction), lanes3_of(s->n), (lanes_t)(it->cos_i), it->eta,
+                                               sqrt(fmax(it->c2, (lanes_t)(0))));
+    p->ray.origin = lanes3_of(offset_ray_origin(s->p, s->scale, -s->nf));
+    p->depth = b->depth;
+    p->lane = -1;
 #if defined(ST_CAMERA_PATH_STATE) || defined(ST_PARTICLE_STATE)
-    p.diffuse_depth = (lint_t)(b->diffuse_depth);
+    p->diffuse_depth = (lint_t)(b->diffuse_depth);
 #endif
 #ifdef ST_CAMERA_PATH_STATE
-    p.cam.eta_scale = radiance ? b->cam.eta_scale / (it->eta * it->eta) : (lanes_t)(b->cam.eta_scale);
-    p.cam.last_pdf = (lanes_t)(b->cam.last_pdf);
-    p.cam.transmitted_distance = (lanes_t)(b->cam.transmitted_distance);
+    p->cam.eta_scale = radiance ? b->cam.eta_scale / (it->eta * it->eta) : (lanes_t)(b->cam.eta_scale);
+    p->cam.last_pdf = (lanes_t)(b->cam.last_pdf);
+    p->cam.transmitted_distance = (lanes_t)(b->cam.transmitted_distance);
 #ifdef ST_VISIBLE_POINTS
-    p.cam.travelled = (lanes_t)(b->cam.travelled);
-    p.cam.bent = (lint_t)(b->cam.bent);
+    p->cam.travelled = (lanes_t)(b->cam.travelled);
+    p->cam.bent = (lint_t)(b->cam.bent);
 #endif
 #endif
 #ifdef ST_PARTICLE_STATE
-    p.particle.via_specular = (lint_t)(b->particle.via_specular);
-    p.particle.bends = (lint_t)(b->particle.bends);
+    p->particle.via_specular = (lint_t)(b->particle.via_specular);
+    p->particle.bends = (lint_t)(b->particle.bends);
 #endif
 #ifdef ST_HAS_POLARISATION
-    p.pol.q = it->refracted.q;
-    p.pol.u = it->refracted.u;
-    p.pol.v = it->refracted.v;
-    p.pol.frame = lanes3_of(it->refracted.frame);
+    p->pol.q = it->refracted.q;
+    p->pol.u = it->refracted.u;
+    p->pol.v = it->refracted.v;
+    p->pol.frame = lanes3_of(it->refracted.frame);
 #ifdef ST_STOKES_ROWS
     for (int k = 0; k < 3; ++k)
-        for (int i = 0; i < 4; ++i) p.pol.rows[k][i] = it->refracted.rows[k][i];
+        for (int i = 0; i < 4; ++i) p->pol.rows[k][i] = it->refracted.rows[k][i];
 #endif
 #endif
     for (uint l = 0; l < ST_LANE_WIDTH; ++l) {
-        ((uint*)&p.branch)[l] = lane_of(it->c2, l) > 0 ? (*next_branch)++ : 0u;
+        ((uint*)&p->branch)[l] = lane_of(it->c2, l) > 0 ? (*next_branch)++ : 0u;
     }
-    c->split_rays += popcount_lanes(branch_live_x16(&p));
-    return p;
+    c->split_rays += popcount_lanes(branch_live_x16(p));
 }
 
 /* ST_RAYS_ALONE (the host's flag table, Features::rays_alone): the live rays of a packet at or

@@ -50,13 +50,12 @@ __kernel void render_path(ST_RENDER_PARAMS) {
     const uint pattern = pixel_pattern(frame, w.pixel, sample_index);
 
     BranchStack stack;
-    stack.items[0] = camera_branch(frame, w.pixel, group, sample_index, subpixel);
-    stack.top = 1;
+    stack.top = 0;
     stack.next_branch = 1;
     Radiance radiance = no_radiance();
     uint rays = 0;
-    while (stack.top > 0) {
-        Branch b = stack.items[--stack.top];
+    Branch b = camera_branch(frame, w.pixel, group, sample_index, subpixel);
+    for (bool more = true; more; more = pop_branch(&stack, &b)) {
         Packet split;
         bool split_made = false;
         for (uint dim = 0; path_step(&sc, emitters, shape_emitter, &b, group, pattern, sample_index, dim, &stack, &split,

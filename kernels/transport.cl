@@ -129,6 +129,14 @@ typedef struct {
     uint next_branch;
 } BranchStack;
 
+/* The last branch kept into *b (false when none waits). A work-item's first branch is traced where
+ * it was made, not pushed and popped: each of those is a copy of the branch (448 bytes or more). */
+inline bool pop_branch(BranchStack* stack, Branch* b) {
+    if (stack->top == 0) return false;
+    *b = stack->items[--stack->top];
+    return true;
+}
+
 /* How a branch left a dielectric: it goes on (reflected or refracted), or its lanes parted into
  * the packet *split and the branch ends here (the caller traces the packet). */
 typedef enum { ST_CROSSED, ST_SPLIT } Crossing;
@@ -145,11 +153,13 @@ inline Crossing cross_dielectric(Branch* stack, int* top, uint* next_branch, Bra
     const Interface it = branch_interface(sc, s->mat, s, b, group, radiance);
 #ifdef ST_PACKETS
     if (b->lane < 0 && (s->mat->flags & ST_MATERIAL_DISPERSIVE)) {
-        Branch refl = *b;
-        take_reflection(&refl, b, &it, s, true);
-        refl.branch = (*next_branch)++;
-        push_branch(stack, top, &refl, REAL(0.0), c);
-        *split = split_to_packet(b, &it, s, radiance, REAL(0.0), next_branch, c);
+        Branch spare; /* the reflected branch is made where it will wait (push_branch without the copy) */
+        Branch* refl = *top < ST_BRANCH_STACK ? stack + *top : &spare;
+        *refl = *b;
+        take_reflection(refl, b, &it, s, true);
+        refl->branch = (*next_branch)++;
+        if (branch_has_room(*top, refl, REAL(0.0), c)) ++*top;
+        split_to_packet(b, &it, s, radiance, REAL(0.0), next_branch, c, split);
         return ST_SPLIT;
     }
 #endif

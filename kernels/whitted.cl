@@ -64,12 +64,11 @@ __kernel void render_whitted(ST_RENDER_PARAMS) {
 
     BranchStack stack;
     Branch spare;
-    stack.items[0] = camera_branch(frame, w.pixel, group, sample_index, subpixel);
-    stack.top = 1;
+    stack.top = 0;
     Radiance radiance = no_radiance();
     uint rays = 0;
-    while (stack.top > 0) {
-        Branch b = stack.items[--stack.top];
+    Branch b = camera_branch(frame, w.pixel, group, sample_index, subpixel);
+    for (bool more = true; more; more = pop_branch(&stack, &b)) {
         Packet split;
         bool split_made = false;
         for (bool on = true; on;) {

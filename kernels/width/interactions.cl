@@ -87,11 +87,11 @@ inline lanes_t W(polarised_mirror_reflectance)(const SceneRefs* sc, W(Branch)* b
             m = film_mueller(cos_i, n_out, n2, n * n_out, kk * n_out, k0d);
         }
 #endif
-        return W(polarise)(&b->pol, &m, axis, k, adjoint, in);
+        return W(polarise)(&b->pol, &b->pol, &m, axis, k, adjoint, in);
     }
 #endif
     const Mueller m = ideal_mirror_mueller();
-    return W(surface_spectrum)(sc, reflectance_row(mat), group, s) * W(polarise)(&b->pol, &m, axis, k, adjoint, in);
+    return W(surface_spectrum)(sc, reflectance_row(mat), group, s) * W(polarise)(&b->pol, &b->pol, &m, axis, k, adjoint, in);
 }
 #endif
 
@@ -173,10 +173,8 @@ inline W(Interface) W(branch_interface)(const SceneRefs* sc, MaterialRef mat, co
         t = film_transmission_mueller(&r, cos_i, n1, n2, n3, k0d);
     }
 #endif
-    it.reflected = b->pol;
-    it.refracted = b->pol;
-    it.fr = W(polarise)(&it.reflected, &r, axis, k, adjoint, ST_ALL_RAYS);
-    W(polarise)(&it.refracted, &t, axis, k, adjoint, ST_ALL_RAYS);
+    it.fr = W(polarise)(&b->pol, &it.reflected, &r, axis, k, adjoint, ST_ALL_RAYS);
+    W(polarise)(&b->pol, &it.refracted, &t, axis, k, adjoint, ST_ALL_RAYS);
 #endif
     return it;
 }
@@ -203,7 +201,8 @@ inline void W(choose_fresnel)(W(Branch)* b, const W(Interface)* it, const W(Surf
     const lanes_t w_refr = transmitted(b->weight, it->fr, it->eta, radiance) / ((rreal_t)(1) - f);
     b->weight = r_select(r_select(b->weight, w_refr, refr), w_refl, refl);
 #ifdef ST_HAS_POLARISATION
-    b->pol = W(select_polarisation)(W(select_polarisation)(b->pol, &it->refracted, refr), &it->reflected, refl);
+    W(select_polarisation)(&b->pol, &b->pol, &it->refracted, refr);
+    W(select_polarisation)(&b->pol, &b->pol, &it->reflected, refl);
 #endif
 #ifdef ST_CAMERA_PATH_STATE
     if (radiance) b->cam.eta_scale = r_select(b->cam.eta_scale, b->cam.eta_scale / (e * e), refr);
@@ -231,7 +230,7 @@ inline void W(take_reflection)(W(Branch)* refl, const W(Branch)* b, const W(Inte
                                rmask_t in) {
     refl->weight = r_select(refl->weight, b->weight * it->fr, in);
 #ifdef ST_HAS_POLARISATION
-    refl->pol = W(select_polarisation)(refl->pol, &it->reflected, in);
+    W(select_polarisation)(&refl->pol, &refl->pol, &it->reflected, in);
 #endif
     refl->ray.origin = v3_select(refl->ray.origin, W(offset_ray_origin)(s->p, s->scale, s->nf), in);
     refl->ray.direction = v3_select(refl->ray.direction, W(mirror_direction)(b->ray.direction, s->n), in);
@@ -243,7 +242,7 @@ inline void W(take_refraction)(W(Branch)* b, const W(Interface)* it, const W(Sur
     const rmask_t through = in & (r_own(it->c2, b->lane) > 0);
     b->weight = r_select(b->weight, r_select((lanes_t)(0), transmitted(b->weight, it->fr, it->eta, true), through), in);
 #ifdef ST_HAS_POLARISATION
-    b->pol = W(select_polarisation)(b->pol, &it->refracted, in);
+    W(select_polarisation)(&b->pol, &b->pol, &it->refracted, in);
 #endif
     b->ray.direction = v3_select(b->ray.direction, W(refracted)(b, s, it), in);
     b->ray.origin = v3_select(b->ray.origin, W(offset_ray_origin)(s->p, s->scale, v3_neg(s->nf)), in);

@@ -27,17 +27,17 @@ inline W(Polarisation) W(unpolarised)(void) {
     return p;
 }
 
-/* b's state where m holds, a's elsewhere. */
-inline W(Polarisation) W(select_polarisation)(W(Polarisation) a, const W(Polarisation)* b, rmask_t m) {
-    a.q = r_select(a.q, b->q, m);
-    a.u = r_select(a.u, b->u, m);
-    a.v = r_select(a.v, b->v, m);
-    a.frame = v3_select(a.frame, b->frame, m);
+/* Into *to, b's state where m holds and a's elsewhere; to may be a. Through pointers, since a state
+ * passed or returned by value is copied (384 bytes or more at a width of 16). */
+inline void W(select_polarisation)(W(Polarisation)* to, const W(Polarisation)* a, const W(Polarisation)* b, rmask_t m) {
+    to->q = r_select(a->q, b->q, m);
+    to->u = r_select(a->u, b->u, m);
+    to->v = r_select(a->v, b->v, m);
+    to->frame = v3_select(a->frame, b->frame, m);
 #ifdef ST_STOKES_ROWS
     for (int k = 0; k < 3; ++k)
-        for (int i = 0; i < 4; ++i) a.rows[k][i] = r_select(a.rows[k][i], b->rows[k][i], m);
+        for (int i = 0; i < 4; ++i) to->rows[k][i] = r_select(a->rows[k][i], b->rows[k][i], m);
 #endif
-    return a;
 }
 
 /* A scattering vertex's reflection is unpolarised (every BSDF here depolarises). */
@@ -75,10 +75,12 @@ inline rvec3_t W(incidence_axis)(rvec3_t d, rvec3_t n, rvec3_t frame) {
     return v3_normalize(s);
 }
 
-/* The state of the rays in `in` turned into the frame of `axis` (across k, the direction light
- * travels there), then through matrix m: returns each lane's factor S0' / S0 = a + b q (0 where
- * nothing passes, the state then unpolarised). adjoint: a camera path's (the transpose). */
-inline lanes_t W(polarise)(W(Polarisation)* p, const Mueller* m, rvec3_t axis, rvec3_t k, bool adjoint, rmask_t in) {
+/* The state *p of the rays in `in` turned into the frame of `axis` (across k, the direction light
+ * travels there), then through matrix m, into *to (the other rays keep p's state; to may be p):
+ * returns each lane's factor S0' / S0 = a + b q (0 where nothing passes, the state then
+ * unpolarised). adjoint: a camera path's (the transpose). */
+inline lanes_t W(polarise)(const W(Polarisation)* p, W(Polarisation)* to, const Mueller* m, rvec3_t axis, rvec3_t k, bool adjoint,
+                           rmask_t in) {
     const rreal_t c = v3_dot(p->frame, axis), s = v3_dot(axis, W(v3_cross)(k, p->frame));
     const rreal_t r = c * c + s * s;
     const rmask_t turn = r > 0;
@@ -103,7 +105,7 @@ inline lanes_t W(polarise)(W(Polarisation)* p, const Mueller* m, rvec3_t axis, r
         out.rows[k][3] = (m->c * p->rows[k][3] - d * r2) * inv;
     }
 #endif
-    *p = W(select_polarisation)(*p, &out, in);
+    W(select_polarisation)(to, p, &out, in);
     return fmax(g, (lanes_t)(0));
 }
 
@@ -116,7 +118,7 @@ inline rvec3_t W(light_direction)(rvec3_t d, bool adjoint) { return adjoint ? v3
  * d, turning their state (adjoint: a camera path's). Seen along its axis, any axis across. */
 inline lanes_t W(polariser_factor)(W(Polarisation)* p, lanes_t k1, lanes_t k2, rvec3_t axis, rvec3_t d, bool adjoint, rmask_t in) {
     const Mueller m = polariser_mueller(k1, k2);
-    return W(polarise)(p, &m, v3_normalize(W(across)(axis, d)), W(light_direction)(d, adjoint), adjoint, in);
+    return W(polarise)(p, p, &m, v3_normalize(W(across)(axis, d)), W(light_direction)(d, adjoint), adjoint, in);
 }
 #endif
 
@@ -143,6 +145,6 @@ inline W(Polarisation) W(camera_polarisation)(__constant const StFrame* f, rvec3
  * camera's frame, for the rays in `in`. */
 inline void W(to_camera_frame)(W(Polarisation)* p, __constant const StFrame* f, rvec3_t k, rmask_t in) {
     const Mueller identity = {(lanes_t)(1), (lanes_t)(0), (lanes_t)(1), (lanes_t)(0)};
-    W(polarise)(p, &identity, W(camera_axis)(f, k), k, false, in);
+    W(polarise)(p, p, &identity, W(camera_axis)(f, k), k, false, in);
 }
 #endif

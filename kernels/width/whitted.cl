@@ -66,7 +66,7 @@ inline rmask_t W(whitted_step)(const SceneRefs* sc, W(Branch)* b, uint group, ui
                     /* Dispersive: the lanes refract each in its own direction, as one packet. */
                     refl->depth = ++b->depth;
                     uint next_branch = 0;
-                    *split = split_to_packet(b, &it, &s, true, min_weight, &next_branch, c);
+                    split_to_packet(b, &it, &s, true, min_weight, &next_branch, c, split);
                     *split_made = true;
                     return 0;
                 }
