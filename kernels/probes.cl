@@ -251,8 +251,8 @@ __kernel void probe_mesh_traversal(ST_RENDER_PARAMS, __global const float* origi
         const Ray r = ray_of_lane(&rays, l);
         Hit h = no_hit(INFINITY), all = no_hit(INFINITY);
         intersect_mesh(&sc, &r, 1, &h, false);
-        const RayShear sh = ray_shear(r.direction);
-        for (uint b = 0; b < block_count; ++b) intersect_block(&sc, &r, &sh, sc.blocks + b, 1, &all);
+        const Traversal tr = traversal_of(&r, 1);
+        for (uint b = 0; b < block_count; ++b) intersect_block(&sc, &r, &tr, sc.blocks + b, 1, &all);
         Hit near = no_hit(h.t * REAL(1.0001)), early = no_hit(h.t * REAL(0.9999));
         if (h.triangle >= 0) {
             intersect_mesh(&sc, &r, 1, &near, true);

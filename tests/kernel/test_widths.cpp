@@ -3,7 +3,10 @@
 // same surface met, at the same distance, with the same point, normals, offset origin, mirror and
 // refracted directions and texture coordinates, and nothing found closer by the occlusion test. The widths differ only in
 // rounding (built-in dot and normalize against their lane forms), so values agree to 1e-4. One
-// ray's blocks of eight shapes agree with its shapes tested alone exactly.
+// ray's blocks of eight shapes agree with its shapes tested alone exactly. Coherent packets (16
+// rays from about one point in nearly one direction, as after a dispersive split) walk a mesh's
+// tree through its interval filter (kernels/width/mesh.cl, children_in_interval), which must
+// enter every child a ray of theirs enters.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -28,7 +31,19 @@ struct Comparison {
     int hits = 0, same_surface = 0, disagreeing_values = 0, blocked = 0;
 };
 
-Comparison compare_widths(const char* scene_file, unsigned seed) {
+// A packet's rays: from within `spread` of `origin` towards `target`, in directions within `turn`
+// of one another per axis, whose components are at least 0.05 and 1.3 turn each (nudged so), so
+// that every ray's direction has the same signs.
+void push_coherent_packet(std::vector<float>& o, std::vector<float>& d, Vec3 origin, Vec3 target, double spread,
+                          double turn, std::mt19937& rng) {
+    std::uniform_real_distribution<double> u(-1, 1);
+    Vec3 dir = normalize(target - origin);
+    for (double* c : {&dir.x, &dir.y, &dir.z}) *c = std::copysign(std::max({0.05, 1.3 * turn, std::abs(*c)}), *c);
+    for (int l = 0; l < 16; ++l)
+        support::push_ray(o, d, origin + Vec3{u(rng), u(rng), u(rng)} * spread, dir + Vec3{u(rng), u(rng), u(rng)} * turn);
+}
+
+Comparison compare_widths(const char* scene_file, unsigned seed, bool coherent = false) {
     const Scene scene = load_scene(std::string(SPECTRACE_SOURCE_DIR "/scenes/") + scene_file);
     support::ProbeScene probe(scene, support::centre_wavelengths(380, 780));
     // Rays from around the camera into the half-space it looks into, and from anywhere in the
@@ -38,13 +53,17 @@ Comparison compare_widths(const char* scene_file, unsigned seed) {
     std::vector<float> o, d;
     const Vec3 cam = scene.camera.position, ahead = normalize(scene.camera.look_at - scene.camera.position);
     const double reach = length(scene.camera.look_at - scene.camera.position);
-    for (int i = 0; i < kRays; ++i) {
+    for (int i = 0; i < kRays; i += coherent ? 16 : 1) {
         Vec3 origin = cam + Vec3{u(rng), u(rng), u(rng)} * 0.05 * reach, dir = ahead + Vec3{u(rng), u(rng), u(rng)} * 0.4;
-        if (i % 2) {
+        if (i % 2 || (coherent && i % 32)) {
             origin = scene.camera.look_at + Vec3{u(rng), u(rng), u(rng)} * 0.5 * reach;
             dir = Vec3{u(rng), u(rng), u(rng)};
         }
-        support::push_ray(o, d, origin, dir);
+        if (coherent)  // towards the scene's centre of interest, from near the camera or around it
+            push_coherent_packet(o, d, origin, scene.camera.look_at + Vec3{u(rng), u(rng), u(rng)} * 0.1 * reach,
+                                 (i % 64 < 32 ? 1e-4 : 1e-2) * reach, i % 128 < 64 ? 0.01 : 0.15, rng);
+        else
+            support::push_ray(o, d, origin, dir);
     }
     cl::Kernel k = probe.kernel("probe_widths");
     int a = probe.bind_scene(k);
@@ -83,8 +102,8 @@ Comparison compare_widths(const char* scene_file, unsigned seed) {
     return c;
 }
 
-void expect_widths_agree(const char* scene_file, unsigned seed) {
-    const Comparison c = compare_widths(scene_file, seed);
+void expect_widths_agree(const char* scene_file, unsigned seed, bool coherent = false) {
+    const Comparison c = compare_widths(scene_file, seed, coherent);
     EXPECT_GT(c.hits, kRays / 4) << scene_file;
     EXPECT_GE(c.same_surface, kRays - 3) << scene_file << ": rays meeting different surfaces (edges aside)";
     EXPECT_EQ(c.disagreeing_values, 0) << scene_file;
@@ -98,6 +117,10 @@ TEST(RayWidths, ConvexPrismAgreesLaneForLane) { expect_widths_agree("prism-view.
 TEST(RayWidths, RectanglesAndSlabsAgreeLaneForLane) { expect_widths_agree("rear-projection.json", 3); }
 TEST(RayWidths, MeshWithVertexNormalsAgreesLaneForLane) { expect_widths_agree("caustic.json", 4); }
 TEST(RayWidths, FacetedMeshAgreesLaneForLane) { expect_widths_agree("diamond.json", 5); }
+TEST(RayWidths, CoherentPacketsAgreeLaneForLaneOnAMesh) {
+    expect_widths_agree("diamond.json", 6, true);
+    expect_widths_agree("caustic.json", 7, true);
+}
 TEST(RayWidths, TexturedBoardAgreesLaneForLane) { expect_widths_agree("glass-chessboard.json", 6); }
 
 namespace {
