@@ -100,6 +100,9 @@ typedef struct {
 inline real lane_low(lanes_t v, lmask_t live) { return -max_lane(select((lanes_t)(INFINITY), -v, live)); }
 inline real lane_high(lanes_t v, lmask_t live) { return max_lane(select((lanes_t)(-INFINITY), v, live)); }
 
+/* Whether the values in [lo, hi] are finite and of one sign, none zero. */
+inline bool one_sign(real lo, real hi) { return (lo > 0 || hi < 0) && isfinite(lo) && isfinite(hi); }
+
 /* Along one axis, where the interval's rays may enter slabs [lo, hi] at the earliest (*enter) and
  * leave them at the latest (*leave): bounds on what each ray's own test computes, since every
  * rounding is monotonic and each ray's (near - o) * inv lies between the bounds' products. The
@@ -122,8 +125,7 @@ inline W(Traversal) W(traversal_of)(const W(Ray)* ray, rmask_t live) {
     tr.o_hi = (real3)(lane_high(ray->origin.x, live), lane_high(ray->origin.y, live), lane_high(ray->origin.z, live));
     tr.inv_lo = (real3)(lane_low(tr.inv_d.x, live), lane_low(tr.inv_d.y, live), lane_low(tr.inv_d.z, live));
     tr.inv_hi = (real3)(lane_high(tr.inv_d.x, live), lane_high(tr.inv_d.y, live), lane_high(tr.inv_d.z, live));
-    const int3 agree = (tr.inv_lo > 0 | tr.inv_hi < 0) & isfinite(tr.inv_lo) & isfinite(tr.inv_hi);
-    tr.interval = agree.x && agree.y && agree.z;
+    tr.interval = one_sign(tr.inv_lo.x, tr.inv_hi.x) && one_sign(tr.inv_lo.y, tr.inv_hi.y) && one_sign(tr.inv_lo.z, tr.inv_hi.z);
     uint first = lane_bits(live);
     const uint l0 = first ? next_lane(&first) : 0u;
     tr.k[0] = lint_of(tr.sh.kx, l0);
