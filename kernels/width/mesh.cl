@@ -7,8 +7,9 @@
  *   a child when any of its rays enters it: dispersed rays leave one point in nearly one direction,
  *   so they visit almost the same nodes. Where the rays' directions agree in sign on every axis,
  *   the packet as one interval (the box of its origins and of its inverse directions) meets all
- *   eight child boxes in one real8 test first, and only the children it may enter are tested ray
- *   by ray (interval traversal, Boulos et al. 2006, as a filter: the same children are entered).
+ *   eight child boxes, or a leaf block's eight triangles' boxes, in one real8 test first, and only
+ *   what it may enter is tested ray by ray (interval traversal, Boulos et al. 2006, as a filter:
+ *   the same children are entered and the same triangles met).
  * The traversal loop and the watertight arithmetic are the same for both. Compiled in with
  * ST_HAS_MESH. No include guard: included once per width. */
 #ifdef ST_HAS_MESH
