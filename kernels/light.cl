@@ -231,7 +231,7 @@ __kernel void render_light(ST_RENDER_PARAMS) {
     stack.next_branch = 1;
     const real start_power = max_lane(b.weight); /* roulette's reference */
 
-    /* A particle that carries nothing is not traced (push_branch's rule for the first branch). */
+    /* A particle that carries nothing is not traced (keep_branch's rule, for the first branch). */
     for (bool more = start_power > 0; more; more = pop_branch(&stack, &b)) {
         Packet split;
         bool split_made = false;

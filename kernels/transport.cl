@@ -103,20 +103,19 @@ inline Branch camera_branch(__constant const StFrame* frame, uint pixel, uint gr
     return b;
 }
 
-/* Whether branch b goes on a stack of `top` branches: not if it is no brighter than min_weight,
- * nor if the stack is full, which is counted (a bias, reported). */
-inline bool branch_has_room(int top, const Branch* b, real min_weight, __global StCounters* c) {
-    if (!(max_lane(b->weight) > min_weight)) return false;
-    if (top >= ST_BRANCH_STACK) {
-        c->dropped += 1;
-        return false;
-    }
-    return true;
-}
+/* Where a new branch is made, so that it can wait on the stack without a copy (a branch is 448
+ * bytes or more): the stack's next slot, or *spare when the stack is full. */
+inline Branch* branch_slot(Branch* stack, int top, Branch* spare) { return top < ST_BRANCH_STACK ? stack + top : spare; }
 
-/* Keeps a branch for later (branch_has_room's rule). */
-inline void push_branch(Branch* stack, int* top, const Branch* b, real min_weight, __global StCounters* c) {
-    if (branch_has_room(*top, b, min_weight, c)) stack[(*top)++] = *b;
+/* Keeps the branch just made in branch_slot(stack, *top, ...) for later, unless it is no brighter
+ * than min_weight or the stack is full, which is counted (a bias, reported). */
+inline void keep_branch(int* top, const Branch* made, real min_weight, __global StCounters* c) {
+    if (!(max_lane(made->weight) > min_weight)) return;
+    if (*top >= ST_BRANCH_STACK) {
+        c->dropped += 1;
+        return;
+    }
+    ++*top;
 }
 
 #include "packet.cl"
@@ -153,12 +152,12 @@ inline Crossing cross_dielectric(Branch* stack, int* top, uint* next_branch, Bra
     const Interface it = branch_interface(sc, s->mat, s, b, group, radiance);
 #ifdef ST_PACKETS
     if (b->lane < 0 && (s->mat->flags & ST_MATERIAL_DISPERSIVE)) {
-        Branch spare; /* the reflected branch is made where it will wait (push_branch without the copy) */
-        Branch* refl = *top < ST_BRANCH_STACK ? stack + *top : &spare;
+        Branch spare;
+        Branch* refl = branch_slot(stack, *top, &spare);
         *refl = *b;
         take_reflection(refl, b, &it, s, true);
         refl->branch = (*next_branch)++;
-        if (branch_has_room(*top, refl, REAL(0.0), c)) ++*top;
+        keep_branch(top, refl, REAL(0.0), c);
         split_to_packet(b, &it, s, radiance, REAL(0.0), next_branch, c, split);
         return ST_SPLIT;
     }

@@ -72,12 +72,11 @@ __kernel void render_whitted(ST_RENDER_PARAMS) {
         Packet split;
         bool split_made = false;
         for (bool on = true; on;) {
-            /* The reflected branch is made where it will wait (push_branch without the copy). */
-            Branch* refl = stack.top < ST_BRANCH_STACK ? stack.items + stack.top : &spare;
+            Branch* refl = branch_slot(stack.items, stack.top, &spare);
             bool reflects = false;
             on = whitted_step(&sc, &b, group, pattern, min_weight, refl, &reflects, &split, &split_made, &radiance, &rays,
                               counter);
-            if (reflects && branch_has_room(stack.top, refl, min_weight, counter)) ++stack.top;
+            if (reflects) keep_branch(&stack.top, refl, min_weight, counter);
         }
 #ifdef ST_PACKETS
         if (split_made && any_set(branch_live_x16(&split))) whitted_packets(&sc, &split, group, min_weight, &radiance, &rays, counter);

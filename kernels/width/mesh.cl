@@ -97,8 +97,9 @@ typedef struct {
 } W(Traversal);
 
 #if ST_RAY_WIDTH == 16
-/* The smallest and largest value of v over the rays of `live`. */
-inline real lane_low(lanes_t v, lmask_t live) { return -max_lane(select((lanes_t)(INFINITY), -v, live)); }
+/* The smallest and largest value of v over the rays of `live` (the others count as +inf for the
+ * smallest, -inf for the largest). */
+inline real lane_low(lanes_t v, lmask_t live) { return r_min(select((lanes_t)(INFINITY), v, live)); }
 inline real lane_high(lanes_t v, lmask_t live) { return max_lane(select((lanes_t)(-INFINITY), v, live)); }
 
 /* Whether the values in [lo, hi] are finite and of one sign, none zero. */
@@ -263,7 +264,7 @@ inline uint W(enter_children)(__global const StWideNode* n, const W(Ray)* ray, c
         const rmask_t in = live & (enter <= leave);
         if (!m_any(in)) continue;
         bits |= 1u << i;
-        t[i] = r_min(r_select((rreal_t)(INFINITY), enter, in));
+        t[i] = lane_low(enter, in);
     }
     return bits;
 }
