@@ -57,16 +57,22 @@ void time_launches(benchmark::State& state, cl::Kernel& k, std::size_t global) {
     }
 }
 
-void fma_peak(benchmark::State& state) {
+// Times a loop kernel of kernels/bench/ with the arguments (out, iterations): a float per work-item.
+void time_loop_kernel(benchmark::State& state, const char* file, const char* kernel_name, std::size_t global,
+                      int iterations) {
     auto& dev = device();
-    const auto built = dev.build("bench/fma_peak.cl", "-cl-std=CL1.2");
-    cl::Kernel k(built.program, "fma_peak");
-    const std::size_t global = 64 * 1024;
-    const int iterations = 2000;
+    const auto built = dev.build(file, "-cl-std=CL1.2");
+    cl::Kernel k(built.program, kernel_name);
     cl::Buffer out(dev.context(), CL_MEM_WRITE_ONLY, global * sizeof(float));
     k.setArg(0, out);
     k.setArg(1, iterations);
     time_launches(state, k, global);
+}
+
+void fma_peak(benchmark::State& state) {
+    const std::size_t global = 64 * 1024;
+    const int iterations = 2000;
+    time_loop_kernel(state, "bench/fma_peak.cl", "fma_peak", global, iterations);
     const double flop = double(global) * iterations * 8 * 16 * 2;
     state.counters["GFLOP/s"] = benchmark::Counter(flop / 1e9, benchmark::Counter::kIsIterationInvariantRate);
 }
@@ -99,6 +105,16 @@ void texel_fetch(benchmark::State& state, const char* kernel_name, bool image) {
     time_launches(state, k, global);
     state.counters["ns/lookup"] = benchmark::Counter(double(global) * lookups * 1e-9,
                                                      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// One form of the built-in maths the sampling code chooses between (kernels/bench/builtin_maths.cl):
+// nanoseconds per call on the whole device (the loop's own cost included: subtract loop1/loop16).
+void builtin_maths(benchmark::State& state, const char* kernel_name) {
+    constexpr std::size_t global = 16 * 1024;
+    constexpr int calls = 256;
+    time_loop_kernel(state, "bench/builtin_maths.cl", kernel_name, global, calls);
+    state.counters["ns/call"] = benchmark::Counter(double(global) * calls * 1e-9,
+                                                   benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 // Renders a scene and reports rays/s, samples/s and wavelength-samples/s of the render loop
@@ -363,6 +379,10 @@ void register_benchmarks() {
     fixed(benchmark::RegisterBenchmark("texel_fetch_image", [](benchmark::State& s) { texel_fetch(s, "texel_fetch_image", true); }));
     fixed(benchmark::RegisterBenchmark("texel_fetch_image_linear",
                                        [](benchmark::State& s) { texel_fetch(s, "texel_fetch_image_linear", true); }));
+    for (const char* name : {"loop1", "sincos_2pi_u1", "sinpi_cospi_2u1", "pow1", "powr1", "exp2_log2_1", "loop16", "sincos_2pi_u16",
+                             "sinpi_cospi_2u16", "pow16", "exp2_log2_16"})
+        fixed(benchmark::RegisterBenchmark((std::string("maths_") + name).c_str(),
+                                           [name](benchmark::State& s) { builtin_maths(s, name); }));
     for (const char* name : {"lambert-d65", "phong-spheres", "dispersion-spheres"})
         benchmark::RegisterBenchmark((std::string("pass_tables_") + name).c_str(), [name](benchmark::State& s) { pass_tables(s, name); })
             ->UseManualTime()->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->Iterations(50);
@@ -387,6 +407,19 @@ void print_summary(const MedianCollector& r) {
                 "glass_dispersed_lanes_320x180", "Msamples/s", "");
     print_ratio(m, "rays/s, spheres over the 100k-triangle mesh", "phong_spheres_640x400_16bins", "mesh_100k_640x400_16bins",
                 "Mrays/s", "");
+    // The built-ins' own cost, the loop's taken off (kernels/common.cl, sin_turn and pow_positive).
+    const auto net_ratio = [&](const char* what, const char* a, const char* b, const char* loop) {
+        const auto ia = m.find(a), ib = m.find(b), il = m.find(loop);
+        if (ia == m.end() || ib == m.end() || il == m.end()) return;
+        const double l = il->second.at("ns/call");
+        fmt::print("  {:<58} {:>6.2f}x\n", what, (ia->second.at("ns/call") - l) / (ib->second.at("ns/call") - l));
+    };
+    net_ratio("sincos(2 pi u) over sinpi(2u) + cospi(2u), float", "maths_sincos_2pi_u1", "maths_sinpi_cospi_2u1", "maths_loop1");
+    net_ratio("sincos(2 pi u) over sinpi(2u) + cospi(2u), float16", "maths_sincos_2pi_u16", "maths_sinpi_cospi_2u16",
+              "maths_loop16");
+    net_ratio("pow(u, 37) over exp2(37 log2 u), float", "maths_pow1", "maths_exp2_log2_1", "maths_loop1");
+    net_ratio("powr(u, 37) over exp2(37 log2 u), float", "maths_powr1", "maths_exp2_log2_1", "maths_loop1");
+    net_ratio("pow(u, 37) over exp2(37 log2 u), float16", "maths_pow16", "maths_exp2_log2_16", "maths_loop16");
 }
 
 void print_summary_table(const MedianCollector& r) {

@@ -33,8 +33,7 @@
 /* A unit vector, uniform over the sphere. */
 inline real3 sample_sphere(real u1, real u2) {
     const real z = REAL(1.0) - REAL(2.0) * u1, r = sqrt(fmax(REAL(0.0), REAL(1.0) - z * z));
-    const real phi = REAL(2.0) * ST_PI * u2;
-    return (real3)(r * cos(phi), r * sin(phi), z);
+    return (real3)(r * cos_turn(u2), r * sin_turn(u2), z);
 }
 
 /* The material kinds that scatter through this model (phong is the lecture's whitted model;

@@ -52,6 +52,19 @@ typedef int lmask_t;
 
 #define ST_PI REAL(3.14159265358979323846)
 
+/* sin and cos of the angle 2 pi u, for a fraction of a turn u (a sampled azimuth). sinpi and
+ * cospi reduce their argument exactly by dropping whole turns; sin(2 pi u) rounds 2 pi u first and
+ * then pays a full argument reduction: in PoCL, sincos costs 3.4x (float16: 3.1x) the pair
+ * (spectrace_bench's maths_ rows; docs/performance.md, "Built-in maths"). Any real or vector type. */
+#define sin_turn(u) sinpi(REAL(2.0) * (u))
+#define cos_turn(u) cospi(REAL(2.0) * (u))
+
+/* x^e for x > 0 (callers take x <= 0 apart): exp2(e log2 x), as Mitsuba's dr::pow. PoCL's pow and
+ * powr evaluate in extended precision at 6.9x (float16: 4.5x) the cost. The relative error is about
+ * |e log2 x| * 3e-7 (3 ulp each of log2 and exp2, carried through the product): 3e-5 where the
+ * result is down to 1e-30, far below any render's noise. Any real or vector type. */
+#define pow_positive(x, e) exp2((e) * log2(x))
+
 /* any() and all() of a vector mask (a comparison's result: a lane counts where its sign bit is
  * set) in one reduction. PoCL's built-ins test the lanes one at a time, a branch each (16 for a
  * packet's mask); Clang's reductions compile to one vector movemask. Other compilers keep the

@@ -65,12 +65,12 @@ inline real3 environment_sample(__constant const StFrame* f, __global const floa
     const real dy = (real)(rows[y + 1] - rows[y]), dx = (real)(cdf[x + 1] - cdf[x]);
     const real v = ((real)y + clamp((u1 - (real)rows[y]) / dy, REAL(0.0), REAL(1.0))) / (real)h;
     const real u = ((real)x + clamp((u2 - (real)cdf[x]) / dx, REAL(0.0), REAL(1.0))) / (real)w;
-    const real theta = v * ST_PI, phi = (u - REAL(0.5)) * (REAL(2.0) * ST_PI);
-    const real sin_theta = sin(theta);
-    const real xm = sin_theta * sin(phi), zm = -sin_theta * cos(phi);
+    /* theta = pi v, phi = 2 pi (u - 1/2) */
+    const real sin_theta = sinpi(v), phi_turn = u - REAL(0.5);
+    const real xm = sin_theta * sin_turn(phi_turn), zm = -sin_theta * cos_turn(phi_turn);
     const real c = (real)f->environment_rotation[0], s = (real)f->environment_rotation[1];
     *pdf = sin_theta > 0 ? dy * dx * (real)w * (real)h / (REAL(2.0) * ST_PI * ST_PI * sin_theta) : REAL(0.0);
-    return (real3)(c * xm + s * zm, cos(theta), -s * xm + c * zm);
+    return (real3)(c * xm + s * zm, cospi(v), -s * xm + c * zm);
 }
 
 /* The density per solid angle with which environment_sample draws direction d, at the map's (u, v) of d. */

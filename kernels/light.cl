@@ -175,9 +175,8 @@ inline Ray emit_particle(const SceneRefs* sc, __global const StBeamLight* beams,
         real3 t, b;
         onb(d, &t, &b);
         const real r = (real)frame->environment_target[3], rho = r * sqrt(light_random(pattern, 0, 3));
-        real cos_phi;
-        const real sin_phi = sincos(REAL(2.0) * ST_PI * light_random(pattern, 0, 4), &cos_phi);
-        const real3 on_disk = load_real3c(frame->environment_target) + rho * (cos_phi * t + sin_phi * b);
+        const real u4 = light_random(pattern, 0, 4);
+        const real3 on_disk = load_real3c(frame->environment_target) + rho * (cos_turn(u4) * t + sin_turn(u4) * b);
         ray.origin = on_disk + (real)frame->environment_start * d;
         ray.direction = -d;
         if (pdf > 0) power = environment_radiance(sc, d, group, true) * (ST_PI * r * r / (pdf * pmf));

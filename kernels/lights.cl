@@ -37,8 +37,8 @@ inline real emit_from_point_light(__global const StPointLight* pl, real u1, real
         real3 t, bt;
         onb(axis, &t, &bt);
         const real z = REAL(1.0) - u1 * (REAL(1.0) - cos_outer);
-        const real r = sqrt(fmax(REAL(0.0), REAL(1.0) - z * z)), phi = REAL(2.0) * ST_PI * u2;
-        ray->direction = normalize(r * cos(phi) * t + r * sin(phi) * bt + z * axis);
+        const real r = sqrt(fmax(REAL(0.0), REAL(1.0) - z * z));
+        ray->direction = normalize(r * cos_turn(u2) * t + r * sin_turn(u2) * bt + z * axis);
         solid_angle = REAL(2.0) * ST_PI * (REAL(1.0) - cos_outer);
     }
     const real cone = cone_factor(dot(ray->direction, load_real3(pl->direction)), cos_outer, (real)pl->cos_inner);
@@ -61,8 +61,7 @@ inline real emit_from_beam(__global const StBeamLight* bl, real u1, real u2, Ray
     real3 t, b;
     onb(dir, &t, &b);
     const real r = (real)bl->center[3] * sqrt(u1);
-    const real phi = REAL(2.0) * ST_PI * u2;
-    ray->origin = load_real3(bl->center) + r * (cos(phi) * t + sin(phi) * b);
+    ray->origin = load_real3(bl->center) + r * (cos_turn(u2) * t + sin_turn(u2) * b);
     return ST_PI * (real)bl->center[3] * (real)bl->center[3];
 }
 #endif

@@ -67,6 +67,22 @@ __kernel void probe_fresnel(__global const float* cos_i, __global const float* e
     out[2 * i + 1] = (float)c2.s0;
 }
 
+/* sin_turn, cos_turn and pow_positive (kernels/common.cl) for (u, x, e) triples, as one value
+ * (real) and across the lanes (lanes_t: the vector built-ins): out = (sin, cos, x^e) of each, six
+ * values per probe. */
+__kernel void probe_maths(__global const float* in, __global float* out) {
+    const uint i = get_global_id(0);
+    const real u = (real)in[3 * i], x = (real)in[3 * i + 1], e = (real)in[3 * i + 2];
+    const lanes_t ul = (lanes_t)(u), xl = (lanes_t)(x);
+    __global float* o = out + 6 * i;
+    o[0] = (float)sin_turn(u);
+    o[1] = (float)cos_turn(u);
+    o[2] = (float)pow_positive(x, e);
+    o[3] = (float)sin_turn(ul).s5;
+    o[4] = (float)cos_turn(ul).s5;
+    o[5] = (float)pow_positive(xl, (lanes_t)(e)).s5;
+}
+
 /* Conductor reflectance for (cos_i, n, k) triples: out = R per probe. */
 __kernel void probe_fresnel_conductor(__global const float* cos_i, __global const float* n, __global const float* k,
                                       __global float* out) {

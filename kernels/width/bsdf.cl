@@ -17,9 +17,7 @@ inline void W(onb)(rvec3_t n, rvec3_t* t, rvec3_t* b) {
 inline rvec3_t W(sample_cosine_about)(rvec3_t axis, rreal_t u1, rreal_t u2) {
     rvec3_t t, b;
     W(onb)(axis, &t, &b);
-    const rreal_t r = sqrt(u1), phi = REAL(2.0) * ST_PI * u2;
-    rreal_t cos_phi;
-    const rreal_t sin_phi = sincos(phi, &cos_phi); /* one argument reduction for both */
+    const rreal_t r = sqrt(u1), cos_phi = cos_turn(u2), sin_phi = sin_turn(u2);
     return v3_normalize(v3_add(v3_add(v3_scale(t, r * cos_phi), v3_scale(b, r * sin_phi)),
                                v3_scale(axis, sqrt(fmax((rreal_t)(0), REAL(1.0) - u1)))));
 }
@@ -31,9 +29,7 @@ inline rvec3_t W(sample_phong_lobe)(rvec3_t axis, real exponent, rreal_t u1, rre
     const rreal_t l = log(fmax(u1, (rreal_t)(1e-30))) / (exponent + REAL(1.0));
     const rreal_t cos_a = exp(l);
     const rreal_t sin_a = sqrt(fmax((rreal_t)(0), -expm1(REAL(2.0) * l)));
-    const rreal_t phi = REAL(2.0) * ST_PI * u2;
-    rreal_t cos_phi;
-    const rreal_t sin_phi = sincos(phi, &cos_phi);
+    const rreal_t cos_phi = cos_turn(u2), sin_phi = sin_turn(u2);
     return v3_normalize(v3_add(v3_add(v3_scale(t, sin_a * cos_phi), v3_scale(b, sin_a * sin_phi)), v3_scale(axis, cos_a)));
 }
 
@@ -110,7 +106,7 @@ inline rvec3_t W(lobe_axis)(const W(Scatter)* s, rvec3_t wi, rvec3_t n) {
 /* cos^n(alpha) of the lobe towards wo (0 outside the lobe's hemisphere). */
 inline rreal_t W(lobe_cos_n)(const W(Scatter)* s, rvec3_t wi, rvec3_t wo, rvec3_t n) {
     const rreal_t c = v3_dot(wo, W(lobe_axis)(s, wi, n));
-    return r_select((rreal_t)(0), pow(c, (rreal_t)(s->exponent)), c > 0);
+    return r_select((rreal_t)(0), pow_positive(c, (rreal_t)(s->exponent)), c > 0);
 }
 #endif
 

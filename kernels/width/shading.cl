@@ -8,10 +8,9 @@ inline lanes_t W(phong_direct)(lanes_t ii, lanes_t kd, real ks, real exponent, r
     const rreal_t ln = v3_dot(l, n);
     const rvec3_t r = v3_sub(v3_scale(n, REAL(2.0) * ln), l);
     const rreal_t rv = fmax(v3_dot(r, v), (rreal_t)(0));
-    /* powr (x >= 0) is cheaper than pow; an exponent of 0 gives ks even at rv = 0, as the formula
-     * says (powr(0, 0) is NaN, so that case is taken apart). */
+    /* An exponent of 0 gives ks even at rv = 0, as the formula says (0^0 is taken apart). */
     rreal_t spec = (rreal_t)(0);
-    if (ks > 0) spec = exponent == 0 ? (rreal_t)(ks) : r_select((rreal_t)(0), ks * powr(rv, (rreal_t)(exponent)), rv > 0);
+    if (ks > 0) spec = exponent == 0 ? (rreal_t)(ks) : r_select((rreal_t)(0), ks * pow_positive(rv, (rreal_t)(exponent)), rv > 0);
     return r_select((lanes_t)(0), ii * (kd * ln + spec), ln > 0);
 }
 
