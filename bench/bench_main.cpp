@@ -379,8 +379,9 @@ void register_benchmarks() {
     fixed(benchmark::RegisterBenchmark("texel_fetch_image", [](benchmark::State& s) { texel_fetch(s, "texel_fetch_image", true); }));
     fixed(benchmark::RegisterBenchmark("texel_fetch_image_linear",
                                        [](benchmark::State& s) { texel_fetch(s, "texel_fetch_image_linear", true); }));
-    for (const char* name : {"loop1", "sincos_2pi_u1", "sinpi_cospi_2u1", "pow1", "powr1", "exp2_log2_1", "loop16", "sincos_2pi_u16",
-                             "sinpi_cospi_2u16", "pow16", "exp2_log2_16"})
+    for (const char* name : {"loop1", "sincos_2pi_u1", "sinpi_cospi_2u1", "pow1", "powr1", "exp2_log2_1", "atan2_1", "atan2pi_1",
+                             "acos1", "acospi1", "fmod1", "int_remainder1", "loop16", "sincos_2pi_u16", "sinpi_cospi_2u16", "pow16",
+                             "exp2_log2_16"})
         fixed(benchmark::RegisterBenchmark((std::string("maths_") + name).c_str(),
                                            [name](benchmark::State& s) { builtin_maths(s, name); }));
     for (const char* name : {"lambert-d65", "phong-spheres", "dispersion-spheres"})
@@ -420,6 +421,9 @@ void print_summary(const MedianCollector& r) {
     net_ratio("pow(u, 37) over exp2(37 log2 u), float", "maths_pow1", "maths_exp2_log2_1", "maths_loop1");
     net_ratio("powr(u, 37) over exp2(37 log2 u), float", "maths_powr1", "maths_exp2_log2_1", "maths_loop1");
     net_ratio("pow(u, 37) over exp2(37 log2 u), float16", "maths_pow16", "maths_exp2_log2_16", "maths_loop16");
+    net_ratio("atan2(a, b) / 2 pi over atan2pi(a, b) / 2, float", "maths_atan2_1", "maths_atan2pi_1", "maths_loop1");
+    net_ratio("acos(y) / pi over acospi(y), float", "maths_acos1", "maths_acospi1", "maths_loop1");
+    net_ratio("(int)fmod(f, n) over (int)f % n, float", "maths_fmod1", "maths_int_remainder1", "maths_loop1");
 }
 
 void print_summary_table(const MedianCollector& r) {

@@ -15,7 +15,7 @@
 inline real2 environment_uv(__constant const StFrame* f, real3 d) {
     const real c = (real)f->environment_rotation[0], s = (real)f->environment_rotation[1];
     const real x = c * d.x - s * d.z, z = s * d.x + c * d.z;
-    return (real2)(REAL(0.5) + atan2(x, -z) * (REAL(0.5) / ST_PI), acos(clamp(d.y, REAL(-1.0), REAL(1.0))) * (REAL(1.0) / ST_PI));
+    return equirectangular_uv(x, -z, d.y);
 }
 
 /* The four texels around the map's (u, v) (u wraps, v is held at the poles). */

@@ -19,6 +19,20 @@ inline int wrap_texel(int i, int n) {
     return m < 0 ? m + n : m;
 }
 
+/* A whole texel coordinate f (a floor) wrapped into [0, n): in integers where f fits an int, else
+ * the float's remainder first (fmod: exact, but 40x an integer remainder in PoCL). */
+inline int wrap_texel_of(real f, int n) {
+    return wrap_texel(fabs(f) < REAL(1.0e9) ? (int)f : (int)fmod(f, (real)n), n);
+}
+
+/* The equirectangular (u, v) in [0, 1]^2 of a unit direction whose component along the pole is
+ * y: u = 1/2 + atan2(a, b) / 2 pi around it, v = acos(y) / pi from it (environment maps, sphere
+ * textures). atan2pi and acospi divide by pi inside: PoCL's atan2 costs 6x atan2pi, acos 4x acospi
+ * (docs/performance.md, "Built-in maths"). */
+inline real2 equirectangular_uv(real a, real b, real y) {
+    return (real2)(REAL(0.5) + REAL(0.5) * atan2pi(a, b), acospi(clamp(y, REAL(-1.0), REAL(1.0))));
+}
+
 /* The taps around (x, y), in texels from the image's top left corner: x wraps; y wraps
  * (textures) or is held at the top and bottom rows (maps: the poles). */
 inline TexelTaps bilinear_taps(real x, real y, uint width, uint height, bool wrap_y) {
@@ -26,11 +40,10 @@ inline TexelTaps bilinear_taps(real x, real y, uint width, uint height, bool wra
     const real fx = floor(px), fy = floor(py);
     const real ax = px - fx, ay = py - fy;
     const int w = (int)width, h = (int)height;
-    /* floor of a huge coordinate: the remainder of a float beyond int range is taken first */
-    const int x0 = wrap_texel((int)fmod(fx, (real)w), w), x1 = wrap_texel(x0 + 1, w);
+    const int x0 = wrap_texel_of(fx, w), x1 = wrap_texel(x0 + 1, w);
     int y0, y1;
     if (wrap_y) {
-        y0 = wrap_texel((int)fmod(fy, (real)h), h);
+        y0 = wrap_texel_of(fy, h);
         y1 = wrap_texel(y0 + 1, h);
     } else {
         y0 = clamp((int)fy, 0, h - 1);

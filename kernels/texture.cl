@@ -26,7 +26,7 @@ inline real2 planar_uv(real3 p, real3 n) {
 
 /* The sphere's coordinates at p: d the unit direction from its centre. */
 inline real2 sphere_uv(real3 d) {
-    return (real2)(REAL(0.5) + atan2(d.x, d.z) * (REAL(0.5) / ST_PI), acos(clamp(d.y, REAL(-1.0), REAL(1.0))) * (REAL(1.0) / ST_PI));
+    return equirectangular_uv(d.x, d.z, d.y);
 }
 
 /* The rectangle's coordinates at p along its edges (StShape: a = corner, u and v = edge, 1/|edge|^2). */

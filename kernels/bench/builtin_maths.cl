@@ -1,5 +1,5 @@
-/* The built-in maths the sampling code chooses between (kernels/common.cl, sin_turn and
- * pow_positive): each kernel evaluates one form `calls` times per work-item on arguments a
+/* The built-in maths the kernels choose between (kernels/common.cl, sin_turn and pow_positive;
+ * kernels/texels.cl, equirectangular_uv and wrap_texel_of): each kernel evaluates one form `calls` times per work-item on arguments a
  * golden-ratio sequence spreads over [0, 1), as a sampled azimuth or a cosine would be. `loop`
  * does the same work without the call, so the difference is the call's cost. */
 #define TURN_SEQUENCE(T, u) ((u) = (u) + (T)(0.61803399f), (u) = (u) - floor(u))
@@ -25,6 +25,12 @@ MATHS_KERNEL(sinpi_cospi_2u1, float, SEED1, SCALAR, sinpi(2.0f * u) + cospi(2.0f
 MATHS_KERNEL(pow1, float, SEED1, SCALAR, pow(u, 37.0f))
 MATHS_KERNEL(powr1, float, SEED1, SCALAR, powr(u, 37.0f))
 MATHS_KERNEL(exp2_log2_1, float, SEED1, SCALAR, exp2(37.0f * log2(u)))
+MATHS_KERNEL(atan2_1, float, SEED1, SCALAR, atan2(u - 0.5f, 0.3f - u) * 0.15915494f)
+MATHS_KERNEL(atan2pi_1, float, SEED1, SCALAR, atan2pi(u - 0.5f, 0.3f - u) * 0.5f)
+MATHS_KERNEL(acos1, float, SEED1, SCALAR, acos(2.0f * u - 1.0f) * 0.31830989f)
+MATHS_KERNEL(acospi1, float, SEED1, SCALAR, acospi(2.0f * u - 1.0f))
+MATHS_KERNEL(fmod1, float, SEED1, SCALAR, (float)(int)fmod(floor(u * 3000.0f - 1500.0f), 1024.0f))
+MATHS_KERNEL(int_remainder1, float, SEED1, SCALAR, (float)((int)floor(u * 3000.0f - 1500.0f) % 1024))
 MATHS_KERNEL(loop16, float16, SEED16, SUM16, u)
 MATHS_KERNEL(sincos_2pi_u16, float16, SEED16, SUM16, sincos_sum16(u))
 MATHS_KERNEL(sinpi_cospi_2u16, float16, SEED16, SUM16, sinpi(2.0f * u) + cospi(2.0f * u))
