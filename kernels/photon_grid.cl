@@ -5,10 +5,7 @@
  * starts and entry h holds [cells[h], cells[h + 1]). The atomics leave an entry's photons in
  * whatever order the work-items ran: the gathers add them up in fixed point, in which order does
  * not matter (kernels/width/photons.cl). Cells are cubes of side cell_size; cells whose
- * coordinates hash alike share an entry, so a gather keeps only the photons of the cell it visits.
- * Beside each slot's index, fill writes the photon's key (photon_key_of): its position and whose
- * it is, 16 bytes, so that a gather reads a cell's candidates in order and fetches the 96-byte
- * records, scattered in the order the particles left them, only of the photons it counts. */
+ * coordinates hash alike share an entry, so a gather keeps only the photons of the cell it visits. */
 #ifndef SPECTRACE_PHOTON_GRID_CL
 #define SPECTRACE_PHOTON_GRID_CL
 
@@ -37,20 +34,6 @@ inline uint photon_cell_hash(__global const StPhotonGrid* g, int3 c) {
 
 inline real3 photon_position(__global const StPhoton* p) { return (real3)(p->position[0], p->position[1], p->position[2]); }
 inline real3 photon_direction(__global const StPhoton* p) { return (real3)(p->direction[0], p->direction[1], p->direction[2]); }
-
-/* A photon's key: its position (x, y, z) and, as the bits of w, its lane group times 32 plus its
- * lane (0..15; 16: every lane of the group; 17: none, as a lane past the group's). The keys follow
- * the slots' indices in photon_cells, a capacity of each: the key of slot k is float4 k there. */
-#define ST_KEY_EVERY_LANE 16u
-inline __global float* photon_keys(__global const StPhotonGrid* g, __global uint* cells) {
-    return (__global float*)(cells + g->table_mask + 2u + g->capacity);
-}
-inline uint photon_key_group(uint tag) { return tag >> 5; }
-inline uint photon_key_lane(uint tag) { return tag & 31u; }
-inline float4 photon_key_of(__global const StPhoton* p) {
-    const uint lane = p->lane == ST_PHOTON_EVERY_LANE ? ST_KEY_EVERY_LANE : min(p->lane, ST_KEY_EVERY_LANE + 1u);
-    return (float4)(p->position[0], p->position[1], p->position[2], as_float(p->group << 5 | lane));
-}
 
 /* The photon's power per lane of its group. */
 inline lanes_t photon_power(__global const StPhoton* p) {
@@ -90,9 +73,7 @@ __kernel void photon_grid_fill(ST_PHOTON_GRID_ARGS(ST_PARAM, ST_COMMA)) {
     const uint i = get_global_id(0);
     if (!photon_stored(photon_grid, i)) return;
     __global uint* items = photon_cells + photon_grid->table_mask + 2u;
-    const uint slot = atomic_dec(photon_cells + photon_entry(photon_grid, photons + i)) - 1u;
-    items[slot] = i;
-    vstore4(photon_key_of(photons + i), slot, photon_keys(photon_grid, photon_cells));
+    items[atomic_dec(photon_cells + photon_entry(photon_grid, photons + i)) - 1u] = i;
 }
 #endif
 

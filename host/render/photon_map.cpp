@@ -11,7 +11,7 @@
 namespace spectrace {
 
 double PhotonMapSize::bytes() const {
-    return static_cast<double>(capacity) * sizeof(StPhoton) + static_cast<double>(cell_uints()) * sizeof(cl_uint) +
+    return static_cast<double>(capacity) * sizeof(StPhoton) + static_cast<double>(entries + 1 + capacity) * sizeof(cl_uint) +
            sizeof(StPhotonGrid);
 }
 
@@ -55,12 +55,11 @@ double photon_reference_distance(const Scene& scene) {
 
 namespace {
 
-// Photons one buffer may hold: the device's largest allocation, for the photons (96 bytes each) and
-// for the grid's cells (20 a photon: its index and key); the kernels index the grid's buffer with
-// 32-bit offsets (5 per photon past the entries).
+// Photons one buffer may hold: the device's largest allocation, for the photons and for the
+// grid's cells (4 bytes a photon and an entry).
 std::size_t max_photons(const DeviceSession& device) {
     const auto alloc = static_cast<std::size_t>(device.entry().device.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>());
-    return std::min<std::size_t>(alloc / sizeof(StPhoton), std::numeric_limits<cl_uint>::max() / 8);
+    return std::min<std::size_t>(alloc / sizeof(StPhoton), std::numeric_limits<cl_uint>::max() / 2);
 }
 
 // A pixel's size on the image plane at distance 1 (square pixels: the geometric mean of its sides).
@@ -88,7 +87,7 @@ void PhotonMap::allocate(PhotonMapSize size) {
     wanted_capacity_ = size.capacity;
     moved_ = true;
     photons_ = cl::Buffer(context_, CL_MEM_READ_WRITE, size_.capacity * sizeof(StPhoton));
-    cells_ = cl::Buffer(context_, CL_MEM_READ_WRITE, size_.cell_uints() * sizeof(cl_uint));
+    cells_ = cl::Buffer(context_, CL_MEM_READ_WRITE, (size_.entries + 1 + size_.capacity) * sizeof(cl_uint));
     for (cl::Kernel* k : {&count_, &scan_, &fill_}) {
         k->setArg(ST_PHOTON_GRID_ARG_photons, photons_);
         k->setArg(ST_PHOTON_GRID_ARG_photon_grid, grid_);

@@ -23,9 +23,6 @@ struct PhotonMapSize {
     static constexpr std::size_t kPhotonsPerItem = 4, kPhotonsPerPacketItem = 34;
     std::size_t capacity = 0;  // photons
     std::size_t entries = 0;
-    // The grid's buffer (kernels/photon_grid.cl): entries + 1 cell bounds and a spare, an index per
-    // photon slot, then a key of 4 per slot.
-    std::size_t cell_uints() const { return entries + 1 + capacity + 4 * capacity; }
     double bytes() const;
 };
 PhotonMapSize photon_map_size(std::uint32_t light_paths, int lane_groups, bool packets);

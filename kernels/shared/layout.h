@@ -392,7 +392,7 @@ ST_STATIC_ASSERT(sizeof(StCounters) == 32, "StCounters layout");
     X(__global const float*, textures) SEP       /* image textures: StTexture records, then texels (kernels/texture.cl) */ \
     X(__global StPhoton*, photons) SEP           /* photon merging: the pass's photons */ \
     X(__global StPhotonGrid*, photon_grid) SEP   /* ... their grid's parameters */ \
-    X(__global uint*, photon_cells)              /* ... table_mask + 2 cell bounds, then photon indices by cell, then their keys (kernels/photon_grid.cl) */
+    X(__global uint*, photon_cells)              /* ... table_mask + 2 cell bounds, then photon indices by cell */
 
 /* The AOV kernel's own arguments (render_aov, kernels/aov.cl), after ST_RENDER_ARGS. */
 #define ST_AOV_ARGS(X, SEP)                                                              \

@@ -66,15 +66,15 @@ inline real W(gather_cells)(__global const StPhotonGrid* g, W(Gather)* at, rmask
     return ((real)hi.x - (real)lo.x + 1) * ((real)hi.y - (real)lo.y + 1) * ((real)hi.z - (real)lo.z + 1);
 }
 
-/* The rays of the gather that a photon of key lane `lane` (photon_key_of) may count for: at width
- * 16 only the photon's own lane's ray, unless it carries every lane. */
-inline uint W(photon_rays)(const W(Gather)* at, uint lane) {
+/* The rays of the gather that photon ph may count for: at width 16 only the photon's own lane's
+ * ray, unless it carries every lane. */
+inline uint W(photon_rays)(const W(Gather)* at, __global const StPhoton* ph) {
 #if ST_RAY_WIDTH == 1
-    (void)lane;
+    (void)ph;
     return at->rays ? 1u : 0u;
 #else
     const uint bits = lane_bits(at->rays);
-    return lane == ST_KEY_EVERY_LANE ? bits : lane < 16u ? bits & (1u << lane) : 0u;
+    return ph->lane == ST_PHOTON_EVERY_LANE ? bits : ph->lane < 16u ? bits & (1u << ph->lane) : 0u;
 #endif
 }
 
@@ -169,22 +169,19 @@ inline void W(sweep_photons)(const SceneRefs* sc, const W(Scatter)* bs, const W(
     __global const StPhotonGrid* g = sc->photon_grid;
     __global const uint* cells = sc->photon_cells;
     __global const uint* items = cells + g->table_mask + 2u;
-    __global const float* keys = photon_keys(g, sc->photon_cells);
     for (int z = at->lo.z; z <= at->hi.z; ++z)
         for (int y = at->lo.y; y <= at->hi.y; ++y)
             for (int x = at->lo.x; x <= at->hi.x; ++x) {
                 const int3 c = (int3)(x, y, z);
                 const uint h = photon_cell_hash(g, c);
                 for (uint k = cells[h]; k < cells[h + 1]; ++k) {
-                    const float4 key = vload4(k, keys);
-                    const uint tag = as_uint(key.w);
-                    if (photon_key_group(tag) != at->group) continue;
-                    const uint rays = W(photon_rays)(at, photon_key_lane(tag));
+                    __global const StPhoton* ph = sc->photons + items[k];
+                    if (ph->group != at->group) continue;
+                    const uint rays = W(photon_rays)(at, ph);
                     if (rays == 0) continue;
-                    const real3 q = (real3)(key.x, key.y, key.z);
+                    const real3 q = photon_position(ph);
                     const rmask_t within = W(photon_within)(at, rays, q);
                     if (!m_any(within) || any(photon_cell_of(g, q) != c)) continue; /* or another cell of the entry */
-                    __global const StPhoton* ph = sc->photons + items[k];
                     const lanes_t term = W(photon_term)(bs, s, b, at, ph, within);
                     if (summing) {
                         W(add_term)(term, per_unit, within, sum);
