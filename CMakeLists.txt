@@ -45,8 +45,8 @@ spectrace_embed(${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp ${CMAKE_SOURC
 spectrace_embed(${CMAKE_BINARY_DIR}/generated/embedded_color.cpp ${CMAKE_SOURCE_DIR}/host/color
                 embedded_color_files "spectrace.ocio")
 
-# The reflectance table of host/spectral/reflectance_table.h, fitted at build time by a generator
-# built from the upsampling sources alone.
+# The tables of fitted colours (host/spectral/reflectance_table.h, emitter_table.h), fitted at build
+# time by a generator built from the upsampling sources alone.
 # (The generator writes into generated/ and does not create it: make it here, or a build of one
 # target that fits the table before embedding anything fails.)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/generated)
@@ -55,13 +55,13 @@ add_library(spectrace_upsampling OBJECT host/spectral/cie.cpp host/spectral/cie_
             host/spectral/sigmoid_grid.cpp)
 target_include_directories(spectrace_upsampling PUBLIC ${CMAKE_SOURCE_DIR}/host)
 target_compile_options(spectrace_upsampling PRIVATE -Wall -Wextra)
-add_executable(spectrace_make_reflectance_table host/spectral/generator/make_reflectance_table.cpp)
-target_link_libraries(spectrace_make_reflectance_table PRIVATE spectrace_upsampling Threads::Threads)
+add_executable(spectrace_make_sigmoid_tables host/spectral/generator/make_sigmoid_tables.cpp)
+target_link_libraries(spectrace_make_sigmoid_tables PRIVATE spectrace_upsampling Threads::Threads)
 add_custom_command(
-  OUTPUT ${CMAKE_BINARY_DIR}/generated/reflectance_table_data.cpp
-  COMMAND spectrace_make_reflectance_table ${CMAKE_BINARY_DIR}/generated/reflectance_table_data.cpp
-  DEPENDS spectrace_make_reflectance_table
-  COMMENT "Fitting the reflectance table"
+  OUTPUT ${CMAKE_BINARY_DIR}/generated/sigmoid_tables_data.cpp
+  COMMAND spectrace_make_sigmoid_tables ${CMAKE_BINARY_DIR}/generated/sigmoid_tables_data.cpp
+  DEPENDS spectrace_make_sigmoid_tables
+  COMMENT "Fitting the reflectance and emitter tables"
   VERBATIM)
 
 add_library(spectrace_core STATIC
@@ -133,7 +133,7 @@ add_library(spectrace_core STATIC
   ${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp
   host/spectral/reflectance_table.cpp
   $<TARGET_OBJECTS:spectrace_upsampling>
-  ${CMAKE_BINARY_DIR}/generated/reflectance_table_data.cpp
+  ${CMAKE_BINARY_DIR}/generated/sigmoid_tables_data.cpp
   ${CMAKE_BINARY_DIR}/generated/embedded_color.cpp)
 target_include_directories(spectrace_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR}/kernels)
 target_compile_definitions(spectrace_core PUBLIC SPECTRACE_VERSION="${PROJECT_VERSION}")

@@ -10,12 +10,7 @@ namespace {
 
 // The compiled-in floats as slices of coefficients (sigmoid_grid.h's mix works on them).
 const std::vector<SigmoidPolynomial>& nodes() {
-    static const std::vector<SigmoidPolynomial> n = [] {
-        std::vector<SigmoidPolynomial> v(kReflectanceTableFloats / 3);
-        for (std::size_t i = 0; i < v.size(); ++i)
-            v[i] = SigmoidPolynomial{{kReflectanceTable[3 * i], kReflectanceTable[3 * i + 1], kReflectanceTable[3 * i + 2]}};
-        return v;
-    }();
+    static const std::vector<SigmoidPolynomial> n = grid_nodes(kReflectanceTable, kReflectanceTableFloats);
     return n;
 }
 

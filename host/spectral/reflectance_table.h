@@ -5,7 +5,7 @@
 // smoothstep(smoothstep(k / (slices - 1))), dense towards black and white where the coefficients
 // change fastest, as Jakob and Hanika's. A colour's coefficients are the mix of its cell's eight
 // nodes: bilinear within the two slices around it, and between them linear in the sigmoid's
-// argument for the brightness (which keeps greys exact). The table is fitted at build time (generator/make_reflectance_table.cpp, a
+// argument for the brightness (which keeps greys exact). The table is fitted at build time (generator/make_sigmoid_tables.cpp, a
 // few seconds) and compiled in; its error is measured in tests/unit/test_reflectance_table.cpp.
 #pragma once
 
@@ -35,7 +35,7 @@ struct ReflectanceCoefficients {
 // Linear Rec.709 (D65 white) in [0, 1]^3; components outside are clamped into it.
 ReflectanceCoefficients reflectance_coefficients(const std::array<double, 3>& rgb);
 
-// The table as fitted by the generator (generated/reflectance_table_data.cpp).
+// The table as fitted by the generator (generated/sigmoid_tables_data.cpp).
 extern const float kReflectanceTable[kReflectanceTableFloats];
 
 }  // namespace spectrace

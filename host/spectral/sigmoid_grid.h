@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <vector>
 
 #include "spectral/rgb_upsampling.h"
@@ -29,6 +30,15 @@ std::array<double, 3> grid_rgb(const GridAxis& a, int face, double z, int i, int
 
 // The slice's nodes, [i * nodes + j].
 std::vector<SigmoidPolynomial> fit_grid_slice(const GridAxis& a, int face, double z);
+
+// A compiled-in table (generator/make_sigmoid_tables.cpp: three coefficients a node, `values` in
+// all, float or double) as its nodes, for grid_mix.
+template <typename T>
+std::vector<SigmoidPolynomial> grid_nodes(const T* table, std::size_t values) {
+    std::vector<SigmoidPolynomial> v(values / 3);
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = SigmoidPolynomial{{table[3 * i], table[3 * i + 1], table[3 * i + 2]}};
+    return v;
+}
 
 // Where a colour (components >= 0, its largest m > 0 at `face`) lies in its face's slices: the
 // cell (i, j) and the bilinear weights (u, v) within it.
