@@ -10,8 +10,9 @@ find_package(fmt CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
 set(top ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 file(GLOB loader_sources ${top}/host/scene/*.cpp ${top}/host/geometry/*.cpp ${top}/host/spectral/*.cpp)
-# The reflectance table is fitted by the main build (generated code); the loader reads no texture.
-list(FILTER loader_sources EXCLUDE REGEX "reflectance_table")
+# The reflectance and emitter tables are fitted by the main build (generated code); the loader
+# turns no texture or map into coefficients.
+list(FILTER loader_sources EXCLUDE REGEX "reflectance_table|emitter_table")
 add_executable(spectrace_fuzz fuzz_loaders.cpp ${loader_sources} ${top}/host/util/input_file.cpp)
 target_include_directories(spectrace_fuzz PRIVATE ${top}/host ${top}/kernels)
 target_compile_options(spectrace_fuzz PRIVATE -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
