@@ -24,6 +24,7 @@
 #define i_select(a, b, m) ((m) ? (b) : (a))
 #define m_any(m) (m)
 #define m_all(m) (m)
+#define m_all_rarely(m) (m)
 #define m_not(m) (!(m))
 #define m_int(m) (m)              /* a mask from a comparison of rint_t, for rreal_t selects */
 #define r_min(v) (v)              /* the smallest over the rays */
@@ -80,6 +81,10 @@
 #define i_select(a, b, m) select(a, b, ST_IMASK(m))
 #define m_any(m) any_set(m)
 #define m_all(m) all_set(m)
+/* m_all where the answer is nearly always no: ray 0's lane first, which settles most packets without
+ * the reduction. In a convex shape's loop over its planes the reduction had made prism-view's
+ * intersect_convex_x16 1.4x dearer than PoCL's lane-by-lane all() (docs/performance.md, sixth set). */
+#define m_all_rarely(m) ((m).s0 < 0 && all_set(m))
 #define m_not(m) (~(m))
 #define m_int(m) ST_LMASK(m)
 #define r_min(v) (-max_lane(-(v)))

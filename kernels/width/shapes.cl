@@ -90,7 +90,7 @@ inline rreal_t W(intersect_convex)(__global const StShape* s, __global const StP
         t_out = r_select(t_out, t, leave);
         f_out = i_select(f_out, (rint_t)((int)i), leave);
         miss |= t_in > t_out;
-        if (m_all(miss)) return (rreal_t)(-1);
+        if (m_all_rarely(miss)) return (rreal_t)(-1);
     }
     const rmask_t in_hit = (t_in > 0) & (t_in < t_max);
     const rmask_t out_hit = (t_out > 0) & (t_out < t_max) & (t_in <= 0);

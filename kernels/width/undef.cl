@@ -28,6 +28,7 @@
 #undef i_select
 #undef m_any
 #undef m_all
+#undef m_all_rarely
 #undef m_not
 #undef m_int
 #undef r_min
